@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(cosim VERSION 0.1.0 LANGUAGES CXX)
+
+# One project; each top-level folder is one library target (see docs/architecture.md).
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(COSIM_WERROR "Treat compiler warnings as errors" OFF)
+option(COSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(COSIM_BUILD_TESTS "Build the Catch2 tests" ON)
+option(COSIM_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# Compile options shared by every cosim target.
+add_library(cosim_options INTERFACE)
+target_include_directories(cosim_options INTERFACE ${PROJECT_SOURCE_DIR})
+target_compile_options(cosim_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                               -Wno-sign-conversion)
+if(COSIM_WERROR)
+  target_compile_options(cosim_options INTERFACE -Werror)
+endif()
+if(COSIM_SANITIZE)
+  target_compile_options(cosim_options INTERFACE -fsanitize=address,undefined
+                                                 -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(cosim_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(lti)
+add_subdirectory(engine)
+add_subdirectory(models)
+add_subdirectory(controllers)
+add_subdirectory(app)
+
+if(COSIM_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  include(CTest)
+  include(Catch)
+  add_subdirectory(tests)
+endif()
+if(COSIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

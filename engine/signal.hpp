@@ -1,0 +1,41 @@
+// Scalar functions of time for set-points and disturbances. A signal is immutable after
+// construction and evaluated on the integrator's hot path: value() allocates nothing
+// and throws nothing. Breakpoints (jumps, kinks) are reported once, up front, so the
+// simulator can stop the integrator there and re-initialise it after a jump.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+namespace cosim {
+
+struct Breakpoint {
+  double time_s;
+  bool jumps;  // the value is discontinuous here (else only the slope is)
+};
+
+class Signal {
+ public:
+  virtual ~Signal() = default;
+  // Right-continuous: at a jump time, the value after the jump.
+  virtual double value(double t_s) const = 0;
+  // Appends the breakpoints in [0, horizon_s]; smooth signals append nothing.
+  virtual void append_breakpoints(double horizon_s, std::vector<Breakpoint>& out) const;
+};
+
+using SignalPtr = std::shared_ptr<const Signal>;
+
+SignalPtr constant_signal(double value);
+// initial_value before time_s, final_value from time_s on.
+SignalPtr step_signal(double final_value, double time_s, double initial_value = 0.0);
+// initial_value before start_s, initial_value + slope * (t - start_s) after.
+SignalPtr ramp_signal(double slope_per_s, double start_s = 0.0, double initial_value = 0.0);
+// offset + amplitude * sin(omega * t + phase).
+SignalPtr sine_signal(double amplitude, double omega_rad_per_s, double phase_rad = 0.0,
+                      double offset = 0.0);
+SignalPtr sum_signal(std::vector<SignalPtr> terms);
+// Piecewise linear through (times_s[i], values[i]), constant outside the table. Times
+// must be non-decreasing; a repeated time is a jump. Throws InputError otherwise.
+SignalPtr table_signal(std::vector<double> times_s, std::vector<double> values);
+
+}  // namespace cosim
