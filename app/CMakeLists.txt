@@ -1,0 +1,1 @@
+# (app) targets added as the folder fills

@@ -1,0 +1,1 @@
+# (controllers) targets added as the folder fills

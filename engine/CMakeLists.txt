@@ -1,0 +1,8 @@
+add_library(cosim_engine
+  sim_time.cpp
+  signal.cpp
+  step_metrics.cpp
+)
+target_link_libraries(cosim_engine
+  PUBLIC cosim_options Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE SUNDIALS::cvode_shared yaml-cpp)

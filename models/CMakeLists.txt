@@ -1,0 +1,1 @@
+# (models) targets added as the folder fills
