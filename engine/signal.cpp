@@ -1,0 +1,204 @@
+#include "engine/signal.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <utility>
+
+#include "engine/error.hpp"
+
+namespace cosim {
+
+void Signal::append_breakpoints(double /*horizon_s*/, std::vector<Breakpoint>& /*out*/) const {}
+
+namespace {
+
+bool within_horizon(double t_s, double horizon_s) { return t_s >= 0.0 && t_s <= horizon_s; }
+
+void require_finite(double x, const char* what) {
+  if (!std::isfinite(x)) {
+    throw InputError(std::string("signal: ") + what + " must be finite, got " + std::to_string(x));
+  }
+}
+
+class ConstantSignal final : public Signal {
+ public:
+  explicit ConstantSignal(double value) : value_(value) {}
+  double value(double /*t_s*/) const override { return value_; }
+
+ private:
+  double value_;
+};
+
+class StepSignal final : public Signal {
+ public:
+  StepSignal(double final_value, double time_s, double initial_value)
+      : final_(final_value), time_s_(time_s), initial_(initial_value) {}
+  double value(double t_s) const override { return t_s < time_s_ ? initial_ : final_; }
+  void append_breakpoints(double horizon_s, std::vector<Breakpoint>& out) const override {
+    // A step to the value it already has is a constant: nothing for the integrator to stop at.
+    if (initial_ != final_ && within_horizon(time_s_, horizon_s)) out.push_back({time_s_, true});
+  }
+
+ private:
+  double final_;
+  double time_s_;
+  double initial_;
+};
+
+class RampSignal final : public Signal {
+ public:
+  RampSignal(double slope_per_s, double start_s, double initial_value)
+      : slope_per_s_(slope_per_s), start_s_(start_s), initial_(initial_value) {}
+  double value(double t_s) const override {
+    return t_s < start_s_ ? initial_ : initial_ + slope_per_s_ * (t_s - start_s_);
+  }
+  void append_breakpoints(double horizon_s, std::vector<Breakpoint>& out) const override {
+    if (slope_per_s_ != 0.0 && within_horizon(start_s_, horizon_s)) {
+      out.push_back({start_s_, false});
+    }
+  }
+
+ private:
+  double slope_per_s_;
+  double start_s_;
+  double initial_;
+};
+
+class SineSignal final : public Signal {
+ public:
+  SineSignal(double amplitude, double omega_rad_per_s, double phase_rad, double offset)
+      : amplitude_(amplitude),
+        omega_rad_per_s_(omega_rad_per_s),
+        phase_rad_(phase_rad),
+        offset_(offset) {}
+  double value(double t_s) const override {
+    return offset_ + amplitude_ * std::sin(omega_rad_per_s_ * t_s + phase_rad_);
+  }
+
+ private:
+  double amplitude_;
+  double omega_rad_per_s_;
+  double phase_rad_;
+  double offset_;
+};
+
+class SumSignal final : public Signal {
+ public:
+  explicit SumSignal(std::vector<SignalPtr> terms) : terms_(std::move(terms)) {}
+  double value(double t_s) const override {
+    double total = 0.0;
+    for (const SignalPtr& term : terms_) total += term->value(t_s);
+    return total;
+  }
+  void append_breakpoints(double horizon_s, std::vector<Breakpoint>& out) const override {
+    for (const SignalPtr& term : terms_) term->append_breakpoints(horizon_s, out);
+  }
+
+ private:
+  std::vector<SignalPtr> terms_;
+};
+
+class TableSignal final : public Signal {
+ public:
+  TableSignal(std::vector<double> times_s, std::vector<double> values)
+      : times_s_(std::move(times_s)), values_(std::move(values)) {}
+
+  double value(double t_s) const override {
+    // First point strictly after t: at a repeated time this skips every copy, so the
+    // segment starts at the last one and the value is the one after the jump.
+    const auto after = std::upper_bound(times_s_.begin(), times_s_.end(), t_s);
+    if (after == times_s_.begin()) return values_.front();
+    if (after == times_s_.end()) return values_.back();
+    const std::size_t i = static_cast<std::size_t>(after - times_s_.begin());
+    const double fraction = (t_s - times_s_[i - 1]) / (times_s_[i] - times_s_[i - 1]);
+    return values_[i - 1] + fraction * (values_[i] - values_[i - 1]);
+  }
+
+  // Every table time where the value jumps or the slope changes; the constant extension
+  // before the first and after the last point makes the end points kinks too.
+  void append_breakpoints(double horizon_s, std::vector<Breakpoint>& out) const override {
+    const std::size_t n = times_s_.size();
+    std::size_t first = 0;
+    while (first < n) {
+      std::size_t last = first;  // [first, last] share one time
+      while (last + 1 < n && times_s_[last + 1] == times_s_[first]) ++last;
+      if (within_horizon(times_s_[first], horizon_s)) {
+        const bool jumps = values_[first] != values_[last];
+        const double slope_before = first > 0 ? segment_slope(first - 1) : 0.0;
+        const double slope_after = last + 1 < n ? segment_slope(last) : 0.0;
+        if (jumps || slope_before != slope_after) out.push_back({times_s_[first], jumps});
+      }
+      first = last + 1;
+    }
+  }
+
+ private:
+  // Slope of the segment from point i to point i + 1 (their times differ).
+  double segment_slope(std::size_t i) const {
+    return (values_[i + 1] - values_[i]) / (times_s_[i + 1] - times_s_[i]);
+  }
+
+  std::vector<double> times_s_;
+  std::vector<double> values_;
+};
+
+}  // namespace
+
+SignalPtr constant_signal(double value) {
+  require_finite(value, "constant value");
+  return std::make_shared<ConstantSignal>(value);
+}
+
+SignalPtr step_signal(double final_value, double time_s, double initial_value) {
+  require_finite(final_value, "step final value");
+  require_finite(time_s, "step time");
+  require_finite(initial_value, "step initial value");
+  return std::make_shared<StepSignal>(final_value, time_s, initial_value);
+}
+
+SignalPtr ramp_signal(double slope_per_s, double start_s, double initial_value) {
+  require_finite(slope_per_s, "ramp slope");
+  require_finite(start_s, "ramp start");
+  require_finite(initial_value, "ramp initial value");
+  return std::make_shared<RampSignal>(slope_per_s, start_s, initial_value);
+}
+
+SignalPtr sine_signal(double amplitude, double omega_rad_per_s, double phase_rad, double offset) {
+  require_finite(amplitude, "sine amplitude");
+  require_finite(omega_rad_per_s, "sine frequency");
+  require_finite(phase_rad, "sine phase");
+  require_finite(offset, "sine offset");
+  return std::make_shared<SineSignal>(amplitude, omega_rad_per_s, phase_rad, offset);
+}
+
+SignalPtr sum_signal(std::vector<SignalPtr> terms) {
+  for (const SignalPtr& term : terms) {
+    if (!term) throw InputError("signal: a sum term is missing (null)");
+  }
+  return std::make_shared<SumSignal>(std::move(terms));
+}
+
+SignalPtr table_signal(std::vector<double> times_s, std::vector<double> values) {
+  if (times_s.empty()) throw InputError("signal table: no points");
+  if (times_s.size() != values.size()) {
+    throw InputError("signal table: " + std::to_string(times_s.size()) + " times but " +
+                     std::to_string(values.size()) + " values");
+  }
+  for (std::size_t i = 0; i < times_s.size(); ++i) {
+    const auto point = [&] { return "signal table point " + std::to_string(i); };
+    if (!std::isfinite(times_s[i]) || !std::isfinite(values[i])) {
+      throw InputError(point() + " is not finite: (" + std::to_string(times_s[i]) + " s, " +
+                       std::to_string(values[i]) + ")");
+    }
+    if (i > 0 && times_s[i] < times_s[i - 1]) {
+      throw InputError(point() + ": time " + std::to_string(times_s[i]) +
+                       " s is before the previous point's " + std::to_string(times_s[i - 1]) +
+                       " s (times must be non-decreasing)");
+    }
+  }
+  return std::make_shared<TableSignal>(std::move(times_s), std::move(values));
+}
+
+}  // namespace cosim

@@ -1,0 +1,147 @@
+#include "engine/signal.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "engine/error.hpp"
+
+using namespace cosim;
+
+namespace {
+
+std::vector<Breakpoint> breakpoints_of(const Signal& signal, double horizon_s) {
+  std::vector<Breakpoint> out;
+  signal.append_breakpoints(horizon_s, out);
+  return out;
+}
+
+void check_breakpoint(const Breakpoint& b, double time_s, bool jumps) {
+  CHECK(b.time_s == time_s);
+  CHECK(b.jumps == jumps);
+}
+
+// Just below t, far enough that a linear segment of slope O(1) moves by less than 1e-9.
+double just_before(double t_s) { return t_s - 1e-12; }
+
+}  // namespace
+
+TEST_CASE("a constant is the same at every time and has no breakpoints", "[signal]") {
+  const SignalPtr c = constant_signal(2.5);
+  CHECK(c->value(-1.0) == 2.5);
+  CHECK(c->value(0.0) == 2.5);
+  CHECK(c->value(1e6) == 2.5);
+  CHECK(breakpoints_of(*c, 10.0).empty());
+}
+
+TEST_CASE("a step holds its initial value before its time and its final value from it on",
+          "[signal]") {
+  const SignalPtr s = step_signal(3.0, 2.0, -1.0);
+  CHECK(s->value(0.0) == -1.0);
+  CHECK(s->value(just_before(2.0)) == -1.0);
+  CHECK(s->value(2.0) == 3.0);  // right-continuous
+  CHECK(s->value(7.0) == 3.0);
+  CHECK(step_signal(4.0, 1.0)->value(0.5) == 0.0);  // default initial value
+
+  const auto in_horizon = breakpoints_of(*s, 10.0);
+  REQUIRE(in_horizon.size() == 1);
+  check_breakpoint(in_horizon[0], 2.0, true);
+  CHECK(breakpoints_of(*s, 1.0).empty());                        // after the horizon
+  CHECK(breakpoints_of(*step_signal(1.0, -0.5), 10.0).empty());  // before time 0
+}
+
+TEST_CASE("a step at time 0 is a jump at 0 unless it does not change the value", "[signal]") {
+  const auto changing = breakpoints_of(*step_signal(1.0, 0.0), 5.0);
+  REQUIRE(changing.size() == 1);
+  check_breakpoint(changing[0], 0.0, true);
+  CHECK(breakpoints_of(*step_signal(1.0, 0.0, 1.0), 5.0).empty());
+}
+
+TEST_CASE("a ramp is flat before its start, linear after, and kinks at the start", "[signal]") {
+  const SignalPtr r = ramp_signal(2.0, 1.0, 0.5);
+  CHECK(r->value(0.0) == 0.5);
+  CHECK(r->value(1.0) == 0.5);
+  CHECK(r->value(3.0) == Approx(0.5 + 2.0 * (3.0 - 1.0)));
+  CHECK(ramp_signal(-3.0)->value(2.0) == Approx(-6.0));  // defaults: start 0, from 0
+
+  const auto b = breakpoints_of(*r, 10.0);
+  REQUIRE(b.size() == 1);
+  check_breakpoint(b[0], 1.0, false);
+  CHECK(breakpoints_of(*ramp_signal(0.0, 1.0, 4.0), 10.0).empty());  // a flat ramp is constant
+}
+
+TEST_CASE("a sine is offset + amplitude sin(omega t + phase) and is smooth", "[signal]") {
+  const double amplitude = 2.0, omega = 3.0, phase = 0.5, offset = 1.0;
+  const SignalPtr s = sine_signal(amplitude, omega, phase, offset);
+  for (const double t : {0.0, 0.1, 1.7, 12.3}) {
+    CHECK(s->value(t) == Approx(offset + amplitude * std::sin(omega * t + phase)));
+  }
+  CHECK(sine_signal(1.0, 2.0)->value(0.25) == Approx(std::sin(0.5)));  // defaults
+  CHECK(breakpoints_of(*s, 10.0).empty());
+}
+
+TEST_CASE("a sum adds its terms' values and reports their breakpoints", "[signal]") {
+  const SignalPtr s =
+      sum_signal({step_signal(1.0, 2.0), ramp_signal(0.5, 1.0), constant_signal(-3.0)});
+  CHECK(s->value(0.0) == -3.0);
+  CHECK(s->value(1.5) == Approx(0.5 * 0.5 - 3.0));
+  CHECK(s->value(2.0) == Approx(1.0 + 0.5 * 1.0 - 3.0));
+  CHECK(sum_signal({})->value(1.0) == 0.0);
+
+  const auto b = breakpoints_of(*s, 10.0);
+  REQUIRE(b.size() == 2);
+  check_breakpoint(b[0], 2.0, true);
+  check_breakpoint(b[1], 1.0, false);
+}
+
+TEST_CASE("a table interpolates linearly and is constant outside its points", "[signal]") {
+  // 0 -> 2 over [0, 1], jump to 5 at 1, 5 -> 1 over [1, 3].
+  const SignalPtr t = table_signal({0.0, 1.0, 1.0, 3.0}, {0.0, 2.0, 5.0, 1.0});
+  CHECK(t->value(-1.0) == 0.0);
+  CHECK(t->value(0.0) == 0.0);
+  CHECK(t->value(0.25) == Approx(0.5));
+  CHECK(t->value(just_before(1.0)) == Approx(2.0));
+  CHECK(t->value(1.0) == 5.0);  // right-continuous: after the jump
+  CHECK(t->value(2.0) == Approx(3.0));
+  CHECK(t->value(3.0) == 1.0);
+  CHECK(t->value(100.0) == 1.0);
+  CHECK(table_signal({2.0}, {7.0})->value(0.0) == 7.0);  // one point: a constant
+  CHECK(table_signal({2.0}, {7.0})->value(9.0) == 7.0);
+}
+
+TEST_CASE("a table reports its jumps and the points where its slope changes", "[signal]") {
+  const SignalPtr t = table_signal({0.0, 1.0, 1.0, 3.0}, {0.0, 2.0, 5.0, 1.0});
+  const auto b = breakpoints_of(*t, 10.0);
+  REQUIRE(b.size() == 3);
+  check_breakpoint(b[0], 0.0, false);  // flat before the table, slope 2 after
+  check_breakpoint(b[1], 1.0, true);
+  check_breakpoint(b[2], 3.0, false);  // slope -2 before, flat after
+  CHECK(breakpoints_of(*t, 2.0).size() == 2);
+
+  // Collinear points: the middle one is neither a jump nor a kink.
+  const auto straight = breakpoints_of(*table_signal({1.0, 2.0, 4.0}, {1.0, 2.0, 4.0}), 10.0);
+  REQUIRE(straight.size() == 2);
+  check_breakpoint(straight[0], 1.0, false);
+  check_breakpoint(straight[1], 4.0, false);
+
+  // A repeated time with an unchanged value is a kink here, not a jump.
+  const auto kink = breakpoints_of(*table_signal({0.0, 1.0, 1.0, 2.0}, {0.0, 1.0, 1.0, 1.0}), 1.5);
+  REQUIRE(kink.size() == 2);
+  check_breakpoint(kink[1], 1.0, false);
+}
+
+TEST_CASE("bad tables and non-finite parameters are input errors", "[signal]") {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_AS(table_signal({}, {}), InputError);
+  CHECK_THROWS_AS(table_signal({0.0, 1.0}, {1.0}), InputError);
+  CHECK_THROWS_AS(table_signal({0.0, 2.0, 1.0}, {1.0, 2.0, 3.0}), InputError);
+  CHECK_THROWS_AS(table_signal({0.0, nan}, {1.0, 2.0}), InputError);
+  CHECK_THROWS_AS(table_signal({0.0, 1.0}, {inf, 2.0}), InputError);
+  CHECK_THROWS_AS(constant_signal(nan), InputError);
+  CHECK_THROWS_AS(step_signal(1.0, inf), InputError);
+  CHECK_THROWS_AS(ramp_signal(nan), InputError);
+  CHECK_THROWS_AS(sine_signal(1.0, inf), InputError);
+  CHECK_THROWS_AS(sum_signal({constant_signal(1.0), nullptr}), InputError);
+}
