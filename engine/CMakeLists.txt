@@ -1,4 +1,5 @@
 add_library(cosim_engine
+  atomic_file.cpp
   sim_time.cpp
   signal.cpp
   step_metrics.cpp
