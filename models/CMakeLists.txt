@@ -1,1 +1,7 @@
-# (models) targets added as the folder fills
+add_library(cosim_models
+  converter.cpp
+  dc_motor.cpp
+  rotor.cpp
+  sensor.cpp
+)
+target_link_libraries(cosim_models PUBLIC cosim_engine)

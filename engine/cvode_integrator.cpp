@@ -1,0 +1,172 @@
+#include "engine/cvode_integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "engine/error.hpp"
+
+namespace cosim {
+
+namespace {
+
+std::string flag_name(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
+  std::string out = name != nullptr ? name : std::to_string(flag);
+  std::free(name);
+  return out;
+}
+
+struct ContextDeleter {
+  void operator()(SUNContext ctx) const { SUNContext_Free(&ctx); }
+};
+struct VectorDeleter {
+  void operator()(N_Vector v) const { N_VDestroy(v); }
+};
+struct MatrixDeleter {
+  void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
+};
+struct LinearSolverDeleter {
+  void operator()(SUNLinearSolver ls) const { SUNLinSolFree(ls); }
+};
+struct NonlinearSolverDeleter {
+  void operator()(SUNNonlinearSolver nls) const { SUNNonlinSolFree(nls); }
+};
+struct CvodeDeleter {
+  void operator()(void* mem) const { CVodeFree(&mem); }
+};
+
+}  // namespace
+
+struct CvodeIntegrator::Sundials {
+  OdeSystem* system = nullptr;
+  std::size_t size = 0;
+  std::string last_error;  // CVODE's own message for the last failure
+  std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> context;
+  std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> state;
+  std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> matrix;
+  std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter> linear_solver;
+  std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinearSolverDeleter> fixed_point;
+  std::unique_ptr<void, CvodeDeleter> cvode;
+
+  void check(int flag, const char* call, double t_s) const {
+    if (flag >= 0) return;
+    std::string message = std::string(call) + " failed at t = " + std::to_string(t_s) +
+                          " s: " + flag_name(flag);
+    if (!last_error.empty()) message += " (" + last_error + ")";
+    throw SimulationError(message);
+  }
+
+  // Exceptions must not cross into C: report a failure as CVODE documents it.
+  static int rhs(sunrealtype t, N_Vector x, N_Vector dxdt, void* user_data) {
+    auto* self = static_cast<Sundials*>(user_data);
+    try {
+      self->system->rhs(t, std::span<const double>(N_VGetArrayPointer(x), self->size),
+                        std::span<double>(N_VGetArrayPointer(dxdt), self->size));
+      return 0;
+    } catch (const std::exception& e) {
+      self->last_error = std::string("right-hand side threw: ") + e.what();
+      return -1;
+    } catch (...) {
+      self->last_error = "right-hand side threw an unknown exception";
+      return -1;
+    }
+  }
+
+  static void error_handler(int, const char* module, const char* function, char* msg,
+                            void* user_data) {
+    auto* self = static_cast<Sundials*>(user_data);
+    self->last_error = std::string(module) + "::" + function + ": " + msg;
+  }
+};
+
+CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorOptions& options,
+                                 double t0_s, std::span<const double> x0)
+    : s_(std::make_unique<Sundials>()), t_s_(t0_s) {
+  if (!(options.rtol > 0.0)) throw InputError("solver.rtol must be > 0");
+  if (!(options.atol > 0.0)) throw InputError("solver.atol must be > 0");
+  if (!(options.max_step_s >= 0.0)) throw InputError("solver.max_step must be >= 0");
+  if (system.size() == 0) throw InputError("the plant has no continuous state to integrate");
+  if (x0.size() != system.size()) throw Error("integrator: initial state has the wrong size");
+
+  Sundials& s = *s_;
+  s.system = &system;
+  s.size = system.size();
+  SUNContext ctx = nullptr;
+  s.check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create", t0_s);
+  s.context.reset(ctx);
+  const auto n = static_cast<sunindextype>(s.size);
+  s.state.reset(N_VNew_Serial(n, ctx));
+  if (!s.state) throw SimulationError("N_VNew_Serial failed");
+  std::copy(x0.begin(), x0.end(), N_VGetArrayPointer(s.state.get()));
+
+  const int lmm = options.method == IntegratorOptions::Method::bdf ? CV_BDF : CV_ADAMS;
+  s.cvode.reset(CVodeCreate(lmm, ctx));
+  if (!s.cvode) throw SimulationError("CVodeCreate failed");
+  void* mem = s.cvode.get();
+  s.check(CVodeSetErrHandlerFn(mem, &Sundials::error_handler, &s), "CVodeSetErrHandlerFn", t0_s);
+  s.check(CVodeInit(mem, &Sundials::rhs, t0_s, s.state.get()), "CVodeInit", t0_s);
+  s.check(CVodeSetUserData(mem, &s), "CVodeSetUserData", t0_s);
+  s.check(CVodeSStolerances(mem, options.rtol, options.atol), "CVodeSStolerances", t0_s);
+  s.check(CVodeSetMaxNumSteps(mem, options.max_steps_per_advance), "CVodeSetMaxNumSteps", t0_s);
+  if (options.max_step_s > 0.0) {
+    s.check(CVodeSetMaxStep(mem, options.max_step_s), "CVodeSetMaxStep", t0_s);
+  }
+  if (options.method == IntegratorOptions::Method::bdf) {
+    s.matrix.reset(SUNDenseMatrix(n, n, ctx));
+    s.linear_solver.reset(SUNLinSol_Dense(s.state.get(), s.matrix.get(), ctx));
+    if (!s.matrix || !s.linear_solver) throw SimulationError("dense linear solver creation failed");
+    s.check(CVodeSetLinearSolver(mem, s.linear_solver.get(), s.matrix.get()),
+            "CVodeSetLinearSolver", t0_s);
+  } else {
+    s.fixed_point.reset(SUNNonlinSol_FixedPoint(s.state.get(), 0, ctx));
+    if (!s.fixed_point) throw SimulationError("fixed-point solver creation failed");
+    s.check(CVodeSetNonlinearSolver(mem, s.fixed_point.get()), "CVodeSetNonlinearSolver", t0_s);
+  }
+}
+
+CvodeIntegrator::~CvodeIntegrator() = default;
+
+void CvodeIntegrator::advance_to(double t_stop_s) {
+  if (!(t_stop_s > t_s_)) {
+    throw Error("integrator: advance_to(" + std::to_string(t_stop_s) +
+                ") is not after the current time " + std::to_string(t_s_));
+  }
+  Sundials& s = *s_;
+  s.last_error.clear();
+  void* mem = s.cvode.get();
+  s.check(CVodeSetStopTime(mem, t_stop_s), "CVodeSetStopTime", t_s_);
+  sunrealtype t_reached = t_s_;
+  s.check(CVode(mem, t_stop_s, s.state.get(), &t_reached, CV_NORMAL), "CVode", t_s_);
+  t_s_ = t_stop_s;  // CV_TSTOP_RETURN: the solver stopped on t_stop_s
+}
+
+void CvodeIntegrator::reinitialize() {
+  Sundials& s = *s_;
+  const IntegratorStats so_far = stats();
+  s.check(CVodeReInit(s.cvode.get(), t_s_, s.state.get()), "CVodeReInit", t_s_);
+  before_reinit_ = so_far;
+  ++before_reinit_.reinits;
+}
+
+std::span<const double> CvodeIntegrator::state() const {
+  return {N_VGetArrayPointer(s_->state.get()), s_->size};
+}
+
+IntegratorStats CvodeIntegrator::stats() const {
+  long steps = 0;
+  long rhs_evals = 0;
+  s_->check(CVodeGetNumSteps(s_->cvode.get(), &steps), "CVodeGetNumSteps", t_s_);
+  s_->check(CVodeGetNumRhsEvals(s_->cvode.get(), &rhs_evals), "CVodeGetNumRhsEvals", t_s_);
+  return {before_reinit_.steps + steps, before_reinit_.rhs_evals + rhs_evals,
+          before_reinit_.reinits};
+}
+
+}  // namespace cosim

@@ -1,0 +1,65 @@
+// The sample-and-hold ports between the continuous plant and the discrete controllers.
+// HeldInput is a zero-order hold on a plant input: it changes only at event times, and
+// reports whether it changed so the integrator is re-initialised only then. Sampler
+// reads one plant signal at a tick; the measured output goes through a Measurement
+// (the sensor model) exactly once per sensor tick.
+#pragma once
+
+#include <cstddef>
+#include <span>
+
+namespace cosim {
+
+class HeldInput {
+ public:
+  explicit HeldInput(std::size_t plant_input, double initial_value = 0.0)
+      : plant_input_(plant_input), value_(initial_value) {}
+  std::size_t plant_input() const { return plant_input_; }
+  double value() const { return value_; }
+  // Returns true when the held value changed (a jump of the right-hand side).
+  bool hold(double value) {
+    if (value == value_) return false;
+    value_ = value;
+    return true;
+  }
+
+ private:
+  std::size_t plant_input_;
+  double value_;
+};
+
+// A sensor model between the true output and what a controller sees.
+class Measurement {
+ public:
+  virtual ~Measurement() = default;
+  virtual double measure(double t_s, double true_value) = 0;
+};
+
+class Sampler {
+ public:
+  enum class Source {
+    state,            // a plant state, read exactly
+    output,           // a plant output, read exactly
+    measured_output,  // the scenario's output through the sensor, as sampled at this tick
+  };
+  Sampler(Source source, std::size_t index) : source_(source), index_(index) {}
+  Source source() const { return source_; }
+  double sample(std::span<const double> x, std::span<const double> outputs,
+                double measured_output) const {
+    switch (source_) {
+      case Source::state:
+        return x[index_];
+      case Source::output:
+        return outputs[index_];
+      case Source::measured_output:
+        break;
+    }
+    return measured_output;
+  }
+
+ private:
+  Source source_;
+  std::size_t index_;
+};
+
+}  // namespace cosim

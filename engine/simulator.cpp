@@ -1,0 +1,192 @@
+#include "engine/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "engine/error.hpp"
+
+namespace cosim {
+
+namespace {
+
+struct EventBreakpoint {
+  SimTime time;
+  bool jumps;
+};
+
+constexpr SimTime kNever = std::numeric_limits<SimTime>::max();
+
+}  // namespace
+
+Simulator::Simulator(Plant& plant, std::vector<double> initial_state, SimulationOptions options)
+    : plant_(plant),
+      initial_state_(std::move(initial_state)),
+      options_(options),
+      reference_(constant_signal(0.0)),
+      inputs_(plant.input_count(), 0.0) {
+  if (initial_state_.size() != plant_.state_count()) {
+    throw InputError("initial state has " + std::to_string(initial_state_.size()) +
+                     " values, the plant has " + std::to_string(plant_.state_count()) +
+                     " states");
+  }
+  if (options_.duration <= 0) throw InputError("duration must be > 0");
+  if (options_.log_period <= 0) throw InputError("log_period must be > 0");
+}
+
+void Simulator::set_reference(SignalPtr reference) { reference_ = std::move(reference); }
+
+void Simulator::set_output(std::size_t plant_output, Measurement* sensor) {
+  output_ = plant_output;
+  sensor_ = sensor;
+}
+
+void Simulator::set_command_input(std::size_t plant_input) { command_input_ = plant_input; }
+
+void Simulator::add_input_signal(std::size_t plant_input, SignalPtr signal) {
+  input_signals_.push_back({plant_input, std::move(signal)});
+}
+
+void Simulator::add_control_task(ControlTask task) {
+  if (task.computation_delay < 0 || task.computation_delay >= task.schedule.period()) {
+    throw InputError("controller computation delay must be >= 0 and below its period");
+  }
+  if (task.samplers.size() != task.controller->measurement_count()) {
+    throw InputError("controller expects " + std::to_string(task.controller->measurement_count()) +
+                     " measurements, " + std::to_string(task.samplers.size()) + " are wired");
+  }
+  HeldInput hold(task.command_input);
+  const std::size_t n = task.samplers.size();
+  tasks_.push_back({std::move(task), hold, 0, std::vector<double>(n, 0.0), std::nullopt});
+}
+
+void Simulator::add_observer(Observer& observer) { observers_.push_back(&observer); }
+
+void Simulator::update_inputs(double t_s) {
+  std::fill(inputs_.begin(), inputs_.end(), 0.0);
+  for (const TaskState& ts : tasks_) inputs_[ts.hold.plant_input()] += ts.hold.value();
+  for (const InputSignal& s : input_signals_) inputs_[s.plant_input] += s.signal->value(t_s);
+}
+
+void Simulator::rhs(double t_s, std::span<const double> x, std::span<double> dxdt) {
+  update_inputs(t_s);
+  plant_.derivatives(t_s, x, inputs_, dxdt);
+}
+
+RunStats Simulator::run() {
+  if (ran_) throw Error("simulator: run() may be called once");
+  ran_ = true;
+  const SimTime end = options_.duration;
+  const double end_s = simtime_to_seconds(end);
+
+  std::vector<EventBreakpoint> breakpoints;
+  {
+    std::vector<Breakpoint> raw;
+    for (const InputSignal& s : input_signals_) s.signal->append_breakpoints(end_s, raw);
+    for (const Breakpoint& b : raw) breakpoints.push_back({seconds_to_simtime(b.time_s), b.jumps});
+    std::sort(breakpoints.begin(), breakpoints.end(),
+              [](const EventBreakpoint& a, const EventBreakpoint& b) { return a.time < b.time; });
+  }
+  std::size_t next_breakpoint = 0;
+
+  const PeriodicTask log_task(options_.log_period, 0);
+  std::int64_t next_log = 0;
+  for (TaskState& ts : tasks_) ts.next_tick = ts.task.schedule.first_tick_at_or_after(0);
+
+  for (Observer* o : observers_) o->begin(plant_.state_names());
+
+  std::unique_ptr<CvodeIntegrator> integrator;
+  std::vector<double> x = initial_state_;
+  double y_meas = std::numeric_limits<double>::quiet_NaN();
+  RunStats stats;
+  SimTime t = 0;
+  while (true) {
+    const double t_s = simtime_to_seconds(t);
+    bool jumped = false;
+
+    // 1. Scenario events due at t.
+    for (TaskState& ts : tasks_) {
+      if (ts.pending && ts.pending->first == t) {
+        jumped |= ts.hold.hold(ts.pending->second);
+        ts.pending.reset();
+      }
+    }
+    while (next_breakpoint < breakpoints.size() && breakpoints[next_breakpoint].time <= t) {
+      jumped |= breakpoints[next_breakpoint].jumps && breakpoints[next_breakpoint].time == t;
+      ++next_breakpoint;
+    }
+
+    // 2. Sample the plant with the holds as they were just before t.
+    update_inputs(t_s);
+    plant_.evaluate(t_s, x, inputs_);
+    const bool log_due = log_task.tick(next_log) == t;
+    bool any_task_due = false;
+    for (const TaskState& ts : tasks_) any_task_due |= ts.task.schedule.tick(ts.next_tick) == t;
+    const double y_true = plant_.outputs()[output_];
+    if (any_task_due || (tasks_.empty() && log_due)) {
+      y_meas = sensor_ != nullptr ? sensor_->measure(t_s, y_true) : y_true;
+    }
+
+    // 3-4. Run the controllers that are due and write the holds.
+    const double r = reference_->value(t_s);
+    for (TaskState& ts : tasks_) {
+      if (ts.task.schedule.tick(ts.next_tick) != t) continue;
+      for (std::size_t i = 0; i < ts.task.samplers.size(); ++i) {
+        ts.measurements[i] = ts.task.samplers[i].sample(x, plant_.outputs(), y_meas);
+      }
+      const double command = ts.task.controller->update(r, ts.measurements);
+      if (!std::isfinite(command)) {
+        throw SimulationError("controller produced a non-finite command at t = " +
+                              std::to_string(t_s) + " s");
+      }
+      if (ts.task.computation_delay == 0) {
+        jumped |= ts.hold.hold(command);
+      } else {
+        ts.pending.emplace(t + ts.task.computation_delay, command);
+      }
+      ++ts.next_tick;
+      ++stats.controller_ticks;
+    }
+
+    // 5. Notify the observers, with the holds as they are from t on.
+    if (log_due || any_task_due) {
+      if (jumped) {
+        update_inputs(t_s);
+        plant_.evaluate(t_s, x, inputs_);
+      }
+      const double u = command_input_ ? inputs_[*command_input_] : 0.0;
+      const TraceRow row{t_s, r, plant_.outputs()[output_], y_meas, u, x};
+      for (Observer* o : observers_) o->record(row);
+    }
+    if (log_due) ++next_log;
+    if (t >= end) break;
+
+    // 6. Integrate to the next event.
+    SimTime next = std::min(end, log_task.tick(next_log));
+    for (const TaskState& ts : tasks_) {
+      next = std::min(next, ts.task.schedule.tick(ts.next_tick));
+      if (ts.pending) next = std::min(next, ts.pending->first);
+    }
+    if (next_breakpoint < breakpoints.size()) {
+      next = std::min(next, breakpoints[next_breakpoint].time);
+    }
+    if (!integrator) {
+      OdeSystem& system = *this;
+      integrator = std::make_unique<CvodeIntegrator>(system, options_.integrator, t_s, x);
+    } else if (jumped) {
+      integrator->reinitialize();
+    }
+    integrator->advance_to(simtime_to_seconds(next));
+    const auto state = integrator->state();
+    std::copy(state.begin(), state.end(), x.begin());
+    if (!std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); })) {
+      throw SimulationError("the plant state became non-finite at t = " +
+                            std::to_string(simtime_to_seconds(next)) + " s");
+    }
+    t = next;
+  }
+  if (integrator) stats.integrator = integrator->stats();
+  return stats;
+}
+
+}  // namespace cosim

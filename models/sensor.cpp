@@ -1,0 +1,25 @@
+#include "models/sensor.hpp"
+
+#include <cmath>
+
+#include "engine/error.hpp"
+
+namespace cosim {
+
+Sensor::Sensor(SensorParameters p)
+    : p_(std::move(p)), generator_(p_.noise_seed), gaussian_(0.0, 1.0) {
+  if (!(p_.noise_std >= 0.0)) throw InputError("sensor: noise std must be >= 0");
+  if (!(p_.quantization_step >= 0.0)) throw InputError("sensor: quantization step must be >= 0");
+}
+
+double Sensor::measure(double t_s, double true_value) {
+  double measured = true_value;
+  if (p_.noise_signal) measured += p_.noise_signal->value(t_s);
+  if (p_.noise_std > 0.0) measured += p_.noise_std * gaussian_(generator_);
+  if (p_.quantization_step > 0.0) {
+    measured = p_.quantization_step * std::round(measured / p_.quantization_step);
+  }
+  return measured;
+}
+
+}  // namespace cosim
