@@ -4,7 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "tests/support/antenna_plant.hpp"
+#include "models/antenna_plant.hpp"
 
 using namespace cosim;
 
@@ -19,7 +19,7 @@ nlohmann::json antenna_reference() {
 
 TEST_CASE("the antenna plant reproduces the seed's A, B, C", "[models][antenna]") {
   Plant plant;
-  test::assemble_antenna_plant(plant);
+  assemble_antenna_plant(plant);
   const LinearBlock lin = plant.linear_model();
   const auto ref = antenna_reference();
 

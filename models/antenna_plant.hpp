@@ -1,5 +1,5 @@
 // The antenna elevation plant of seed case 1 assembled from its components, for tests
-// that exercise the engine without a scenario file: converter (tau = 0.1 s) -> DC motor
+// and benchmarks that drive the engine without a scenario file: converter (tau = 0.1 s) -> DC motor
 // (R = 0.30 ohm, L = 0, k = 1.20 N m/A) -> rotor (J = 20 kg m^2, b = 240 N m s/rad).
 #pragma once
 
@@ -10,7 +10,7 @@
 #include "models/dc_motor.hpp"
 #include "models/rotor.hpp"
 
-namespace cosim::test {
+namespace cosim {
 
 inline void assemble_antenna_plant(Plant& plant) {
   plant.add(std::make_unique<Converter>("converter", ConverterParameters{0.1, {}, {}}));
@@ -24,4 +24,4 @@ inline void assemble_antenna_plant(Plant& plant) {
   plant.finalize();
 }
 
-}  // namespace cosim::test
+}  // namespace cosim
