@@ -3,11 +3,16 @@ add_library(cosim_engine
   cvode_integrator.cpp
   memory_log.cpp
   plant.cpp
+  scenario.cpp
+  scenario_overrides.cpp
+  signal_parser.cpp
   signal.cpp
   sim_time.cpp
   simulator.cpp
   step_metrics.cpp
+  yaml_map.cpp
+  csv_trace_writer.cpp
 )
 target_link_libraries(cosim_engine
-  PUBLIC cosim_options Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC cosim_options Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp
   PRIVATE SUNDIALS::cvode_shared)

@@ -1,4 +1,5 @@
 add_library(cosim_models
+  component_factory.cpp
   converter.cpp
   dc_motor.cpp
   rotor.cpp

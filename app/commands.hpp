@@ -1,0 +1,28 @@
+// The `cosim` subcommands. Each returns the process exit status: 0 when every spec
+// passes, 1 when one fails, 2 for bad input or usage, 3 when the simulation fails.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace cosim {
+
+inline constexpr int kExitSpecFailed = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitSimulationFailed = 3;
+
+struct RunRequest {
+  std::filesystem::path scenario_file;
+  std::optional<std::filesystem::path> out_dir;  // default: results/<scenario name>
+  std::vector<std::string> overrides;            // key.path=value
+};
+
+// Runs the scenario, writes trace.csv and summary.json (complete or not at all).
+int run_command(const RunRequest& request, std::ostream& out);
+// Parses and builds the scenario without running it.
+int validate_command(const RunRequest& request, std::ostream& out);
+
+}  // namespace cosim

@@ -1,0 +1,44 @@
+// cosim: run, validate (and later compare, analyze) scenario files.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "engine/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"cosim: co-simulation of digital controllers on continuous plants"};
+  app.require_subcommand(1);
+  cosim::RunRequest request;
+  std::string out_dir;
+
+  CLI::App* run = app.add_subcommand("run", "run a scenario and write trace.csv and summary.json");
+  run->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
+  run->add_option("--out", out_dir, "output folder (default: results/<scenario name>)");
+  run->add_option("--set", request.overrides, "override a value of the file: key.path=value");
+
+  CLI::App* validate = app.add_subcommand("validate", "check a scenario without running it");
+  validate->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
+  validate->add_option("--set", request.overrides, "override a value of the file: key.path=value");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : cosim::kExitBadInput;
+  }
+  if (!out_dir.empty()) request.out_dir = out_dir;
+
+  try {
+    if (run->parsed()) return cosim::run_command(request, std::cout);
+    return cosim::validate_command(request, std::cout);
+  } catch (const cosim::InputError& e) {
+    std::cerr << "cosim: error: " << e.what() << "\n";
+    return cosim::kExitBadInput;
+  } catch (const cosim::SimulationError& e) {
+    std::cerr << "cosim: simulation failed: " << e.what() << "\n";
+    return cosim::kExitSimulationFailed;
+  } catch (const std::exception& e) {
+    std::cerr << "cosim: error: " << e.what() << "\n";
+    return cosim::kExitSimulationFailed;
+  }
+}

@@ -1,0 +1,32 @@
+// What a run reports: the step metrics, the spec verdicts, the controller's design and
+// the integrator's work, as printed on the terminal and written to summary.json.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <vector>
+
+#include "engine/scenario.hpp"
+#include "engine/simulator.hpp"
+#include "engine/step_metrics.hpp"
+
+namespace cosim {
+
+struct SpecVerdict {
+  SpecCheck spec;
+  double value;  // NaN when the metric does not exist for this run (then it fails)
+  bool pass;
+};
+
+double metric_value(const StepMetrics& m, const std::string& name);
+std::vector<SpecVerdict> check_specs(const std::vector<SpecCheck>& specs, const StepMetrics& m);
+
+nlohmann::json summary_json(const Scenario& scenario, const StepMetrics& metrics,
+                            const std::vector<SpecVerdict>& verdicts,
+                            const nlohmann::json& controller, const RunStats& stats);
+
+void print_summary(std::ostream& out, const Scenario& scenario, const StepMetrics& metrics,
+                   const std::vector<SpecVerdict>& verdicts, const nlohmann::json& controller,
+                   const RunStats& stats);
+
+}  // namespace cosim

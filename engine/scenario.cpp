@@ -1,0 +1,207 @@
+#include "engine/scenario.hpp"
+
+#include <algorithm>
+
+#include "engine/error.hpp"
+#include "engine/scenario_overrides.hpp"
+#include "engine/signal_parser.hpp"
+
+namespace cosim {
+
+namespace {
+
+// "a.b -> c.d" in plant.connections.
+std::pair<std::string, std::string> parse_connection(const YAML::Node& node,
+                                                     const std::string& file) {
+  const std::string text = node.IsScalar() ? node.Scalar() : "";
+  const std::size_t arrow = text.find("->");
+  const auto trim = [](std::string s) {
+    s.erase(0, s.find_first_not_of(" \t"));
+    s.erase(s.find_last_not_of(" \t") + 1);
+    return s;
+  };
+  if (arrow == std::string::npos || trim(text.substr(0, arrow)).empty() ||
+      trim(text.substr(arrow + 2)).empty()) {
+    throw InputError(yaml_location(file, node) +
+                     ": plant.connections: expected 'component.output -> component.input'");
+  }
+  return {trim(text.substr(0, arrow)), trim(text.substr(arrow + 2))};
+}
+
+PlantSpec parse_plant(YamlMap m) {
+  PlantSpec plant;
+  YamlMap components = m.map("components");
+  for (const std::string& name : components.keys()) {
+    YamlMap c = components.map(name);
+    std::string type = c.string("type");
+    plant.components.push_back({name, std::move(type), std::move(c)});
+  }
+  if (plant.components.empty()) m.fail("components", "the plant needs at least one component");
+  if (m.has("connections")) {
+    for (const YAML::Node& item : m.sequence("connections")) {
+      plant.connections.push_back(parse_connection(item, m.file()));
+    }
+  }
+  m.allow("connections");  // a plant of one component needs none
+  YamlMap inputs = m.map("inputs");
+  for (const std::string& name : inputs.keys()) {
+    plant.inputs.emplace_back(name, inputs.string(name));
+  }
+  plant.output = m.string("output");
+  if (m.has("initial_state")) {
+    YamlMap initial = m.map("initial_state");
+    for (const std::string& name : initial.keys()) {
+      plant.initial_state.emplace_back(name, initial.number(name));
+    }
+  }
+  m.allow("initial_state");
+  m.reject_unknown_keys();
+  return plant;
+}
+
+IntegratorOptions parse_solver(YamlMap m) {
+  IntegratorOptions o;
+  const std::string method = m.optional_string("method").value_or("bdf");
+  if (method == "bdf") {
+    o.method = IntegratorOptions::Method::bdf;
+  } else if (method == "adams") {
+    o.method = IntegratorOptions::Method::adams;
+  } else {
+    m.fail("method", "unknown method '" + method + "' (known: bdf, adams)");
+  }
+  if (m.has("rtol")) o.rtol = m.positive_number("rtol");
+  if (m.has("atol")) o.atol = m.positive_number("atol");
+  if (m.has("max_step")) o.max_step_s = m.positive_number("max_step");
+  m.allow("rtol");
+  m.allow("atol");
+  m.allow("max_step");
+  m.reject_unknown_keys();
+  return o;
+}
+
+ControllerSpec parse_controller(YamlMap m, const PlantSpec& plant) {
+  ControllerSpec c{m.string("type"), m.positive_number("period"), 0.0, 0.0, {}, m};
+  if (m.has("offset")) c.offset_s = m.non_negative_number("offset");
+  if (m.has("delay")) c.delay_s = m.non_negative_number("delay");
+  if (c.delay_s >= c.period_s) m.fail("delay", "the computation delay must be below the period");
+  c.command = m.optional_string("command").value_or(plant.inputs.empty() ? "" : plant.inputs[0].first);
+  const bool known = std::any_of(plant.inputs.begin(), plant.inputs.end(),
+                                 [&](const auto& in) { return in.first == c.command; });
+  if (!known) m.fail("command", "'" + c.command + "' is not one of plant.inputs");
+  m.allow("offset");
+  m.allow("delay");
+  c.parameters = m;  // keeps the marks: the controller factory checks the rest
+  return c;
+}
+
+SensorNoiseSpec parse_sensor_noise(YamlMap m) {
+  SensorNoiseSpec noise;
+  if (m.has("signal")) noise.signal = parse_signal(m.node("signal"), m.file(), m.key_path("signal"));
+  m.allow("signal");
+  if (m.has("std")) noise.std = m.non_negative_number("std");
+  m.allow("std");
+  const double seed = m.number_or("seed", 0.0);
+  if (seed < 0.0 || seed != static_cast<double>(static_cast<std::uint64_t>(seed))) {
+    m.fail("seed", "must be a whole number >= 0");
+  }
+  noise.seed = static_cast<std::uint64_t>(seed);
+  m.reject_unknown_keys();
+  return noise;
+}
+
+void parse_disturbances(YamlMap m, Scenario& s) {
+  if (m.has("inputs")) {
+    YamlMap inputs = m.map("inputs");
+    for (const std::string& name : inputs.keys()) {
+      const bool known = std::any_of(s.plant.inputs.begin(), s.plant.inputs.end(),
+                                     [&](const auto& in) { return in.first == name; });
+      if (!known) inputs.fail(name, "'" + name + "' is not one of plant.inputs");
+      s.input_disturbances.emplace_back(
+          name, parse_signal(inputs.node(name), m.file(), inputs.key_path(name)));
+    }
+  }
+  m.allow("inputs");
+  if (m.has("sensor_noise")) s.sensor_noise = parse_sensor_noise(m.map("sensor_noise"));
+  m.allow("sensor_noise");
+  m.reject_unknown_keys();
+}
+
+std::vector<SpecCheck> parse_specs(YamlMap& root) {
+  std::vector<SpecCheck> specs;
+  const auto items = root.sequence("specs");
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    YamlMap m(items[i], root.file(), "specs." + std::to_string(i));
+    SpecCheck spec{m.string("metric"), true, 0.0};
+    const auto& names = spec_metric_names();
+    if (std::find(names.begin(), names.end(), spec.metric) == names.end()) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      m.fail("metric", "unknown metric '" + spec.metric + "' (known: " + list + ")");
+    }
+    const auto max = m.optional_number("max");
+    const auto min = m.optional_number("min");
+    if (max.has_value() == min.has_value()) m.fail_here("a spec needs exactly one of max and min");
+    spec.is_upper_bound = max.has_value();
+    spec.bound = max ? *max : *min;
+    m.reject_unknown_keys();
+    specs.push_back(spec);
+  }
+  return specs;
+}
+
+}  // namespace
+
+const std::vector<std::string>& spec_metric_names() {
+  static const std::vector<std::string> names{
+      "rise_time", "settling_time_5", "settling_time_2", "overshoot_pct", "peak",
+      "peak_time", "steady_state_error", "iae", "max_abs_u"};
+  return names;
+}
+
+Scenario load_scenario(const std::filesystem::path& path,
+                       const std::vector<std::string>& overrides) {
+  const std::string file = path.string();
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw InputError(file + ": cannot open the scenario file");
+  } catch (const YAML::ParserException& e) {
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  for (const std::string& o : overrides) apply_override(root, o);
+
+  YamlMap m(root, file, "");
+  Scenario s;
+  s.file = file;
+  s.name = m.string("name");
+  if (s.name.empty() || s.name.find_first_of("/\\") != std::string::npos || s.name == "." ||
+      s.name == "..") {
+    m.fail("name", "must be a non-empty name without '/' (it names the results folder)");
+  }
+  s.description = m.optional_string("description").value_or("");
+  s.duration_s = m.positive_number("duration");
+  s.log_period_s = m.has("log_period") ? m.positive_number("log_period") : s.duration_s / 1000.0;
+  m.allow("log_period");
+  if (m.has("solver")) s.solver = parse_solver(m.map("solver"));
+  m.allow("solver");
+  s.plant = parse_plant(m.map("plant"));
+  if (m.has("sensor")) {
+    YamlMap sensor = m.map("sensor");
+    if (sensor.has("quantization")) s.quantization_step = sensor.non_negative_number("quantization");
+    sensor.allow("quantization");
+    sensor.reject_unknown_keys();
+  }
+  m.allow("sensor");
+  if (m.has("controller")) s.controller = parse_controller(m.map("controller"), s.plant);
+  m.allow("controller");
+  s.setpoint = parse_signal(m.node("setpoint"), file, "setpoint");
+  if (m.has("disturbances")) parse_disturbances(m.map("disturbances"), s);
+  m.allow("disturbances");
+  if (m.has("specs")) s.specs = parse_specs(m);
+  m.allow("specs");
+  m.reject_unknown_keys();
+  return s;
+}
+
+}  // namespace cosim

@@ -1,0 +1,78 @@
+// A scenario file parsed into plain structs (docs/scenario-format.md). Generic keys are
+// validated here; the keys of a component or controller type are kept as a YamlMap for
+// the factory that knows that type, which reports unknown keys with file and line too.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/cvode_integrator.hpp"
+#include "engine/signal.hpp"
+#include "engine/yaml_map.hpp"
+
+namespace cosim {
+
+struct ComponentSpec {
+  std::string name;
+  std::string type;
+  YamlMap parameters;  // the component's map; "type" already read
+};
+
+struct PlantSpec {
+  std::vector<ComponentSpec> components;
+  std::vector<std::pair<std::string, std::string>> connections;  // from output, to input
+  std::vector<std::pair<std::string, std::string>> inputs;       // plant input, component input
+  std::string output;                                            // "component.output"
+  std::vector<std::pair<std::string, double>> initial_state;     // "component.state", value
+};
+
+struct ControllerSpec {
+  std::string type;
+  double period_s = 0.0;
+  double offset_s = 0.0;
+  double delay_s = 0.0;
+  std::string command;  // the plant input the hold drives
+  YamlMap parameters;   // the controller's map; the keys above already read
+};
+
+struct SensorNoiseSpec {
+  SignalPtr signal;  // deterministic noise added to the measurement; null for none
+  double std = 0.0;  // Gaussian noise, drawn at sensor ticks only
+  std::uint64_t seed = 0;
+};
+
+struct SpecCheck {
+  std::string metric;
+  bool is_upper_bound;  // max: value <= bound; min: value >= bound
+  double bound;
+};
+
+struct Scenario {
+  std::string file;
+  std::string name;
+  std::string description;
+  double duration_s = 0.0;
+  double log_period_s = 0.0;
+  IntegratorOptions solver;
+  PlantSpec plant;
+  double quantization_step = 0.0;
+  std::optional<ControllerSpec> controller;
+  SignalPtr setpoint;
+  std::vector<std::pair<std::string, SignalPtr>> input_disturbances;  // plant input, signal
+  SensorNoiseSpec sensor_noise;
+  std::vector<SpecCheck> specs;
+};
+
+// The metric names a spec may name, in report order.
+const std::vector<std::string>& spec_metric_names();
+
+// Parses and validates a scenario file after applying `--set key.path=value` overrides.
+// Throws InputError naming the file, the line and the key for anything wrong.
+Scenario load_scenario(const std::filesystem::path& file,
+                       const std::vector<std::string>& overrides = {});
+
+}  // namespace cosim

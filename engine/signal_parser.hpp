@@ -1,0 +1,18 @@
+// Signals as written in scenario files: a number (a constant) or a mapping with a type:
+//   {type: step, value: 1, time: 0, initial: 0}     {type: ramp, slope: 1, start: 0}
+//   {type: sine, amplitude: 1, frequency_hz: 0.5 | omega: 3.14, phase_deg | phase: 0,
+//    offset: 0}                                      {type: constant, value: 2}
+//   {type: sum, terms: [...]}                        {type: table, points: [[t, v], ...]}
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "engine/signal.hpp"
+
+namespace cosim {
+
+SignalPtr parse_signal(const YAML::Node& node, const std::string& file, const std::string& path);
+
+}  // namespace cosim
