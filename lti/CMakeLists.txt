@@ -1,6 +1,10 @@
 # Linear-system math: polynomials, transfer functions, state space, discretization, design.
 add_library(cosim_lti
+  discretization_method.cpp
+  discretize_request.cpp
+  discretize_state_space.cpp
+  discretize_transfer_function.cpp
   polynomial.cpp
-  transfer_function.cpp
-  state_space.cpp)
+  state_space.cpp
+  transfer_function.cpp)
 target_link_libraries(cosim_lti PUBLIC cosim_options Eigen3::Eigen)

@@ -1,3 +1,9 @@
 cosim_add_test_runner(cosim_tests_lti
-  SOURCES polynomial_test.cpp transfer_function_test.cpp state_space_test.cpp
+  SOURCES
+    polynomial_test.cpp
+    transfer_function_test.cpp
+    state_space_test.cpp
+    discretize_closed_form_test.cpp
+    discretize_invariants_test.cpp
+    discretize_seed_test.cpp
   LIBS cosim_lti nlohmann_json::nlohmann_json)
