@@ -1,0 +1,361 @@
+// What the engine's hybrid loop costs over CVODE itself. Seed case 1's antenna
+// state-feedback loop (T = 0.1 s, K = [171.6021, 15.1769, 0.1630], kr = 171.6021) runs
+// for 10^5 controller ticks (10^4 with --quick) through three routes in one process:
+//   (a) the exact discrete recursion x(k+1) = Ad x(k) + Bd u(k), Ad and Bd from expm:
+//       the floor, the loop without any integrator;
+//   (b) a minimal loop calling CVODE directly on a plain right-hand side A x + B v, with
+//       the engine's solver settings and its pattern (stop time before every CVode call,
+//       CVodeReInit exactly when the held value changed): what CVODE alone costs;
+//   (c) the engine's Simulator on the assembled plant with the StateFeedback controller,
+//       without observers, then again with a MemoryLog to show what logging costs.
+// It prints microseconds per sample (best of N runs), the ratio engine / direct CVODE
+// (target: at most 1.3) and CVODE's step and rhs counts for (b) and (c), which must do
+// the same work. It exits with 1 when the routes disagree on the final theta, so that
+// nobody benchmarks a broken loop.
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <unsupported/Eigen/MatrixFunctions>
+#include <vector>
+
+#include "controllers/state_feedback.hpp"
+#include "engine/memory_log.hpp"
+#include "engine/simulator.hpp"
+#include "models/antenna_plant.hpp"
+
+namespace {
+
+// The plant in the seed's state order [theta (rad), w (rad/s), u (V)], input v (V).
+constexpr int kStates = 3;
+constexpr double kA[kStates][kStates] = {{0.0, 1.0, 0.0}, {0.0, -12.24, 0.2}, {0.0, 0.0, -10.0}};
+constexpr double kB[kStates] = {0.0, 0.0, 10.0};
+constexpr double kK[kStates] = {171.6021, 15.1769, 0.1630};
+constexpr double kKr = 171.6021;
+
+constexpr cosim::SimTime kPeriod = 100'000'000;  // T = 0.1 s, in ns
+constexpr double kRtol = 1e-8;
+constexpr double kAtol = 1e-10;
+constexpr double kAgreement = 1e-6;  // relative, on the final theta
+
+// The set-point, rad: a cosine of period 4 s. It moves at every tick, so the held
+// command jumps (and CVODE restarts) at every tick, as in the real loop in a transient;
+// 10^4 and 10^5 ticks both end at the same phase, with theta well away from 0 (0.545 rad).
+cosim::SignalPtr make_set_point() {
+  return cosim::sine_signal(1.0, 2.0 * std::numbers::pi / 4.0, std::numbers::pi / 2.0);
+}
+
+// The time of tick k, s, computed as the engine computes it.
+double tick_s(long k) { return cosim::simtime_to_seconds(k * kPeriod); }
+
+// u = -K x + kr r, V; x in the seed's order.
+double command_V(const double* x, double r_rad) {
+  return -(kK[0] * x[0] + kK[1] * x[1] + kK[2] * x[2]) + kKr * r_rad;
+}
+
+struct SolverWork {
+  long steps = 0;
+  long rhs_evals = 0;
+  long reinits = 0;
+  bool operator==(const SolverWork&) const = default;
+};
+
+struct RouteResult {
+  double final_theta_rad = std::numeric_limits<double>::quiet_NaN();
+  SolverWork work;
+  long ticks = 0;
+};
+
+// (a) The exact recursion.
+struct ExactModel {
+  Eigen::Matrix3d Ad;
+  Eigen::Vector3d Bd;
+};
+
+// Ad, Bd from expm([[A, B], [0, 0]] T).
+ExactModel discretize() {
+  Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
+  for (int i = 0; i < kStates; ++i) {
+    for (int j = 0; j < kStates; ++j) M(i, j) = kA[i][j];
+    M(i, kStates) = kB[i];
+  }
+  const Eigen::Matrix4d E = (M * cosim::simtime_to_seconds(kPeriod)).exp();
+  return {E.topLeftCorner<3, 3>(), E.topRightCorner<3, 1>()};
+}
+
+RouteResult run_exact(const ExactModel& model, const cosim::Signal& set_point, long samples) {
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  RouteResult result;
+  for (long k = 0;; ++k) {
+    const double u_V = command_V(x.data(), set_point.value(tick_s(k)));
+    ++result.ticks;
+    if (k + 1 == samples) break;
+    x = model.Ad * x + model.Bd * u_V;
+  }
+  result.final_theta_rad = x[0];
+  return result;
+}
+
+// (b) CVODE called directly.
+void check(int flag, const char* call) {
+  if (flag < 0)
+    throw std::runtime_error(std::string(call) + " failed: flag " + std::to_string(flag));
+}
+
+template <class Pointer>
+Pointer require(Pointer p, const char* call) {
+  if (p == nullptr) throw std::runtime_error(std::string(call) + " returned null");
+  return p;
+}
+
+// dx/dt = A x + B v; user_data points at the held voltage v, V.
+int antenna_rhs(sunrealtype, N_Vector x, N_Vector dxdt, void* user_data) {
+  const double v_V = *static_cast<const double*>(user_data);
+  const double* xs = N_VGetArrayPointer(x);
+  double* dx = N_VGetArrayPointer(dxdt);
+  for (int i = 0; i < kStates; ++i) {
+    double sum = kB[i] * v_V;
+    for (int j = 0; j < kStates; ++j) sum += kA[i][j] * xs[j];
+    dx[i] = sum;
+  }
+  return 0;
+}
+
+struct SundialsDeleter {
+  void operator()(SUNContext context) const { SUNContext_Free(&context); }
+  void operator()(N_Vector vector) const { N_VDestroy(vector); }
+  void operator()(SUNMatrix matrix) const { SUNMatDestroy(matrix); }
+  void operator()(SUNLinearSolver solver) const { SUNLinSolFree(solver); }
+  void operator()(void* cvode_mem) const { CVodeFree(&cvode_mem); }
+};
+template <class Handle>
+using Owned = std::unique_ptr<std::remove_pointer_t<Handle>, SundialsDeleter>;
+
+// BDF with the dense solver and a difference-quotient Jacobian, as the engine sets it up.
+class DirectCvode {
+ public:
+  // held_voltage_V is read by the right-hand side; it must outlive this object.
+  explicit DirectCvode(double& held_voltage_V) {
+    SUNContext context = nullptr;
+    check(SUNContext_Create(nullptr, &context), "SUNContext_Create");
+    context_.reset(context);
+    state_.reset(require(N_VNew_Serial(kStates, context), "N_VNew_Serial"));
+    N_VConst(0.0, state_.get());
+    cvode_.reset(require(CVodeCreate(CV_BDF, context), "CVodeCreate"));
+    void* mem = cvode_.get();
+    check(CVodeInit(mem, &antenna_rhs, 0.0, state_.get()), "CVodeInit");
+    check(CVodeSetUserData(mem, &held_voltage_V), "CVodeSetUserData");
+    check(CVodeSStolerances(mem, kRtol, kAtol), "CVodeSStolerances");
+    matrix_.reset(require(SUNDenseMatrix(kStates, kStates, context), "SUNDenseMatrix"));
+    solver_.reset(
+        require(SUNLinSol_Dense(state_.get(), matrix_.get(), context), "SUNLinSol_Dense"));
+    check(CVodeSetLinearSolver(mem, solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
+  }
+
+  double* state() { return N_VGetArrayPointer(state_.get()); }
+
+  void advance_to(double t_stop_s) {
+    check(CVodeSetStopTime(cvode_.get(), t_stop_s), "CVodeSetStopTime");
+    sunrealtype t_reached_s = 0.0;
+    check(CVode(cvode_.get(), t_stop_s, state_.get(), &t_reached_s, CV_NORMAL), "CVode");
+  }
+
+  // CVodeReInit zeroes CVODE's counters: keep what was done so far.
+  void reinitialize(double t_s) {
+    before_reinit_ = work();
+    ++before_reinit_.reinits;
+    check(CVodeReInit(cvode_.get(), t_s, state_.get()), "CVodeReInit");
+  }
+
+  SolverWork work() const {
+    long steps = 0;
+    long rhs_evals = 0;
+    check(CVodeGetNumSteps(cvode_.get(), &steps), "CVodeGetNumSteps");
+    check(CVodeGetNumRhsEvals(cvode_.get(), &rhs_evals), "CVodeGetNumRhsEvals");
+    return {before_reinit_.steps + steps, before_reinit_.rhs_evals + rhs_evals,
+            before_reinit_.reinits};
+  }
+
+ private:
+  // Declared in creation order, so destroyed in the reverse.
+  Owned<SUNContext> context_;
+  Owned<N_Vector> state_;
+  Owned<void*> cvode_;
+  Owned<SUNMatrix> matrix_;
+  Owned<SUNLinearSolver> solver_;
+  SolverWork before_reinit_;
+};
+
+RouteResult run_direct_cvode(const cosim::Signal& set_point, long samples) {
+  double held_V = 0.0;
+  DirectCvode cvode(held_V);
+  const double* x = cvode.state();
+  RouteResult result;
+  for (long k = 0;; ++k) {
+    const double t_s = tick_s(k);
+    const double u_V = command_V(x, set_point.value(t_s));
+    ++result.ticks;
+    if (k + 1 == samples) break;
+    if (u_V != held_V) {
+      held_V = u_V;
+      if (k > 0) cvode.reinitialize(t_s);  // a solver that has not stepped has no history
+    }
+    cvode.advance_to(tick_s(k + 1));
+  }
+  result.final_theta_rad = x[0];
+  result.work = cvode.work();
+  return result;
+}
+
+// (c) The engine. With a log, the final theta is its last row; without one the run
+// reports only its work, which must equal the logged run's (the same trajectory).
+RouteResult run_engine(const cosim::SignalPtr& set_point, long samples, bool with_log) {
+  cosim::Plant plant;
+  cosim::assemble_antenna_plant(plant);
+  const std::vector<std::size_t> seed_order = {*plant.find_state("rotor.theta"),
+                                               *plant.find_state("rotor.w"),
+                                               *plant.find_state("converter.u")};
+  cosim::SimulationOptions options;
+  options.duration = (samples - 1) * kPeriod;
+  options.log_period = kPeriod;  // log points on the ticks: no extra stops
+  options.integrator.rtol = kRtol;
+  options.integrator.atol = kAtol;
+  cosim::Simulator sim(plant, std::vector<double>(plant.state_count(), 0.0), options);
+  sim.set_reference(set_point);
+  sim.set_output(*plant.find_output("rotor.theta"), nullptr);
+  const std::size_t v = *plant.find_input("v");
+  sim.set_command_input(v);
+  cosim::ControlTask task{
+      cosim::PeriodicTask(kPeriod, 0),
+      0,
+      std::make_unique<cosim::StateFeedback>(Eigen::RowVector3d(kK[0], kK[1], kK[2]), kKr),
+      {},
+      v};
+  for (const std::size_t s : seed_order) {
+    task.samplers.emplace_back(cosim::Sampler::Source::state, s);
+  }
+  sim.add_control_task(std::move(task));
+  cosim::MemoryLog log;
+  if (with_log) sim.add_observer(log);
+
+  const cosim::RunStats stats = sim.run();
+  RouteResult result;
+  result.work = {stats.integrator.steps, stats.integrator.rhs_evals, stats.integrator.reinits};
+  result.ticks = stats.controller_ticks;
+  if (with_log) result.final_theta_rad = log.states[seed_order[0]].back();
+  return result;
+}
+
+struct Route {
+  const char* name;
+  std::function<RouteResult()> run;
+};
+
+struct Timing {
+  double best_s = std::numeric_limits<double>::infinity();
+  RouteResult result;
+};
+
+// Runs every route `repetitions` times, interleaved so that a slow spell of the
+// machine hits them alike, and keeps each one's best wall time.
+std::vector<Timing> time_routes(const std::vector<Route>& routes, int repetitions) {
+  std::vector<Timing> timings(routes.size());
+  for (int rep = 0; rep < repetitions; ++rep) {
+    for (std::size_t i = 0; i < routes.size(); ++i) {
+      const auto start = std::chrono::steady_clock::now();
+      timings[i].result = routes[i].run();
+      const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+      timings[i].best_s = std::min(timings[i].best_s, elapsed.count());
+    }
+  }
+  return timings;
+}
+
+bool agrees(double value, double reference) {
+  return std::abs(value - reference) <= kAgreement * std::abs(reference);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string_view(argv[i]) == "--quick") {
+      quick = true;
+    } else {
+      std::fprintf(stderr, "usage: %s [--quick]\n", argv[0]);
+      return 2;
+    }
+  }
+  const long samples = quick ? 10'000 : 100'000;
+  const int repetitions = quick ? 3 : 5;
+
+  try {
+    const cosim::SignalPtr set_point = make_set_point();
+    const ExactModel model = discretize();
+    std::vector<Route> routes;
+    routes.push_back(
+        {"(a) exact recursion", [&] { return run_exact(model, *set_point, samples); }});
+    routes.push_back({"(b) direct CVODE", [&] { return run_direct_cvode(*set_point, samples); }});
+    routes.push_back(
+        {"(c) engine", [&] { return run_engine(set_point, samples, /*with_log=*/false); }});
+    routes.push_back({"(c) engine + MemoryLog",
+                      [&] { return run_engine(set_point, samples, /*with_log=*/true); }});
+    const std::vector<Timing> timings = time_routes(routes, repetitions);
+    const Timing& exact = timings[0];
+    const Timing& direct = timings[1];
+    const Timing& engine = timings[2];
+    const Timing& logged = timings[3];
+    const auto us_per_sample = [&](double s) { return s * 1e6 / static_cast<double>(samples); };
+
+    std::printf("antenna state-feedback loop: %ld ticks of T = %.1f s, best of %d runs\n", samples,
+                cosim::simtime_to_seconds(kPeriod), repetitions);
+    std::printf("%-24s %10s %12s %12s %10s\n", "route", "us/sample", "CVODE steps", "rhs evals",
+                "reinits");
+    std::printf("%-24s %10.3f\n", routes[0].name, us_per_sample(exact.best_s));
+    for (std::size_t i = 1; i < routes.size(); ++i) {
+      const SolverWork& work = timings[i].result.work;
+      std::printf("%-24s %10.3f %12ld %12ld %10ld\n", routes[i].name,
+                  us_per_sample(timings[i].best_s), work.steps, work.rhs_evals, work.reinits);
+    }
+    const double ratio = engine.best_s / direct.best_s;
+    std::printf("engine / direct CVODE: %.3f (target <= 1.3: %s)\n", ratio,
+                ratio <= 1.3 ? "met" : "NOT met");
+    std::printf("logging costs %.3f us/sample\n", us_per_sample(logged.best_s - engine.best_s));
+
+    const double theta_exact = exact.result.final_theta_rad;
+    const double theta_direct = direct.result.final_theta_rad;
+    const double theta_engine = logged.result.final_theta_rad;
+    const bool ticks_ok = std::all_of(timings.begin(), timings.end(),
+                                      [&](const Timing& t) { return t.result.ticks == samples; });
+    const bool same_engine_work = engine.result.work == logged.result.work;
+    const bool ok = ticks_ok && same_engine_work && agrees(theta_direct, theta_exact) &&
+                    agrees(theta_engine, theta_exact);
+    std::printf("sanity: final theta (rad) exact %.10f, direct CVODE %.10f, engine %.10f\n",
+                theta_exact, theta_direct, theta_engine);
+    std::printf(
+        "sanity: every route ran %ld ticks: %s; engine with and without log did the same "
+        "work: %s; final theta agrees to %.0e relative: %s\n",
+        samples, ticks_ok ? "yes" : "NO", same_engine_work ? "yes" : "NO", kAgreement,
+        ok ? "PASS" : "FAIL");
+    return ok ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "benchmark failed: %s\n", e.what());
+    return 1;
+  }
+}
