@@ -31,7 +31,10 @@ if(COSIM_WERROR)
 endif()
 if(COSIM_SANITIZE)
   target_compile_options(cosim_options INTERFACE -fsanitize=address,undefined
-                                                 -fno-sanitize-recover=all -fno-omit-frame-pointer)
+                                                 -fno-sanitize-recover=all -fno-omit-frame-pointer
+                                                 # GCC 12 reports false maybe-uninitialized
+                                                 # warnings in <functional> under ASan.
+                                                 -Wno-maybe-uninitialized)
   target_link_options(cosim_options INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -42,8 +42,8 @@ int run_command(const RunRequest& request, std::ostream& out) {
 int validate_command(const RunRequest& request, std::ostream& out) {
   const ScenarioRun run(load_scenario(request.scenario_file, request.overrides));
   const Plant& plant = run.plant();
-  out << request.scenario_file.string() << ": valid scenario '" << run.scenario().name << "': "
-      << plant.state_count() << " states, " << plant.input_count() << " inputs, "
+  out << request.scenario_file.string() << ": valid scenario '" << run.scenario().name
+      << "': " << plant.state_count() << " states, " << plant.input_count() << " inputs, "
       << run.scenario().specs.size() << " specs\n";
   return 0;
 }

@@ -24,7 +24,8 @@ std::unique_ptr<Plant> build_plant(const Scenario& s) {
   if (!plant->find_output(s.plant.output)) {
     std::string list;
     for (const auto& n : plant->output_names()) list += (list.empty() ? "" : ", ") + n;
-    throw where("output", "'" + s.plant.output + "' is not a component output (outputs: " + list + ")");
+    throw where("output",
+                "'" + s.plant.output + "' is not a component output (outputs: " + list + ")");
   }
   return plant;
 }
@@ -36,8 +37,8 @@ std::vector<double> initial_state(const Scenario& s, const Plant& plant) {
     if (!index) {
       std::string list;
       for (const auto& n : plant.state_names()) list += (list.empty() ? "" : ", ") + n;
-      throw InputError(s.file + ": plant.initial_state." + name + ": not a plant state (states: " +
-                       list + ")");
+      throw InputError(s.file + ": plant.initial_state." + name +
+                       ": not a plant state (states: " + list + ")");
     }
     x0[*index] = value;
   }

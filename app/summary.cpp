@@ -64,8 +64,8 @@ void print_summary(std::ostream& out, const Scenario& scenario, const StepMetric
   out << "\n";
   if (!controller.is_null()) out << "controller  " << controller.dump() << "\n";
   out << "integrator  " << stats.integrator.steps << " steps, " << stats.integrator.rhs_evals
-      << " rhs evaluations, " << stats.integrator.reinits << " reinits, "
-      << stats.controller_ticks << " controller ticks\n";
+      << " rhs evaluations, " << stats.integrator.reinits << " reinits, " << stats.controller_ticks
+      << " controller ticks\n";
   out << "metrics    ";
   for (const std::string& name : spec_metric_names()) {
     out << " " << name << "=" << std::setprecision(6) << metric_value(metrics, name);

@@ -6,7 +6,8 @@ namespace cosim {
 
 StateFeedback::StateFeedback(Eigen::RowVectorXd K, double kr) : K_(std::move(K)), kr_(kr) {
   if (K_.size() == 0) throw InputError("state feedback: K is empty");
-  if (!K_.allFinite() || !std::isfinite(kr_)) throw InputError("state feedback: K and kr must be finite");
+  if (!K_.allFinite() || !std::isfinite(kr_))
+    throw InputError("state feedback: K and kr must be finite");
 }
 
 double StateFeedback::update(double reference, std::span<const double> states) {

@@ -20,8 +20,8 @@ class TransferFunctionController final : public DiscreteController {
   nlohmann::json describe() const override;
 
  private:
-  Eigen::VectorXd b_;  // numerator, padded to den's length and divided by den[0]
-  Eigen::VectorXd a_;  // denominator divided by den[0]
+  Eigen::VectorXd b_;      // numerator, padded to den's length and divided by den[0]
+  Eigen::VectorXd a_;      // denominator divided by den[0]
   Eigen::VectorXd delay_;  // the DF2T state
 };
 

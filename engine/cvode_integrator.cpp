@@ -58,8 +58,8 @@ struct CvodeIntegrator::Sundials {
 
   void check(int flag, const char* call, double t_s) const {
     if (flag >= 0) return;
-    std::string message = std::string(call) + " failed at t = " + std::to_string(t_s) +
-                          " s: " + flag_name(flag);
+    std::string message =
+        std::string(call) + " failed at t = " + std::to_string(t_s) + " s: " + flag_name(flag);
     if (!last_error.empty()) message += " (" + last_error + ")";
     throw SimulationError(message);
   }
@@ -87,8 +87,8 @@ struct CvodeIntegrator::Sundials {
   }
 };
 
-CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorOptions& options,
-                                 double t0_s, std::span<const double> x0)
+CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorOptions& options, double t0_s,
+                                 std::span<const double> x0)
     : s_(std::make_unique<Sundials>()), t_s_(t0_s) {
   if (!(options.rtol > 0.0)) throw InputError("solver.rtol must be > 0");
   if (!(options.atol > 0.0)) throw InputError("solver.atol must be > 0");

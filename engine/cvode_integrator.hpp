@@ -17,7 +17,7 @@ struct IntegratorOptions {
   Method method = Method::bdf;
   double rtol = 1e-8;
   double atol = 1e-10;
-  double max_step_s = 0.0;          // 0: no limit
+  double max_step_s = 0.0;  // 0: no limit
   long max_steps_per_advance = 100000;
 };
 
@@ -51,7 +51,6 @@ class CvodeIntegrator {
   std::unique_ptr<Sundials> s_;
   double t_s_;
   IntegratorStats before_reinit_;  // CVodeReInit zeroes CVODE's own counters
-
 };
 
 }  // namespace cosim

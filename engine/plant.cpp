@@ -71,8 +71,8 @@ void Plant::finalize() {
   for (const auto& w : pending_wires_) {
     const auto to = index_of(component_input_names_, w.to);
     if (!to) {
-      throw InputError("plant: no component input '" + w.to + "' (inputs: " +
-                       joined(component_input_names_) + ")");
+      throw InputError("plant: no component input '" + w.to +
+                       "' (inputs: " + joined(component_input_names_) + ")");
     }
     std::optional<std::size_t> from;
     if (w.from_plant_input) {
@@ -80,8 +80,8 @@ void Plant::finalize() {
     } else {
       from = index_of(output_names_, w.from);
       if (!from) {
-        throw InputError("plant: no component output '" + w.from + "' (outputs: " +
-                         joined(output_names_) + ")");
+        throw InputError("plant: no component output '" + w.from +
+                         "' (outputs: " + joined(output_names_) + ")");
       }
     }
     wires_.push_back({*to, w.from_plant_input, *from, w.gain});
@@ -141,8 +141,7 @@ void Plant::evaluation_order() {
       for (std::size_t c = 0; c < n; ++c) {
         if (!placed[c]) loop.push_back(components_[c]->name());
       }
-      throw InputError("plant: algebraic loop through the feedthrough components " +
-                       joined(loop));
+      throw InputError("plant: algebraic loop through the feedthrough components " + joined(loop));
     }
   }
 }
@@ -172,10 +171,10 @@ void Plant::evaluate(double t_s, std::span<const double> x, std::span<const doub
   for (const std::size_t c : order_) {
     const Slice& s = slices_[c];
     if (components_[c]->has_direct_feedthrough()) gather_inputs(c, inputs);
-    components_[c]->outputs(t_s, x.subspan(s.state_offset, s.state_count),
-                            std::span<const double>(component_inputs_).subspan(s.input_offset,
-                                                                               s.input_count),
-                            std::span<double>(outputs_).subspan(s.output_offset, s.output_count));
+    components_[c]->outputs(
+        t_s, x.subspan(s.state_offset, s.state_count),
+        std::span<const double>(component_inputs_).subspan(s.input_offset, s.input_count),
+        std::span<double>(outputs_).subspan(s.output_offset, s.output_count));
   }
 }
 

@@ -81,13 +81,13 @@ class Plant {
   bool finalized_ = false;
 
   std::vector<Slice> slices_;
-  std::vector<Wire> wires_;                // sorted by component_input
-  std::vector<std::size_t> wire_begin_;    // per component: first wire of its inputs
-  std::vector<std::size_t> order_;         // evaluation order of the components
+  std::vector<Wire> wires_;              // sorted by component_input
+  std::vector<std::size_t> wire_begin_;  // per component: first wire of its inputs
+  std::vector<std::size_t> order_;       // evaluation order of the components
   std::vector<std::string> state_names_, input_names_, output_names_;
   std::vector<std::string> component_input_names_;
-  std::vector<double> component_inputs_;   // scratch, one per component input
-  std::vector<double> outputs_;            // scratch, one per component output
+  std::vector<double> component_inputs_;  // scratch, one per component input
+  std::vector<double> outputs_;           // scratch, one per component output
 };
 
 }  // namespace cosim

@@ -84,7 +84,8 @@ ControllerSpec parse_controller(YamlMap m, const PlantSpec& plant) {
   if (m.has("offset")) c.offset_s = m.non_negative_number("offset");
   if (m.has("delay")) c.delay_s = m.non_negative_number("delay");
   if (c.delay_s >= c.period_s) m.fail("delay", "the computation delay must be below the period");
-  c.command = m.optional_string("command").value_or(plant.inputs.empty() ? "" : plant.inputs[0].first);
+  c.command =
+      m.optional_string("command").value_or(plant.inputs.empty() ? "" : plant.inputs[0].first);
   const bool known = std::any_of(plant.inputs.begin(), plant.inputs.end(),
                                  [&](const auto& in) { return in.first == c.command; });
   if (!known) m.fail("command", "'" + c.command + "' is not one of plant.inputs");
@@ -96,7 +97,8 @@ ControllerSpec parse_controller(YamlMap m, const PlantSpec& plant) {
 
 SensorNoiseSpec parse_sensor_noise(YamlMap m) {
   SensorNoiseSpec noise;
-  if (m.has("signal")) noise.signal = parse_signal(m.node("signal"), m.file(), m.key_path("signal"));
+  if (m.has("signal"))
+    noise.signal = parse_signal(m.node("signal"), m.file(), m.key_path("signal"));
   m.allow("signal");
   if (m.has("std")) noise.std = m.non_negative_number("std");
   m.allow("std");
@@ -153,8 +155,9 @@ std::vector<SpecCheck> parse_specs(YamlMap& root) {
 
 const std::vector<std::string>& spec_metric_names() {
   static const std::vector<std::string> names{
-      "rise_time", "settling_time_5", "settling_time_2", "overshoot_pct", "peak",
-      "peak_time", "steady_state_error", "iae", "max_abs_u"};
+      "rise_time", "settling_time_5", "settling_time_2",    "overshoot_pct",
+      "peak",      "peak_time",       "steady_state_error", "iae",
+      "max_abs_u"};
   return names;
 }
 
@@ -188,7 +191,8 @@ Scenario load_scenario(const std::filesystem::path& path,
   s.plant = parse_plant(m.map("plant"));
   if (m.has("sensor")) {
     YamlMap sensor = m.map("sensor");
-    if (sensor.has("quantization")) s.quantization_step = sensor.non_negative_number("quantization");
+    if (sensor.has("quantization"))
+      s.quantization_step = sensor.non_negative_number("quantization");
     sensor.allow("quantization");
     sensor.reject_unknown_keys();
   }

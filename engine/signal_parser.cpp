@@ -75,8 +75,8 @@ SignalPtr parse_signal(const YAML::Node& node, const std::string& file, const st
   } else if (type == "table") {
     signal = parse_table(m);
   } else {
-    m.fail("type", "unknown signal type '" + type +
-                       "' (known: constant, step, ramp, sine, sum, table)");
+    m.fail("type",
+           "unknown signal type '" + type + "' (known: constant, step, ramp, sine, sum, table)");
   }
   m.reject_unknown_keys();
   return signal;

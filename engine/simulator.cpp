@@ -27,8 +27,7 @@ Simulator::Simulator(Plant& plant, std::vector<double> initial_state, Simulation
       inputs_(plant.input_count(), 0.0) {
   if (initial_state_.size() != plant_.state_count()) {
     throw InputError("initial state has " + std::to_string(initial_state_.size()) +
-                     " values, the plant has " + std::to_string(plant_.state_count()) +
-                     " states");
+                     " values, the plant has " + std::to_string(plant_.state_count()) + " states");
   }
   if (options_.duration <= 0) throw InputError("duration must be > 0");
   if (options_.log_period <= 0) throw InputError("log_period must be > 0");
@@ -136,8 +135,8 @@ RunStats Simulator::run() {
       }
       const double command = ts.task.controller->update(r, ts.measurements);
       if (!std::isfinite(command)) {
-        throw SimulationError("controller produced a non-finite command at t = " +
-                              std::to_string(t_s) + " s");
+        throw SimulationError(
+            "controller produced a non-finite command at t = " + std::to_string(t_s) + " s");
       }
       if (ts.task.computation_delay == 0) {
         jumped |= ts.hold.hold(command);

@@ -63,7 +63,7 @@ class Simulator final : private OdeSystem {
     ControlTask task;
     HeldInput hold;
     std::int64_t next_tick = 0;
-    std::vector<double> measurements;      // scratch, one per sampler
+    std::vector<double> measurements;                   // scratch, one per sampler
     std::optional<std::pair<SimTime, double>> pending;  // a delayed hold write
   };
   struct InputSignal {

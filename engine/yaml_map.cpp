@@ -48,8 +48,9 @@ YAML::Node YamlMap::required(std::string_view key) {
 double YamlMap::as_number(const YAML::Node& n, std::string_view key) const {
   double value = 0.0;
   if (!n.IsScalar() || !YAML::convert<double>::decode(n, value) || !std::isfinite(value)) {
-    fail(key, "expected a finite number, got '" + (n.IsScalar() ? n.Scalar() : "a " +
-             std::string(n.IsMap() ? "mapping" : "list")) + "'");
+    fail(key, "expected a finite number, got '" +
+                  (n.IsScalar() ? n.Scalar() : "a " + std::string(n.IsMap() ? "mapping" : "list")) +
+                  "'");
   }
   return value;
 }
@@ -109,9 +110,7 @@ std::vector<std::string> YamlMap::strings(std::string_view key) {
   return out;
 }
 
-YamlMap YamlMap::map(std::string_view key) {
-  return YamlMap(required(key), file_, key_path(key));
-}
+YamlMap YamlMap::map(std::string_view key) { return YamlMap(required(key), file_, key_path(key)); }
 
 std::vector<YAML::Node> YamlMap::sequence(std::string_view key) {
   const YAML::Node n = required(key);
@@ -136,8 +135,8 @@ void YamlMap::reject_unknown_keys() const {
     if (known_.count(key) != 0) continue;
     std::string known_list;
     for (const auto& k : known_) known_list += (known_list.empty() ? "" : ", ") + k;
-    throw InputError(location(kv.first) + ": " + key_path(key) + ": unknown key (known here: " +
-                     known_list + ")");
+    throw InputError(location(kv.first) + ": " + key_path(key) +
+                     ": unknown key (known here: " + known_list + ")");
   }
 }
 

@@ -10,9 +10,9 @@
 namespace cosim {
 
 struct ConverterParameters {
-  double tau_s = 0.0;              // time constant, > 0
-  std::optional<double> v_min_V;   // lower voltage limit
-  std::optional<double> v_max_V;   // upper voltage limit
+  double tau_s = 0.0;             // time constant, > 0
+  std::optional<double> v_min_V;  // lower voltage limit
+  std::optional<double> v_max_V;  // upper voltage limit
 };
 
 class Converter final : public Component {

@@ -4,8 +4,7 @@
 
 namespace cosim {
 
-DcMotor::DcMotor(std::string name, const DcMotorParameters& p)
-    : Component(std::move(name)), p_(p) {
+DcMotor::DcMotor(std::string name, const DcMotorParameters& p) : Component(std::move(name)), p_(p) {
   if (!(p.R_ohm > 0.0)) throw InputError("dc_motor '" + this->name() + "': R must be > 0");
   if (!(p.L_H >= 0.0)) throw InputError("dc_motor '" + this->name() + "': L must be >= 0");
   if (!(p.k_Nm_per_A > 0.0)) throw InputError("dc_motor '" + this->name() + "': k must be > 0");

@@ -13,10 +13,10 @@
 namespace cosim {
 
 struct SensorParameters {
-  SignalPtr noise_signal;           // added to the true output; null for none
-  double noise_std = 0.0;           // standard deviation of the Gaussian noise, >= 0
-  std::uint64_t noise_seed = 0;     // seed of the generator
-  double quantization_step = 0.0;   // > 0: round to a multiple of it; 0: none
+  SignalPtr noise_signal;          // added to the true output; null for none
+  double noise_std = 0.0;          // standard deviation of the Gaussian noise, >= 0
+  std::uint64_t noise_seed = 0;    // seed of the generator
+  double quantization_step = 0.0;  // > 0: round to a multiple of it; 0: none
 };
 
 class Sensor final : public Measurement {

@@ -10,8 +10,8 @@
 #include "controllers/state_feedback.hpp"
 #include "engine/memory_log.hpp"
 #include "engine/step_metrics.hpp"
-#include "models/converter.hpp"
 #include "models/antenna_plant.hpp"
+#include "models/converter.hpp"
 
 using namespace cosim;
 
@@ -87,8 +87,11 @@ TEST_CASE("the antenna hybrid loop equals the exact discrete recursion at every 
   sim.set_reference(step_signal(1.0, 0.0));
   sim.set_output(*plant.find_output("rotor.theta"), nullptr);
   sim.set_command_input(*plant.find_input("v"));
-  ControlTask task{PeriodicTask(seconds_to_simtime(T), 0), 0,
-                   std::make_unique<StateFeedback>(K, kr), {}, *plant.find_input("v")};
+  ControlTask task{PeriodicTask(seconds_to_simtime(T), 0),
+                   0,
+                   std::make_unique<StateFeedback>(K, kr),
+                   {},
+                   *plant.find_input("v")};
   for (const std::size_t s : order) task.samplers.emplace_back(Sampler::Source::state, s);
   sim.add_control_task(std::move(task));
   MemoryLog log;

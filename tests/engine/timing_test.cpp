@@ -48,7 +48,8 @@ class TickChecker final : public DiscreteController {
     // r(t) = t at t = k * period computed from integer nanoseconds: exact to rounding.
     if (std::abs(t_s - expected) > 1e-9 * std::max(1.0, expected)) ++misplaced;
     if (probe_.latest_rhs_time_s > t_s + 1e-12) ++integrator_past_tick;
-    const double u = commands_.empty() ? 0.0 : commands_[static_cast<std::size_t>(ticks) % commands_.size()];
+    const double u =
+        commands_.empty() ? 0.0 : commands_[static_cast<std::size_t>(ticks) % commands_.size()];
     ++ticks;
     return u;
   }
@@ -88,8 +89,8 @@ TEST_CASE("10^6 ticks at 1e-4 s: each at k * period, none missed or doubled, non
   sim.set_reference(ramp_signal(1.0));  // r(t) = t
   auto checker = std::make_unique<TickChecker>(period_s, *loop.probe, std::vector<double>{});
   TickChecker& c = *checker;
-  sim.add_control_task({PeriodicTask(seconds_to_simtime(period_s), 0), 0, std::move(checker),
-                        {}, 0});
+  sim.add_control_task(
+      {PeriodicTask(seconds_to_simtime(period_s), 0), 0, std::move(checker), {}, 0});
   const RunStats stats = sim.run();
   CHECK(c.ticks == n_ticks);  // ticks at 0, T, ..., (n - 1) T: the last one at the end time
   CHECK(stats.controller_ticks == n_ticks);
@@ -98,8 +99,7 @@ TEST_CASE("10^6 ticks at 1e-4 s: each at k * period, none missed or doubled, non
   CHECK(stats.integrator.reinits == 0);  // the command never changed
 }
 
-TEST_CASE("ticks with an offset start at the offset; log points include every tick",
-          "[timing]") {
+TEST_CASE("ticks with an offset start at the offset; log points include every tick", "[timing]") {
   Loop loop;
   SimulationOptions o;
   o.duration = seconds_to_simtime(1.0);
@@ -107,8 +107,11 @@ TEST_CASE("ticks with an offset start at the offset; log points include every ti
   Simulator sim(loop.plant, {0.0}, o);
   sim.set_reference(ramp_signal(1.0));
   auto checker = std::make_unique<TickChecker>(0.3, *loop.probe, std::vector<double>{});
-  sim.add_control_task({PeriodicTask(seconds_to_simtime(0.3), seconds_to_simtime(0.1)), 0,
-                        std::move(checker), {}, 0});
+  sim.add_control_task({PeriodicTask(seconds_to_simtime(0.3), seconds_to_simtime(0.1)),
+                        0,
+                        std::move(checker),
+                        {},
+                        0});
   MemoryLog log;
   sim.add_observer(log);
   sim.run();
@@ -171,8 +174,11 @@ TEST_CASE("a computation delay writes the hold at t + delay", "[timing]") {
   o.log_period = seconds_to_simtime(0.05);
   Simulator sim(loop.plant, {0.0}, o);
   auto checker = std::make_unique<TickChecker>(0.2, *loop.probe, std::vector<double>{1.0});
-  sim.add_control_task({PeriodicTask(seconds_to_simtime(0.2), 0), seconds_to_simtime(0.05),
-                        std::move(checker), {}, 0});
+  sim.add_control_task({PeriodicTask(seconds_to_simtime(0.2), 0),
+                        seconds_to_simtime(0.05),
+                        std::move(checker),
+                        {},
+                        0});
   sim.set_command_input(0);
   MemoryLog log;
   sim.add_observer(log);
@@ -180,9 +186,11 @@ TEST_CASE("a computation delay writes the hold at t + delay", "[timing]") {
   for (std::size_t i = 0; i < log.t_s.size(); ++i) {
     CHECK(log.u[i] == (log.t_s[i] >= 0.05 - 1e-12 ? 1.0 : 0.0));
   }
-  CHECK_THROWS_AS(sim.add_control_task({PeriodicTask(100, 0), 100,
-                                        std::make_unique<TickChecker>(0.1, *loop.probe,
-                                                                      std::vector<double>{}),
-                                        {}, 0}),
-                  InputError);
+  CHECK_THROWS_AS(
+      sim.add_control_task({PeriodicTask(100, 0),
+                            100,
+                            std::make_unique<TickChecker>(0.1, *loop.probe, std::vector<double>{}),
+                            {},
+                            0}),
+      InputError);
 }
