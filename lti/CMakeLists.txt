@@ -5,6 +5,7 @@ add_library(cosim_lti
   discretize_state_space.cpp
   discretize_transfer_function.cpp
   polynomial.cpp
+  pole_placement.cpp
   state_space.cpp
   transfer_function.cpp)
 target_link_libraries(cosim_lti PUBLIC cosim_options Eigen3::Eigen)

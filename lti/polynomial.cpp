@@ -18,13 +18,7 @@ bool is_real_root(std::complex<double> r) {
   return std::abs(r.imag()) <= kConjugateTolerance * std::max(1.0, std::abs(r));
 }
 
-// The roots split into real ones and conjugate pairs (each pair by its upper member); the
-// first root without a partner, if any, makes the set not conjugate-closed.
-struct RootPairing {
-  std::vector<double> real_roots;
-  std::vector<std::complex<double>> upper_pair_members;
-  std::optional<std::complex<double>> unpaired;
-};
+}  // namespace
 
 RootPairing pair_conjugates(const Roots& roots) {
   RootPairing pairing;
@@ -58,8 +52,6 @@ RootPairing pair_conjugates(const Roots& roots) {
   }
   return pairing;
 }
-
-}  // namespace
 
 Eigen::VectorXd poly_trim(const Eigen::VectorXd& p) {
   Eigen::Index first = 0;

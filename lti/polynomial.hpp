@@ -5,6 +5,7 @@
 #pragma once
 
 #include <complex>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -39,6 +40,15 @@ Roots poly_roots(const Eigen::VectorXd& p);
 // conjugate-closed set (every complex root paired with its conjugate, to relative 1e-9);
 // throws InputError otherwise, since no real polynomial has those roots.
 Eigen::VectorXd poly_from_roots(const Roots& roots);
+
+// The roots split into real ones and conjugate pairs (each pair listed by its member with
+// positive imaginary part); `unpaired` holds the first root without a partner, if any.
+struct RootPairing {
+  std::vector<double> real_roots;
+  std::vector<std::complex<double>> upper_pair_members;
+  std::optional<std::complex<double>> unpaired;
+};
+RootPairing pair_conjugates(const Roots& roots);
 
 // True when every non-real root has a conjugate partner (same multiplicity), relative 1e-9.
 bool is_conjugate_closed(const Roots& roots);
