@@ -4,8 +4,10 @@ add_library(cosim_lti
   discretize_request.cpp
   discretize_state_space.cpp
   discretize_transfer_function.cpp
-  polynomial.cpp
+  frequency_response.cpp
   pole_placement.cpp
+  polynomial.cpp
+  stability_margins.cpp
   state_space.cpp
   transfer_function.cpp)
 target_link_libraries(cosim_lti PUBLIC cosim_options Eigen3::Eigen)

@@ -7,4 +7,5 @@ cosim_add_test_runner(cosim_tests_lti
     discretize_invariants_test.cpp
     discretize_seed_test.cpp
     pole_placement_test.cpp
+    frequency_response_test.cpp
   LIBS cosim_lti nlohmann_json::nlohmann_json)
