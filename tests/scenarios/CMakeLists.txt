@@ -1,1 +1,3 @@
-
+cosim_add_test_runner(cosim_tests_scenarios
+  SOURCES all_scenarios_test.cpp antenna_test.cpp
+  LIBS cosim_app)
