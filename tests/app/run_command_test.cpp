@@ -1,0 +1,152 @@
+// run_command: its return value by spec verdict, its output files (complete, with the
+// documented keys and columns) and that a failed run leaves no file behind.
+#include "app/commands.hpp"
+
+#include <catch2/catch.hpp>
+#include <cstdint>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "engine/error.hpp"
+#include "tests/app/scenario_text.hpp"
+#include "tests/app/temp_dir.hpp"
+
+using namespace cosim;
+using namespace cosim::test;
+
+namespace {
+
+const std::string kStateFeedback = COSIM_SOURCE_DIR "/scenarios/antenna/state_feedback.yaml";
+
+int run(const std::filesystem::path& file, const std::filesystem::path& out_dir,
+        std::vector<std::string> overrides = {}) {
+  std::ostringstream terminal;
+  return run_command({file, out_dir, std::move(overrides)}, terminal);
+}
+
+bool is_empty_or_absent(const std::filesystem::path& dir) {
+  return !std::filesystem::exists(dir) || std::filesystem::is_empty(dir);
+}
+
+nlohmann::json read_json(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+std::set<std::string> keys_of(const nlohmann::json& object) {
+  std::set<std::string> keys;
+  for (const auto& item : object.items()) keys.insert(item.key());
+  return keys;
+}
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> fields;
+  std::istringstream in(line);
+  for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
+  return fields;
+}
+
+}  // namespace
+
+TEST_CASE("run_command returns 0 when every spec passes and writes both files", "[run]") {
+  const TempDir dir;
+  CHECK(run(kStateFeedback, dir.path()) == 0);
+  CHECK(std::filesystem::exists(dir.path() / "trace.csv"));
+  CHECK(read_json(dir.path() / "summary.json").at("specs").at(0).at("pass") == true);
+}
+
+TEST_CASE("run_command returns 1 when a spec fails, and still reports the run", "[run]") {
+  // The loop settles (5%) in 0.99 s, so a 0.5 s bound fails.
+  const TempDir dir;
+  CHECK(run(kStateFeedback, dir.path(), {"specs.0.max=0.5"}) == kExitSpecFailed);
+  const nlohmann::json spec = read_json(dir.path() / "summary.json").at("specs").at(0);
+  CHECK(spec.at("max") == 0.5);
+  CHECK(spec.at("pass") == false);
+  CHECK(std::filesystem::exists(dir.path() / "trace.csv"));
+}
+
+TEST_CASE("run_command throws InputError for bad input and writes nothing", "[run]") {
+  const TempDir dir;
+  const auto file =
+      dir.write("bad.yaml", replace_line(kTinyScenario, "  period: 0.1", "  period: 0"));
+  const auto out = dir.path() / "out";
+  CHECK_THROWS_AS(run(file, out), InputError);
+  CHECK(is_empty_or_absent(out));
+}
+
+TEST_CASE("a run that fails half-way leaves no output file, not even a temporary", "[run]") {
+  // kr r = 1e308 * 10 overflows: the first command is not finite, which stops the run
+  // after the trace file was opened.
+  const TempDir dir;
+  const auto file = dir.write(
+      "overflow.yaml",
+      replace_line(replace_line(kTinyScenario, "  kr: 1.0", "  kr: 1.0e308"),
+                   "setpoint: {type: step, value: 1.0}", "setpoint: {type: step, value: 10.0}"));
+  const auto out = dir.path() / "out";
+  CHECK_THROWS_AS(run(file, out), SimulationError);
+  CHECK(is_empty_or_absent(out));
+}
+
+TEST_CASE("summary.json has exactly the documented keys", "[run][summary]") {
+  const TempDir dir;
+  const auto file =
+      dir.write("min.yaml", replace_line(kTinyScenario, "  - {metric: overshoot_pct, max: 100.0}",
+                                         "  - {metric: overshoot_pct, max: 100.0}\n"
+                                         "  - {metric: rise_time, min: 0.0}"));
+  REQUIRE(run(file, dir.path()) == 0);
+  const nlohmann::json summary = read_json(dir.path() / "summary.json");
+  CHECK(keys_of(summary) ==
+        std::set<std::string>{"scenario", "metrics", "specs", "controller", "integrator"});
+  CHECK(summary.at("scenario") == "tiny");
+  CHECK(keys_of(summary.at("metrics")) ==
+        std::set<std::string>{"rise_time", "settling_time_5", "settling_time_2", "overshoot_pct",
+                              "peak", "peak_time", "steady_state_error", "iae", "max_abs_u"});
+  REQUIRE(summary.at("specs").size() == 2);
+  CHECK(keys_of(summary.at("specs").at(0)) ==
+        std::set<std::string>{"metric", "max", "value", "pass"});
+  CHECK(keys_of(summary.at("specs").at(1)) ==
+        std::set<std::string>{"metric", "min", "value", "pass"});
+  CHECK(summary.at("controller").at("type") == "state_feedback");
+  CHECK(keys_of(summary.at("integrator")) ==
+        std::set<std::string>{"steps", "rhs_evals", "reinits"});
+  CHECK(summary.at("integrator").at("steps").get<long>() > 0);
+}
+
+TEST_CASE("trace.csv: header, then a row at every log point and every controller tick",
+          "[run][trace]") {
+  // Log period 0.03 s and ticks at 0.05 + 0.1 k s do not nest, so both sets show.
+  const TempDir dir;
+  const auto file =
+      dir.write("trace.yaml",
+                replace_line(replace_line(kTinyScenario, "log_period: 0.01", "log_period: 0.03"),
+                             "  period: 0.1", "  period: 0.1\n  offset: 0.05"));
+  REQUIRE(run(file, dir.path()) == 0);
+  std::ifstream in(dir.path() / "trace.csv");
+  std::string header;
+  std::getline(in, header);
+  const auto columns = split_csv(header);
+  REQUIRE(columns.size() == 8);
+  CHECK(std::vector<std::string>(columns.begin(), columns.begin() + 5) ==
+        std::vector<std::string>{"t", "r", "y", "y_meas", "u"});
+  CHECK(std::set<std::string>(columns.begin() + 5, columns.end()) ==
+        std::set<std::string>{"converter.u", "rotor.theta", "rotor.w"});
+
+  // Expected times in integer nanoseconds, over [0, 1 s].
+  std::set<std::int64_t> expected_ns;
+  for (std::int64_t t = 0; t <= 1'000'000'000; t += 30'000'000) expected_ns.insert(t);
+  for (std::int64_t t = 50'000'000; t <= 1'000'000'000; t += 100'000'000) expected_ns.insert(t);
+  std::vector<double> times;
+  for (std::string line; std::getline(in, line);) {
+    const auto fields = split_csv(line);
+    REQUIRE(fields.size() == columns.size());
+    times.push_back(std::stod(fields[0]));
+  }
+  REQUIRE(times.size() == expected_ns.size());
+  std::size_t i = 0;
+  for (const std::int64_t t_ns : expected_ns) {
+    // Times are written shortest-round-trip from whole nanoseconds: 1e-12 s is rounding.
+    CHECK(times[i++] == Approx(static_cast<double>(t_ns) * 1e-9).margin(1e-12));
+  }
+}
