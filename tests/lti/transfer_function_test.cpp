@@ -7,22 +7,14 @@
 #include <catch2/catch.hpp>
 
 #include "engine/error.hpp"
+#include "tests/lti/lti_test_support.hpp"
 
 using cosim::make_transfer_function;
 using cosim::TransferFunction;
+using cosim::test::tf;
+using cosim::test::vec;
 
 namespace {
-
-TransferFunction tf(std::initializer_list<double> num, std::initializer_list<double> den,
-                    double period_s = 0.0) {
-  return make_transfer_function(
-      Eigen::VectorXd::Map(num.begin(), static_cast<Eigen::Index>(num.size())),
-      Eigen::VectorXd::Map(den.begin(), static_cast<Eigen::Index>(den.size())), period_s);
-}
-
-Eigen::VectorXd vec(std::initializer_list<double> v) {
-  return Eigen::VectorXd::Map(v.begin(), static_cast<Eigen::Index>(v.size()));
-}
 
 // Coefficient-wise agreement; products of short exact decimals are exact to a few ulps.
 constexpr double kExactArithmetic = 1e-13;
