@@ -8,6 +8,10 @@
 int main(int argc, char** argv) {
   CLI::App app{"cosim: co-simulation of digital controllers on continuous plants"};
   app.require_subcommand(1);
+  // One line on stderr for a usage error, like every other error.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "cosim: usage: " + std::string(e.what()) + " (see cosim --help)\n";
+  });
   cosim::RunRequest request;
   std::string out_dir;
 

@@ -1,44 +1,116 @@
 #include "app/scenario_run.hpp"
 
+#include <algorithm>
+
 #include "controllers/controller_factory.hpp"
 #include "engine/error.hpp"
+#include "lti/state_space.hpp"
 #include "models/component_factory.hpp"
+#include "models/lti_component.hpp"
 
 namespace cosim {
 
 namespace {
 
-std::unique_ptr<Plant> build_plant(const Scenario& s) {
-  auto plant = std::make_unique<Plant>();
-  const auto where = [&](const std::string& key, const std::string& what) {
-    return InputError(s.file + ": plant." + key + ": " + what);
+constexpr const char* kAnalogController = "controller";
+constexpr const char* kAnalogReference = "r";
+
+std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+// The analog baseline closes the loop inside the plant: controller.u = r - y, and the
+// controller's output drives the component input that the command input drives.
+void add_analog_controller(Plant& plant, const Scenario& s, const TransferFunction& c_of_s) {
+  const StateSpace ss = to_state_space(c_of_s);
+  plant.add(std::make_unique<LtiComponent>(kAnalogController, LinearBlock{ss.A, ss.B, ss.C, ss.D}));
+  const std::string in = std::string(kAnalogController) + ".u";
+  plant.connect_input(kAnalogReference, in);
+  plant.connect(s.plant.output.value, in, -1.0);
+  for (const auto& [input, to] : s.plant.inputs) {
+    if (input == s.controller->command) plant.connect(std::string(kAnalogController) + ".y", to);
+  }
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+const Component* component_of(const Plant& plant, const std::string& port) {
+  const std::string component = port.substr(0, port.find('.'));
+  for (const auto& c : plant.components()) {
+    if (c->name() == component) return c.get();
+  }
+  return nullptr;
+}
+
+// Checks both ends of a connection against the components' ports, at its own line.
+void check_connection(const Plant& plant, const Located<Connection>& c) {
+  const auto fail = [&](const std::string& what) {
+    throw InputError(c.location + ": plant.connections: '" + c.value.from + " -> " + c.value.to +
+                     "': " + what);
   };
+  const Component* from = component_of(plant, c.value.from);
+  const Component* to = component_of(plant, c.value.to);
+  if (from == nullptr) fail("no component named in '" + c.value.from + "'");
+  if (to == nullptr) fail("no component named in '" + c.value.to + "'");
+  const std::string out = c.value.from.substr(c.value.from.find('.') + 1);
+  const std::string in = c.value.to.substr(c.value.to.find('.') + 1);
+  if (!contains(from->output_names(), out)) {
+    fail("'" + from->name() + "' has no output '" + out +
+         "' (outputs: " + joined(from->output_names()) + ")");
+  }
+  if (!contains(to->input_names(), in)) {
+    fail("'" + to->name() + "' has no input '" + in + "' (inputs: " + joined(to->input_names()) +
+         ")");
+  }
+}
+
+std::unique_ptr<Plant> build_plant(const Scenario& s,
+                                   const std::optional<TransferFunction>& analog) {
+  auto plant = std::make_unique<Plant>();
   for (const ComponentSpec& c : s.plant.components) plant->add(make_component(c));
-  for (const auto& [from, to] : s.plant.connections) plant->connect(from, to);
+  for (const auto& c : s.plant.connections) {
+    check_connection(*plant, c);
+    plant->connect(c.value.from, c.value.to);
+  }
   for (const auto& [input, to] : s.plant.inputs) plant->connect_input(input, to);
+  if (analog) add_analog_controller(*plant, s, *analog);
   try {
     plant->finalize();
   } catch (const InputError& e) {
-    throw where("connections", e.what());
+    // Ports are checked above, so this is an algebraic loop: name the first connection
+    // between two feedthrough components, which is part of it.
+    std::string where = s.file;
+    for (const auto& c : s.plant.connections) {
+      if (component_of(*plant, c.value.from)->has_direct_feedthrough() &&
+          component_of(*plant, c.value.to)->has_direct_feedthrough()) {
+        where = c.location;
+        break;
+      }
+    }
+    throw InputError(where + ": plant.connections: " + e.what());
   }
-  if (!plant->find_output(s.plant.output)) {
-    std::string list;
-    for (const auto& n : plant->output_names()) list += (list.empty() ? "" : ", ") + n;
-    throw where("output",
-                "'" + s.plant.output + "' is not a component output (outputs: " + list + ")");
+  if (!plant->find_output(s.plant.output.value)) {
+    throw InputError(s.plant.output.location + ": plant.output: '" + s.plant.output.value +
+                     "' is not a component output (outputs: " + joined(plant->output_names()) +
+                     ")");
   }
   return plant;
 }
 
-std::vector<double> initial_state(const Scenario& s, const Plant& plant) {
+std::vector<double> initial_state(const Plant& plant, const PlantSpec& spec) {
   std::vector<double> x0(plant.state_count(), 0.0);
-  for (const auto& [name, value] : s.plant.initial_state) {
+  for (const auto& entry : spec.initial_state) {
+    const auto& [name, value] = entry.value;
     const auto index = plant.find_state(name);
     if (!index) {
-      std::string list;
-      for (const auto& n : plant.state_names()) list += (list.empty() ? "" : ", ") + n;
-      throw InputError(s.file + ": plant.initial_state." + name +
-                       ": not a plant state (states: " + list + ")");
+      throw InputError(entry.location + ": plant.initial_state." + name +
+                       ": not a plant state (states: " + joined(plant.state_names()) + ")");
     }
     x0[*index] = value;
   }
@@ -49,7 +121,9 @@ std::vector<double> initial_state(const Scenario& s, const Plant& plant) {
 
 ScenarioRun::ScenarioRun(Scenario scenario) : scenario_(std::move(scenario)) {
   const Scenario& s = scenario_;
-  plant_ = build_plant(s);
+  const std::optional<TransferFunction> analog =
+      s.controller ? analog_controller(*s.controller) : std::nullopt;
+  plant_ = build_plant(s, analog);
   sensor_ = std::make_unique<Sensor>(SensorParameters{s.sensor_noise.signal, s.sensor_noise.std,
                                                       s.sensor_noise.seed, s.quantization_step});
   SimulationOptions options;
@@ -57,18 +131,31 @@ ScenarioRun::ScenarioRun(Scenario scenario) : scenario_(std::move(scenario)) {
   options.log_period = seconds_to_simtime(s.log_period_s);
   if (options.log_period <= 0) throw InputError(s.file + ": log_period: below 1 ns");
   options.integrator = s.solver;
-  simulator_ = std::make_unique<Simulator>(*plant_, initial_state(s, *plant_), options);
+  simulator_ = std::make_unique<Simulator>(*plant_, initial_state(*plant_, s.plant), options);
   simulator_->set_reference(s.setpoint);
-  simulator_->set_output(*plant_->find_output(s.plant.output), sensor_.get());
+  simulator_->set_output(*plant_->find_output(s.plant.output.value), sensor_.get());
   for (const auto& [input, signal] : s.input_disturbances) {
     simulator_->add_input_signal(*plant_->find_input(input), signal);
   }
-  if (s.controller) {
+  if (analog) {
+    simulator_->add_input_signal(*plant_->find_input(kAnalogReference), s.setpoint);
+    simulator_->set_command_output(*plant_->find_output(std::string(kAnalogController) + ".y"));
+    controller_description_ = {
+        {"type", "continuous"},
+        {"discretize", "none"},
+        {"c_of_s", {{"num", to_vector(analog->num)}, {"den", to_vector(analog->den)}}}};
+    loop_poles_ = analog_loop_poles(*plant_);
+    controller_description_["closed_loop_poles"] = loop_poles_->to_json();
+  } else if (s.controller) {
     const ControllerSpec& c = *s.controller;
     const std::size_t command = *plant_->find_input(c.command);
-    ControllerBuild b = make_controller(c, *plant_);
+    ControllerBuild b =
+        make_controller(c, *plant_, command, *plant_->find_output(s.plant.output.value));
     controller_description_ = b.controller->describe();
     controller_description_["period"] = c.period_s;
+    if (!b.design.is_null()) controller_description_["design"] = b.design;
+    loop_poles_ = b.loop;
+    if (loop_poles_) controller_description_["closed_loop_poles"] = loop_poles_->to_json();
     const SimTime period = seconds_to_simtime(c.period_s);
     if (period <= 0) throw InputError(s.file + ": controller.period: below 1 ns");
     simulator_->add_control_task({PeriodicTask(period, seconds_to_simtime(c.offset_s)),

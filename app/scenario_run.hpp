@@ -6,6 +6,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "controllers/loop_poles.hpp"
 #include "engine/memory_log.hpp"
 #include "engine/scenario.hpp"
 #include "engine/simulator.hpp"
@@ -22,6 +23,8 @@ class ScenarioRun {
   const Plant& plant() const { return *plant_; }
   // The controller's design as reported in summary.json; null without a controller.
   const nlohmann::json& controller_description() const { return controller_description_; }
+  // The closed loop's poles from the linear models, when the controller allows it.
+  const std::optional<LoopPoles>& loop_poles() const { return loop_poles_; }
 
   // Runs once; the observers see every log point (the trace also goes to trace()).
   RunStats run(std::vector<Observer*> observers = {});
@@ -33,6 +36,7 @@ class ScenarioRun {
   std::unique_ptr<Sensor> sensor_;
   std::unique_ptr<Simulator> simulator_;
   nlohmann::json controller_description_;
+  std::optional<LoopPoles> loop_poles_;
   MemoryLog trace_;
 };
 

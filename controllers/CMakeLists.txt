@@ -1,6 +1,10 @@
 add_library(cosim_controllers
+  continuous_controller.cpp
   controller_factory.cpp
+  loop_poles.cpp
+  plant_model.cpp
   state_feedback.cpp
+  state_feedback_design.cpp
   transfer_function_controller.cpp
 )
-target_link_libraries(cosim_controllers PUBLIC cosim_engine)
+target_link_libraries(cosim_controllers PUBLIC cosim_engine cosim_lti)

@@ -1,8 +1,14 @@
 #include "controllers/controller_factory.hpp"
 
+#include <cmath>
+
+#include "controllers/continuous_controller.hpp"
+#include "controllers/plant_model.hpp"
 #include "controllers/state_feedback.hpp"
+#include "controllers/state_feedback_design.hpp"
 #include "controllers/transfer_function_controller.hpp"
 #include "engine/error.hpp"
+#include "lti/discretize.hpp"
 
 namespace cosim {
 
@@ -12,28 +18,85 @@ Eigen::VectorXd to_eigen(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
-ControllerBuild build_state_feedback(YamlMap& p, const Plant& plant) {
-  const std::vector<std::string> states = p.strings("states");
-  const std::vector<double> K = p.numbers("K");
-  if (K.size() != states.size()) {
-    p.fail("K", "has " + std::to_string(K.size()) + " gains for " + std::to_string(states.size()) +
-                    " states");
+std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+// The z-plane poles of a design: `poles` as given, or `poles_s` mapped by z = exp(s T) so
+// that the loop keeps its speed when the period changes.
+Roots desired_poles(YamlMap& p, double period_s) {
+  const bool in_z = p.has("poles");
+  if (in_z == p.has("poles_s")) p.fail_here("give exactly one of K, poles (z) and poles_s (s)");
+  Roots poles;
+  for (const double v : p.numbers(in_z ? "poles" : "poles_s")) {
+    poles.emplace_back(in_z ? v : std::exp(v * period_s));
   }
+  p.allow(in_z ? "poles_s" : "poles");
+  return poles;
+}
+
+ControllerBuild build_state_feedback(YamlMap& p, const ControllerSpec& spec, const Plant& plant,
+                                     std::size_t command_input, std::size_t output) {
+  const std::vector<std::string> states = p.strings("states");
   ControllerBuild b;
+  std::vector<std::size_t> plant_index;
   for (const std::string& name : states) {
     const auto index = plant.find_state(name);
     if (!index) p.fail("states", "'" + name + "' is not a plant state");
+    plant_index.push_back(*index);
     b.samplers.emplace_back(Sampler::Source::state, *index);
   }
-  b.controller = std::make_unique<StateFeedback>(to_eigen(K).transpose(), p.number("kr"));
+  const YAML::Node kr_node = p.node("kr");
+  const bool kr_auto = kr_node.IsScalar() && kr_node.Scalar() == "auto";
+  const std::optional<double> kr = kr_auto ? std::nullopt : std::optional(p.number("kr"));
+
+  if (p.has("K")) {
+    const std::vector<double> K = p.numbers("K");
+    if (K.size() != states.size()) {
+      p.fail("K", "has " + std::to_string(K.size()) + " gains for " +
+                      std::to_string(states.size()) + " states");
+    }
+    if (!kr) p.fail("kr", "auto needs a design (poles or poles_s), not given gains K");
+    p.allow("poles");
+    p.allow("poles_s");
+    b.controller = std::make_unique<StateFeedback>(to_eigen(K).transpose(), *kr);
+    if (states.size() == plant.state_count()) {
+      Eigen::RowVectorXd K_plant(static_cast<Eigen::Index>(K.size()));
+      for (std::size_t i = 0; i < K.size(); ++i) {
+        K_plant[static_cast<Eigen::Index>(plant_index[i])] = K[i];
+      }
+      const StateSpace zoh = c2d(siso_plant_model(plant, command_input, output), spec.period_s,
+                                 DiscretizationMethod::zoh);
+      b.loop = state_feedback_loop_poles(zoh, K_plant);
+    }
+    return b;
+  }
+  p.allow("K");
+  if (states.size() != plant.state_count()) {
+    p.fail("states", "a pole-placement design feeds back every plant state: list all " +
+                         std::to_string(plant.state_count()));
+  }
+  StateFeedbackDesign d;
+  try {
+    d = design_state_feedback(siso_plant_model(plant, command_input, output), spec.period_s,
+                              desired_poles(p, spec.period_s), kr);
+  } catch (const InputError& e) {
+    if (std::string(e.what()).rfind(p.file(), 0) == 0) throw;
+    p.fail_here(e.what());
+  }
+  // The design is in the plant's state order; the controller samples in the listed order.
+  Eigen::RowVectorXd K(static_cast<Eigen::Index>(states.size()));
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    K[static_cast<Eigen::Index>(i)] = d.K[static_cast<Eigen::Index>(plant_index[i])];
+  }
+  b.controller = std::make_unique<StateFeedback>(K, d.kr);
+  b.loop = state_feedback_loop_poles(d.zoh_plant, d.K);
+  b.design = {{"method", "pole placement on the ZOH model"}, {"states", states}};
   return b;
 }
 
-ControllerBuild build_transfer_function(YamlMap& p) {
+ControllerBuild build_transfer_function(YamlMap& p, Eigen::VectorXd num, Eigen::VectorXd den) {
   ControllerBuild b;
   try {
-    b.controller = std::make_unique<TransferFunctionController>(to_eigen(p.numbers("num")),
-                                                                to_eigen(p.numbers("den")));
+    b.controller = std::make_unique<TransferFunctionController>(std::move(num), std::move(den));
   } catch (const InputError& e) {
     p.fail_here(e.what());
   }
@@ -41,21 +104,66 @@ ControllerBuild build_transfer_function(YamlMap& p) {
   return b;
 }
 
+TransferFunction zoh_plant_tf(const Plant& plant, std::size_t command_input, std::size_t output,
+                              double period_s) {
+  return to_transfer_function(
+      c2d(siso_plant_model(plant, command_input, output), period_s, DiscretizationMethod::zoh));
+}
+
+ControllerBuild build_continuous(YamlMap& p, const ControllerSpec& spec, const Plant& plant,
+                                 std::size_t command_input, std::size_t output) {
+  const ContinuousControllerSpec c = parse_continuous_controller(p);
+  if (!c.method) throw Error("the analog baseline is not a discrete controller");
+  TransferFunction cz;
+  try {
+    cz = c2d(c.c_of_s, spec.period_s, *c.method, c.prewarp_rad_s);
+  } catch (const InputError& e) {
+    p.fail("discretize", e.what());
+  }
+  ControllerBuild b = build_transfer_function(p, cz.num, cz.den);
+  b.loop = unity_feedback_loop_poles(cz, zoh_plant_tf(plant, command_input, output, spec.period_s));
+  b.design = {{"method", std::string(to_string(*c.method))},
+              {"c_of_s", {{"num", to_vector(c.c_of_s.num)}, {"den", to_vector(c.c_of_s.den)}}}};
+  if (c.prewarp_rad_s > 0.0) b.design["prewarp"] = c.prewarp_rad_s;
+  return b;
+}
+
 }  // namespace
 
-ControllerBuild make_controller(ControllerSpec spec, const Plant& plant) {
+ControllerBuild make_controller(ControllerSpec spec, const Plant& plant, std::size_t command_input,
+                                std::size_t output) {
   YamlMap& p = spec.parameters;
   ControllerBuild b;
   if (spec.type == "state_feedback") {
-    b = build_state_feedback(p, plant);
+    b = build_state_feedback(p, spec, plant, command_input, output);
   } else if (spec.type == "transfer_function") {
-    b = build_transfer_function(p);
+    b = build_transfer_function(p, to_eigen(p.numbers("num")), to_eigen(p.numbers("den")));
+    const TransferFunction cz = make_transfer_function(to_eigen(p.numbers("num")),
+                                                       to_eigen(p.numbers("den")), spec.period_s);
+    b.loop =
+        unity_feedback_loop_poles(cz, zoh_plant_tf(plant, command_input, output, spec.period_s));
+  } else if (spec.type == "continuous") {
+    b = build_continuous(p, spec, plant, command_input, output);
   } else {
     p.fail("type", "unknown controller type '" + spec.type +
-                       "' (known: state_feedback, transfer_function)");
+                       "' (known: state_feedback, transfer_function, continuous)");
   }
   p.reject_unknown_keys();
   return b;
+}
+
+std::optional<TransferFunction> analog_controller(const ControllerSpec& spec) {
+  if (spec.type != "continuous") return std::nullopt;
+  YamlMap p = spec.parameters;
+  const ContinuousControllerSpec c = parse_continuous_controller(p);
+  if (c.method) return std::nullopt;
+  p.reject_unknown_keys();
+  return c.c_of_s;
+}
+
+LoopPoles analog_loop_poles(const Plant& closed_loop_plant) {
+  const Eigen::VectorXcd eig = closed_loop_plant.linear_model().A.eigenvalues();
+  return {Roots(eig.data(), eig.data() + eig.size()), false};
 }
 
 }  // namespace cosim

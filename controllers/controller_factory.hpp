@@ -3,22 +3,37 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
+#include "controllers/loop_poles.hpp"
 #include "engine/discrete_controller.hpp"
 #include "engine/plant.hpp"
 #include "engine/ports.hpp"
 #include "engine/scenario.hpp"
+#include "lti/transfer_function.hpp"
 
 namespace cosim {
 
 struct ControllerBuild {
   std::unique_ptr<DiscreteController> controller;
   std::vector<Sampler> samplers;  // one per measurement
+  nlohmann::json design;          // how the controller was obtained, for summaries
+  std::optional<LoopPoles> loop;  // the closed loop on the plant's ZOH model, when known
 };
 
-// Types: state_feedback (states, K, kr), transfer_function (num, den in z, on e = r - y
-// with y through the sensor). Rejects unknown keys of the section.
-ControllerBuild make_controller(ControllerSpec spec, const Plant& plant);
+// Types: state_feedback (states, K or poles/poles_s, kr or auto), transfer_function
+// (num, den in z), continuous (C(s) discretized at the period); the last two act on
+// e = r - y with y through the sensor. command_input and output say where the loop is
+// closed (the design methods use the plant's linear model between them). Rejects unknown
+// keys of the section. The analog baseline (continuous with discretize: none) is not a
+// discrete controller: see analog_controller().
+ControllerBuild make_controller(ControllerSpec spec, const Plant& plant, std::size_t command_input,
+                                std::size_t output);
+
+// C(s) when the scenario's controller is the analog baseline, else nullopt.
+std::optional<TransferFunction> analog_controller(const ControllerSpec& spec);
+// The analog loop's poles (s-plane): the plant closes it inside, so they are its own.
+LoopPoles analog_loop_poles(const Plant& closed_loop_plant);
 
 }  // namespace cosim

@@ -11,8 +11,7 @@ namespace cosim {
 namespace {
 
 // "a.b -> c.d" in plant.connections.
-std::pair<std::string, std::string> parse_connection(const YAML::Node& node,
-                                                     const std::string& file) {
+Located<Connection> parse_connection(const YAML::Node& node, const std::string& file) {
   const std::string text = node.IsScalar() ? node.Scalar() : "";
   const std::size_t arrow = text.find("->");
   const auto trim = [](std::string s) {
@@ -25,7 +24,7 @@ std::pair<std::string, std::string> parse_connection(const YAML::Node& node,
     throw InputError(yaml_location(file, node) +
                      ": plant.connections: expected 'component.output -> component.input'");
   }
-  return {trim(text.substr(0, arrow)), trim(text.substr(arrow + 2))};
+  return {{trim(text.substr(0, arrow)), trim(text.substr(arrow + 2))}, yaml_location(file, node)};
 }
 
 PlantSpec parse_plant(YamlMap m) {
@@ -47,11 +46,12 @@ PlantSpec parse_plant(YamlMap m) {
   for (const std::string& name : inputs.keys()) {
     plant.inputs.emplace_back(name, inputs.string(name));
   }
-  plant.output = m.string("output");
+  plant.output = {m.string("output"), m.location(m.node("output"))};
   if (m.has("initial_state")) {
     YamlMap initial = m.map("initial_state");
     for (const std::string& name : initial.keys()) {
-      plant.initial_state.emplace_back(name, initial.number(name));
+      plant.initial_state.push_back(
+          {{name, initial.number(name)}, initial.location(initial.node(name))});
     }
   }
   m.allow("initial_state");
@@ -151,6 +151,23 @@ std::vector<SpecCheck> parse_specs(YamlMap& root) {
   return specs;
 }
 
+// Each key is a --set path; its values are scalars, checked when each variant loads.
+std::vector<std::pair<std::string, std::vector<std::string>>> parse_compare(YamlMap m) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> axes;
+  for (const std::string& key : m.keys()) {
+    const YAML::Node values = m.node(key);
+    if (!values.IsSequence() || values.size() == 0)
+      m.fail(key, "expected a non-empty list of values");
+    std::vector<std::string> texts;
+    for (const auto& v : values) {
+      if (!v.IsScalar()) m.fail(key, "expected a list of values");
+      texts.push_back(v.Scalar());
+    }
+    axes.emplace_back(key, std::move(texts));
+  }
+  return axes;
+}
+
 }  // namespace
 
 const std::vector<std::string>& spec_metric_names() {
@@ -204,6 +221,8 @@ Scenario load_scenario(const std::filesystem::path& path,
   m.allow("disturbances");
   if (m.has("specs")) s.specs = parse_specs(m);
   m.allow("specs");
+  if (m.has("compare")) s.compare = parse_compare(m.map("compare"));
+  m.allow("compare");
   m.reject_unknown_keys();
   return s;
 }

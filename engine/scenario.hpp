@@ -22,12 +22,25 @@ struct ComponentSpec {
   YamlMap parameters;  // the component's map; "type" already read
 };
 
+// A value of the plant section with the "file:line" it came from, for the errors that
+// only the assembled plant can detect (unknown ports, algebraic loops).
+template <typename T>
+struct Located {
+  T value;
+  std::string location;
+};
+
+struct Connection {
+  std::string from;  // "component.output"
+  std::string to;    // "component.input"
+};
+
 struct PlantSpec {
   std::vector<ComponentSpec> components;
-  std::vector<std::pair<std::string, std::string>> connections;  // from output, to input
-  std::vector<std::pair<std::string, std::string>> inputs;       // plant input, component input
-  std::string output;                                            // "component.output"
-  std::vector<std::pair<std::string, double>> initial_state;     // "component.state", value
+  std::vector<Located<Connection>> connections;
+  std::vector<std::pair<std::string, std::string>> inputs;  // plant input, component input
+  Located<std::string> output;                              // "component.output"
+  std::vector<Located<std::pair<std::string, double>>> initial_state;  // state, value
 };
 
 struct ControllerSpec {
@@ -65,6 +78,8 @@ struct Scenario {
   std::vector<std::pair<std::string, SignalPtr>> input_disturbances;  // plant input, signal
   SensorNoiseSpec sensor_noise;
   std::vector<SpecCheck> specs;
+  // compare: key path -> the values `cosim compare` runs (every combination).
+  std::vector<std::pair<std::string, std::vector<std::string>>> compare;
 };
 
 // The metric names a spec may name, in report order.

@@ -40,7 +40,15 @@ void Simulator::set_output(std::size_t plant_output, Measurement* sensor) {
   sensor_ = sensor;
 }
 
-void Simulator::set_command_input(std::size_t plant_input) { command_input_ = plant_input; }
+void Simulator::set_command_input(std::size_t plant_input) {
+  command_input_ = plant_input;
+  command_output_.reset();
+}
+
+void Simulator::set_command_output(std::size_t plant_output) {
+  command_output_ = plant_output;
+  command_input_.reset();
+}
 
 void Simulator::add_input_signal(std::size_t plant_input, SignalPtr signal) {
   input_signals_.push_back({plant_input, std::move(signal)});
@@ -147,13 +155,16 @@ RunStats Simulator::run() {
       ++stats.controller_ticks;
     }
 
-    // 5. Notify the observers, with the holds as they are from t on.
-    if (log_due || any_task_due) {
+    // 5. Notify the observers, with the holds as they are from t on (the end time is
+    // always a log point, so the trace ends where the run does).
+    if (log_due || any_task_due || t == end) {
       if (jumped) {
         update_inputs(t_s);
         plant_.evaluate(t_s, x, inputs_);
       }
-      const double u = command_input_ ? inputs_[*command_input_] : 0.0;
+      const double u = command_input_    ? inputs_[*command_input_]
+                       : command_output_ ? plant_.outputs()[*command_output_]
+                                         : 0.0;
       const TraceRow row{t_s, r, plant_.outputs()[output_], y_meas, u, x};
       for (Observer* o : observers_) o->record(row);
     }

@@ -48,8 +48,10 @@ class Simulator final : private OdeSystem {
   void set_reference(SignalPtr reference);
   // y: the plant output that the trace, the metrics and the sensor read.
   void set_output(std::size_t plant_output, Measurement* sensor);
-  // The input whose value the trace shows as u.
+  // What the trace shows as u: a plant input (the held command, plus any signal added
+  // to it) or a plant output (the analog controller's output inside the plant).
   void set_command_input(std::size_t plant_input);
+  void set_command_output(std::size_t plant_output);
   // Adds signal(t) to a plant input (a load torque, or the set-point in open loop).
   void add_input_signal(std::size_t plant_input, SignalPtr signal);
   void add_control_task(ControlTask task);
@@ -83,6 +85,7 @@ class Simulator final : private OdeSystem {
   std::size_t output_ = 0;
   Measurement* sensor_ = nullptr;
   std::optional<std::size_t> command_input_;
+  std::optional<std::size_t> command_output_;
   std::vector<InputSignal> input_signals_;
   std::vector<TaskState> tasks_;
   std::vector<Observer*> observers_;

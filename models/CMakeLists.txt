@@ -2,6 +2,7 @@ add_library(cosim_models
   component_factory.cpp
   converter.cpp
   dc_motor.cpp
+  lti_component.cpp
   rotor.cpp
   sensor.cpp
 )

@@ -198,9 +198,7 @@ TEST_CASE("unknown plant input in disturbances", "[bad_input]") {
                   "is not one of plant.inputs"});
 }
 
-// [!mayfail]: the plant reports the loop after parsing, and app/scenario_run.cpp
-// (build_plant) prefixes only "FILE: plant.connections:", without a line.
-TEST_CASE("an algebraic loop", "[bad_input][!mayfail]") {
+TEST_CASE("an algebraic loop", "[bad_input]") {
   // With L = 0 the motor's torque depends on its speed input at once: feeding the torque
   // back to that input is a loop without a state in it.
   check_rejected({{{"    converter: {type: converter, tau: 0.1}",

@@ -64,9 +64,7 @@ TEST_CASE("cosim exits 2 for a bad file, with the error in one line", "[exe]") {
   CHECK_THAT(o.stderr_text, Catch::Contains(file.string() + ":2: duration: must be > 0"));
 }
 
-// [!mayfail]: CLI11's app.exit() in app/main.cpp prints the error and a second line,
-// "Run with --help for more information.", so the usage error is two lines.
-TEST_CASE("cosim exits 2 for a usage error, with the error in one line", "[exe][!mayfail]") {
+TEST_CASE("cosim exits 2 for a usage error, with the error in one line", "[exe]") {
   const TempDir dir;
   const Outcome o = run_cosim(dir, "run '" + kStateFeedback + "' --frobnicate");
   CHECK(o.exit_status == 2);

@@ -21,13 +21,13 @@ long controller_ticks(const std::vector<std::string>& overrides) {
 
 }  // namespace
 
-TEST_CASE("--set controller.period=0.05 doubles the controller's rate", "[overrides]") {
+TEST_CASE("an override controller.period=0.05 doubles the controller's rate", "[overrides]") {
   // Ticks at k T for k T <= 5 s, the tick at t = 0 and the one at the end included.
   CHECK(controller_ticks({}) == 51);
   CHECK(controller_ticks({"controller.period=0.05"}) == 101);
 }
 
-TEST_CASE("--set replaces a value inside a list item", "[overrides]") {
+TEST_CASE("an override replaces a value inside a list item", "[overrides]") {
   const Scenario s = load_scenario(kStateFeedback, {"specs.0.max=0.5", "controller.K.2=0.25"});
   REQUIRE(s.specs.size() == 3);
   CHECK(s.specs[0].metric == "settling_time_5");

@@ -114,7 +114,7 @@ TEST_CASE("summary.json has exactly the documented keys", "[run][summary]") {
   CHECK(summary.at("integrator").at("steps").get<long>() > 0);
 }
 
-TEST_CASE("trace.csv: header, then a row at every log point and every controller tick",
+TEST_CASE("trace.csv: header, then a row at every log point, every controller tick and the end",
           "[run][trace]") {
   // Log period 0.03 s and ticks at 0.05 + 0.1 k s do not nest, so both sets show.
   const TempDir dir;
@@ -137,6 +137,7 @@ TEST_CASE("trace.csv: header, then a row at every log point and every controller
   std::set<std::int64_t> expected_ns;
   for (std::int64_t t = 0; t <= 1'000'000'000; t += 30'000'000) expected_ns.insert(t);
   for (std::int64_t t = 50'000'000; t <= 1'000'000'000; t += 100'000'000) expected_ns.insert(t);
+  expected_ns.insert(1'000'000'000);  // the end time is always a row (docs/timing.md)
   std::vector<double> times;
   for (std::string line; std::getline(in, line);) {
     const auto fields = split_csv(line);

@@ -1,0 +1,63 @@
+#include "controllers/continuous_controller.hpp"
+
+#include "engine/error.hpp"
+
+namespace cosim {
+
+namespace {
+
+Eigen::VectorXd to_eigen(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+Roots real_roots(const std::vector<double>& values) { return {values.begin(), values.end()}; }
+
+TransferFunction parse_c_of_s(YamlMap& p) {
+  const bool by_coefficients = p.has("num") || p.has("den");
+  const bool by_roots = p.has("zeros") || p.has("poles") || p.has("gain");
+  if (by_coefficients == by_roots) {
+    p.fail_here("give C(s) either as num/den or as zeros/poles/gain");
+  }
+  try {
+    if (by_coefficients)
+      return make_transfer_function(to_eigen(p.numbers("num")), to_eigen(p.numbers("den")));
+    const std::vector<double> zeros = p.has("zeros") ? p.numbers("zeros") : std::vector<double>{};
+    p.allow("zeros");
+    return to_transfer_function(
+        ZeroPoleGain{real_roots(zeros), real_roots(p.numbers("poles")), p.number("gain"), 0.0});
+  } catch (const InputError& e) {
+    if (std::string(e.what()).rfind(p.file(), 0) == 0) throw;
+    p.fail_here(e.what());
+  }
+}
+
+}  // namespace
+
+ContinuousControllerSpec parse_continuous_controller(YamlMap& p) {
+  ContinuousControllerSpec spec;
+  spec.c_of_s = parse_c_of_s(p);
+  const YAML::Node d = p.node("discretize");
+  std::string method;
+  if (d.IsScalar()) {
+    method = d.Scalar();
+  } else {
+    YamlMap m(d, p.file(), p.key_path("discretize"));
+    method = m.string("method");
+    if (m.has("prewarp")) spec.prewarp_rad_s = m.positive_number("prewarp");
+    m.allow("prewarp");
+    m.reject_unknown_keys();
+  }
+  if (method != "none") {
+    try {
+      spec.method = parse_discretization_method(method);
+    } catch (const InputError& e) {
+      p.fail("discretize", std::string(e.what()) + " (or none: the analog baseline)");
+    }
+    if ((*spec.method == DiscretizationMethod::tustin_prewarp) != (spec.prewarp_rad_s > 0.0)) {
+      p.fail("discretize", "prewarp [rad/s] goes with method prewarp, and only with it");
+    }
+  }
+  return spec;
+}
+
+}  // namespace cosim

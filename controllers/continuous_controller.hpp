@@ -1,0 +1,23 @@
+// A controller designed in continuous time, C(s) given as num/den or zeros/poles/gain,
+// and how it runs: discretized at the controller period by one of the lti methods, or
+// (`discretize: none`) in continuous time inside the CVODE state as the analog baseline.
+#pragma once
+
+#include <optional>
+
+#include "engine/yaml_map.hpp"
+#include "lti/discretization_method.hpp"
+#include "lti/transfer_function.hpp"
+
+namespace cosim {
+
+struct ContinuousControllerSpec {
+  TransferFunction c_of_s;
+  std::optional<DiscretizationMethod> method;  // nullopt: the analog baseline
+  double prewarp_rad_s = 0.0;                  // for method prewarp
+};
+
+// Reads num/den or zeros/poles/gain and discretize from the controller section.
+ContinuousControllerSpec parse_continuous_controller(YamlMap& controller);
+
+}  // namespace cosim

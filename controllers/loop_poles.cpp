@@ -1,0 +1,44 @@
+#include "controllers/loop_poles.hpp"
+
+#include <algorithm>
+
+namespace cosim {
+
+double LoopPoles::largest_magnitude() const {
+  double m = 0.0;
+  for (const auto& p : poles) m = std::max(m, std::abs(p));
+  return m;
+}
+
+bool LoopPoles::stable() const {
+  if (discrete) return largest_magnitude() < 1.0;
+  return std::all_of(poles.begin(), poles.end(), [](const auto& p) { return p.real() < 0.0; });
+}
+
+nlohmann::json LoopPoles::to_json() const {
+  nlohmann::json re = nlohmann::json::array(), im = nlohmann::json::array();
+  for (const auto& p : poles) {
+    re.push_back(p.real());
+    im.push_back(p.imag());
+  }
+  return {{"re", re},
+          {"im", im},
+          {"plane", discrete ? "z" : "s"},
+          {"largest_magnitude", largest_magnitude()},
+          {"stable", stable()}};
+}
+
+LoopPoles state_feedback_loop_poles(const StateSpace& discrete_plant, const Eigen::RowVectorXd& K) {
+  const Eigen::MatrixXd closed = discrete_plant.A - discrete_plant.B * K;
+  const Eigen::VectorXcd eig = closed.eigenvalues();
+  return {Roots(eig.data(), eig.data() + eig.size()), true};
+}
+
+LoopPoles unity_feedback_loop_poles(const TransferFunction& controller,
+                                    const TransferFunction& plant) {
+  const Eigen::VectorXd characteristic =
+      poly_add(poly_multiply(controller.den, plant.den), poly_multiply(controller.num, plant.num));
+  return {poly_roots(characteristic), controller.is_discrete()};
+}
+
+}  // namespace cosim
