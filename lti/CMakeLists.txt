@@ -3,10 +3,12 @@ add_library(cosim_lti
   discretization_method.cpp
   discretize_request.cpp
   discretize_state_space.cpp
+  difference_equation.cpp
   discretize_transfer_function.cpp
   frequency_response.cpp
   pole_placement.cpp
   polynomial.cpp
+  residue.cpp
   stability_margins.cpp
   state_space.cpp
   transfer_function.cpp)

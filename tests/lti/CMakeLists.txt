@@ -8,4 +8,6 @@ cosim_add_test_runner(cosim_tests_lti
     discretize_seed_test.cpp
     pole_placement_test.cpp
     frequency_response_test.cpp
+    difference_equation_test.cpp
+    residue_test.cpp
   LIBS cosim_lti nlohmann_json::nlohmann_json)
