@@ -1,4 +1,5 @@
 add_library(cosim_app
+  analyze_command.cpp
   commands.cpp
   scenario_run.cpp
   summary.cpp

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "app/analyze_command.hpp"
 #include "app/commands.hpp"
 #include "engine/error.hpp"
 
@@ -24,6 +25,13 @@ int main(int argc, char** argv) {
   validate->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
   validate->add_option("--set", request.overrides, "override a value of the file: key.path=value");
 
+  cosim::AnalyzeRequest analysis;
+  CLI::App* analyze =
+      app.add_subcommand("analyze", "print the loop's linear models, poles and margins");
+  analyze->add_option("FILE", analysis.scenario_file, "scenario file (YAML)")->required();
+  analyze->add_flag("--json", analysis.json, "print one JSON object instead of text");
+  analyze->add_option("--set", analysis.overrides, "override a value of the file: key.path=value");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -34,6 +42,7 @@ int main(int argc, char** argv) {
 
   try {
     if (run->parsed()) return cosim::run_command(request, std::cout);
+    if (analyze->parsed()) return cosim::analyze_command(analysis, std::cout);
     return cosim::validate_command(request, std::cout);
   } catch (const cosim::InputError& e) {
     std::cerr << "cosim: error: " << e.what() << "\n";

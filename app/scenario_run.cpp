@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "controllers/controller_factory.hpp"
+#include "controllers/plant_model.hpp"
 #include "engine/error.hpp"
 #include "lti/state_space.hpp"
 #include "models/component_factory.hpp"
@@ -16,6 +17,10 @@ constexpr const char* kAnalogController = "controller";
 constexpr const char* kAnalogReference = "r";
 
 std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+Eigen::VectorXd to_eigen(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
 
 // The analog baseline closes the loop inside the plant: controller.u = r - y, and the
 // controller's output drives the component input that the command input drives.
@@ -117,6 +122,39 @@ std::vector<double> initial_state(const Plant& plant, const PlantSpec& spec) {
   return x0;
 }
 
+// K of a state-feedback controller in the plant's state order, when it feeds back every
+// state (the controller itself holds K in the order of its `states` list).
+std::optional<Eigen::RowVectorXd> feedback_gain(const Plant& plant, const ControllerSpec& c,
+                                                const nlohmann::json& description) {
+  YamlMap parameters = c.parameters;  // a copy: reading marks keys as known
+  const std::vector<std::string> states = parameters.strings("states");
+  const std::vector<double> K = description.at("K");
+  if (states.size() != plant.state_count()) return std::nullopt;
+  Eigen::RowVectorXd K_plant = Eigen::RowVectorXd::Zero(static_cast<Eigen::Index>(K.size()));
+  for (std::size_t i = 0; i < K.size(); ++i) {
+    K_plant[static_cast<Eigen::Index>(*plant.find_state(states[i]))] = K[i];
+  }
+  return K_plant;
+}
+
+LinearLoop linear_loop_of(const Scenario& s, const Plant& bare_plant,
+                          const std::optional<TransferFunction>& analog,
+                          const nlohmann::json& description) {
+  const std::string& command = s.controller ? s.controller->command : s.plant.inputs.front().first;
+  LinearLoop loop{command,
+                  siso_plant_model(bare_plant, *bare_plant.find_input(command),
+                                   *bare_plant.find_output(s.plant.output.value)),
+                  bare_plant.state_names(), analog, std::nullopt};
+  if (analog || !s.controller) return loop;
+  if (description.at("type") == "state_feedback") {
+    loop.feedback_gain = feedback_gain(bare_plant, *s.controller, description);
+  } else if (description.contains("num")) {
+    loop.controller = make_transfer_function(
+        to_eigen(description.at("num")), to_eigen(description.at("den")), s.controller->period_s);
+  }
+  return loop;
+}
+
 }  // namespace
 
 ScenarioRun::ScenarioRun(Scenario scenario) : scenario_(std::move(scenario)) {
@@ -169,6 +207,10 @@ ScenarioRun::ScenarioRun(Scenario scenario) : scenario_(std::move(scenario)) {
     simulator_->add_input_signal(command, s.setpoint);
     simulator_->set_command_input(command);
   }
+  // The analog controller is part of plant_, so its loop model needs the plant alone.
+  const std::unique_ptr<Plant> bare_plant = analog ? build_plant(s, std::nullopt) : nullptr;
+  linear_loop_ =
+      linear_loop_of(s, bare_plant ? *bare_plant : *plant_, analog, controller_description_);
 }
 
 RunStats ScenarioRun::run(std::vector<Observer*> observers) {

@@ -10,9 +10,22 @@
 #include "engine/memory_log.hpp"
 #include "engine/scenario.hpp"
 #include "engine/simulator.hpp"
+#include "lti/state_space.hpp"
+#include "lti/transfer_function.hpp"
 #include "models/sensor.hpp"
 
 namespace cosim {
+
+// The loop's linear pieces, for `cosim analyze`: the plant alone (an analog controller is
+// built into the simulated plant, not into this model) and the controller as one of a
+// transfer function or a state-feedback gain; neither when the loop has no linear form.
+struct LinearLoop {
+  std::string command;                         // the plant input the loop drives
+  StateSpace plant;                            // continuous, from the command input to the output
+  std::vector<std::string> state_names;        // the plant model's states, in its order
+  std::optional<TransferFunction> controller;  // C(z), or C(s) when analog, on e = r - y
+  std::optional<Eigen::RowVectorXd> feedback_gain;  // K of u = -K x + kr r, plant state order
+};
 
 class ScenarioRun {
  public:
@@ -25,6 +38,7 @@ class ScenarioRun {
   const nlohmann::json& controller_description() const { return controller_description_; }
   // The closed loop's poles from the linear models, when the controller allows it.
   const std::optional<LoopPoles>& loop_poles() const { return loop_poles_; }
+  const LinearLoop& linear_loop() const { return linear_loop_; }
 
   // Runs once; the observers see every log point (the trace also goes to trace()).
   RunStats run(std::vector<Observer*> observers = {});
@@ -37,6 +51,7 @@ class ScenarioRun {
   std::unique_ptr<Simulator> simulator_;
   nlohmann::json controller_description_;
   std::optional<LoopPoles> loop_poles_;
+  LinearLoop linear_loop_;
   MemoryLog trace_;
 };
 

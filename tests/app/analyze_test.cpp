@@ -1,0 +1,246 @@
+// cosim analyze on the antenna scenarios: the reported models against the seed references
+// (scipy/Octave, tests/data/seed-references.json), and the reported margins checked by
+// evaluating the loop gain by hand from the printed coefficients at the printed crossover.
+#include "app/analyze_command.hpp"
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <complex>
+#include <functional>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+#include "tests/lti/seed_references.hpp"
+
+using namespace cosim;
+using cosim::test::json_matrix;
+using cosim::test::json_vector;
+using cosim::test::relative_error;
+using cosim::test::seed_references;
+using nlohmann::json;
+
+namespace {
+
+const std::string kScenarios = COSIM_SOURCE_DIR "/scenarios/antenna/";
+
+std::string analyze_text(const std::string& file, std::vector<std::string> overrides,
+                         bool as_json) {
+  std::ostringstream out;
+  CHECK(analyze_command({kScenarios + file, std::move(overrides), as_json}, out) == 0);
+  return out.str();
+}
+
+json analyze_json(const std::string& file, std::vector<std::string> overrides = {}) {
+  return json::parse(analyze_text(file, std::move(overrides), true));
+}
+
+const json& antenna_seed() { return seed_references().at("antenna"); }
+
+// The seed orders the antenna's states [theta, w, u]; the plant orders them its own way.
+std::vector<Eigen::Index> seed_index_of_states(const json& plant) {
+  const std::map<std::string, Eigen::Index> seed{
+      {"rotor.theta", 0}, {"rotor.w", 1}, {"converter.u", 2}};
+  std::vector<Eigen::Index> index;
+  for (const auto& name : plant.at("states")) index.push_back(seed.at(name.get<std::string>()));
+  return index;
+}
+
+// The seed's matrix with rows and/or columns put in the plant's state order.
+Eigen::MatrixXd in_plant_order(const Eigen::MatrixXd& seed, const std::vector<Eigen::Index>& order,
+                               bool rows, bool cols) {
+  Eigen::MatrixXd m(seed.rows(), seed.cols());
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) {
+      m(i, j) = seed(rows ? order[static_cast<std::size_t>(i)] : i,
+                     cols ? order[static_cast<std::size_t>(j)] : j);
+    }
+  }
+  return m;
+}
+
+std::vector<double> sorted_real_parts(const json& roots) {
+  std::vector<double> re = roots.at("re");
+  std::sort(re.begin(), re.end());
+  return re;
+}
+
+std::complex<double> polynomial_at(const json& coefficients, std::complex<double> x) {
+  std::complex<double> value = 0.0;
+  for (const auto& c : coefficients) value = value * x + c.get<double>();
+  return value;
+}
+
+std::complex<double> tf_at(const json& tf, std::complex<double> x) {
+  return polynomial_at(tf.at("num"), x) / polynomial_at(tf.at("den"), x);
+}
+
+// The reported margins against L evaluated by hand: |L| = 1 at the gain crossover with
+// PM = 180 + arg L there, and arg L = 180 deg at the phase crossover with GM = -20 log10 |L|.
+void check_margins(const json& loop_gain, const std::function<std::complex<double>(double)>& L) {
+  const double to_deg = 180.0 / std::numbers::pi;
+  REQUIRE_FALSE(loop_gain.at("phase_margin_deg").is_null());
+  const std::complex<double> at_gc = L(loop_gain.at("gain_crossover_rad_s"));
+  CHECK(std::abs(at_gc) == Approx(1.0).epsilon(1e-8));
+  double pm = 180.0 + std::arg(at_gc) * to_deg;
+  if (pm > 180.0) pm -= 360.0;
+  CHECK(loop_gain.at("phase_margin_deg").get<double>() == Approx(pm).epsilon(1e-8));
+  if (!loop_gain.at("gain_margin_db").is_null()) {
+    const std::complex<double> at_pc = L(loop_gain.at("phase_crossover_rad_s"));
+    CHECK(std::abs(at_pc.imag()) < 1e-8 * std::abs(at_pc));
+    CHECK(at_pc.real() < 0.0);
+    CHECK(loop_gain.at("gain_margin_db").get<double>() ==
+          Approx(-20.0 * std::log10(std::abs(at_pc))).epsilon(1e-8));
+  }
+}
+
+std::complex<double> on_unit_circle(double w_rad_s, double period_s) {
+  return std::exp(std::complex<double>(0.0, w_rad_s * period_s));
+}
+
+}  // namespace
+
+TEST_CASE("analyze: the antenna plant's continuous model is the seed's", "[analyze]") {
+  const json plant = analyze_json("pole_placement.yaml").at("plant");
+  const json& seed = antenna_seed().at("plant");
+  const auto order = seed_index_of_states(plant);
+  CHECK(relative_error(json_matrix(plant.at("A")),
+                       in_plant_order(json_matrix(seed.at("A")), order, true, true)) < 1e-12);
+  CHECK(relative_error(json_matrix(plant.at("B")),
+                       in_plant_order(json_vector(seed.at("B")), order, true, false)) < 1e-12);
+  CHECK(relative_error(json_matrix(plant.at("C")),
+                       in_plant_order(json_vector(seed.at("C")).transpose(), order, false, true)) <
+        1e-12);
+  CHECK(json_matrix(plant.at("D"))(0, 0) == 0.0);
+  CHECK(relative_error(json_vector(plant.at("transfer_function").at("num")),
+                       json_vector(seed.at("tf_num"))) < 1e-9);
+  CHECK(relative_error(json_vector(plant.at("transfer_function").at("den")),
+                       json_vector(seed.at("tf_den"))) < 1e-9);
+  CHECK(plant.at("dc_gain") == "infinite");  // the rotor integrates w
+  CHECK(plant.at("input") == "v");
+  CHECK(plant.at("output") == "rotor.theta");
+}
+
+TEST_CASE("analyze: pole placement on the ZOH model, against the seed", "[analyze]") {
+  const json a = analyze_json("pole_placement.yaml");
+  const json& seed_zoh = antenna_seed().at("zoh_T0.1");
+  const auto order = seed_index_of_states(a.at("plant"));
+
+  const json& zoh = a.at("zoh");
+  CHECK(zoh.at("period") == 0.1);
+  CHECK(relative_error(json_matrix(zoh.at("A")),
+                       in_plant_order(json_matrix(seed_zoh.at("Ad")), order, true, true)) < 1e-9);
+  CHECK(relative_error(json_matrix(zoh.at("B")),
+                       in_plant_order(json_vector(seed_zoh.at("Bd")), order, true, false)) < 1e-9);
+  const json& pz = zoh.at("transfer_function");
+  CHECK(relative_error(json_vector(pz.at("num")), json_vector(seed_zoh.at("num"))) < 1e-6);
+  CHECK(relative_error(json_vector(pz.at("den")), json_vector(seed_zoh.at("den"))) < 1e-9);
+  const auto poles = sorted_real_parts(pz.at("poles"));
+  const auto seed_poles = sorted_real_parts(seed_zoh.at("poles"));
+  const auto zeros = sorted_real_parts(pz.at("zeros"));
+  const auto seed_zeros = sorted_real_parts(seed_zoh.at("zeros"));
+  REQUIRE(poles.size() == 3);
+  REQUIRE(zeros.size() == 2);
+  for (std::size_t i = 0; i < 3; ++i) CHECK(poles[i] == Approx(seed_poles[i]).margin(1e-9));
+  for (std::size_t i = 0; i < 2; ++i) CHECK(zeros[i] == Approx(seed_zeros[i]).epsilon(1e-6));
+
+  const json& seed_design = antenna_seed().at("pole_placement");
+  const json& fb = a.at("controller").at("feedback_gain");
+  const Eigen::RowVectorXd K = json_vector(fb.at("K")).transpose();
+  const Eigen::MatrixXd seed_K =
+      in_plant_order(json_vector(seed_design.at("K")).transpose(), order, false, true);
+  for (Eigen::Index i = 0; i < 3; ++i) CHECK(K[i] == Approx(seed_K(0, i)).epsilon(1e-6));
+  CHECK(a.at("controller").at("kr").get<double>() ==
+        Approx(seed_design.at("kr").get<double>()).epsilon(1e-6));
+
+  const json& loop = a.at("closed_loop");
+  CHECK(loop.at("plane") == "z");
+  CHECK(loop.at("stable") == true);
+  const auto closed = sorted_real_parts(loop);
+  REQUIRE(closed.size() == 3);
+  CHECK(closed[0] == Approx(0.35).margin(1e-9));
+  CHECK(closed[1] == Approx(0.45).margin(1e-9));
+  CHECK(closed[2] == Approx(0.65).margin(1e-9));
+  CHECK(loop.at("largest_magnitude").get<double>() == Approx(0.65).margin(1e-9));
+
+  // Broken at the plant input: L(z) = K (zI - Ad)^-1 Bd, from the printed Ad, Bd and K.
+  const json& gain = a.at("loop_gain");
+  CHECK(gain.at("form") == "K (zI - Ad)^-1 Bd");
+  const Eigen::MatrixXcd Ad = json_matrix(zoh.at("A")).cast<std::complex<double>>();
+  const Eigen::VectorXcd Bd = json_matrix(zoh.at("B")).col(0).cast<std::complex<double>>();
+  check_margins(gain, [&](double w) {
+    const Eigen::MatrixXcd zI = on_unit_circle(w, 0.1) * Eigen::MatrixXcd::Identity(3, 3);
+    const Eigen::VectorXcd x = (zI - Ad).partialPivLu().solve(Bd);
+    return (K.cast<std::complex<double>>() * x)(0);
+  });
+}
+
+TEST_CASE("analyze: the lead controller by Tustin, its C(z) and the loop's margins", "[analyze]") {
+  const json a = analyze_json("lead_discretization.yaml");
+  const json& cz = a.at("controller").at("transfer_function");
+  const json& seed = antenna_seed().at("lead_discretizations_T0.1").at("Kc_2000").at("tustin");
+  CHECK(cz.at("period") == 0.1);
+  CHECK(relative_error(json_vector(cz.at("num")), json_vector(seed.at("num"))) < 1e-12);
+  CHECK(relative_error(json_vector(cz.at("den")), json_vector(seed.at("den"))) < 1e-12);
+  CHECK(a.at("closed_loop").at("stable") == true);
+
+  // L(z) = C(z) P_zoh(z), each factor from its own printed coefficients.
+  const json& gain = a.at("loop_gain");
+  CHECK(gain.at("form") == "C(z) P_zoh(z)");
+  const json& pz = a.at("zoh").at("transfer_function");
+  check_margins(gain, [&](double w) {
+    const std::complex<double> z = on_unit_circle(w, 0.1);
+    return tf_at(cz, z) * tf_at(pz, z);
+  });
+  CHECK(gain.at("phase_margin_deg").get<double>() > 0.0);
+}
+
+TEST_CASE("analyze: the lead controller by forward Euler makes the loop unstable", "[analyze]") {
+  const json a =
+      analyze_json("lead_discretization.yaml", {"controller.discretize.method=forward_euler"});
+  const json& cz = a.at("controller").at("transfer_function");
+  const json& seed =
+      antenna_seed().at("lead_discretizations_T0.1").at("Kc_2000").at("forward_euler");
+  CHECK(relative_error(json_vector(cz.at("num")), json_vector(seed.at("num"))) < 1e-12);
+  CHECK(relative_error(json_vector(cz.at("den")), json_vector(seed.at("den"))) < 1e-12);
+  CHECK(a.at("closed_loop").at("stable") == false);
+  CHECK(a.at("closed_loop").at("largest_magnitude").get<double>() > 1.0);
+}
+
+TEST_CASE("analyze: the analog baseline is analysed on the plant alone, in s", "[analyze]") {
+  const json a = analyze_json("lead_discretization.yaml", {"controller.discretize.method=none"});
+  CHECK(a.at("plant").at("states").size() == 3);  // not the controller's state
+  CHECK(a.at("zoh").is_null());
+  CHECK(a.at("closed_loop").at("plane") == "s");
+  CHECK(a.at("closed_loop").at("stable") == true);
+  const json& cs = a.at("controller").at("transfer_function");
+  CHECK(cs.at("period") == 0.0);
+  const json& gain = a.at("loop_gain");
+  CHECK(gain.at("form") == "C(s) P(s)");
+  const json& ps = a.at("plant").at("transfer_function");
+  check_margins(gain, [&](double w) {
+    const std::complex<double> s(0.0, w);
+    return tf_at(cs, s) * tf_at(ps, s);
+  });
+}
+
+TEST_CASE("analyze: open loop reports the plant only", "[analyze]") {
+  const json a = analyze_json("open_loop_step.yaml");
+  CHECK(a.at("plant").at("states").size() == 3);
+  CHECK(a.at("zoh").is_null());
+  CHECK(a.at("controller").is_null());
+  CHECK(a.at("closed_loop").is_null());
+  CHECK(a.at("loop_gain").is_null());
+}
+
+TEST_CASE("analyze: the text report has every section", "[analyze]") {
+  const std::string text = analyze_text("lead_discretization.yaml", {}, false);
+  for (const char* section :
+       {"plant ", "states ", "P(s) ", "DC gain ", "zoh model ", "P(z) ", "controller ", "C(s) ",
+        "C(z) ", "closed loop ", "stable ", "loop gain ", "gain margin ", "phase margin "}) {
+    INFO(section);
+    CHECK(text.find(section) != std::string::npos);
+  }
+  CHECK(text.find("(600 z - 200) / (z + 0.6)") != std::string::npos);
+}
