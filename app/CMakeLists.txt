@@ -1,10 +1,14 @@
 add_library(cosim_app
   analyze_command.cpp
   commands.cpp
+  compare_command.cpp
+  compare_variants.cpp
+  run_output.cpp
   scenario_run.cpp
   summary.cpp
 )
-target_link_libraries(cosim_app PUBLIC cosim_engine cosim_models cosim_controllers)
+find_package(Threads REQUIRED)
+target_link_libraries(cosim_app PUBLIC cosim_engine cosim_models cosim_controllers Threads::Threads)
 
 add_executable(cosim main.cpp)
 target_link_libraries(cosim PRIVATE cosim_app CLI11::CLI11)

@@ -1,9 +1,10 @@
-// cosim: run, validate (and later compare, analyze) scenario files.
+// cosim: run, compare, validate and analyze scenario files.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "app/analyze_command.hpp"
 #include "app/commands.hpp"
+#include "app/compare_command.hpp"
 #include "engine/error.hpp"
 
 int main(int argc, char** argv) {
@@ -20,6 +21,12 @@ int main(int argc, char** argv) {
   run->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
   run->add_option("--out", out_dir, "output folder (default: results/<scenario name>)");
   run->add_option("--set", request.overrides, "override a value of the file: key.path=value");
+
+  CLI::App* compare =
+      app.add_subcommand("compare", "run every variant of the scenario's compare: section");
+  compare->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
+  compare->add_option("--out", out_dir, "output folder (default: results/<scenario name>)");
+  compare->add_option("--set", request.overrides, "override a value of the file: key.path=value");
 
   CLI::App* validate = app.add_subcommand("validate", "check a scenario without running it");
   validate->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
@@ -43,6 +50,7 @@ int main(int argc, char** argv) {
   try {
     if (run->parsed()) return cosim::run_command(request, std::cout);
     if (analyze->parsed()) return cosim::analyze_command(analysis, std::cout);
+    if (compare->parsed()) return cosim::compare_command(request, std::cout);
     return cosim::validate_command(request, std::cout);
   } catch (const cosim::InputError& e) {
     std::cerr << "cosim: error: " << e.what() << "\n";

@@ -7,7 +7,15 @@
 
 namespace cosim {
 
-double metric_value(const StepMetrics& m, const std::string& name) {
+RunMetrics compute_run_metrics(const Scenario& scenario, std::span<const double> t_s,
+                               std::span<const double> r, std::span<const double> y,
+                               std::span<const double> u) {
+  return {compute_step_metrics(t_s, r, y, u),
+          compute_tracking_metrics(t_s, r, y, scenario.setpoint->sinusoid_omega_rad_per_s())};
+}
+
+double metric_value(const RunMetrics& metrics, const std::string& name) {
+  const StepMetrics& m = metrics.step;
   if (name == "rise_time") return m.rise_time;
   if (name == "settling_time_5") return m.settling_time_5;
   if (name == "settling_time_2") return m.settling_time_2;
@@ -17,10 +25,12 @@ double metric_value(const StepMetrics& m, const std::string& name) {
   if (name == "steady_state_error") return m.steady_state_error;
   if (name == "iae") return m.iae;
   if (name == "max_abs_u") return m.max_abs_u;
+  if (name == "phase_lag_deg") return metrics.tracking.phase_lag_deg;
+  if (name == "amplitude_ratio") return metrics.tracking.amplitude_ratio;
   throw Error("unknown metric '" + name + "'");
 }
 
-std::vector<SpecVerdict> check_specs(const std::vector<SpecCheck>& specs, const StepMetrics& m) {
+std::vector<SpecVerdict> check_specs(const std::vector<SpecCheck>& specs, const RunMetrics& m) {
   std::vector<SpecVerdict> verdicts;
   for (const SpecCheck& spec : specs) {
     const double value = metric_value(m, spec.metric);
@@ -31,7 +41,7 @@ std::vector<SpecVerdict> check_specs(const std::vector<SpecCheck>& specs, const 
   return verdicts;
 }
 
-nlohmann::json summary_json(const Scenario& scenario, const StepMetrics& metrics,
+nlohmann::json summary_json(const Scenario& scenario, const RunMetrics& metrics,
                             const std::vector<SpecVerdict>& verdicts,
                             const nlohmann::json& controller, const RunStats& stats) {
   nlohmann::json metric_map = nlohmann::json::object();
@@ -56,7 +66,7 @@ nlohmann::json summary_json(const Scenario& scenario, const StepMetrics& metrics
             {"reinits", stats.integrator.reinits}}}};
 }
 
-void print_summary(std::ostream& out, const Scenario& scenario, const StepMetrics& metrics,
+void print_summary(std::ostream& out, const Scenario& scenario, const RunMetrics& metrics,
                    const std::vector<SpecVerdict>& verdicts, const nlohmann::json& controller,
                    const RunStats& stats) {
   out << "scenario    " << scenario.name;

@@ -9,8 +9,19 @@
 #include "engine/scenario.hpp"
 #include "engine/simulator.hpp"
 #include "engine/step_metrics.hpp"
+#include "engine/tracking_metrics.hpp"
 
 namespace cosim {
+
+// Every metric a run reports (spec_metric_names() lists them by name).
+struct RunMetrics {
+  StepMetrics step;
+  TrackingMetrics tracking;  // NaN unless the set-point is a sinusoid
+};
+
+RunMetrics compute_run_metrics(const Scenario& scenario, std::span<const double> t_s,
+                               std::span<const double> r, std::span<const double> y,
+                               std::span<const double> u);
 
 struct SpecVerdict {
   SpecCheck spec;
@@ -18,14 +29,14 @@ struct SpecVerdict {
   bool pass;
 };
 
-double metric_value(const StepMetrics& m, const std::string& name);
-std::vector<SpecVerdict> check_specs(const std::vector<SpecCheck>& specs, const StepMetrics& m);
+double metric_value(const RunMetrics& m, const std::string& name);
+std::vector<SpecVerdict> check_specs(const std::vector<SpecCheck>& specs, const RunMetrics& m);
 
-nlohmann::json summary_json(const Scenario& scenario, const StepMetrics& metrics,
+nlohmann::json summary_json(const Scenario& scenario, const RunMetrics& metrics,
                             const std::vector<SpecVerdict>& verdicts,
                             const nlohmann::json& controller, const RunStats& stats);
 
-void print_summary(std::ostream& out, const Scenario& scenario, const StepMetrics& metrics,
+void print_summary(std::ostream& out, const Scenario& scenario, const RunMetrics& metrics,
                    const std::vector<SpecVerdict>& verdicts, const nlohmann::json& controller,
                    const RunStats& stats);
 

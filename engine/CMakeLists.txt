@@ -10,6 +10,7 @@ add_library(cosim_engine
   sim_time.cpp
   simulator.cpp
   step_metrics.cpp
+  tracking_metrics.cpp
   yaml_map.cpp
   csv_trace_writer.cpp
 )

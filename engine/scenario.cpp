@@ -174,7 +174,7 @@ const std::vector<std::string>& spec_metric_names() {
   static const std::vector<std::string> names{
       "rise_time", "settling_time_5", "settling_time_2",    "overshoot_pct",
       "peak",      "peak_time",       "steady_state_error", "iae",
-      "max_abs_u"};
+      "max_abs_u", "phase_lag_deg",   "amplitude_ratio"};
   return names;
 }
 

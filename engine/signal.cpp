@@ -76,6 +76,10 @@ class SineSignal final : public Signal {
   double value(double t_s) const override {
     return offset_ + amplitude_ * std::sin(omega_rad_per_s_ * t_s + phase_rad_);
   }
+  std::optional<double> sinusoid_omega_rad_per_s() const override {
+    if (amplitude_ == 0.0 || omega_rad_per_s_ == 0.0) return std::nullopt;
+    return std::abs(omega_rad_per_s_);
+  }
 
  private:
   double amplitude_;

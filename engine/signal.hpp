@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace cosim {
@@ -21,6 +22,9 @@ class Signal {
   virtual double value(double t_s) const = 0;
   // Appends the breakpoints in [0, horizon_s]; smooth signals append nothing.
   virtual void append_breakpoints(double horizon_s, std::vector<Breakpoint>& out) const;
+  // The angular frequency [rad/s] when the signal is one sinusoid (the tracking metrics
+  // need it), else nullopt.
+  virtual std::optional<double> sinusoid_omega_rad_per_s() const { return std::nullopt; }
 };
 
 using SignalPtr = std::shared_ptr<const Signal>;

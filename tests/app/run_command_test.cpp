@@ -102,7 +102,8 @@ TEST_CASE("summary.json has exactly the documented keys", "[run][summary]") {
   CHECK(summary.at("scenario") == "tiny");
   CHECK(keys_of(summary.at("metrics")) ==
         std::set<std::string>{"rise_time", "settling_time_5", "settling_time_2", "overshoot_pct",
-                              "peak", "peak_time", "steady_state_error", "iae", "max_abs_u"});
+                              "peak", "peak_time", "steady_state_error", "iae", "max_abs_u",
+                              "phase_lag_deg", "amplitude_ratio"});
   REQUIRE(summary.at("specs").size() == 2);
   CHECK(keys_of(summary.at("specs").at(0)) ==
         std::set<std::string>{"metric", "max", "value", "pass"});

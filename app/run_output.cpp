@@ -1,0 +1,39 @@
+#include "app/run_output.hpp"
+
+#include <algorithm>
+
+#include "engine/atomic_file.hpp"
+#include "engine/csv_trace_writer.hpp"
+#include "engine/error.hpp"
+
+namespace cosim {
+
+bool RunOutcome::all_specs_pass() const {
+  return std::all_of(verdicts.begin(), verdicts.end(), [](const SpecVerdict& v) { return v.pass; });
+}
+
+void create_output_folder(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir.string() + ": cannot create the output folder: " + ec.message());
+}
+
+RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir) {
+  const Scenario& s = run.scenario();
+  AtomicFile trace_file(dir / "trace.csv");
+  CsvTraceWriter csv(trace_file.stream());
+  RunOutcome outcome;
+  outcome.stats = run.run({&csv});
+  const MemoryLog& log = run.trace();
+  outcome.metrics = compute_run_metrics(s, log.t_s, log.r, log.y, log.u);
+  outcome.verdicts = check_specs(s.specs, outcome.metrics);
+  outcome.summary = summary_json(s, outcome.metrics, outcome.verdicts, run.controller_description(),
+                                 outcome.stats);
+  AtomicFile summary_file(dir / "summary.json");
+  summary_file.stream() << outcome.summary.dump(2) << "\n";
+  trace_file.commit();
+  summary_file.commit();
+  return outcome;
+}
+
+}  // namespace cosim

@@ -1,0 +1,30 @@
+// One scenario run with its outputs: runs it, computes the metrics and spec verdicts, and
+// writes trace.csv and summary.json to a folder, each complete or not at all. Shared by
+// `cosim run` and each variant of `cosim compare`.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "app/scenario_run.hpp"
+#include "app/summary.hpp"
+
+namespace cosim {
+
+struct RunOutcome {
+  RunMetrics metrics;
+  std::vector<SpecVerdict> verdicts;
+  RunStats stats;
+  nlohmann::json summary;
+
+  bool all_specs_pass() const;
+};
+
+// Creates the folder (and its parents); throws InputError naming it when that fails.
+void create_output_folder(const std::filesystem::path& dir);
+
+// Throws SimulationError when the run fails; then neither file is left behind.
+RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir);
+
+}  // namespace cosim
