@@ -2,6 +2,7 @@ add_library(cosim_controllers
   continuous_controller.cpp
   controller_factory.cpp
   loop_poles.cpp
+  pid_controller.cpp
   plant_model.cpp
   state_feedback.cpp
   state_feedback_design.cpp

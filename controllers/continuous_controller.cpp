@@ -36,6 +36,14 @@ TransferFunction parse_c_of_s(YamlMap& p) {
 ContinuousControllerSpec parse_continuous_controller(YamlMap& p) {
   ContinuousControllerSpec spec;
   spec.c_of_s = parse_c_of_s(p);
+  const DiscretizeKey d = parse_discretize_key(p, true);
+  spec.method = d.method;
+  spec.prewarp_rad_s = d.prewarp_rad_s;
+  return spec;
+}
+
+DiscretizeKey parse_discretize_key(YamlMap& p, bool analog_allowed) {
+  DiscretizeKey key;
   const YAML::Node d = p.node("discretize");
   std::string method;
   if (d.IsScalar()) {
@@ -43,21 +51,21 @@ ContinuousControllerSpec parse_continuous_controller(YamlMap& p) {
   } else {
     YamlMap m(d, p.file(), p.key_path("discretize"));
     method = m.string("method");
-    if (m.has("prewarp")) spec.prewarp_rad_s = m.positive_number("prewarp");
+    if (m.has("prewarp")) key.prewarp_rad_s = m.positive_number("prewarp");
     m.allow("prewarp");
     m.reject_unknown_keys();
   }
-  if (method != "none") {
-    try {
-      spec.method = parse_discretization_method(method);
-    } catch (const InputError& e) {
-      p.fail("discretize", std::string(e.what()) + " (or none: the analog baseline)");
-    }
-    if ((*spec.method == DiscretizationMethod::tustin_prewarp) != (spec.prewarp_rad_s > 0.0)) {
-      p.fail("discretize", "prewarp [rad/s] goes with method prewarp, and only with it");
-    }
+  if (analog_allowed && method == "none") return key;
+  try {
+    key.method = parse_discretization_method(method);
+  } catch (const InputError& e) {
+    p.fail("discretize",
+           std::string(e.what()) + (analog_allowed ? " (or none: the analog baseline)" : ""));
   }
-  return spec;
+  if ((*key.method == DiscretizationMethod::tustin_prewarp) != (key.prewarp_rad_s > 0.0)) {
+    p.fail("discretize", "prewarp [rad/s] goes with method prewarp, and only with it");
+  }
+  return key;
 }
 
 }  // namespace cosim

@@ -20,4 +20,13 @@ struct ContinuousControllerSpec {
 // Reads num/den or zeros/poles/gain and discretize from the controller section.
 ContinuousControllerSpec parse_continuous_controller(YamlMap& controller);
 
+// The `discretize` key of a controller section: a method name, or {method: ..., prewarp: w0}
+// (prewarp [rad/s] with method prewarp and only with it). `none` (the analog baseline,
+// method nullopt) is accepted only when analog_allowed.
+struct DiscretizeKey {
+  std::optional<DiscretizationMethod> method;
+  double prewarp_rad_s = 0.0;
+};
+DiscretizeKey parse_discretize_key(YamlMap& controller, bool analog_allowed);
+
 }  // namespace cosim
