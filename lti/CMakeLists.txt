@@ -4,12 +4,16 @@ add_library(cosim_lti
   discretize_request.cpp
   discretize_state_space.cpp
   difference_equation.cpp
+  discrete_response.cpp
   discretize_transfer_function.cpp
   frequency_response.cpp
+  modal_response.cpp
+  modal_response_format.cpp
   pole_placement.cpp
   polynomial.cpp
   residue.cpp
   stability_margins.cpp
   state_space.cpp
+  state_space_response.cpp
   transfer_function.cpp)
 target_link_libraries(cosim_lti PUBLIC cosim_options Eigen3::Eigen)

@@ -84,12 +84,8 @@ std::vector<PoleTerm> group_roots(const Roots& roots) {
     if (std::abs(pole.imag()) <= kRealPoleTolerance * pole_scale(pole)) pole = pole.real();
     groups.push_back(PoleTerm{pole, std::vector<Complex>(static_cast<std::size_t>(count))});
   }
-  // Rounded magnitudes make the order stable for poles of equal size such as +-a.
-  const auto key = [](const PoleTerm& t) {
-    return std::make_tuple(-std::round(std::abs(t.pole) * 1e9), -t.pole.real(), -t.pole.imag());
-  };
   std::sort(groups.begin(), groups.end(),
-            [&](const PoleTerm& x, const PoleTerm& y) { return key(x) < key(y); });
+            [](const PoleTerm& x, const PoleTerm& y) { return comes_before(x.pole, y.pole); });
   return groups;
 }
 
@@ -117,6 +113,14 @@ Eigen::VectorXd real_part_checked(const Eigen::VectorXcd& p, const Eigen::Vector
 }
 
 }  // namespace
+
+bool comes_before(Complex a, Complex b) {
+  // Rounded magnitudes make the order stable for poles of equal size such as +-a.
+  const auto key = [](Complex p) {
+    return std::make_tuple(-std::round(std::abs(p) * 1e9), -p.real(), -p.imag());
+  };
+  return key(a) < key(b);
+}
 
 bool is_same_pole(Complex a, Complex b) {
   return std::abs(a - b) <= kGroupingTolerance * pole_scale(a);

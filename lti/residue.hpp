@@ -55,6 +55,10 @@ RationalFunction residue_inverse(const PartialFractions& fractions);
 // True when two computed poles are one pole under the grouping tolerance above.
 bool is_same_pole(std::complex<double> a, std::complex<double> b);
 
+// The order of poles in an expansion: decreasing |p| (rounded to 1e-9 so that +-a tie),
+// then decreasing Re p, then decreasing Im p.
+bool comes_before(std::complex<double> a, std::complex<double> b);
+
 // The expansion evaluated at x (not at a pole).
 std::complex<double> evaluate(const PartialFractions& fractions, std::complex<double> x);
 

@@ -10,4 +10,5 @@ cosim_add_test_runner(cosim_tests_lti
     frequency_response_test.cpp
     difference_equation_test.cpp
     residue_test.cpp
+    discrete_response_test.cpp
   LIBS cosim_lti nlohmann_json::nlohmann_json)
