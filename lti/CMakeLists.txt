@@ -1,5 +1,7 @@
 # Linear-system math: polynomials, transfer functions, state space, discretization, design.
 add_library(cosim_lti
+  cancel_common_roots.cpp
+  deadbeat.cpp
   discretization_method.cpp
   discretize_request.cpp
   discretize_state_space.cpp
@@ -11,6 +13,8 @@ add_library(cosim_lti
   modal_response_format.cpp
   pole_placement.cpp
   polynomial.cpp
+  polynomial_division.cpp
+  realization.cpp
   residue.cpp
   stability_margins.cpp
   state_space.cpp

@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "engine/error.hpp"
+#include "lti/polynomial_division.hpp"
 
 namespace cosim {
 namespace {
@@ -89,18 +90,6 @@ std::vector<PoleTerm> group_roots(const Roots& roots) {
   return groups;
 }
 
-// Quotient of the long division b / a (real, a with a nonzero leading coefficient).
-Eigen::VectorXd polynomial_quotient(const Eigen::VectorXd& b, const Eigen::VectorXd& a) {
-  if (b.size() < a.size()) return Eigen::VectorXd(0);
-  Eigen::VectorXd remainder = b;
-  Eigen::VectorXd quotient(b.size() - a.size() + 1);
-  for (Eigen::Index i = 0; i < quotient.size(); ++i) {
-    quotient[i] = remainder[i] / a[0];
-    remainder.segment(i, a.size()) -= quotient[i] * a;
-  }
-  return quotient;
-}
-
 Eigen::VectorXd real_part_checked(const Eigen::VectorXcd& p, const Eigen::VectorXd& scale) {
   for (Eigen::Index i = 0; i < p.size(); ++i) {
     if (std::abs(p[i].imag()) > kRebuildNoise * std::max(scale[i], 1e-300)) {
@@ -163,7 +152,7 @@ PartialFractions residue(const Eigen::VectorXd& b, const Roots& denominator_root
   }
   if (num.size() > static_cast<Eigen::Index>(denominator_roots.size())) {
     fractions.direct =
-        polynomial_quotient(num, denominator_lead * poly_from_roots(denominator_roots));
+        poly_divide(num, denominator_lead * poly_from_roots(denominator_roots)).quotient;
   }
   return fractions;
 }

@@ -11,4 +11,6 @@ cosim_add_test_runner(cosim_tests_lti
     difference_equation_test.cpp
     residue_test.cpp
     discrete_response_test.cpp
+    deadbeat_test.cpp
+    realization_test.cpp
   LIBS cosim_lti nlohmann_json::nlohmann_json)
