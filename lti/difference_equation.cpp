@@ -1,6 +1,7 @@
 #include "lti/difference_equation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "engine/error.hpp"
@@ -8,14 +9,28 @@
 namespace cosim {
 namespace {
 
-void require_coefficients(const Eigen::VectorXd& y, const Eigen::VectorXd& u, const char* form) {
+constexpr const char* kForwardLeadingZero =
+    "the leading y coefficient a_n is zero, so the equation does not have order n; drop the "
+    "leading zero";
+constexpr const char* kDelayLeadingZero =
+    "the coefficient of y(k) is zero, so the equation does not determine y(k)";
+
+// Non-empty finite lists and a nonzero leading y coefficient (it fixes the order).
+void require_coefficients(const Eigen::VectorXd& y, const Eigen::VectorXd& u, const char* form,
+                          const char* leading_zero_reason) {
+  const std::string what = std::string(form) + " difference equation: ";
   if (y.size() == 0 || u.size() == 0) {
-    throw InputError(std::string(form) +
-                     " difference equation: the y and u coefficient lists must not be empty");
+    throw InputError(what + "the y and u coefficient lists must not be empty");
   }
   if (!y.allFinite() || !u.allFinite()) {
-    throw InputError(std::string(form) +
-                     " difference equation: coefficients must be finite numbers");
+    throw InputError(what + "coefficients must be finite numbers");
+  }
+  if (y[0] == 0.0) throw InputError(what + leading_zero_reason);
+}
+
+void require_positive_period(double period_s) {
+  if (!(period_s > 0.0) || !std::isfinite(period_s)) {
+    throw InputError("difference equation: the period must be positive (1 for time in samples)");
   }
 }
 
@@ -52,12 +67,9 @@ TransferFunction require_discrete_proper(const TransferFunction& tf, const char*
 }  // namespace
 
 TransferFunction to_transfer_function(const ForwardDifferenceEquation& equation, double period_s) {
-  require_coefficients(equation.y_coefficients, equation.u_coefficients, "forward-form");
-  if (equation.y_coefficients[0] == 0.0) {
-    throw InputError(
-        "forward-form difference equation: the leading y coefficient a_n is zero, so the "
-        "equation does not have order n; drop the leading zero");
-  }
+  require_coefficients(equation.y_coefficients, equation.u_coefficients, "forward-form",
+                       kForwardLeadingZero);
+  require_positive_period(period_s);
   const Eigen::Index n = equation.y_coefficients.size() - 1;
   const Eigen::Index m = poly_trim(equation.u_coefficients).size() - 1;
   if (m > n) {
@@ -65,22 +77,13 @@ TransferFunction to_transfer_function(const ForwardDifferenceEquation& equation,
                      ") appears with the highest output y(k+" + std::to_string(n) +
                      "), so the output would depend on a future input (need m <= n)");
   }
-  if (!(period_s > 0.0)) {
-    throw InputError("difference equation: the period must be positive (1 for time in samples)");
-  }
   return make_transfer_function(equation.u_coefficients, equation.y_coefficients, period_s);
 }
 
 TransferFunction to_transfer_function(const DelayDifferenceEquation& equation, double period_s) {
-  require_coefficients(equation.y_coefficients, equation.u_coefficients, "delay-form");
-  if (equation.y_coefficients[0] == 0.0) {
-    throw InputError(
-        "delay-form difference equation: the coefficient of y(k) is zero, so the equation "
-        "does not determine y(k)");
-  }
-  if (!(period_s > 0.0)) {
-    throw InputError("difference equation: the period must be positive (1 for time in samples)");
-  }
+  require_coefficients(equation.y_coefficients, equation.u_coefficients, "delay-form",
+                       kDelayLeadingZero);
+  require_positive_period(period_s);
   const Eigen::VectorXd y = drop_trailing_zeros(equation.y_coefficients);
   const Eigen::VectorXd u = drop_trailing_zeros(equation.u_coefficients);
   // Multiplying by z^N, N = max(n, m), turns the powers of z^-1 into descending powers of z.
@@ -104,12 +107,10 @@ DelayDifferenceEquation to_delay_difference_equation(const TransferFunction& tf)
 
 std::vector<double> simulate_from_rest(const DelayDifferenceEquation& equation,
                                        const std::vector<double>& u) {
-  require_coefficients(equation.y_coefficients, equation.u_coefficients, "delay-form");
+  require_coefficients(equation.y_coefficients, equation.u_coefficients, "delay-form",
+                       kDelayLeadingZero);
   const Eigen::VectorXd& a = equation.y_coefficients;
   const Eigen::VectorXd& b = equation.u_coefficients;
-  if (a[0] == 0.0) {
-    throw InputError("delay-form difference equation: the coefficient of y(k) is zero");
-  }
   std::vector<double> y(u.size(), 0.0);
   for (std::size_t k = 0; k < u.size(); ++k) {
     double sum = 0.0;
