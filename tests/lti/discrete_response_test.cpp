@@ -192,6 +192,17 @@ TEST_CASE("sine input: the steady state is |G| sin(w k + arg G)", "[lti][respons
              Contains("cos(0.7854 k)") && Contains("sin(0.7854 k)"));
 }
 
+TEST_CASE("complex system poles print as a damped cosine and sine", "[lti][response]") {
+  // G = 1/(z^2 - z + 0.5): poles 0.5 +- 0.5i = 0.7071 e^(+-i pi/4); DC gain 1/0.5 = 2.
+  const TransferFunction g = cosim::test::tf({1.0}, {1.0, -1.0, 0.5}, 1.0);
+  const ModalResponse y = cosim::forced_response(g, DiscreteInput::step());
+  REQUIRE_FALSE(y.no_split_reason);
+  check_against_recursion(y, cosim::forced_response_sequence(g, DiscreteInput::step(), kSamples));
+  const std::string formula = cosim::format_response(y);
+  CHECK_THAT(formula, Contains("0.7071^k * (") && Contains("cos(0.7854 k)"));
+  CHECK_THAT(formula, Catch::EndsWith(" + 2"));
+}
+
 TEST_CASE("free response of a defective A has k lambda^k terms", "[lti][response]") {
   // A = [[0.5, 1], [0, 0.5]] (one Jordan block), C = [1, 0], x0 = [0, 1]:
   // y(k) = k 0.5^(k-1) = 2 k 0.5^k.
