@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "controllers/continuous_controller.hpp"
+#include "controllers/pid_controller.hpp"
 #include "controllers/plant_model.hpp"
 #include "controllers/state_feedback.hpp"
 #include "controllers/state_feedback_design.hpp"
@@ -128,6 +129,37 @@ ControllerBuild build_continuous(YamlMap& p, const ControllerSpec& spec, const P
   return b;
 }
 
+// Parameter errors of the PID itself (Tf with Kd, the limits, impulse on the derivative)
+// are reported at the controller mapping; `loop` is the unlimited linear loop.
+ControllerBuild build_pid(YamlMap& p, const ControllerSpec& spec, const Plant& plant,
+                          std::size_t command_input, std::size_t output) {
+  PidParameters pid;
+  pid.Kp = p.number("Kp");
+  pid.Ki = p.number_or("Ki", 0.0);
+  pid.Kd = p.number_or("Kd", 0.0);
+  if (p.has("Tf")) pid.Tf_s = p.positive_number("Tf");
+  p.allow("Tf");
+  pid.u_min = p.number_or("u_min", pid.u_min);
+  pid.u_max = p.number_or("u_max", pid.u_max);
+  const DiscretizeKey d = parse_discretize_key(p, false);
+  pid.method = *d.method;
+  pid.prewarp_rad_s = d.prewarp_rad_s;
+  pid.period_s = spec.period_s;
+  std::unique_ptr<PidController> controller;
+  try {
+    controller = std::make_unique<PidController>(pid);
+  } catch (const InputError& e) {
+    p.fail_here(e.what());
+  }
+  ControllerBuild b;
+  b.loop = unity_feedback_loop_poles(controller->transfer_function(),
+                                     zoh_plant_tf(plant, command_input, output, spec.period_s));
+  b.controller = std::move(controller);
+  b.samplers.emplace_back(Sampler::Source::measured_output, 0);
+  b.design = {{"method", std::string(to_string(pid.method))}};
+  return b;
+}
+
 }  // namespace
 
 ControllerBuild make_controller(ControllerSpec spec, const Plant& plant, std::size_t command_input,
@@ -144,9 +176,11 @@ ControllerBuild make_controller(ControllerSpec spec, const Plant& plant, std::si
         unity_feedback_loop_poles(cz, zoh_plant_tf(plant, command_input, output, spec.period_s));
   } else if (spec.type == "continuous") {
     b = build_continuous(p, spec, plant, command_input, output);
+  } else if (spec.type == "pid") {
+    b = build_pid(p, spec, plant, command_input, output);
   } else {
     p.fail("type", "unknown controller type '" + spec.type +
-                       "' (known: state_feedback, transfer_function, continuous)");
+                       "' (known: state_feedback, transfer_function, continuous, pid)");
   }
   p.reject_unknown_keys();
   return b;
