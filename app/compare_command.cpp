@@ -90,9 +90,14 @@ std::vector<VariantResult> run_all(const RunRequest& request,
   return results;
 }
 
+// From the variant's summary: a variant whose overrides change a spec's parameter
+// reports that metric under another label, and shows NaN in this column.
 double metric_or_nan(const VariantResult& r, const std::string& name) {
-  return r.outcome ? metric_value(r.outcome->metrics, name)
-                   : std::numeric_limits<double>::quiet_NaN();
+  if (!r.outcome) return std::numeric_limits<double>::quiet_NaN();
+  const nlohmann::json& metrics = r.outcome->summary.at("metrics");
+  const auto it = metrics.find(name);
+  return it == metrics.end() || it->is_null() ? std::numeric_limits<double>::quiet_NaN()
+                                              : it->get<double>();
 }
 
 std::string specs_passed(const VariantResult& r) {
@@ -102,19 +107,26 @@ std::string specs_passed(const VariantResult& r) {
   return std::to_string(passed) + "/" + std::to_string(v.size());
 }
 
-// A step set-point is judged by its step metrics, a sinusoidal one by how it is tracked.
-const std::vector<std::string>& table_metrics(const Scenario& scenario) {
-  static const std::vector<std::string> step{
-      "rise_time", "settling_time_5", "settling_time_2", "overshoot_pct", "iae", "max_abs_u"};
-  static const std::vector<std::string> tracking{"phase_lag_deg", "amplitude_ratio", "iae",
-                                                 "max_abs_u"};
-  return scenario.setpoint->sinusoid_omega_rad_per_s() ? tracking : step;
+// A step set-point is judged by its step metrics, a sinusoidal one by how it is tracked;
+// both by the parameterized metrics their specs ask for.
+std::vector<std::string> table_metrics(const Scenario& scenario) {
+  const bool tracking = scenario.setpoint->sinusoid_omega_rad_per_s().has_value();
+  std::vector<std::string> names =
+      tracking ? std::vector<std::string>{"phase_lag_deg", "amplitude_ratio", "iae", "max_abs_u"}
+               : std::vector<std::string>{
+                     "rise_time", "settling_time_5", "settling_time_2", "overshoot_pct",
+                     "iae",       "max_abs_u"};
+  const std::vector<std::string> reported = reported_metric_names(scenario);
+  names.insert(names.end(),
+               reported.begin() + static_cast<std::ptrdiff_t>(spec_metric_names().size()),
+               reported.end());
+  return names;
 }
 
 void print_table(std::ostream& out, const Scenario& scenario,
                  const std::vector<CompareVariant>& variants,
                  const std::vector<VariantResult>& results) {
-  const auto& metrics = table_metrics(scenario);
+  const std::vector<std::string> metrics = table_metrics(scenario);
   std::size_t width = 7;
   for (const auto& v : variants) width = std::max(width, v.label.size());
   out << std::left << std::setw(static_cast<int>(width) + 2) << "variant" << std::right
@@ -166,11 +178,12 @@ std::string csv_field(std::string text) {
   return quoted + "\"";
 }
 
-std::string compare_csv(const std::vector<CompareVariant>& variants,
+std::string compare_csv(const Scenario& scenario, const std::vector<CompareVariant>& variants,
                         const std::vector<VariantResult>& results) {
+  const std::vector<std::string> metrics = reported_metric_names(scenario);
   std::ostringstream csv;
   csv << std::setprecision(17) << "variant,overrides,pole_max_abs,stable,diverging_trace";
-  for (const auto& m : spec_metric_names()) csv << "," << m;
+  for (const auto& m : metrics) csv << "," << csv_field(m);
   csv << ",specs_passed,error\n";
   for (std::size_t i = 0; i < variants.size(); ++i) {
     const VariantResult& r = results[i];
@@ -179,7 +192,7 @@ std::string compare_csv(const std::vector<CompareVariant>& variants,
     csv << csv_field(variants[i].label) << "," << csv_field(overrides) << ",";
     if (r.loop && r.loop->discrete) csv << r.loop->largest_magnitude();
     csv << "," << (r.stable() ? "true" : "false") << "," << (r.diverging ? "true" : "false");
-    for (const auto& m : spec_metric_names()) {
+    for (const auto& m : metrics) {
       csv << ",";
       const double v = metric_or_nan(r, m);
       if (std::isfinite(v)) csv << v;
@@ -209,7 +222,7 @@ int compare_command(const RunRequest& request, std::ostream& out, unsigned threa
   AtomicFile json_file(dir / "compare.json");
   json_file.stream() << json.dump(2) << "\n";
   AtomicFile csv_file(dir / "compare.csv");
-  csv_file.stream() << compare_csv(variants, results);
+  csv_file.stream() << compare_csv(base, variants, results);
   json_file.commit();
   csv_file.commit();
 

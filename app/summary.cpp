@@ -1,17 +1,65 @@
 #include "app/summary.hpp"
 
+#include <algorithm>
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <iomanip>
 
+#include "engine/band_metrics.hpp"
 #include "engine/error.hpp"
 
 namespace cosim {
 
+namespace {
+
+bool is_parameterized(const SpecCheck& spec) { return spec.band || spec.after_s; }
+
+// The shortest text that reads back as v.
+std::string shortest(double v) {
+  std::array<char, 32> text{};
+  const auto end = std::to_chars(text.data(), text.data() + text.size(), v).ptr;
+  return {text.data(), end};
+}
+
+double parameterized_value(const SpecCheck& spec, std::span<const double> t_s,
+                           std::span<const double> r, std::span<const double> y) {
+  if (spec.band) return time_in_band(t_s, r, y, *spec.band);
+  return peak_deviation_after(t_s, r, y, *spec.after_s);  // disturbance_peak, noise_peak
+}
+
+}  // namespace
+
+std::string metric_label(const SpecCheck& spec) {
+  if (spec.band) return spec.metric + "(band=" + shortest(*spec.band) + ")";
+  if (spec.after_s) return spec.metric + "(after=" + shortest(*spec.after_s) + ")";
+  return spec.metric;
+}
+
+std::vector<std::string> reported_metric_names(const Scenario& scenario) {
+  std::vector<std::string> names = spec_metric_names();
+  for (const SpecCheck& spec : scenario.specs) {
+    const std::string label = metric_label(spec);
+    if (is_parameterized(spec) && std::find(names.begin(), names.end(), label) == names.end())
+      names.push_back(label);
+  }
+  return names;
+}
+
 RunMetrics compute_run_metrics(const Scenario& scenario, std::span<const double> t_s,
                                std::span<const double> r, std::span<const double> y,
                                std::span<const double> u) {
-  return {compute_step_metrics(t_s, r, y, u),
-          compute_tracking_metrics(t_s, r, y, scenario.setpoint->sinusoid_omega_rad_per_s())};
+  RunMetrics m{compute_step_metrics(t_s, r, y, u),
+               compute_tracking_metrics(t_s, r, y, scenario.setpoint->sinusoid_omega_rad_per_s()),
+               {}};
+  for (const SpecCheck& spec : scenario.specs) {
+    const std::string label = metric_label(spec);
+    const bool known = std::any_of(m.parameterized.begin(), m.parameterized.end(),
+                                   [&](const LabelledMetric& l) { return l.label == label; });
+    if (is_parameterized(spec) && !known)
+      m.parameterized.push_back({label, parameterized_value(spec, t_s, r, y)});
+  }
+  return m;
 }
 
 double metric_value(const RunMetrics& metrics, const std::string& name) {
@@ -27,13 +75,16 @@ double metric_value(const RunMetrics& metrics, const std::string& name) {
   if (name == "max_abs_u") return m.max_abs_u;
   if (name == "phase_lag_deg") return metrics.tracking.phase_lag_deg;
   if (name == "amplitude_ratio") return metrics.tracking.amplitude_ratio;
+  for (const LabelledMetric& l : metrics.parameterized) {
+    if (l.label == name) return l.value;
+  }
   throw Error("unknown metric '" + name + "'");
 }
 
 std::vector<SpecVerdict> check_specs(const std::vector<SpecCheck>& specs, const RunMetrics& m) {
   std::vector<SpecVerdict> verdicts;
   for (const SpecCheck& spec : specs) {
-    const double value = metric_value(m, spec.metric);
+    const double value = metric_value(m, metric_label(spec));
     // A metric that does not exist (never settled) fails any bound on it.
     const bool pass = spec.is_upper_bound ? value <= spec.bound : value >= spec.bound;
     verdicts.push_back({spec, value, pass});
@@ -45,16 +96,19 @@ nlohmann::json summary_json(const Scenario& scenario, const RunMetrics& metrics,
                             const std::vector<SpecVerdict>& verdicts,
                             const nlohmann::json& controller, const RunStats& stats) {
   nlohmann::json metric_map = nlohmann::json::object();
-  for (const std::string& name : spec_metric_names()) {
+  for (const std::string& name : reported_metric_names(scenario)) {
     const double v = metric_value(metrics, name);
     metric_map[name] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
   }
   nlohmann::json specs = nlohmann::json::array();
   for (const SpecVerdict& v : verdicts) {
-    specs.push_back({{"metric", v.spec.metric},
-                     {v.spec.is_upper_bound ? "max" : "min", v.spec.bound},
-                     {"value", std::isfinite(v.value) ? nlohmann::json(v.value) : nullptr},
-                     {"pass", v.pass}});
+    nlohmann::json spec{{"metric", v.spec.metric},
+                        {v.spec.is_upper_bound ? "max" : "min", v.spec.bound},
+                        {"value", std::isfinite(v.value) ? nlohmann::json(v.value) : nullptr},
+                        {"pass", v.pass}};
+    if (v.spec.band) spec["band"] = *v.spec.band;
+    if (v.spec.after_s) spec["after"] = *v.spec.after_s;
+    specs.push_back(spec);
   }
   return {{"scenario", scenario.name},
           {"metrics", metric_map},
@@ -77,12 +131,12 @@ void print_summary(std::ostream& out, const Scenario& scenario, const RunMetrics
       << " rhs evaluations, " << stats.integrator.reinits << " reinits, " << stats.controller_ticks
       << " controller ticks\n";
   out << "metrics    ";
-  for (const std::string& name : spec_metric_names()) {
+  for (const std::string& name : reported_metric_names(scenario)) {
     out << " " << name << "=" << std::setprecision(6) << metric_value(metrics, name);
   }
   out << "\n";
   for (const SpecVerdict& v : verdicts) {
-    out << "spec        " << v.spec.metric << (v.spec.is_upper_bound ? " <= " : " >= ")
+    out << "spec        " << metric_label(v.spec) << (v.spec.is_upper_bound ? " <= " : " >= ")
         << v.spec.bound << ": " << std::setprecision(6) << v.value << "  "
         << (v.pass ? "PASS" : "FAIL") << "\n";
   }

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <string>
 #include <vector>
 
 #include "engine/scenario.hpp"
@@ -13,11 +14,25 @@
 
 namespace cosim {
 
-// Every metric a run reports (spec_metric_names() lists them by name).
+// A parameterized metric as a spec asks for it, under the name it is reported by.
+struct LabelledMetric {
+  std::string label;  // metric_label() of the spec
+  double value;
+};
+
+// Every metric a run reports (spec_metric_names() lists them by name), and the
+// parameterized ones its scenario's specs ask for.
 struct RunMetrics {
   StepMetrics step;
-  TrackingMetrics tracking;  // NaN unless the set-point is a sinusoid
+  TrackingMetrics tracking;                   // NaN unless the set-point is a sinusoid
+  std::vector<LabelledMetric> parameterized;  // one per distinct label, in spec order
 };
+
+// The metric's name, with the spec's parameter for a parameterized one:
+// "time_in_band(band=0.5)", "disturbance_peak(after=2)".
+std::string metric_label(const SpecCheck& spec);
+// spec_metric_names() followed by the labels of the scenario's parameterized specs.
+std::vector<std::string> reported_metric_names(const Scenario& scenario);
 
 RunMetrics compute_run_metrics(const Scenario& scenario, std::span<const double> t_s,
                                std::span<const double> r, std::span<const double> y,
@@ -29,6 +44,7 @@ struct SpecVerdict {
   bool pass;
 };
 
+// name: one of reported_metric_names(); throws Error for any other.
 double metric_value(const RunMetrics& m, const std::string& name);
 std::vector<SpecVerdict> check_specs(const std::vector<SpecCheck>& specs, const RunMetrics& m);
 

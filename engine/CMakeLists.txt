@@ -1,5 +1,6 @@
 add_library(cosim_engine
   atomic_file.cpp
+  band_metrics.cpp
   cvode_integrator.cpp
   memory_log.cpp
   plant.cpp

@@ -128,18 +128,46 @@ void parse_disturbances(YamlMap m, Scenario& s) {
   m.reject_unknown_keys();
 }
 
-std::vector<SpecCheck> parse_specs(YamlMap& root) {
+bool is_one_of(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// band for time_in_band, after for the peak deviations; each only with its metrics.
+void parse_metric_parameters(YamlMap& m, SpecCheck& spec, double duration_s) {
+  const bool wants_band = spec.metric == "time_in_band";
+  const bool wants_after = spec.metric == "disturbance_peak" || spec.metric == "noise_peak";
+  if (wants_band != m.has("band")) {
+    m.fail(wants_band ? "metric" : "band",
+           wants_band ? "time_in_band needs band (the half-width around the final set-point)"
+                      : "band goes with metric time_in_band only");
+  }
+  if (wants_after != m.has("after")) {
+    m.fail(wants_after ? "metric" : "after",
+           wants_after ? spec.metric + " needs after [s] (the start of its window)"
+                       : "after goes with metrics disturbance_peak and noise_peak only");
+  }
+  if (wants_band) spec.band = m.positive_number("band");
+  if (wants_after) {
+    spec.after_s = m.non_negative_number("after");
+    if (*spec.after_s >= duration_s) m.fail("after", "must be below the duration");
+  }
+}
+
+std::vector<SpecCheck> parse_specs(YamlMap& root, double duration_s) {
   std::vector<SpecCheck> specs;
   const auto items = root.sequence("specs");
   for (std::size_t i = 0; i < items.size(); ++i) {
     YamlMap m(items[i], root.file(), "specs." + std::to_string(i));
-    SpecCheck spec{m.string("metric"), true, 0.0};
-    const auto& names = spec_metric_names();
-    if (std::find(names.begin(), names.end(), spec.metric) == names.end()) {
+    SpecCheck spec{m.string("metric"), true, 0.0, std::nullopt, std::nullopt};
+    if (!is_one_of(spec_metric_names(), spec.metric) &&
+        !is_one_of(parameterized_metric_names(), spec.metric)) {
       std::string list;
-      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      for (const auto* names : {&spec_metric_names(), &parameterized_metric_names()}) {
+        for (const auto& n : *names) list += (list.empty() ? "" : ", ") + n;
+      }
       m.fail("metric", "unknown metric '" + spec.metric + "' (known: " + list + ")");
     }
+    parse_metric_parameters(m, spec, duration_s);
     const auto max = m.optional_number("max");
     const auto min = m.optional_number("min");
     if (max.has_value() == min.has_value()) m.fail_here("a spec needs exactly one of max and min");
@@ -175,6 +203,11 @@ const std::vector<std::string>& spec_metric_names() {
       "rise_time", "settling_time_5", "settling_time_2",    "overshoot_pct",
       "peak",      "peak_time",       "steady_state_error", "iae",
       "max_abs_u", "phase_lag_deg",   "amplitude_ratio"};
+  return names;
+}
+
+const std::vector<std::string>& parameterized_metric_names() {
+  static const std::vector<std::string> names{"time_in_band", "disturbance_peak", "noise_peak"};
   return names;
 }
 
@@ -219,7 +252,7 @@ Scenario load_scenario(const std::filesystem::path& path,
   s.setpoint = parse_signal(m.node("setpoint"), file, "setpoint");
   if (m.has("disturbances")) parse_disturbances(m.map("disturbances"), s);
   m.allow("disturbances");
-  if (m.has("specs")) s.specs = parse_specs(m);
+  if (m.has("specs")) s.specs = parse_specs(m, s.duration_s);
   m.allow("specs");
   if (m.has("compare")) s.compare = parse_compare(m.map("compare"));
   m.allow("compare");

@@ -62,6 +62,9 @@ struct SpecCheck {
   std::string metric;
   bool is_upper_bound;  // max: value <= bound; min: value >= bound
   double bound;
+  // The parameters of a parameterized metric (parameterized_metric_names()):
+  std::optional<double> band;     // time_in_band: half-width around the final set-point
+  std::optional<double> after_s;  // disturbance_peak, noise_peak: start of the window [s]
 };
 
 struct Scenario {
@@ -82,8 +85,10 @@ struct Scenario {
   std::vector<std::pair<std::string, std::vector<std::string>>> compare;
 };
 
-// The metric names a spec may name, in report order.
+// The metric names a spec may name, in report order: the ones every run reports, and
+// the ones that take a parameter from the spec (reported for the specs that ask).
 const std::vector<std::string>& spec_metric_names();
+const std::vector<std::string>& parameterized_metric_names();
 
 // Parses and validates a scenario file after applying `--set key.path=value` overrides.
 // Throws InputError naming the file, the line and the key for anything wrong.
