@@ -15,6 +15,7 @@ namespace {
 
 constexpr const char* kAnalogController = "controller";
 constexpr const char* kAnalogReference = "r";
+constexpr const char* kAnalogNoise = "sensor_noise";
 
 std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
@@ -22,14 +23,17 @@ Eigen::VectorXd to_eigen(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
-// The analog baseline closes the loop inside the plant: controller.u = r - y, and the
-// controller's output drives the component input that the command input drives.
+// The analog baseline closes the loop inside the plant: controller.u = r - (y + n), and
+// the controller's output drives the component input that the command input drives.
+// An analog controller sees the sensor's noise signal n(t) as the continuous signal it
+// is (a plant input driven by it), where a digital one sees its samples.
 void add_analog_controller(Plant& plant, const Scenario& s, const TransferFunction& c_of_s) {
   const StateSpace ss = to_state_space(c_of_s);
   plant.add(std::make_unique<LtiComponent>(kAnalogController, LinearBlock{ss.A, ss.B, ss.C, ss.D}));
   const std::string in = std::string(kAnalogController) + ".u";
   plant.connect_input(kAnalogReference, in);
   plant.connect(s.plant.output.value, in, -1.0);
+  if (s.sensor_noise.signal) plant.connect_input(kAnalogNoise, in, -1.0);
   for (const auto& [input, to] : s.plant.inputs) {
     if (input == s.controller->command) plant.connect(std::string(kAnalogController) + ".y", to);
   }
@@ -177,6 +181,8 @@ ScenarioRun::ScenarioRun(Scenario scenario) : scenario_(std::move(scenario)) {
   }
   if (analog) {
     simulator_->add_input_signal(*plant_->find_input(kAnalogReference), s.setpoint);
+    if (s.sensor_noise.signal)
+      simulator_->add_input_signal(*plant_->find_input(kAnalogNoise), s.sensor_noise.signal);
     simulator_->set_command_output(*plant_->find_output(std::string(kAnalogController) + ".y"));
     controller_description_ = {
         {"type", "continuous"},

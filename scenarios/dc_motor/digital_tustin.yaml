@@ -1,0 +1,47 @@
+# Seed case 3, DC motor speed loop: the seed's controller
+#   C(s) = 1.363 (s^2 + 400 s + 1.04e6) / (s (s + 2700))
+# discretized by Tustin at T = 1e-4 s and run on the sampled loop (ZOH, no computation
+# delay), checked against the specs e1 of analog_baseline.yaml. The loop crosses over at
+# 4455 rad/s (phase margin 46 deg): the hold's lag omega_c T / 2 eats the margin as T
+# grows, and T = 1e-3 s (Nyquist 3142 rad/s, below the crossover) cannot work. `cosim
+# compare` runs the periods and methods below beside the analog baseline.
+name: dc_motor_digital_tustin
+description: DC motor speed loop, seed controller by Tustin at T = 1e-4 s, 10 rad/s step
+duration: 0.05           # s: as the analog baseline
+log_period: 1.0e-5       # s: the peak (at 0.66 ms) is sampled within ~1e-4 of its value
+solver:
+  rtol: 1.0e-9
+  atol: 1.0e-12
+
+plant:
+  components:
+    motor: {type: dc_motor, R: 10.0, L: 8.0e-3, k: 0.05}   # ohm, H, N m/A
+    rotor: {type: rotor, J: 3.5e-7, b: 1.0e-4}             # kg m^2, N m s/rad
+  connections:
+    - motor.torque -> rotor.torque
+    - rotor.w -> motor.w          # back-emf
+  inputs:
+    v: motor.v                    # armature voltage [V]
+    tau_load: rotor.tau_load      # load torque tau_r [N m]
+  output: rotor.w                 # speed [rad/s], measured by the tachometer
+  initial_state: {motor.i: 0.0, rotor.theta: 0.0, rotor.w: 0.0}
+
+controller:
+  type: continuous
+  period: 1.0e-4         # s
+  num: [1.363, 545.2, 1417520.0]   # 1.363 (s^2 + 400 s + 1.04e6)
+  den: [1.0, 2700.0, 0.0]          # s (s + 2700)
+  discretize: tustin         # zoh, foh, impulse, tustin, prewarp, forward_euler,
+                       # backward_euler, matched, or none (analog baseline)
+
+setpoint: {type: step, value: 10.0}   # rad/s
+
+specs:
+  - {metric: time_in_band, band: 0.5, max: 0.01}   # inside 10 +- 0.5 rad/s within 10 ms
+  - {metric: peak, max: 12.0}                      # rad/s
+  - {metric: steady_state_error, max: 1.0e-3}      # rad/s: integral action, |r - y| at
+  - {metric: steady_state_error, min: -1.0e-3}     # the end below 1e-3 rad/s
+
+compare:
+  controller.discretize: [tustin, backward_euler, matched, zoh]
+  controller.period: [1.0e-3, 1.0e-4, 5.0e-5, 2.0e-5, 1.0e-5]
