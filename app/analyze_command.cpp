@@ -1,13 +1,18 @@
 #include "app/analyze_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <numbers>
 #include <optional>
 #include <sstream>
 
+#include "app/run_output.hpp"
 #include "app/scenario_run.hpp"
+#include "engine/atomic_file.hpp"
 #include "engine/error.hpp"
 #include "lti/discretize.hpp"
+#include "lti/frequency_response.hpp"
 #include "lti/stability_margins.hpp"
 
 namespace cosim {
@@ -98,6 +103,14 @@ std::optional<LoopGain> loop_gain(const LinearLoop& loop, const std::optional<St
     return LoopGain{series(*loop.controller, to_transfer_function(loop.plant)), "C(s) P(s)"};
   }
   return std::nullopt;
+}
+
+// The discrete loop sees the plant through the hold; the analog baseline does not.
+std::optional<StateSpace> zoh_model(const ScenarioRun& run) {
+  const auto& c = run.scenario().controller;
+  const LinearLoop& loop = run.linear_loop();
+  if (!c || (loop.controller && !loop.controller->is_discrete())) return std::nullopt;
+  return c2d(loop.plant, c->period_s, DiscretizationMethod::zoh);
 }
 
 json loop_gain_json(const LoopGain& g) {
@@ -284,22 +297,53 @@ void print_analysis(std::ostream& out, const json& a) {
   if (!a.at("loop_gain").is_null()) print_loop_gain(out, a["loop_gain"]);
 }
 
+// ---- bode.csv ----
+
+// 100 points per decade. Discrete: the five decades below the Nyquist frequency pi/T,
+// where the response ends. Continuous: three decades either side of the crossovers (or
+// 0.01 to 1000 rad/s without any), wide enough for bounds far from crossover.
+std::vector<double> bode_grid(const TransferFunction& L) {
+  constexpr double kPerDecade = 100.0;
+  double first = -2.0, last = 3.0;
+  if (L.is_discrete()) {
+    last = std::log10(std::numbers::pi / L.period_s);
+    first = last - 5.0;
+  } else {
+    const StabilityMargins m = stability_margins(L);
+    std::vector<double> crossovers;
+    for (const auto& w : {m.gain_crossover_rad_s, m.phase_crossover_rad_s}) {
+      if (w) crossovers.push_back(std::log10(*w));
+    }
+    if (!crossovers.empty()) {
+      first = std::floor(*std::min_element(crossovers.begin(), crossovers.end())) - 3.0;
+      last = std::ceil(*std::max_element(crossovers.begin(), crossovers.end())) + 3.0;
+    }
+  }
+  return logspace(first, last,
+                  static_cast<std::size_t>(std::lround((last - first) * kPerDecade)) + 1);
+}
+
+void write_bode_csv(const TransferFunction& L, const std::filesystem::path& file) {
+  const FrequencyResponse r = frequency_response(L, bode_grid(L));
+  std::ostringstream csv;
+  csv << std::setprecision(12) << "frequency_rad_s,magnitude_db,phase_deg\n";
+  for (std::size_t i = 0; i < r.frequency_rad_s.size(); ++i) {
+    csv << r.frequency_rad_s[i] << "," << r.magnitude_db[i] << "," << r.phase_deg[i] << "\n";
+  }
+  write_file_atomically(file, csv.str());
+}
+
 }  // namespace
 
 json analyze(const ScenarioRun& run) {
-  const LinearLoop& loop = run.linear_loop();
   const auto& c = run.scenario().controller;
-  // The discrete loop sees the plant through the hold; the analog baseline does not.
-  std::optional<StateSpace> zoh;
-  if (c && !(loop.controller && !loop.controller->is_discrete())) {
-    zoh = c2d(loop.plant, c->period_s, DiscretizationMethod::zoh);
-  }
+  const std::optional<StateSpace> zoh = zoh_model(run);
   json zoh_json = nullptr;
   if (zoh) {
     zoh_json = state_space_json(*zoh);
     zoh_json["period"] = zoh->period_s;
   }
-  const std::optional<LoopGain> gain = loop_gain(loop, zoh);
+  const std::optional<LoopGain> gain = loop_gain(run.linear_loop(), zoh);
   return {{"scenario", run.scenario().name},
           {"plant", plant_json(run)},
           {"zoh", zoh_json},
@@ -308,13 +352,38 @@ json analyze(const ScenarioRun& run) {
           {"loop_gain", gain ? loop_gain_json(*gain) : json(nullptr)}};
 }
 
+namespace {
+
+// Where bode.csv goes, the folder created; throws InputError when there is no loop gain.
+std::filesystem::path bode_file(const AnalyzeRequest& request, const ScenarioRun& run,
+                                const std::optional<LoopGain>& gain) {
+  if (!gain) {
+    throw InputError(request.scenario_file.string() +
+                     ": --bode: the scenario's loop has no loop gain (no controller, or state "
+                     "feedback over part of the states)");
+  }
+  const std::filesystem::path dir =
+      request.out_dir.value_or(std::filesystem::path("results") / run.scenario().name);
+  create_output_folder(dir);
+  return dir / "bode.csv";
+}
+
+}  // namespace
+
 int analyze_command(const AnalyzeRequest& request, std::ostream& out) {
   const ScenarioRun run(load_scenario(request.scenario_file, request.overrides));
   const json analysis = analyze(run);
+  std::optional<std::filesystem::path> bode;
+  if (request.bode) {
+    const std::optional<LoopGain> gain = loop_gain(run.linear_loop(), zoh_model(run));
+    bode = bode_file(request, run, gain);
+    write_bode_csv(gain->L, *bode);
+  }
   if (request.json) {
     out << analysis.dump(2) << "\n";
   } else {
     print_analysis(out, analysis);
+    if (bode) out << "wrote        " << bode->string() << "\n";
   }
   return 0;
 }

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -15,14 +16,17 @@ class ScenarioRun;
 
 struct AnalyzeRequest {
   std::filesystem::path scenario_file;
-  std::vector<std::string> overrides;  // key.path=value
-  bool json = false;                   // one JSON object instead of the text report
+  std::vector<std::string> overrides;            // key.path=value
+  bool json = false;                             // one JSON object instead of the text report
+  bool bode = false;                             // also write the loop gain's bode.csv
+  std::optional<std::filesystem::path> out_dir;  // for bode.csv; default results/<name>
 };
 
 // The analysis as one JSON object (keys in docs/analyze.md).
 nlohmann::json analyze(const ScenarioRun& run);
 
-// Prints the analysis (text or JSON) and returns 0; throws InputError for bad input.
+// Prints the analysis (text or JSON) and returns 0; throws InputError for bad input, and
+// for --bode when the loop has no loop gain.
 int analyze_command(const AnalyzeRequest& request, std::ostream& out);
 
 }  // namespace cosim

@@ -33,10 +33,13 @@ int main(int argc, char** argv) {
   validate->add_option("--set", request.overrides, "override a value of the file: key.path=value");
 
   cosim::AnalyzeRequest analysis;
+  std::string analysis_out_dir;
   CLI::App* analyze =
       app.add_subcommand("analyze", "print the loop's linear models, poles and margins");
   analyze->add_option("FILE", analysis.scenario_file, "scenario file (YAML)")->required();
   analyze->add_flag("--json", analysis.json, "print one JSON object instead of text");
+  analyze->add_flag("--bode", analysis.bode, "write the loop gain's bode.csv");
+  analyze->add_option("--out", analysis_out_dir, "bode.csv folder (default: results/<name>)");
   analyze->add_option("--set", analysis.overrides, "override a value of the file: key.path=value");
 
   try {
@@ -46,6 +49,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : cosim::kExitBadInput;
   }
   if (!out_dir.empty()) request.out_dir = out_dir;
+  if (!analysis_out_dir.empty()) analysis.out_dir = analysis_out_dir;
 
   try {
     if (run->parsed()) return cosim::run_command(request, std::cout);

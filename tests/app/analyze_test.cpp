@@ -4,14 +4,17 @@
 #include "app/analyze_command.hpp"
 
 #include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <numbers>
 #include <sstream>
 
+#include "tests/app/temp_dir.hpp"
 #include "tests/lti/seed_references.hpp"
 
 using namespace cosim;
@@ -25,10 +28,19 @@ namespace {
 
 const std::string kScenarios = COSIM_SOURCE_DIR "/scenarios/antenna/";
 
+AnalyzeRequest request_for(const std::string& file, std::vector<std::string> overrides,
+                           bool as_json) {
+  AnalyzeRequest request;
+  request.scenario_file = kScenarios + file;
+  request.overrides = std::move(overrides);
+  request.json = as_json;
+  return request;
+}
+
 std::string analyze_text(const std::string& file, std::vector<std::string> overrides,
                          bool as_json) {
   std::ostringstream out;
-  CHECK(analyze_command({kScenarios + file, std::move(overrides), as_json}, out) == 0);
+  CHECK(analyze_command(request_for(file, std::move(overrides), as_json), out) == 0);
   return out.str();
 }
 
@@ -243,4 +255,35 @@ TEST_CASE("analyze: the text report has every section", "[analyze]") {
     CHECK(text.find(section) != std::string::npos);
   }
   CHECK(text.find("(600 z - 200) / (z + 0.6)") != std::string::npos);
+}
+
+TEST_CASE("analyze --bode writes the loop gain's bode.csv up to Nyquist", "[analyze]") {
+  const cosim::test::TempDir dir;
+  std::ostringstream out;
+  AnalyzeRequest request = request_for("lead_discretization.yaml", {}, true);
+  request.bode = true;
+  request.out_dir = dir.path();
+  REQUIRE(analyze_command(request, out) == 0);
+  const json a = json::parse(out.str());
+  std::ifstream csv(dir.path() / "bode.csv");
+  std::string line;
+  std::getline(csv, line);
+  CHECK(line == "frequency_rad_s,magnitude_db,phase_deg");
+  std::vector<std::array<double, 3>> rows;
+  for (char comma; std::getline(csv, line);) {
+    std::istringstream fields(line);
+    std::array<double, 3> row{};
+    fields >> row[0] >> comma >> row[1] >> comma >> row[2];
+    rows.push_back(row);
+  }
+  REQUIRE(rows.size() == 501);  // five decades, 100 points each
+  CHECK(rows.back()[0] == Approx(std::numbers::pi / 0.1).epsilon(1e-12));
+  // A row against L = C(z) P_zoh(z) evaluated by hand from the printed coefficients.
+  const auto& [w, db, phase] = rows[400];
+  const std::complex<double> z = on_unit_circle(w, 0.1);
+  const std::complex<double> L = tf_at(a.at("controller").at("transfer_function"), z) *
+                                 tf_at(a.at("zoh").at("transfer_function"), z);
+  CHECK(db == Approx(20.0 * std::log10(std::abs(L))).epsilon(1e-9));
+  CHECK(std::remainder(phase - std::arg(L) * 180.0 / std::numbers::pi, 360.0) ==
+        Approx(0.0).margin(1e-7));
 }
