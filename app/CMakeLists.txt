@@ -3,6 +3,9 @@ add_library(cosim_app
   commands.cpp
   compare_command.cpp
   compare_variants.cpp
+  plot_command.cpp
+  plot_data.cpp
+  plot_scripts.cpp
   run_output.cpp
   scenario_run.cpp
   summary.cpp

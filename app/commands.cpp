@@ -1,5 +1,6 @@
 #include "app/commands.hpp"
 
+#include "app/plot_command.hpp"
 #include "app/run_output.hpp"
 #include "app/scenario_run.hpp"
 
@@ -16,6 +17,7 @@ int run_command(const RunRequest& request, std::ostream& out) {
                 outcome.stats);
   out << "wrote       " << (dir / "trace.csv").string() << ", " << (dir / "summary.json").string()
       << "\n";
+  if (request.plot) plot_response(dir, out);
   return outcome.all_specs_pass() ? 0 : kExitSpecFailed;
 }
 

@@ -18,9 +18,11 @@ struct RunRequest {
   std::filesystem::path scenario_file;
   std::optional<std::filesystem::path> out_dir;  // default: results/<scenario name>
   std::vector<std::string> overrides;            // key.path=value
+  bool plot = false;                             // also draw the figures (gnuplot)
 };
 
-// Runs the scenario, writes trace.csv and summary.json (complete or not at all).
+// Runs the scenario, writes trace.csv and summary.json (complete or not at all), and with
+// `plot` the response figure.
 int run_command(const RunRequest& request, std::ostream& out);
 // Parses and builds the scenario without running it.
 int validate_command(const RunRequest& request, std::ostream& out);

@@ -1,0 +1,25 @@
+// Figures of a results folder: writes the gnuplot scripts next to the data (plot_scripts)
+// and runs gnuplot on them, found on PATH and started without a shell, in the folder.
+// `cosim run --plot`, `cosim compare --plot` and `cosim plot DIR`.
+#pragma once
+
+#include <filesystem>
+#include <ostream>
+#include <string>
+
+namespace cosim {
+
+// response.png/.svg from DIR's trace.csv and summary.json.
+void plot_response(const std::filesystem::path& dir, std::ostream& out);
+// compare.png/.svg and compare_metrics.png/.svg from DIR's compare.csv/json and variants.
+void plot_compare(const std::filesystem::path& dir, std::ostream& out);
+
+// `cosim plot DIR`: the figures of whatever DIR holds (compare.csv, trace.csv or both);
+// throws InputError when it holds neither. Returns 0.
+int plot_command(const std::filesystem::path& dir, std::ostream& out);
+
+// Runs `gnuplot SCRIPT` in DIR. Throws InputError naming gnuplot when it is not on PATH
+// (the Debian package is gnuplot-nox), Error when it fails on the script.
+void run_gnuplot(const std::filesystem::path& dir, const std::string& script);
+
+}  // namespace cosim

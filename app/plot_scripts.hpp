@@ -1,0 +1,31 @@
+// The gnuplot scripts of cosim's figures, written next to the data they draw so that a
+// user can restyle a figure and re-render it with `gnuplot response.gp` in that folder.
+// Each script renders its figures as PNG (pngcairo) and SVG, reads the data files by
+// paths relative to the folder, and carries the few numbers it needs (bands, ranges)
+// from the data as they were when it was written.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace cosim {
+
+struct FigureSize {
+  int width;  // pixels, the same for the PNG and the SVG
+  int height;
+};
+
+inline constexpr FigureSize kResponseFigure{1100, 650};
+inline constexpr FigureSize kCompareFigure{1100, 650};
+inline constexpr FigureSize kCompareMetricsFigure{1100, 500};
+
+// DIR/response.gp, drawing response.png/.svg from DIR/trace.csv and DIR/summary.json.
+// Returns the script's file name.
+std::string write_response_script(const std::filesystem::path& dir);
+
+// DIR/compare.gp, drawing compare.png/.svg (every variant's output) and
+// compare_metrics.png/.svg from DIR/compare.csv, DIR/compare.json and the variants'
+// trace.csv. Returns the script's file name.
+std::string write_compare_script(const std::filesystem::path& dir);
+
+}  // namespace cosim
