@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "app/compare_variants.hpp"
+#include "app/plot_command.hpp"
 #include "app/run_output.hpp"
 #include "engine/atomic_file.hpp"
 #include "engine/error.hpp"
@@ -235,6 +236,7 @@ int compare_command(const RunRequest& request, std::ostream& out, unsigned threa
   }
   out << "wrote       " << (dir / "compare.csv").string() << ", " << (dir / "compare.json").string()
       << ", " << (dir / "variants").string() << "/\n";
+  if (request.plot) plot_compare(dir, out);
   return 0;
 }
 

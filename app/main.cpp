@@ -1,10 +1,11 @@
-// cosim: run, compare, validate and analyze scenario files.
+// cosim: run, compare, validate and analyze scenario files, and plot their results.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "app/analyze_command.hpp"
 #include "app/commands.hpp"
 #include "app/compare_command.hpp"
+#include "app/plot_command.hpp"
 #include "engine/error.hpp"
 
 int main(int argc, char** argv) {
@@ -21,12 +22,20 @@ int main(int argc, char** argv) {
   run->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
   run->add_option("--out", out_dir, "output folder (default: results/<scenario name>)");
   run->add_option("--set", request.overrides, "override a value of the file: key.path=value");
+  run->add_flag("--plot", request.plot, "also draw response.png/.svg with gnuplot");
 
   CLI::App* compare =
       app.add_subcommand("compare", "run every variant of the scenario's compare: section");
   compare->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
   compare->add_option("--out", out_dir, "output folder (default: results/<scenario name>)");
   compare->add_option("--set", request.overrides, "override a value of the file: key.path=value");
+  compare->add_flag("--plot", request.plot,
+                    "also draw compare.png/.svg and compare_metrics.png/.svg");
+
+  std::filesystem::path plot_dir;
+  CLI::App* plot =
+      app.add_subcommand("plot", "draw the figures of a results folder already written");
+  plot->add_option("DIR", plot_dir, "folder with trace.csv or compare.csv")->required();
 
   CLI::App* validate = app.add_subcommand("validate", "check a scenario without running it");
   validate->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
@@ -55,6 +64,7 @@ int main(int argc, char** argv) {
     if (run->parsed()) return cosim::run_command(request, std::cout);
     if (analyze->parsed()) return cosim::analyze_command(analysis, std::cout);
     if (compare->parsed()) return cosim::compare_command(request, std::cout);
+    if (plot->parsed()) return cosim::plot_command(plot_dir, std::cout);
     return cosim::validate_command(request, std::cout);
   } catch (const cosim::InputError& e) {
     std::cerr << "cosim: error: " << e.what() << "\n";
