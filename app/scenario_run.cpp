@@ -188,8 +188,6 @@ ScenarioRun::ScenarioRun(Scenario scenario) : scenario_(std::move(scenario)) {
         {"type", "continuous"},
         {"discretize", "none"},
         {"c_of_s", {{"num", to_vector(analog->num)}, {"den", to_vector(analog->den)}}}};
-    loop_poles_ = analog_loop_poles(*plant_);
-    controller_description_["closed_loop_poles"] = loop_poles_->to_json();
   } else if (s.controller) {
     const ControllerSpec& c = *s.controller;
     const std::size_t command = *plant_->find_input(c.command);
@@ -217,6 +215,10 @@ ScenarioRun::ScenarioRun(Scenario scenario) : scenario_(std::move(scenario)) {
   const std::unique_ptr<Plant> bare_plant = analog ? build_plant(s, std::nullopt) : nullptr;
   linear_loop_ =
       linear_loop_of(s, bare_plant ? *bare_plant : *plant_, analog, controller_description_);
+  if (analog) {
+    loop_poles_ = analog_loop_poles(*analog, linear_loop_.plant);
+    controller_description_["closed_loop_poles"] = loop_poles_->to_json();
+  }
 }
 
 RunStats ScenarioRun::run(std::vector<Observer*> observers) {

@@ -9,6 +9,7 @@
 #include "controllers/state_feedback_design.hpp"
 #include "controllers/transfer_function_controller.hpp"
 #include "engine/error.hpp"
+#include "lti/cancel_common_roots.hpp"
 #include "lti/discretize.hpp"
 
 namespace cosim {
@@ -20,6 +21,14 @@ Eigen::VectorXd to_eigen(const std::vector<double>& v) {
 }
 
 std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+// The plant as the loop sees it: the transfer function from the command to the output with
+// the modes that the output does not see (or the command does not move) cancelled, e.g. a
+// rotor angle that integrates the speed of a speed loop. They are modes of the plant, not
+// of the loop, and would otherwise show as a loop pole at s = 0 / z = 1.
+TransferFunction loop_plant(const StateSpace& plant_siso) {
+  return cancel_common_roots(to_transfer_function(plant_siso)).reduced;
+}
 
 // The z-plane poles of a design: `poles` as given, or `poles_s` mapped by z = exp(s T) so
 // that the loop keeps its speed when the period changes.
@@ -107,7 +116,7 @@ ControllerBuild build_transfer_function(YamlMap& p, Eigen::VectorXd num, Eigen::
 
 TransferFunction zoh_plant_tf(const Plant& plant, std::size_t command_input, std::size_t output,
                               double period_s) {
-  return to_transfer_function(
+  return loop_plant(
       c2d(siso_plant_model(plant, command_input, output), period_s, DiscretizationMethod::zoh));
 }
 
@@ -195,9 +204,8 @@ std::optional<TransferFunction> analog_controller(const ControllerSpec& spec) {
   return c.c_of_s;
 }
 
-LoopPoles analog_loop_poles(const Plant& closed_loop_plant) {
-  const Eigen::VectorXcd eig = closed_loop_plant.linear_model().A.eigenvalues();
-  return {Roots(eig.data(), eig.data() + eig.size()), false};
+LoopPoles analog_loop_poles(const TransferFunction& c_of_s, const StateSpace& plant_siso) {
+  return unity_feedback_loop_poles(c_of_s, loop_plant(plant_siso));
 }
 
 }  // namespace cosim

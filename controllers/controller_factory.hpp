@@ -33,7 +33,8 @@ ControllerBuild make_controller(ControllerSpec spec, const Plant& plant, std::si
 
 // C(s) when the scenario's controller is the analog baseline, else nullopt.
 std::optional<TransferFunction> analog_controller(const ControllerSpec& spec);
-// The analog loop's poles (s-plane): the plant closes it inside, so they are its own.
-LoopPoles analog_loop_poles(const Plant& closed_loop_plant);
+// The analog loop's poles (s-plane): C(s) in unity feedback with the plant's model from the
+// command input to the output (plant_siso, continuous).
+LoopPoles analog_loop_poles(const TransferFunction& c_of_s, const StateSpace& plant_siso);
 
 }  // namespace cosim

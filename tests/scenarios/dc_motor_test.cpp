@@ -237,18 +237,16 @@ TEST_CASE("dc motor digital Tustin: stability and specs at 1e-4 s and 1e-3 s fro
     const FinishedRun r = run_scenario("digital_tustin.yaml", {period.str()});
     const LoopPoles& loop = *r.run->loop_poles();
     CHECK(loop.discrete);
-    // Each pole worked here is one of the engine's (1e-9: two eigenvalue computations of
-    // the same polynomial). The engine's loop has one more, z = 1: the rotor's angle
-    // integrates w and reaches neither the output nor the loop, a mode this 2-state model
-    // leaves out (and that makes the engine call every dc motor loop unstable: a bug).
-    REQUIRE(loop.poles.size() == static_cast<std::size_t>(poles.size()) + 1);
+    // The engine's loop poles are the ones worked here (1e-9: two eigenvalue computations
+    // of the same polynomial). The rotor's angle integrates w but reaches neither the
+    // output nor the loop: the engine cancels that mode, as this 2-state model leaves it out.
+    REQUIRE(loop.poles.size() == static_cast<std::size_t>(poles.size()));
     for (const std::complex<double>& p : poles) {
       INFO("pole " << p);
       CHECK(std::any_of(loop.poles.begin(), loop.poles.end(),
                         [&](const auto& q) { return std::abs(q - p) < 1e-9 * std::abs(p); }));
     }
-    CHECK(std::any_of(loop.poles.begin(), loop.poles.end(),
-                      [](const auto& q) { return std::abs(q - 1.0) < 1e-6; }));
+    CHECK(loop.stable() == c.stable);
 
     // The trace at every log point against the exact sampled loop; 1e-6 of the largest
     // speed: CVODE's rtol 1e-9 and atol 1e-12 with a restart at every tick.
