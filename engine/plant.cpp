@@ -66,6 +66,7 @@ void Plant::finalize() {
     s.state_count = state_names_.size() - s.state_offset;
     s.input_count = component_input_names_.size() - s.input_offset;
     s.output_count = output_names_.size() - s.output_offset;
+    s.feedthrough = c->has_direct_feedthrough();
     slices_.push_back(s);
   }
   for (const auto& w : pending_wires_) {
@@ -84,11 +85,14 @@ void Plant::finalize() {
                          "' (outputs: " + joined(output_names_) + ")");
       }
     }
-    wires_.push_back({*to, w.from_plant_input, *from, w.gain});
+    wires_.push_back({*to, w.from_plant_input, false, *from, w.gain});
   }
   std::stable_sort(wires_.begin(), wires_.end(), [](const Wire& a, const Wire& b) {
     return a.component_input < b.component_input;
   });
+  for (std::size_t w = 0; w < wires_.size(); ++w) {
+    wires_[w].first_of_input = w == 0 || wires_[w - 1].component_input != wires_[w].component_input;
+  }
   wire_begin_.assign(components_.size() + 1, wires_.size());
   for (std::size_t c = components_.size(); c-- > 0;) {
     const auto first = std::lower_bound(
@@ -115,7 +119,7 @@ void Plant::evaluation_order() {
   }
   std::vector<bool> placed(n, false);
   for (std::size_t c = 0; c < n; ++c) {
-    if (!components_[c]->has_direct_feedthrough()) {
+    if (!slices_[c].feedthrough) {
       order_.push_back(c);
       placed[c] = true;
     }
@@ -156,21 +160,21 @@ std::optional<std::size_t> Plant::find_input(std::string_view name) const {
   return index_of(input_names_, name);
 }
 
+// Inputs without a wire are never written and keep the 0 they were created with.
 void Plant::gather_inputs(std::size_t c, std::span<const double> inputs) {
-  const Slice& s = slices_[c];
-  std::fill_n(component_inputs_.begin() + static_cast<std::ptrdiff_t>(s.input_offset),
-              s.input_count, 0.0);
   for (std::size_t w = wire_begin_[c]; w < wire_begin_[c + 1]; ++w) {
     const Wire& wire = wires_[w];
-    const double source = wire.from_plant_input ? inputs[wire.source] : outputs_[wire.source];
-    component_inputs_[wire.component_input] += wire.gain * source;
+    const double source =
+        wire.gain * (wire.from_plant_input ? inputs[wire.source] : outputs_[wire.source]);
+    double& input = component_inputs_[wire.component_input];
+    input = wire.first_of_input ? source : input + source;
   }
 }
 
 void Plant::evaluate(double t_s, std::span<const double> x, std::span<const double> inputs) {
   for (const std::size_t c : order_) {
     const Slice& s = slices_[c];
-    if (components_[c]->has_direct_feedthrough()) gather_inputs(c, inputs);
+    if (s.feedthrough) gather_inputs(c, inputs);
     components_[c]->outputs(
         t_s, x.subspan(s.state_offset, s.state_count),
         std::span<const double>(component_inputs_).subspan(s.input_offset, s.input_count),
@@ -184,7 +188,7 @@ void Plant::derivatives(double t_s, std::span<const double> x, std::span<const d
   for (std::size_t c = 0; c < components_.size(); ++c) {
     const Slice& s = slices_[c];
     if (s.state_count == 0) continue;
-    if (!components_[c]->has_direct_feedthrough()) gather_inputs(c, inputs);
+    if (!s.feedthrough) gather_inputs(c, inputs);
     components_[c]->derivatives(
         t_s, x.subspan(s.state_offset, s.state_count),
         std::span<const double>(component_inputs_).subspan(s.input_offset, s.input_count),

@@ -59,10 +59,12 @@ class Plant {
     std::size_t state_offset = 0, state_count = 0;
     std::size_t input_offset = 0, input_count = 0;
     std::size_t output_offset = 0, output_count = 0;
+    bool feedthrough = false;  // cached: the hot path makes no virtual call to ask
   };
   struct Wire {
     std::size_t component_input;  // index into the flattened component inputs
     bool from_plant_input;        // else from a component output
+    bool first_of_input;          // assigns the input; later wires of the same input add
     std::size_t source;
     double gain;
   };

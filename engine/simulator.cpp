@@ -24,6 +24,7 @@ Simulator::Simulator(Plant& plant, std::vector<double> initial_state, Simulation
       initial_state_(std::move(initial_state)),
       options_(options),
       reference_(constant_signal(0.0)),
+      held_inputs_(plant.input_count(), 0.0),
       inputs_(plant.input_count(), 0.0) {
   if (initial_state_.size() != plant_.state_count()) {
     throw InputError("initial state has " + std::to_string(initial_state_.size()) +
@@ -70,13 +71,19 @@ void Simulator::add_control_task(ControlTask task) {
 void Simulator::add_observer(Observer& observer) { observers_.push_back(&observer); }
 
 void Simulator::update_inputs(double t_s) {
-  std::fill(inputs_.begin(), inputs_.end(), 0.0);
-  for (const TaskState& ts : tasks_) inputs_[ts.hold.plant_input()] += ts.hold.value();
+  std::fill(held_inputs_.begin(), held_inputs_.end(), 0.0);
+  for (const TaskState& ts : tasks_) held_inputs_[ts.hold.plant_input()] += ts.hold.value();
+  add_input_signals(t_s);
+}
+
+void Simulator::add_input_signals(double t_s) {
+  std::copy(held_inputs_.begin(), held_inputs_.end(), inputs_.begin());
   for (const InputSignal& s : input_signals_) inputs_[s.plant_input] += s.signal->value(t_s);
 }
 
+// The holds do not change between events, so the right-hand side only adds the signals.
 void Simulator::rhs(double t_s, std::span<const double> x, std::span<double> dxdt) {
-  update_inputs(t_s);
+  add_input_signals(t_s);
   plant_.derivatives(t_s, x, inputs_, dxdt);
 }
 

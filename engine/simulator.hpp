@@ -75,7 +75,10 @@ class Simulator final : private OdeSystem {
 
   std::size_t size() const override { return plant_.state_count(); }
   void rhs(double t_s, std::span<const double> x, std::span<double> dxdt) override;
+  // At an event: collects the holds' values, then adds the signals at t.
   void update_inputs(double t_s);
+  // Between events: the collected holds plus the signals at t.
+  void add_input_signals(double t_s);
   void validate() const;
 
   Plant& plant_;
@@ -89,7 +92,8 @@ class Simulator final : private OdeSystem {
   std::vector<InputSignal> input_signals_;
   std::vector<TaskState> tasks_;
   std::vector<Observer*> observers_;
-  std::vector<double> inputs_;  // plant input values, rebuilt at every evaluation
+  std::vector<double> held_inputs_;  // the holds' part of the plant inputs, per event
+  std::vector<double> inputs_;       // plant input values, rebuilt at every evaluation
   bool ran_ = false;
 };
 
