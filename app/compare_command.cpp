@@ -132,7 +132,12 @@ void print_table(std::ostream& out, const Scenario& scenario,
   for (const auto& v : variants) width = std::max(width, v.label.size());
   out << std::left << std::setw(static_cast<int>(width) + 2) << "variant" << std::right
       << std::setw(10) << "max|pole|" << std::setw(9) << "stable";
-  for (const auto& m : metrics) out << std::setw(16) << m;
+  // Each metric column is as wide as its name (a labelled one such as
+  // time_in_band(band=0.5) is long), and at least 16.
+  const auto column = [](const std::string& name) {
+    return static_cast<int>(std::max<std::size_t>(16, name.size() + 2));
+  };
+  for (const auto& m : metrics) out << std::setw(column(m)) << m;
   out << std::setw(7) << "specs"
       << "\n";
   for (std::size_t i = 0; i < variants.size(); ++i) {
@@ -148,7 +153,7 @@ void print_table(std::ostream& out, const Scenario& scenario,
     }
     out << std::setw(9) << (r.stable() ? "yes" : "NO");
     for (const auto& m : metrics)
-      out << std::setw(16) << std::setprecision(5) << metric_or_nan(r, m);
+      out << std::setw(column(m)) << std::setprecision(5) << metric_or_nan(r, m);
     out << std::setw(7) << specs_passed(r) << "\n";
   }
 }
