@@ -5,9 +5,11 @@
 #include "controllers/pid_controller.hpp"
 
 #include <catch2/catch.hpp>
+
 #include <cmath>
 #include <limits>
 #include <vector>
+#include "tests/controllers/controller_test_support.hpp"
 
 #include "engine/error.hpp"
 
@@ -27,23 +29,8 @@ PidParameters pid(double Kp, double Ki, double Kd, double Tf_s, double period_s,
   return p;
 }
 
-// Feeds the errors e(k) (as r = e, y = 0) and returns u(k).
-std::vector<double> respond(PidController& c, const std::vector<double>& errors) {
-  std::vector<double> u;
-  for (const double e : errors) {
-    const double y = 0.0;
-    u.push_back(c.update(e, {&y, 1}));
-  }
-  return u;
-}
-
-void check_equal(const std::vector<double>& got, const std::vector<double>& expected) {
-  REQUIRE(got.size() == expected.size());
-  for (std::size_t k = 0; k < got.size(); ++k) {
-    INFO("k = " << k);
-    CHECK(got[k] == Approx(expected[k]).margin(1e-12));
-  }
-}
+using test::check_equal;
+using test::respond;
 
 const std::vector<double> kErrors = {1.0, 2.0, 0.0, -1.0, 3.0};
 

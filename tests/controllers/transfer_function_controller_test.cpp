@@ -4,7 +4,9 @@
 #include "controllers/transfer_function_controller.hpp"
 
 #include <catch2/catch.hpp>
+
 #include <vector>
+#include "tests/controllers/controller_test_support.hpp"
 
 #include "engine/error.hpp"
 
@@ -16,23 +18,8 @@ Eigen::VectorXd coefficients(std::vector<double> c) {
   return Eigen::Map<Eigen::VectorXd>(c.data(), static_cast<Eigen::Index>(c.size()));
 }
 
-// Feeds the errors e(k) (as r = e, y = 0) and returns u(k).
-std::vector<double> respond(TransferFunctionController& c, const std::vector<double>& errors) {
-  std::vector<double> u;
-  for (const double e : errors) {
-    const double y = 0.0;
-    u.push_back(c.update(e, {&y, 1}));
-  }
-  return u;
-}
-
-void check_equal(const std::vector<double>& got, const std::vector<double>& expected) {
-  REQUIRE(got.size() == expected.size());
-  for (std::size_t k = 0; k < got.size(); ++k) {
-    INFO("k = " << k);
-    CHECK(got[k] == Approx(expected[k]).margin(1e-12));
-  }
-}
+using test::check_equal;
+using test::respond;
 
 }  // namespace
 
