@@ -11,6 +11,7 @@
 namespace cosim {
 
 void Signal::append_breakpoints(double /*horizon_s*/, std::vector<Breakpoint>& /*out*/) const {}
+void Signal::append_impulses(double /*horizon_s*/, std::vector<Impulse>& /*out*/) const {}
 
 namespace {
 
@@ -88,6 +89,19 @@ class SineSignal final : public Signal {
   double offset_;
 };
 
+class ImpulseSignal final : public Signal {
+ public:
+  ImpulseSignal(double area, double time_s) : area_(area), time_s_(time_s) {}
+  double value(double /*t_s*/) const override { return 0.0; }
+  void append_impulses(double horizon_s, std::vector<Impulse>& out) const override {
+    if (area_ != 0.0 && within_horizon(time_s_, horizon_s)) out.push_back({time_s_, area_});
+  }
+
+ private:
+  double area_;
+  double time_s_;
+};
+
 class SumSignal final : public Signal {
  public:
   explicit SumSignal(std::vector<SignalPtr> terms) : terms_(std::move(terms)) {}
@@ -98,6 +112,9 @@ class SumSignal final : public Signal {
   }
   void append_breakpoints(double horizon_s, std::vector<Breakpoint>& out) const override {
     for (const SignalPtr& term : terms_) term->append_breakpoints(horizon_s, out);
+  }
+  void append_impulses(double horizon_s, std::vector<Impulse>& out) const override {
+    for (const SignalPtr& term : terms_) term->append_impulses(horizon_s, out);
   }
 
  private:
@@ -175,6 +192,12 @@ SignalPtr sine_signal(double amplitude, double omega_rad_per_s, double phase_rad
   require_finite(phase_rad, "sine phase");
   require_finite(offset, "sine offset");
   return std::make_shared<SineSignal>(amplitude, omega_rad_per_s, phase_rad, offset);
+}
+
+SignalPtr impulse_signal(double area, double time_s) {
+  require_finite(area, "impulse area");
+  require_finite(time_s, "impulse time");
+  return std::make_shared<ImpulseSignal>(area, time_s);
 }
 
 SignalPtr sum_signal(std::vector<SignalPtr> terms) {

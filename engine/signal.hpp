@@ -15,6 +15,14 @@ struct Breakpoint {
   bool jumps;  // the value is discontinuous here (else only the slope is)
 };
 
+// A Dirac delta of `area` at time_s: not a value the integrator can evaluate but a jump
+// of the state it drives (x += B * area). In a discrete-time run it is the Kronecker
+// delta: `area` at the sample at time_s.
+struct Impulse {
+  double time_s;
+  double area;  // [signal unit * s] in continuous time, [signal unit] in discrete time
+};
+
 class Signal {
  public:
   virtual ~Signal() = default;
@@ -22,6 +30,8 @@ class Signal {
   virtual double value(double t_s) const = 0;
   // Appends the breakpoints in [0, horizon_s]; smooth signals append nothing.
   virtual void append_breakpoints(double horizon_s, std::vector<Breakpoint>& out) const;
+  // Appends the impulses in [0, horizon_s]; value() is the signal without them.
+  virtual void append_impulses(double horizon_s, std::vector<Impulse>& out) const;
   // The angular frequency [rad/s] when the signal is one sinusoid (the tracking metrics
   // need it), else nullopt.
   virtual std::optional<double> sinusoid_omega_rad_per_s() const { return std::nullopt; }
@@ -38,6 +48,8 @@ SignalPtr ramp_signal(double slope_per_s, double start_s = 0.0, double initial_v
 SignalPtr sine_signal(double amplitude, double omega_rad_per_s, double phase_rad = 0.0,
                       double offset = 0.0);
 SignalPtr sum_signal(std::vector<SignalPtr> terms);
+// An impulse of `area` at time_s (value() is 0 everywhere).
+SignalPtr impulse_signal(double area, double time_s = 0.0);
 // Piecewise linear through (times_s[i], values[i]), constant outside the table. Times
 // must be non-decreasing; a repeated time is a jump. Throws InputError otherwise.
 SignalPtr table_signal(std::vector<double> times_s, std::vector<double> values);

@@ -65,6 +65,8 @@ SignalPtr parse_signal(const YAML::Node& node, const std::string& file, const st
     signal = ramp_signal(m.number("slope"), m.number_or("start", 0.0), m.number_or("initial", 0.0));
   } else if (type == "sine") {
     signal = parse_sine(m);
+  } else if (type == "impulse") {
+    signal = impulse_signal(m.number_or("area", 1.0), m.number_or("time", 0.0));
   } else if (type == "sum") {
     std::vector<SignalPtr> terms;
     const auto items = m.sequence("terms");
@@ -75,8 +77,8 @@ SignalPtr parse_signal(const YAML::Node& node, const std::string& file, const st
   } else if (type == "table") {
     signal = parse_table(m);
   } else {
-    m.fail("type",
-           "unknown signal type '" + type + "' (known: constant, step, ramp, sine, sum, table)");
+    m.fail("type", "unknown signal type '" + type +
+                       "' (known: constant, step, ramp, sine, impulse, sum, table)");
   }
   m.reject_unknown_keys();
   return signal;

@@ -3,6 +3,7 @@
 //   {type: sine, amplitude: 1, frequency_hz: 0.5 | omega: 3.14, phase_deg | phase: 0,
 //    offset: 0}                                      {type: constant, value: 2}
 //   {type: sum, terms: [...]}                        {type: table, points: [[t, v], ...]}
+//   {type: impulse, area: 1, time: 0}  (a Dirac delta; a Kronecker delta in discrete time)
 #pragma once
 
 #include <yaml-cpp/yaml.h>

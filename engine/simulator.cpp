@@ -97,6 +97,11 @@ RunStats Simulator::run() {
   {
     std::vector<Breakpoint> raw;
     for (const InputSignal& s : input_signals_) s.signal->append_breakpoints(end_s, raw);
+    std::vector<Impulse> impulses;
+    for (const InputSignal& s : input_signals_) s.signal->append_impulses(end_s, impulses);
+    if (!impulses.empty()) {
+      throw InputError("an impulse input to a continuous plant is not supported yet");
+    }
     for (const Breakpoint& b : raw) breakpoints.push_back({seconds_to_simtime(b.time_s), b.jumps});
     std::sort(breakpoints.begin(), breakpoints.end(),
               [](const EventBreakpoint& a, const EventBreakpoint& b) { return a.time < b.time; });

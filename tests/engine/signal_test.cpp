@@ -131,6 +131,23 @@ TEST_CASE("a table reports its jumps and the points where its slope changes", "[
   check_breakpoint(kink[1], 1.0, false);
 }
 
+TEST_CASE("an impulse has no value and reports its area and time once, also inside a sum",
+          "[signal]") {
+  const SignalPtr impulse = impulse_signal(2.5, 0.3);
+  CHECK(impulse->value(0.3) == 0.0);
+  CHECK(breakpoints_of(*impulse, 1.0).empty());
+  const SignalPtr s = sum_signal({step_signal(1.0, 0.0), impulse, impulse_signal(-1.0, 5.0)});
+  CHECK(s->value(0.3) == 1.0);
+  std::vector<Impulse> impulses;
+  s->append_impulses(1.0, impulses);  // the second impulse is past the horizon
+  REQUIRE(impulses.size() == 1);
+  CHECK(impulses[0].time_s == 0.3);
+  CHECK(impulses[0].area == 2.5);
+  std::vector<Impulse> none;
+  impulse_signal(0.0, 0.3)->append_impulses(1.0, none);  // zero area: nothing to apply
+  CHECK(none.empty());
+}
+
 TEST_CASE("bad tables and non-finite parameters are input errors", "[signal]") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
@@ -144,4 +161,5 @@ TEST_CASE("bad tables and non-finite parameters are input errors", "[signal]") {
   CHECK_THROWS_AS(ramp_signal(nan), InputError);
   CHECK_THROWS_AS(sine_signal(1.0, inf), InputError);
   CHECK_THROWS_AS(sum_signal({constant_signal(1.0), nullptr}), InputError);
+  CHECK_THROWS_AS(impulse_signal(nan), InputError);
 }
