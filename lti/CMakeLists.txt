@@ -16,6 +16,7 @@ add_library(cosim_lti
   polynomial_division.cpp
   realization.cpp
   residue.cpp
+  root_locus.cpp
   stability_margins.cpp
   state_space.cpp
   state_space_response.cpp
