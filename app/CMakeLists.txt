@@ -1,8 +1,10 @@
 add_library(cosim_app
   analyze_command.cpp
+  analyze_discrete.cpp
   commands.cpp
   compare_command.cpp
   compare_variants.cpp
+  discrete_scenario.cpp
   plot_command.cpp
   plot_data.cpp
   plot_scripts.cpp

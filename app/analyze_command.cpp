@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 
+#include "app/analyze_discrete.hpp"
 #include "app/run_output.hpp"
 #include "app/scenario_run.hpp"
 #include "engine/atomic_file.hpp"
@@ -372,6 +373,7 @@ std::filesystem::path bode_file(const AnalyzeRequest& request, const ScenarioRun
 
 int analyze_command(const AnalyzeRequest& request, std::ostream& out) {
   const ScenarioRun run(load_scenario(request.scenario_file, request.overrides));
+  if (run.discrete()) return analyze_discrete_command(request, run, out);
   const json analysis = analyze(run);
   std::optional<std::filesystem::path> bode;
   if (request.bode) {

@@ -23,6 +23,12 @@ int run_command(const RunRequest& request, std::ostream& out) {
 
 int validate_command(const RunRequest& request, std::ostream& out) {
   const ScenarioRun run(load_scenario(request.scenario_file, request.overrides));
+  if (const DiscreteScenario* d = run.discrete()) {
+    out << request.scenario_file.string() << ": valid scenario '" << run.scenario().name
+        << "': discrete plant of order " << d->plant().den.size() - 1 << ", " << d->samples()
+        << " samples, " << run.scenario().specs.size() << " specs\n";
+    return 0;
+  }
   const Plant& plant = run.plant();
   out << request.scenario_file.string() << ": valid scenario '" << run.scenario().name
       << "': " << plant.state_count() << " states, " << plant.input_count() << " inputs, "

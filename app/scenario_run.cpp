@@ -163,6 +163,12 @@ LinearLoop linear_loop_of(const Scenario& s, const Plant& bare_plant,
 
 ScenarioRun::ScenarioRun(Scenario scenario) : scenario_(std::move(scenario)) {
   const Scenario& s = scenario_;
+  if (s.discrete_plant) {  // sample by sample, no continuous plant, no integrator
+    discrete_ = std::make_unique<DiscreteScenario>(s);
+    controller_description_ = discrete_->controller_description();
+    loop_poles_ = discrete_->loop_poles();
+    return;
+  }
   const std::optional<TransferFunction> analog =
       s.controller ? analog_controller(*s.controller) : std::nullopt;
   plant_ = build_plant(s, analog);
@@ -222,6 +228,10 @@ ScenarioRun::ScenarioRun(Scenario scenario) : scenario_(std::move(scenario)) {
 }
 
 RunStats ScenarioRun::run(std::vector<Observer*> observers) {
+  if (discrete_) {
+    observers.insert(observers.begin(), &trace_);
+    return discrete_->run(observers);
+  }
   simulator_->add_observer(trace_);
   for (Observer* o : observers) simulator_->add_observer(*o);
   return simulator_->run();

@@ -6,6 +6,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "app/discrete_scenario.hpp"
 #include "controllers/loop_poles.hpp"
 #include "engine/memory_log.hpp"
 #include "engine/scenario.hpp"
@@ -39,6 +40,9 @@ class ScenarioRun {
   // The closed loop's poles from the linear models, when the controller allows it.
   const std::optional<LoopPoles>& loop_poles() const { return loop_poles_; }
   const LinearLoop& linear_loop() const { return linear_loop_; }
+  // The discrete plant's models and run; null for a continuous plant (then plant(),
+  // linear_loop() are not built and must not be used).
+  const DiscreteScenario* discrete() const { return discrete_.get(); }
 
   // Runs once; the observers see every log point (the trace also goes to trace()).
   RunStats run(std::vector<Observer*> observers = {});
@@ -53,6 +57,7 @@ class ScenarioRun {
   std::optional<LoopPoles> loop_poles_;
   LinearLoop linear_loop_;
   MemoryLog trace_;
+  std::unique_ptr<DiscreteScenario> discrete_;
 };
 
 }  // namespace cosim

@@ -2,6 +2,9 @@ add_library(cosim_engine
   atomic_file.cpp
   band_metrics.cpp
   cvode_integrator.cpp
+  discrete_loop.cpp
+  discrete_plant.cpp
+  discrete_plant_spec.cpp
   memory_log.cpp
   plant.cpp
   scenario.cpp

@@ -238,7 +238,15 @@ Scenario load_scenario(const std::filesystem::path& path,
   m.allow("log_period");
   if (m.has("solver")) s.solver = parse_solver(m.map("solver"));
   m.allow("solver");
-  s.plant = parse_plant(m.map("plant"));
+  YamlMap plant = m.map("plant");
+  if (plant.has("discrete")) {
+    s.discrete_plant = parse_discrete_plant(plant);
+    for (const char* key : {"log_period", "solver", "sensor", "disturbances"}) {
+      if (m.has(key)) m.fail(key, "does not apply to a discrete plant (run sample by sample)");
+    }
+  } else {
+    s.plant = parse_plant(plant);
+  }
   if (m.has("sensor")) {
     YamlMap sensor = m.map("sensor");
     if (sensor.has("quantization"))
@@ -247,9 +255,15 @@ Scenario load_scenario(const std::filesystem::path& path,
     sensor.reject_unknown_keys();
   }
   m.allow("sensor");
-  if (m.has("controller")) s.controller = parse_controller(m.map("controller"), s.plant);
+  if (m.has("controller")) {
+    s.controller = s.discrete_plant
+                       ? parse_discrete_controller(m.map("controller"), *s.discrete_plant)
+                       : parse_controller(m.map("controller"), s.plant);
+  }
   m.allow("controller");
-  s.setpoint = parse_signal(m.node("setpoint"), file, "setpoint");
+  const std::optional<double> sample_period_s =
+      s.discrete_plant ? std::optional(s.discrete_plant->sample_period_s()) : std::nullopt;
+  s.setpoint = parse_signal(m.node("setpoint"), file, "setpoint", sample_period_s);
   if (m.has("disturbances")) parse_disturbances(m.map("disturbances"), s);
   m.allow("disturbances");
   if (m.has("specs")) s.specs = parse_specs(m, s.duration_s);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/cvode_integrator.hpp"
+#include "engine/discrete_plant_spec.hpp"
 #include "engine/signal.hpp"
 #include "engine/yaml_map.hpp"
 
@@ -75,6 +76,8 @@ struct Scenario {
   double log_period_s = 0.0;
   IntegratorOptions solver;
   PlantSpec plant;
+  // A plant in discrete time instead of `plant` (then run sample by sample, without CVODE).
+  std::optional<DiscretePlantSpec> discrete_plant;
   double quantization_step = 0.0;
   std::optional<ControllerSpec> controller;
   SignalPtr setpoint;

@@ -165,7 +165,77 @@ class TableSignal final : public Signal {
   std::vector<double> values_;
 };
 
+// The common part of the sampled sequences: their value at sample k, held over the period.
+class SampledSequenceSignal : public Signal {
+ public:
+  SampledSequenceSignal(double amplitude, double period_s)
+      : amplitude_(amplitude), period_s_(period_s) {}
+  double value(double t_s) const final {
+    const long k = sample_index(t_s, period_s_);
+    return k < 0 ? 0.0 : amplitude_ * at(k);
+  }
+  void append_breakpoints(double horizon_s, std::vector<Breakpoint>& out) const final {
+    if (amplitude_ == 0.0) return;
+    for (long k = 0; static_cast<double>(k) * period_s_ <= horizon_s; ++k) {
+      if (at(k) != (k == 0 ? 0.0 : at(k - 1)))
+        out.push_back({static_cast<double>(k) * period_s_, true});
+    }
+  }
+
+ private:
+  virtual double at(long k) const = 0;  // the sequence at sample k >= 0, amplitude 1
+  double amplitude_;
+  double period_s_;
+};
+
+class AlternatingSignal final : public SampledSequenceSignal {
+ public:
+  using SampledSequenceSignal::SampledSequenceSignal;
+
+ private:
+  double at(long k) const override { return k % 2 == 0 ? 1.0 : -1.0; }
+};
+
+class GeometricSignal final : public SampledSequenceSignal {
+ public:
+  GeometricSignal(double ratio, double period_s, double amplitude)
+      : SampledSequenceSignal(amplitude, period_s), ratio_(ratio) {}
+
+ private:
+  double at(long k) const override { return std::pow(ratio_, static_cast<double>(k)); }
+  double ratio_;
+};
+
+void require_period(double period_s, const char* what) {
+  if (!(period_s > 0.0) || !std::isfinite(period_s)) {
+    throw InputError(std::string("signal: ") + what + " period must be > 0 and finite, got " +
+                     std::to_string(period_s));
+  }
+}
+
 }  // namespace
+
+long sample_index(double t_s, double period_s) {
+  const double samples = t_s / period_s;
+  const double nearest = std::round(samples);
+  if (std::abs(samples - nearest) <= 1e-9 * std::max(1.0, std::abs(nearest))) {
+    return static_cast<long>(nearest);
+  }
+  return static_cast<long>(std::floor(samples));
+}
+
+SignalPtr alternating_signal(double amplitude, double period_s) {
+  require_finite(amplitude, "alternating amplitude");
+  require_period(period_s, "alternating");
+  return std::make_shared<AlternatingSignal>(amplitude, period_s);
+}
+
+SignalPtr geometric_signal(double ratio, double period_s, double amplitude) {
+  require_finite(ratio, "geometric ratio");
+  require_finite(amplitude, "geometric amplitude");
+  require_period(period_s, "geometric");
+  return std::make_shared<GeometricSignal>(ratio, period_s, amplitude);
+}
 
 SignalPtr constant_signal(double value) {
   require_finite(value, "constant value");

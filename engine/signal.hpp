@@ -53,5 +53,14 @@ SignalPtr impulse_signal(double area, double time_s = 0.0);
 // Piecewise linear through (times_s[i], values[i]), constant outside the table. Times
 // must be non-decreasing; a repeated time is a jump. Throws InputError otherwise.
 SignalPtr table_signal(std::vector<double> times_s, std::vector<double> values);
+// Sequences of a sample index k = sample_index(t, period_s), held constant over each
+// period (jumps at every k * period_s) and 0 before t = 0: amplitude * (-1)^k and
+// amplitude * ratio^k. At t = k * period_s they are exactly those values.
+SignalPtr alternating_signal(double amplitude, double period_s);
+SignalPtr geometric_signal(double ratio, double period_s, double amplitude = 1.0);
+
+// floor(t / period_s), except that t within 1e-9 samples of a sample time is that sample
+// (0.3 / 0.1 is 2.9999999999999996 in doubles, and t = 0.3 is sample 3).
+long sample_index(double t_s, double period_s);
 
 }  // namespace cosim

@@ -43,9 +43,16 @@ SignalPtr parse_table(YamlMap& m) {
   }
 }
 
+// The sample period of alternating and geometric: `period`, else the scenario's default.
+double sequence_period(YamlMap& m, std::optional<double> sample_period_s) {
+  if (m.has("period") || !sample_period_s) return m.positive_number("period");
+  return *sample_period_s;
+}
+
 }  // namespace
 
-SignalPtr parse_signal(const YAML::Node& node, const std::string& file, const std::string& path) {
+SignalPtr parse_signal(const YAML::Node& node, const std::string& file, const std::string& path,
+                       std::optional<double> sample_period_s) {
   if (node.IsScalar()) {
     double value = 0.0;
     if (!YAML::convert<double>::decode(node, value)) {
@@ -71,14 +78,22 @@ SignalPtr parse_signal(const YAML::Node& node, const std::string& file, const st
     std::vector<SignalPtr> terms;
     const auto items = m.sequence("terms");
     for (std::size_t i = 0; i < items.size(); ++i) {
-      terms.push_back(parse_signal(items[i], file, m.key_path("terms") + "." + std::to_string(i)));
+      terms.push_back(parse_signal(items[i], file, m.key_path("terms") + "." + std::to_string(i),
+                                   sample_period_s));
     }
     signal = sum_signal(std::move(terms));
   } else if (type == "table") {
     signal = parse_table(m);
+  } else if (type == "alternating") {
+    signal = alternating_signal(m.number_or("amplitude", 1.0), sequence_period(m, sample_period_s));
+  } else if (type == "geometric") {
+    const double ratio = m.number("ratio");
+    signal =
+        geometric_signal(ratio, sequence_period(m, sample_period_s), m.number_or("amplitude", 1.0));
   } else {
     m.fail("type", "unknown signal type '" + type +
-                       "' (known: constant, step, ramp, sine, impulse, sum, table)");
+                       "' (known: constant, step, ramp, sine, impulse, sum, table, alternating, "
+                       "geometric)");
   }
   m.reject_unknown_keys();
   return signal;

@@ -62,7 +62,10 @@ InputTransform input_transform(const DiscreteInput& input) {
   throw InputError("unknown discrete input kind");
 }
 
-ModalResponse forced_response(const TransferFunction& g, const DiscreteInput& input) {
+namespace {
+
+// G normalized, after the checks a closed form in k needs.
+TransferFunction discrete_proper(const TransferFunction& g) {
   const TransferFunction h = make_transfer_function(g.num, g.den, g.period_s);
   if (!h.is_discrete()) {
     throw InputError(
@@ -74,12 +77,22 @@ ModalResponse forced_response(const TransferFunction& g, const DiscreteInput& in
         "forced response: improper transfer function (numerator degree above "
         "denominator degree): y(k) would depend on future inputs");
   }
+  return h;
+}
+
+}  // namespace
+
+PartialFractions forced_response_fractions(const TransferFunction& g, const DiscreteInput& input) {
+  const TransferFunction h = discrete_proper(g);
   const InputTransform u = input_transform(input);
-  const Roots system_poles = poles(h);
-  Roots all_poles = system_poles;
+  Roots all_poles = poles(h);
   all_poles.insert(all_poles.end(), u.poles.begin(), u.poles.end());
-  const PartialFractions y_over_z = residue(poly_multiply(h.num, u.numerator), all_poles, h.den[0]);
-  return inverse_z_transform(y_over_z, system_poles, u.poles);
+  return residue(poly_multiply(h.num, u.numerator), all_poles, h.den[0]);
+}
+
+ModalResponse forced_response(const TransferFunction& g, const DiscreteInput& input) {
+  return inverse_z_transform(forced_response_fractions(g, input), poles(discrete_proper(g)),
+                             input_transform(input).poles);
 }
 
 std::vector<double> forced_response_sequence(const TransferFunction& g, const DiscreteInput& input,

@@ -40,6 +40,10 @@ struct InputTransform {
 };
 InputTransform input_transform(const DiscreteInput& input);
 
+// Y(z)/z of y = G u from rest in partial fractions: the residues of the closed form.
+// G must be discrete and proper (InputError otherwise).
+PartialFractions forced_response_fractions(const TransferFunction& g, const DiscreteInput& input);
+
 // Closed form of y = G u from rest. G must be discrete and proper (InputError otherwise).
 ModalResponse forced_response(const TransferFunction& g, const DiscreteInput& input);
 

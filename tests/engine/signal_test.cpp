@@ -3,9 +3,12 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "engine/error.hpp"
+#include "engine/signal_parser.hpp"
 
 using namespace cosim;
 
@@ -162,4 +165,55 @@ TEST_CASE("bad tables and non-finite parameters are input errors", "[signal]") {
   CHECK_THROWS_AS(sine_signal(1.0, inf), InputError);
   CHECK_THROWS_AS(sum_signal({constant_signal(1.0), nullptr}), InputError);
   CHECK_THROWS_AS(impulse_signal(nan), InputError);
+}
+
+TEST_CASE("sample_index counts samples robustly where t / T rounds below a whole number",
+          "[signal]") {
+  CHECK(0.3 / 0.1 < 3.0);  // the rounding the index must not fall for
+  CHECK(sample_index(0.3, 0.1) == 3);
+  CHECK(sample_index(0.35, 0.1) == 3);
+  CHECK(sample_index(0.0999, 0.1) == 0);
+  CHECK(sample_index(7.0, 1.0) == 7);
+  CHECK(sample_index(-0.05, 0.1) == -1);
+}
+
+TEST_CASE("alternating is exactly (-1)^k at t = k T, held over the period, 0 before 0",
+          "[signal]") {
+  const SignalPtr s = alternating_signal(2.0, 0.1);
+  for (int k = 0; k <= 40; ++k) {
+    INFO("k = " << k);
+    const double expected = k % 2 == 0 ? 2.0 : -2.0;
+    CHECK(s->value(k * 0.1) == expected);
+    CHECK(s->value(k * 0.1 + 0.05) == expected);
+  }
+  CHECK(s->value(-0.05) == 0.0);
+  const auto b = breakpoints_of(*s, 0.3);
+  REQUIRE(b.size() == 4);  // 0, 0.1, 0.2, 0.3: every sample jumps
+  check_breakpoint(b[3], 3 * 0.1, true);
+}
+
+TEST_CASE("geometric is exactly a^k at t = k T and jumps only where the value changes",
+          "[signal]") {
+  const SignalPtr s = geometric_signal(0.5, 0.1);
+  for (int k = 0; k <= 40; ++k) {
+    INFO("k = " << k);
+    CHECK(s->value(k * 0.1) == std::pow(0.5, k));
+  }
+  CHECK(geometric_signal(-3.0, 1.0, 2.0)->value(3.0) == -54.0);
+  CHECK(breakpoints_of(*geometric_signal(1.0, 0.1), 1.0).size() == 1);  // 1^k: the start only
+  CHECK_THROWS_AS(geometric_signal(0.5, 0.0), InputError);
+  CHECK_THROWS_AS(alternating_signal(1.0, -1.0), InputError);
+}
+
+TEST_CASE("alternating and geometric parse with their period or the discrete plant's", "[signal]") {
+  const auto parse = [](const std::string& text, std::optional<double> period_s) {
+    return parse_signal(YAML::Load(text), "s.yaml", "setpoint", period_s);
+  };
+  CHECK(parse("{type: alternating}", 0.1)->value(0.3) == -1.0);
+  CHECK(parse("{type: alternating, period: 1, amplitude: 3}", 0.1)->value(0.3) == 3.0);
+  CHECK(parse("{type: geometric, ratio: 2}", 1.0)->value(5.0) == 32.0);
+  CHECK_THROWS_WITH(parse("{type: alternating}", std::nullopt),
+                    Catch::Contains("setpoint.period: missing"));
+  CHECK_THROWS_WITH(parse("{type: geometric, period: 1}", 1.0),
+                    Catch::Contains("setpoint.ratio: missing"));
 }

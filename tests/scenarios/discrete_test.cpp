@@ -1,0 +1,276 @@
+// Seed case 2, the discrete-time scenarios (scenarios/discrete), against numbers from
+// outside the engine: the seed's closed forms with exact coefficients (seed-cases.md) and
+// the sequences of tests/data/seed-references.json (scipy/Octave).
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/analyze_discrete.hpp"
+#include "app/compare_command.hpp"
+#include "app/scenario_run.hpp"
+#include "engine/error.hpp"
+#include "engine/scenario.hpp"
+#include "tests/app/temp_dir.hpp"
+
+using namespace cosim;
+using nlohmann::json;
+
+namespace {
+
+const std::string kScenarios = COSIM_SOURCE_DIR "/scenarios/discrete/";
+
+const json& seed() {
+  static const json reference = [] {
+    std::ifstream in(COSIM_TEST_DATA_DIR "/seed-references.json");
+    return json::parse(in).at("discrete");
+  }();
+  return reference;
+}
+
+// The scenario run once, its trace kept.
+std::unique_ptr<ScenarioRun> run_scenario(const std::string& file,
+                                          const std::vector<std::string>& overrides = {}) {
+  auto r = std::make_unique<ScenarioRun>(load_scenario(kScenarios + file, overrides));
+  r->run();
+  return r;
+}
+
+void check_sequence(const std::vector<double>& actual, const json& expected, double tol) {
+  REQUIRE(actual.size() >= expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    INFO("k = " << k);
+    CHECK(actual[k] == Approx(expected[k].get<double>()).margin(tol));
+  }
+}
+
+std::vector<double> numbers(const json& j) { return j.get<std::vector<double>>(); }
+
+// A residue of an analysis: the term of `pole` (real), its residues (real parts).
+std::vector<double> residues_at(const json& response, double pole) {
+  for (const auto& t : response.at("y_over_z_residues")) {
+    if (std::abs(t.at("pole").at("re").get<double>() - pole) < 1e-9) {
+      std::vector<double> r;
+      for (const auto& c : t.at("residues")) {
+        CHECK(std::abs(c.at("im").get<double>()) < 1e-12);
+        r.push_back(c.at("re"));
+      }
+      return r;
+    }
+  }
+  FAIL("no pole at " << pole);
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("ramp_response: the recursion of 4 y(k+2) - 3 y(k) = u(k) under u(k) = k", "[discrete]") {
+  const auto r = run_scenario("ramp_response.yaml");
+  const MemoryLog& log = r->trace();
+  REQUIRE(log.y.size() == 21);  // k = 0..20
+  REQUIRE(log.state_names == std::vector<std::string>{"k"});
+  const json& c1 = seed().at("C1_ramp");
+  check_sequence(log.y, c1.at("y_recursion_k0_10"), 1e-12);
+  // The exact closed form, with a = sqrt(3)/2, for every k = 0..20.
+  const double a = std::sqrt(3.0) / 2.0;
+  const double c_plus = c1.at("closed_form_coeffs").at("c_plus");
+  const double c_minus = c1.at("closed_form_coeffs").at("c_minus");
+  for (int k = 0; k <= 20; ++k) {
+    INFO("k = " << k);
+    CHECK(log.states[0][k] == k);
+    CHECK(log.t_s[k] == k);  // no period: time in samples
+    CHECK(log.u[k] == k);
+    const double exact = c_plus * std::pow(a, k) + c_minus * std::pow(-a, k) - 8.0 + k;
+    CHECK(log.y[k] == Approx(exact).margin(1e-9));
+  }
+}
+
+TEST_CASE("ramp_response analysis: residues of Y(z)/z, the seed's formula and its split",
+          "[discrete][analyze]") {
+  const ScenarioRun run(load_scenario(kScenarios + "ramp_response.yaml"));
+  const json a = analyze_discrete(run).at("discrete");
+  const json& p = a.at("plant");
+  CHECK(numbers(p.at("transfer_function").at("den")) == std::vector<double>{1.0, 0.0, -0.75});
+  CHECK(numbers(p.at("transfer_function").at("num")) == std::vector<double>{0.25});
+  CHECK(numbers(p.at("delay_difference_equation").at("u")) == std::vector<double>{0.0, 0.0, 0.25});
+  CHECK(numbers(p.at("forward_difference_equation").at("y")) ==
+        std::vector<double>{1.0, 0.0, -0.75});
+  CHECK(p.at("realization").at("realizes").get<bool>());
+  CHECK(a.at("input").at("kind") == "ramp");
+
+  const json& y = a.at("response");
+  const json& c1 = seed().at("C1_ramp").at("closed_form_coeffs");
+  const double pole = c1.at("pole");
+  REQUIRE(residues_at(y, pole).size() == 1);
+  CHECK(residues_at(y, pole)[0] == Approx(c1.at("c_plus").get<double>()).margin(1e-12));
+  CHECK(residues_at(y, -pole)[0] == Approx(c1.at("c_minus").get<double>()).margin(1e-12));
+  // z = 1 twice: -8 / (z - 1) + 1 / (z - 1)^2, the particular solution k - 8.
+  const std::vector<double> at_one = residues_at(y, 1.0);
+  REQUIRE(at_one.size() == 2);
+  CHECK(at_one[0] == Approx(-8.0).margin(1e-12));
+  CHECK(at_one[1] == Approx(1.0).margin(1e-12));
+  CHECK(y.at("formula") == "y(k) = 8.0415 * 0.8660^k - 0.0415 * (-0.8660)^k - 8 + 1 * k");
+  CHECK(y.at("transient") == "y_tr(k) = 8.0415 * 0.8660^k - 0.0415 * (-0.8660)^k");
+  CHECK(y.at("steady_state") == "y_ss(k) = -8 + 1 * k");
+  CHECK(y.at("max_difference").get<double>() < 1e-12);
+  check_sequence(numbers(y.at("closed_form")), seed().at("C1_ramp").at("y_recursion_k0_10"), 1e-12);
+}
+
+TEST_CASE("free_and_forced: the trace is the free plus the forced response of the seed",
+          "[discrete]") {
+  const auto r = run_scenario("free_and_forced.yaml");
+  const MemoryLog& log = r->trace();
+  REQUIRE(log.y.size() == 21);
+  REQUIRE(log.state_names == std::vector<std::string>{"k", "x1", "x2"});
+  for (int k = 0; k <= 20; ++k) {
+    INFO("k = " << k);
+    const double alt = k % 2 == 0 ? 1.0 : -1.0;
+    const double free_y = std::pow(0.5, k) + 4.0 * std::pow(2.0, k);
+    const double forced = -2.0 * alt + 4.0 / 3.0 * std::pow(0.5, k) + 2.0 / 3.0 * std::pow(2.0, k);
+    CHECK(log.u[k] == alt);
+    CHECK(log.y[k] == Approx(free_y + forced).epsilon(1e-12));
+    // x(k) = A^k x0 + forced states: x1 = 0.5^k + 2 sum 0.5^(k-1-i) (-1)^i, x2 likewise.
+    CHECK(log.states[1][k] == Approx(std::pow(0.5, k) + 4.0 / 3.0 * (std::pow(0.5, k) - alt))
+                                  .epsilon(1e-12)
+                                  .margin(1e-12));
+  }
+}
+
+TEST_CASE("free_and_forced analysis: both closed forms, G(z), and no split for pole 2",
+          "[discrete][analyze]") {
+  const ScenarioRun run(load_scenario(kScenarios + "free_and_forced.yaml"));
+  const json a = analyze_discrete(run).at("discrete");
+  const json& g = a.at("plant").at("transfer_function");
+  CHECK(numbers(g.at("num")) == std::vector<double>{4.0, -5.0});
+  const std::vector<double> den = numbers(g.at("den"));
+  REQUIRE(den.size() == 3);
+  CHECK(den[1] == Approx(-2.5));
+  CHECK(den[2] == Approx(1.0));
+  const json& c2 = seed().at("C2_state_space");
+  check_sequence(numbers(a.at("free").at("sequence")), c2.at("y_free_k0_10"), 1e-9);
+  check_sequence(numbers(a.at("free").at("closed_form")), c2.at("y_free_formula"), 1e-9);
+  CHECK(a.at("free").at("formula") == "y(k) = 4 * 2.0000^k + 1 * 0.5000^k");
+  const json& forced = a.at("response");
+  check_sequence(numbers(forced.at("sequence")), c2.at("y_forced_k0_10"), 1e-9);
+  check_sequence(numbers(forced.at("closed_form")), c2.at("y_forced_formula"), 1e-9);
+  CHECK(forced.at("max_difference").get<double>() < 1e-6);
+  CHECK(residues_at(forced, 2.0)[0] == Approx(2.0 / 3.0).margin(1e-12));
+  CHECK(residues_at(forced, -1.0)[0] == Approx(-2.0).margin(1e-12));
+  CHECK(residues_at(forced, 0.5)[0] == Approx(4.0 / 3.0).margin(1e-12));
+  CHECK(forced.contains("no_split_reason"));
+  CHECK(!forced.contains("transient"));
+  CHECK(a.at("plant").at("realization").at("realizes").get<bool>());
+}
+
+TEST_CASE("deadbeat_first_order: W = 1/z gives (z - 0.9)/(z - 1) and y(k) = r(k-1)", "[discrete]") {
+  const auto r = run_scenario("deadbeat_first_order.yaml");
+  const json& c = r->controller_description();
+  CHECK(numbers(c.at("num")) == std::vector<double>{1.0, -0.9});
+  CHECK(numbers(c.at("den")) == std::vector<double>{1.0, -1.0});
+  const MemoryLog& log = r->trace();
+  REQUIRE(log.y.size() == 21);  // 2 s at 0.1 s
+  check_sequence(log.y, seed().at("C3_deadbeat").at("P1_C_pi").at("y_step_k0_10"), 1e-12);
+  CHECK(log.t_s[3] == Approx(0.3));
+  CHECK(log.states[0][3] == 3.0);
+}
+
+TEST_CASE("deadbeat_first_order: W = 0.9/z gives C = 0.9 and y(k) = 0.9 r(k-1)", "[discrete]") {
+  const auto r = run_scenario("deadbeat_first_order.yaml", {"controller.closed_loop.num.0=0.9"});
+  const json& c = r->controller_description();
+  REQUIRE(numbers(c.at("num")).size() == 1);
+  CHECK(c.at("num")[0].get<double>() == Approx(0.9));
+  CHECK(numbers(c.at("den")) == std::vector<double>{1.0});
+  check_sequence(r->trace().y, seed().at("C3_deadbeat").at("P1_C_const").at("y_step_k0_10"), 1e-12);
+}
+
+TEST_CASE("deadbeat_first_order compare: both controllers, stable, one meets the specs",
+          "[discrete][compare]") {
+  const test::TempDir dir;
+  std::ostringstream out;
+  REQUIRE(compare_command({kScenarios + "deadbeat_first_order.yaml", dir.path(), {}}, out) == 0);
+  std::ifstream in(dir.path() / "compare.json");
+  const json j = json::parse(in);
+  REQUIRE(j.at("variants").size() == 2);
+  for (const auto& v : j.at("variants")) CHECK(v.at("stable").get<bool>());
+  CHECK(j["variants"][0].at("metrics").at("steady_state_error").get<double>() ==
+        Approx(0.1).margin(1e-12));
+  CHECK(j["variants"][1].at("metrics").at("steady_state_error").get<double>() ==
+        Approx(0.0).margin(1e-12));
+}
+
+TEST_CASE("deadbeat_second_order: y(k) = r(k-2) by C = (z^2 - z + 0.09)/(z^2 - 1)", "[discrete]") {
+  const auto r = run_scenario("deadbeat_second_order.yaml");
+  const json& ref = seed().at("C3_deadbeat").at("P2");
+  const json& c = r->controller_description();
+  const std::vector<double> num = numbers(c.at("num")), den = numbers(c.at("den"));
+  REQUIRE(num.size() == 3);
+  REQUIRE(den.size() == 3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    CHECK(num[i] == Approx(ref.at("C_num")[i].get<double>()).margin(1e-12));
+    CHECK(den[i] == Approx(ref.at("C_den")[i].get<double>()).margin(1e-12));
+  }
+  check_sequence(r->trace().y, ref.at("y_step_k0_10"), 1e-12);
+  check_sequence(r->trace().u, ref.at("u_step_k0_10"), 1e-12);
+  for (std::size_t k = 2; k <= 20; ++k) CHECK(r->trace().y[k] == Approx(1.0).margin(1e-12));
+
+  const json a = analyze_discrete(*r).at("discrete");
+  CHECK(a.at("response").at("max_difference").get<double>() < 1e-12);
+  CHECK(a.at("control").at("max_difference").get<double>() < 1e-12);
+  check_sequence(numbers(a.at("control").at("closed_form")), ref.at("u_step_k0_10"), 1e-12);
+}
+
+TEST_CASE("deadbeat_second_order: y(k) = r(k-1) is refused, exit 2 and the reason",
+          "[discrete][exe]") {
+  const test::TempDir dir;
+  const auto err = dir.path() / "stderr.txt";
+  const std::string command = std::string("'") + COSIM_EXE + "' run '" + kScenarios +
+                              "deadbeat_second_order.yaml' --set controller.closed_loop.num.0=1 "
+                              "--set controller.closed_loop.num.1=0 "
+                              "--out '" +
+                              dir.path().string() + "/out' > /dev/null 2> '" + err.string() + "'";
+  const int status = std::system(command.c_str());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 2);
+  std::ifstream in(err);
+  std::ostringstream text;
+  text << in.rdbuf();
+  CHECK_THAT(text.str(), Catch::Contains("deadbeat_second_order.yaml:"));
+  CHECK_THAT(text.str(), Catch::Contains("controller.closed_loop"));
+  CHECK_THAT(text.str(), Catch::Contains("future errors"));
+}
+
+TEST_CASE("discrete plant errors name the file, line, key and reason", "[discrete][errors]") {
+  const test::TempDir dir;
+  const auto load = [&](const std::string& plant, const std::string& rest = "") {
+    const std::string text =
+        "name: bad\nduration: 5\nplant:\n  discrete:\n" + plant + "setpoint: 1\n" + rest;
+    return ScenarioRun(load_scenario(dir.write("bad.yaml", text)));
+  };
+  const std::string tf = "    transfer_function: {num: [1], den: [1, -0.5]}\n";
+  CHECK_THROWS_WITH(load("    transfer_function: {num: [1, 0, 0], den: [1, -0.5]}\n"),
+                    Catch::Contains("bad.yaml:5: plant.discrete.transfer_function.num") &&
+                        Catch::Contains("improper"));
+  CHECK_THROWS_WITH(load("    difference_equation: {form: forward, y: [1, -0.5], u: [1, 0, 0]}\n"),
+                    Catch::Contains("bad.yaml:5: plant.discrete.difference_equation.u"));
+  CHECK_THROWS_WITH(load("    difference_equation: {form: sideways, y: [1], u: [1]}\n"),
+                    Catch::Contains("plant.discrete.difference_equation.form: unknown form"));
+  CHECK_THROWS_WITH(load(tf + "    colour: red\n"),
+                    Catch::Contains("bad.yaml:6: plant.discrete.colour"));
+  CHECK_THROWS_WITH(load("    state_space: {A: [[1, 0], [0, 1]], B: [1], C: [1, 0]}\n"),
+                    Catch::Contains("plant.discrete.state_space.B: must be one column of 2"));
+  CHECK_THROWS_WITH(load(tf, "controller: {type: transfer_function, num: [1, 0], den: [1]}\n"),
+                    Catch::Contains("bad.yaml:7: controller") && Catch::Contains("improper"));
+  CHECK_THROWS_WITH(load(tf, "controller: {type: pid, Kp: 1}\n"),
+                    Catch::Contains("controller.type: unknown controller type 'pid'"));
+  CHECK_THROWS_WITH(
+      load("    transfer_function: {num: [1, 0], den: [1, -0.5]}\n",
+           "controller: {type: transfer_function, num: [1], den: [1]}\n"),
+      Catch::Contains("plant.discrete.transfer_function.num") && Catch::Contains("feedthrough"));
+  CHECK_THROWS_WITH(load(tf, "log_period: 0.1\n"), Catch::Contains("log_period: does not apply"));
+}
