@@ -5,15 +5,20 @@ add_library(cosim_app
   compare_command.cpp
   compare_variants.cpp
   discrete_scenario.cpp
+  mat_results.cpp
   plot_command.cpp
   plot_data.cpp
   plot_scripts.cpp
+  progress.cpp
   run_output.cpp
   scenario_run.cpp
   summary.cpp
 )
 find_package(Threads REQUIRED)
-target_link_libraries(cosim_app PUBLIC cosim_engine cosim_models cosim_controllers Threads::Threads)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
+target_link_libraries(cosim_app PUBLIC cosim_engine cosim_models cosim_controllers Threads::Threads
+                      PRIVATE PkgConfig::MATIO)
 
 add_executable(cosim main.cpp)
 target_link_libraries(cosim PRIVATE cosim_app CLI11::CLI11)

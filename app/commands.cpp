@@ -12,11 +12,11 @@ int run_command(const RunRequest& request, std::ostream& out) {
   const std::filesystem::path dir =
       request.out_dir.value_or(std::filesystem::path("results") / s.name);
   create_output_folder(dir);
-  const RunOutcome outcome = run_and_write(run, dir);
+  const RunOutcome outcome = run_and_write(run, dir, request.mat);
   print_summary(out, s, outcome.metrics, outcome.verdicts, run.controller_description(),
                 outcome.stats);
   out << "wrote       " << (dir / "trace.csv").string() << ", " << (dir / "summary.json").string()
-      << "\n";
+      << (request.mat ? ", " + (dir / "results.mat").string() : "") << "\n";
   if (request.plot) plot_response(dir, out);
   return outcome.all_specs_pass() ? 0 : kExitSpecFailed;
 }

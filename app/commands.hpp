@@ -19,6 +19,7 @@ struct RunRequest {
   std::optional<std::filesystem::path> out_dir;  // default: results/<scenario name>
   std::vector<std::string> overrides;            // key.path=value
   bool plot = false;                             // also draw the figures (gnuplot)
+  bool mat = false;                              // also write results.mat (--format mat)
 };
 
 // Runs the scenario, writes trace.csv and summary.json (complete or not at all), and with

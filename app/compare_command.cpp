@@ -10,6 +10,7 @@
 
 #include "app/compare_variants.hpp"
 #include "app/plot_command.hpp"
+#include "app/progress.hpp"
 #include "app/run_output.hpp"
 #include "engine/atomic_file.hpp"
 #include "engine/error.hpp"
@@ -54,7 +55,7 @@ VariantResult run_variant(const RunRequest& request, const CompareVariant& varia
   result.controller = run.controller_description();
   create_output_folder(dir);
   try {
-    result.outcome = run_and_write(run, dir);
+    result.outcome = run_and_write(run, dir, request.mat);
     result.diverging = error_grows(run.trace());
   } catch (const SimulationError& e) {
     result.failure = e.what();
@@ -66,7 +67,9 @@ VariantResult run_variant(const RunRequest& request, const CompareVariant& varia
 // output is the same for any number of threads. An input error stops the comparison.
 std::vector<VariantResult> run_all(const RunRequest& request,
                                    const std::vector<CompareVariant>& variants,
-                                   const std::filesystem::path& dir, unsigned threads) {
+                                   const std::filesystem::path& dir, unsigned threads,
+                                   std::ostream* progress_terminal) {
+  Progress progress("compare variants", variants.size(), progress_terminal);
   std::vector<VariantResult> results(variants.size());
   std::vector<std::exception_ptr> errors(variants.size());
   std::atomic<std::size_t> next{0};
@@ -77,6 +80,7 @@ std::vector<VariantResult> run_all(const RunRequest& request,
       } catch (...) {
         errors[i] = std::current_exception();
       }
+      progress.item_done();
     }
   };
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
@@ -210,7 +214,8 @@ std::string compare_csv(const Scenario& scenario, const std::vector<CompareVaria
 
 }  // namespace
 
-int compare_command(const RunRequest& request, std::ostream& out, unsigned threads) {
+int compare_command(const RunRequest& request, std::ostream& out, unsigned threads,
+                    std::ostream* progress_terminal) {
   const Scenario base = load_scenario(request.scenario_file, request.overrides);
   if (base.compare.empty()) {
     throw InputError(base.file + ": compare: the scenario has no compare section to run");
@@ -219,7 +224,8 @@ int compare_command(const RunRequest& request, std::ostream& out, unsigned threa
   const std::filesystem::path dir =
       request.out_dir.value_or(std::filesystem::path("results") / base.name);
   create_output_folder(dir);
-  const std::vector<VariantResult> results = run_all(request, variants, dir, threads);
+  const std::vector<VariantResult> results =
+      run_all(request, variants, dir, threads, progress_terminal);
 
   nlohmann::json json{{"scenario", base.name}, {"variants", nlohmann::json::array()}};
   for (std::size_t i = 0; i < variants.size(); ++i) {

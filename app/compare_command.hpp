@@ -13,7 +13,9 @@
 
 namespace cosim {
 
-// Returns 0 when every variant ran (its specs are results, not errors).
-int compare_command(const RunRequest& request, std::ostream& out, unsigned threads = 0);
+// Returns 0 when every variant ran (its specs are results, not errors). threads 0: one per
+// core. progress_terminal: where the progress line goes (app/progress.hpp), or nullptr.
+int compare_command(const RunRequest& request, std::ostream& out, unsigned threads = 0,
+                    std::ostream* progress_terminal = nullptr);
 
 }  // namespace cosim

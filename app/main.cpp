@@ -6,6 +6,7 @@
 #include "app/commands.hpp"
 #include "app/compare_command.hpp"
 #include "app/plot_command.hpp"
+#include "app/progress.hpp"
 #include "engine/error.hpp"
 
 int main(int argc, char** argv) {
@@ -23,6 +24,12 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "output folder (default: results/<scenario name>)");
   run->add_option("--set", request.overrides, "override a value of the file: key.path=value");
   run->add_flag("--plot", request.plot, "also draw response.png/.svg with gnuplot");
+  std::string format = "csv";
+  const auto add_format = [&format](CLI::App* command) {
+    command->add_option("--format", format, "csv (default), or mat: also results.mat")
+        ->check(CLI::IsMember({"csv", "mat"}));
+  };
+  add_format(run);
 
   CLI::App* compare =
       app.add_subcommand("compare", "run every variant of the scenario's compare: section");
@@ -31,6 +38,7 @@ int main(int argc, char** argv) {
   compare->add_option("--set", request.overrides, "override a value of the file: key.path=value");
   compare->add_flag("--plot", request.plot,
                     "also draw compare.png/.svg and compare_metrics.png/.svg");
+  add_format(compare);
 
   std::filesystem::path plot_dir;
   CLI::App* plot =
@@ -58,12 +66,15 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : cosim::kExitBadInput;
   }
   if (!out_dir.empty()) request.out_dir = out_dir;
+  request.mat = format == "mat";
   if (!analysis_out_dir.empty()) analysis.out_dir = analysis_out_dir;
 
   try {
     if (run->parsed()) return cosim::run_command(request, std::cout);
     if (analyze->parsed()) return cosim::analyze_command(analysis, std::cout);
-    if (compare->parsed()) return cosim::compare_command(request, std::cout);
+    if (compare->parsed()) {
+      return cosim::compare_command(request, std::cout, 0, cosim::stderr_if_terminal());
+    }
     if (plot->parsed()) return cosim::plot_command(plot_dir, std::cout);
     return cosim::validate_command(request, std::cout);
   } catch (const cosim::InputError& e) {

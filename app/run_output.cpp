@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "app/mat_results.hpp"
 #include "engine/atomic_file.hpp"
 #include "engine/csv_trace_writer.hpp"
 #include "engine/error.hpp"
@@ -18,7 +19,7 @@ void create_output_folder(const std::filesystem::path& dir) {
   if (ec) throw InputError(dir.string() + ": cannot create the output folder: " + ec.message());
 }
 
-RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir) {
+RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir, bool mat) {
   const Scenario& s = run.scenario();
   AtomicFile trace_file(dir / "trace.csv");
   CsvTraceWriter csv(trace_file.stream());
@@ -31,6 +32,7 @@ RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir) {
                                  outcome.stats);
   AtomicFile summary_file(dir / "summary.json");
   summary_file.stream() << outcome.summary.dump(2) << "\n";
+  if (mat) write_results_mat(dir / "results.mat", s.name, log, outcome.summary["metrics"]);
   trace_file.commit();
   summary_file.commit();
   return outcome;

@@ -24,7 +24,8 @@ struct RunOutcome {
 // Creates the folder (and its parents); throws InputError naming it when that fails.
 void create_output_folder(const std::filesystem::path& dir);
 
-// Throws SimulationError when the run fails; then neither file is left behind.
-RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir);
+// Throws SimulationError when the run fails; then no file is left behind. With `mat`,
+// results.mat too (docs/output-files.md).
+RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir, bool mat = false);
 
 }  // namespace cosim

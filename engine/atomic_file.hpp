@@ -23,6 +23,9 @@ class AtomicFile {
 
   std::ofstream& stream() { return stream_; }
   const std::filesystem::path& path() const { return path_; }
+  // For a library that writes a file only by name (matio): it writes the temporary,
+  // and must have closed it before commit(). Nothing is written through stream() then.
+  const std::filesystem::path& temporary_path() const { return temporary_path_; }
 
   // Flushes, checks that every write succeeded, closes and renames the temporary onto
   // path(), replacing any file there. Throws Error naming the path and the system error

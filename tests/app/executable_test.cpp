@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "tests/app/scenario_text.hpp"
 #include "tests/app/temp_dir.hpp"
 
 using cosim::test::TempDir;
@@ -70,4 +71,30 @@ TEST_CASE("cosim exits 2 for a usage error, with the error in one line", "[exe]"
   CHECK(o.exit_status == 2);
   INFO("stderr: " << o.stderr_text);
   CHECK(is_one_line(o.stderr_text));
+}
+
+TEST_CASE("cosim compare shows its progress on stderr only when stderr is a terminal", "[exe]") {
+  const TempDir dir;
+  const auto file =
+      dir.write("periods.yaml",
+                cosim::test::kTinyScenario + "compare:\n  controller.period: [0.1, 0.05, 0.02]\n");
+  const std::string args =
+      "compare '" + file.string() + "' --out '" + dir.path().string() + "/out'";
+  const Outcome to_file = run_cosim(dir, args);
+  CHECK(to_file.exit_status == 0);
+  CHECK(to_file.stderr_text.empty());
+
+  // script(1) runs the command on a pseudo-terminal and copies what it shows to stdout.
+  const auto shown = dir.path() / "terminal.txt";
+  const std::string command = "script -qec \"'" + std::string(COSIM_EXE) + "' " + args +
+                              " >/dev/null\" /dev/null > '" + shown.string() + "' 2>&1 < /dev/null";
+  const int status = std::system(command.c_str());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  std::ifstream in(shown);
+  std::ostringstream text;
+  text << in.rdbuf();
+  CHECK_THAT(text.str(), Catch::Contains("compare variants: 1/3 done") &&
+                             Catch::Contains("compare variants: 3/3 done") &&
+                             Catch::Contains("s elapsed, about"));
 }

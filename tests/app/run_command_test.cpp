@@ -2,13 +2,19 @@
 // documented keys and columns) and that a failed run leaves no file behind.
 #include "app/commands.hpp"
 
+#include <matio.h>
+
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
+#include "app/mat_results.hpp"
 #include "engine/error.hpp"
 #include "tests/app/scenario_text.hpp"
 #include "tests/app/temp_dir.hpp"
@@ -151,4 +157,96 @@ TEST_CASE("trace.csv: header, then a row at every log point, every controller ti
     // Times are written shortest-round-trip from whole nanoseconds: 1e-12 s is rounding.
     CHECK(times[i++] == Approx(static_cast<double>(t_ns) * 1e-9).margin(1e-12));
   }
+}
+
+namespace {
+
+struct MatFileCloser {
+  void operator()(mat_t* mat) const { Mat_Close(mat); }
+};
+struct MatVarFreer {
+  void operator()(matvar_t* var) const { Mat_VarFree(var); }
+};
+using MatVar = std::unique_ptr<matvar_t, MatVarFreer>;
+
+std::vector<double> doubles_of(const matvar_t& var) {
+  REQUIRE(var.class_type == MAT_C_DOUBLE);
+  REQUIRE(var.rank == 2);
+  REQUIRE(var.dims[1] == 1);  // a column vector
+  const auto* data = static_cast<const double*>(var.data);
+  return {data, data + var.dims[0]};
+}
+
+}  // namespace
+
+TEST_CASE("--format mat: results.mat holds every trace column and the metrics, read back by matio",
+          "[run][mat]") {
+  const TempDir dir;
+  RunRequest request;
+  request.scenario_file = kStateFeedback;
+  request.out_dir = dir.path();
+  request.mat = true;
+  std::ostringstream terminal;
+  REQUIRE(run_command(request, terminal) == 0);
+  CHECK(terminal.str().find("results.mat") != std::string::npos);
+
+  // The reference is trace.csv, written by the CSV writer: numbers in their shortest
+  // round-trip form, so each must equal the MAT file's double exactly.
+  std::ifstream csv(dir.path() / "trace.csv");
+  std::string line;
+  std::getline(csv, line);
+  const std::vector<std::string> header = split_csv(line);
+  std::vector<std::vector<double>> columns(header.size());
+  while (std::getline(csv, line)) {
+    const auto fields = split_csv(line);
+    REQUIRE(fields.size() == header.size());
+    for (std::size_t i = 0; i < fields.size(); ++i) columns[i].push_back(std::stod(fields[i]));
+  }
+  REQUIRE(columns[0].size() > 100);
+
+  const std::unique_ptr<mat_t, MatFileCloser> mat(
+      Mat_Open((dir.path() / "results.mat").c_str(), MAT_ACC_RDONLY));
+  REQUIRE(mat);
+  CHECK(Mat_GetVersion(mat.get()) == MAT_FT_MAT5);
+  // Names as MATLAB can hold them: "converter.u" is converter_u.
+  const std::vector<std::string> expected_names = {"t", "r", "y", "y_meas", "u"};
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    std::string name = i < expected_names.size() ? expected_names[i] : header[i];
+    CHECK((i < expected_names.size() || name.find('.') != std::string::npos));
+    std::replace(name.begin(), name.end(), '.', '_');
+    const MatVar var(Mat_VarRead(mat.get(), name.c_str()));
+    INFO("variable " << name);
+    REQUIRE(var);
+    CHECK(doubles_of(*var) == columns[i]);
+  }
+
+  const nlohmann::json metrics = read_json(dir.path() / "summary.json").at("metrics");
+  const MatVar m(Mat_VarRead(mat.get(), "metrics"));
+  REQUIRE(m);
+  REQUIRE(m->class_type == MAT_C_STRUCT);
+  CHECK(Mat_VarGetNumberOfFields(m.get()) == metrics.size());
+  for (const auto& [label, value] : metrics.items()) {
+    INFO("metric " << label);
+    const matvar_t* field = Mat_VarGetStructFieldByName(m.get(), label.c_str(), 0);
+    REQUIRE(field);
+    const double stored = *static_cast<const double*>(field->data);
+    if (value.is_null()) {
+      CHECK(std::isnan(stored));  // phase_lag_deg: no sinusoid in a step run
+    } else {
+      CHECK(stored == value.get<double>());
+    }
+  }
+  const MatVar scenario(Mat_VarRead(mat.get(), "scenario"));
+  REQUIRE(scenario);
+  REQUIRE(scenario->class_type == MAT_C_CHAR);
+  CHECK(std::string(static_cast<const char*>(scenario->data), scenario->dims[1]) ==
+        read_json(dir.path() / "summary.json").at("scenario").get<std::string>());
+}
+
+TEST_CASE("MATLAB names: invalid characters become one '_', a leading non-letter gets x_",
+          "[run][mat]") {
+  CHECK(matlab_name("time_in_band(band=0.5)") == "time_in_band_band_0_5");
+  CHECK(matlab_name("rotor.w") == "rotor_w");
+  CHECK(matlab_name("2nd") == "x_2nd");
+  CHECK(matlab_name(std::string(80, 'a')).size() == 63);
 }
