@@ -87,10 +87,14 @@ StepMetrics compute_step_metrics(std::span<const double> t_s, std::span<const do
   m.max_abs_u = 0.0;
   for (const double uk : u) m.max_abs_u = std::max(m.max_abs_u, std::abs(uk));
 
-  // Excursion from y0 in the step direction; without a direction, distance from y0.
-  const double direction = step > 0.0 ? 1.0 : -1.0;
+  // Excursion from y0 towards the set-point (so a run that diverges the other way still
+  // shows its swing past the set-point), or towards y_final when the set-point is where
+  // y starts; without either direction, the distance from y0.
+  const double commanded = r.back() - y0;
+  const double toward = commanded != 0.0 ? commanded : step;
+  const double direction = toward > 0.0 ? 1.0 : -1.0;
   const auto excursion = [&](double yk) {
-    return step == 0.0 ? std::abs(yk - y0) : direction * (yk - y0);
+    return toward == 0.0 ? std::abs(yk - y0) : direction * (yk - y0);
   };
   std::size_t peak_index = 0;
   for (std::size_t k = 1; k < n; ++k) {

@@ -114,6 +114,15 @@ TEST_CASE("a negative step gives the same times and overshoot in its own directi
   CHECK(second.peak_time == Approx(kPeakTime).margin(kH));
 }
 
+TEST_CASE("the peak is taken towards the set-point, also when the run diverges away from it",
+          "[step_metrics]") {
+  // y = t (2 - t): up to 1 at t = 1, then down to -8 at t = 4, with r = 1. The step
+  // y_final - y0 points down, the set-point up: the peak limit must see the swing up.
+  const StepMetrics m = sample(4.0, kH, [](double t) { return t * (2.0 - t); }).metrics();
+  CHECK(m.peak == Approx(1.0).margin(1e-12));
+  CHECK(m.peak_time == Approx(1.0).margin(1e-12));
+}
+
 TEST_CASE("a run that never settles: a ramp settles only as it reaches its last point",
           "[step_metrics]") {
   // y = t on [0, 10]: y_final = 10, so the bands are reached at 9.5 s and 9.8 s. The log
