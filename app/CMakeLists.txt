@@ -5,6 +5,9 @@ add_library(cosim_app
   compare_command.cpp
   compare_variants.cpp
   discrete_scenario.cpp
+  frequency_specs.cpp
+  loop_gain.cpp
+  operating_point.cpp
   mat_results.cpp
   plot_command.cpp
   plot_data.cpp

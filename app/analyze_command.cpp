@@ -8,11 +8,14 @@
 #include <sstream>
 
 #include "app/analyze_discrete.hpp"
+#include "app/frequency_specs.hpp"
+#include "app/loop_gain.hpp"
+#include "app/operating_point.hpp"
 #include "app/run_output.hpp"
 #include "app/scenario_run.hpp"
+#include "app/summary.hpp"
 #include "engine/atomic_file.hpp"
 #include "engine/error.hpp"
-#include "lti/discretize.hpp"
 #include "lti/frequency_response.hpp"
 #include "lti/stability_margins.hpp"
 
@@ -83,35 +86,46 @@ json plant_json(const ScenarioRun& run) {
   return j;
 }
 
-// The loop broken where the controller meets the plant, with negative feedback, as the
-// margins read it.
-struct LoopGain {
-  TransferFunction L;
-  std::string form;
-};
+json gain_json(double gain) { return std::isinf(gain) ? json("infinite") : json(gain); }
 
-std::optional<LoopGain> loop_gain(const LinearLoop& loop, const std::optional<StateSpace>& zoh) {
-  if (loop.feedback_gain && zoh) {
-    // At the plant input: u = -K x, so L(z) = K (zI - Ad)^-1 Bd.
-    const StateSpace broken{zoh->A, zoh->B, *loop.feedback_gain, Eigen::MatrixXd::Zero(1, 1),
-                            zoh->period_s};
-    return LoopGain{to_transfer_function(broken), "K (zI - Ad)^-1 Bd"};
+json operating_point_json(const OperatingPoint& op) {
+  json inputs = json::array(), drifting = json::array(), channels = json::array();
+  for (const auto& in : op.inputs) {
+    inputs.push_back({{"name", in.name}, {"value", in.value}, {"source", in.source}});
   }
-  if (loop.controller && zoh) {
-    return LoopGain{series(*loop.controller, to_transfer_function(*zoh)), "C(z) P_zoh(z)"};
+  for (const auto& d : op.drifting) {
+    drifting.push_back(
+        {{"state", d.name},
+         {"rate_per_s", std::isnan(d.rate_per_s) ? json(nullptr) : json(d.rate_per_s)}});
   }
-  if (loop.controller) {
-    return LoopGain{series(*loop.controller, to_transfer_function(loop.plant)), "C(s) P(s)"};
+  for (const auto& c : op.channels) {
+    json modes = json::array();
+    for (const auto& p : c.poles) {
+      modes.push_back({{"re", p.pole.real()},
+                       {"im", p.pole.imag()},
+                       {"natural_frequency_rad_s", p.natural_frequency_rad_s},
+                       {"damping", p.damping}});
+    }
+    channels.push_back(
+        {{"input", c.input},
+         {"transfer_function", transfer_function_json(c.G)},
+         {"modes", modes},
+         {"static_gain", gain_json(c.static_gain)},
+         {"static_gain_db", c.static_gain == 0.0
+                                ? json(nullptr)
+                                : gain_json(20.0 * std::log10(std::abs(c.static_gain)))}});
   }
-  return std::nullopt;
-}
-
-// The discrete loop sees the plant through the hold; the analog baseline does not.
-std::optional<StateSpace> zoh_model(const ScenarioRun& run) {
-  const auto& c = run.scenario().controller;
-  const LinearLoop& loop = run.linear_loop();
-  if (!c || (loop.controller && !loop.controller->is_discrete())) return std::nullopt;
-  return c2d(loop.plant, c->period_s, DiscretizationMethod::zoh);
+  return {{"output", op.output},
+          {"inputs", inputs},
+          {"states", op.state_names},
+          {"equilibrium", op.state ? vector_json(*op.state) : json(nullptr)},
+          {"drifting", drifting},
+          {"A", matrix_json(op.model.A)},
+          {"B", matrix_json(op.model.B)},
+          {"C", matrix_json(op.model.C)},
+          {"D", matrix_json(op.model.D)},
+          {"channels", channels},
+          {"notes", op.notes}};
 }
 
 json loop_gain_json(const LoopGain& g) {
@@ -123,6 +137,28 @@ json loop_gain_json(const LoopGain& g) {
           {"phase_crossover_rad_s", optional_json(m.phase_crossover_rad_s)},
           {"phase_margin_deg", optional_json(m.phase_margin_deg)},
           {"gain_crossover_rad_s", optional_json(m.gain_crossover_rad_s)}};
+}
+
+// The scenario's frequency-domain specs checked on L, each with its worst value and where.
+json frequency_specs_json(const std::vector<SpecCheck>& specs, const std::optional<LoopGain>& g) {
+  json out = json::array();
+  for (const SpecCheck& spec : specs) {
+    if (!is_frequency_spec(spec)) continue;
+    const FrequencySpecValue v =
+        g ? evaluate_frequency_spec(spec, g->L)
+          : FrequencySpecValue{std::nan(""), std::nullopt, "the loop has no loop gain"};
+    const bool pass = spec.is_upper_bound ? v.value <= spec.bound : v.value >= spec.bound;
+    out.push_back({{"metric", spec.metric},
+                   {"label", metric_label(spec)},
+                   {spec.is_upper_bound ? "max" : "min", spec.bound},
+                   {"above_rad_s", optional_json(spec.above_rad_s)},
+                   {"below_rad_s", optional_json(spec.below_rad_s)},
+                   {"value", std::isnan(v.value) ? json(nullptr) : json(v.value)},
+                   {"at_rad_s", optional_json(v.at_rad_s)},
+                   {"pass", pass},
+                   {"note", v.note}});
+  }
+  return out;
 }
 
 json controller_json(const ScenarioRun& run) {
@@ -232,6 +268,49 @@ void print_plant(std::ostream& out, const json& p) {
   for (const auto& note : p.at("notes")) print_line(out, "note", note.get<std::string>());
 }
 
+void print_operating_point(std::ostream& out, const json& op) {
+  out << "equilibrium  of the plant for constant inputs, the model around it over every input\n";
+  std::vector<std::string> names;
+  for (const auto& in : op.at("inputs")) {
+    names.push_back(in.at("name").get<std::string>());
+    print_line(out, "input",
+               names.back() + " = " + number_text(in.at("value")) + " (" +
+                   in.at("source").get<std::string>() + ")");
+  }
+  const json& x = op.at("equilibrium");
+  for (std::size_t i = 0; i < op.at("states").size() && !x.is_null(); ++i) {
+    print_line(out, i == 0 ? "state" : "",
+               op["states"][i].get<std::string>() + " = " + number_text(x[i]));
+  }
+  for (const auto& d : op.at("drifting")) {
+    print_line(out, "drifting",
+               d.at("state").get<std::string>() + " at " + value_text(d.at("rate_per_s")) +
+                   " per s (no rest value)");
+  }
+  for (const auto& note : op.at("notes")) print_line(out, "note", note.get<std::string>());
+  print_line(out, "states", joined(op.at("states")));
+  print_line(out, "inputs", joined(json(names)));
+  print_state_space(out, op, "");
+  for (const auto& c : op.at("channels")) {
+    const std::string input = c.at("input").get<std::string>();
+    std::string label = "G_" + input + "(s)";
+    if (label.size() >= 13) label += " ";  // print_line pads to 13: keep a gap
+    print_transfer_function(out, label, c.at("transfer_function"));
+    for (const auto& m : c.at("modes")) {
+      if (m.at("im").get<double>() < 0.0) continue;  // a pair is printed once
+      print_line(out, "wn, zeta",
+                 number_text(m.at("natural_frequency_rad_s")) + " rad/s, " +
+                     number_text(m.at("damping")) + " (pole " +
+                     roots_text({{"re", json::array({m["re"]})}, {"im", json::array({m["im"]})}}) +
+                     ")");
+    }
+    const json& g = c.at("static_gain");
+    print_line(out, "static gain",
+               value_text(g) + (g.is_number() ? " (" + value_text(c.at("static_gain_db")) + " dB)"
+                                              : std::string()));
+  }
+}
+
 void print_zoh(std::ostream& out, const json& z) {
   out << "zoh model    the plant sampled through a zero-order hold, T = "
       << number_text(z.at("period")) << " s\n";
@@ -289,13 +368,28 @@ void print_loop_gain(std::ostream& out, const json& g) {
   print_line(out, "phase margin", margin("phase_margin_deg", "deg", "gain_crossover_rad_s"));
 }
 
+void print_frequency_specs(std::ostream& out, const json& specs) {
+  out << "specs        frequency domain, on the loop gain\n";
+  for (const auto& s : specs) {
+    const bool upper = s.contains("max");
+    std::string text = s.at("label").get<std::string>() + (upper ? " <= " : " >= ") +
+                       number_text(s.at(upper ? "max" : "min")) + ": " + value_text(s.at("value"));
+    if (!s.at("at_rad_s").is_null()) text += " at " + number_text(s["at_rad_s"]) + " rad/s";
+    text += s.at("pass").get<bool>() ? "  PASS" : "  FAIL";
+    if (!s.at("note").get<std::string>().empty()) text += " (" + s["note"].get<std::string>() + ")";
+    print_line(out, "", text);
+  }
+}
+
 void print_analysis(std::ostream& out, const json& a) {
   out << "scenario     " << a.at("scenario").get<std::string>() << "\n";
   print_plant(out, a.at("plant"));
+  if (!a.at("operating_point").is_null()) print_operating_point(out, a["operating_point"]);
   if (!a.at("zoh").is_null()) print_zoh(out, a["zoh"]);
   if (!a.at("controller").is_null()) print_controller(out, a["controller"]);
   if (!a.at("closed_loop").is_null()) print_closed_loop(out, a["closed_loop"]);
   if (!a.at("loop_gain").is_null()) print_loop_gain(out, a["loop_gain"]);
+  if (!a.at("specs").empty()) print_frequency_specs(out, a["specs"]);
 }
 
 // ---- bode.csv ----
@@ -324,12 +418,33 @@ std::vector<double> bode_grid(const TransferFunction& L) {
                   static_cast<std::size_t>(std::lround((last - first) * kPerDecade)) + 1);
 }
 
-void write_bode_csv(const TransferFunction& L, const std::filesystem::path& file) {
+// With loop_gain_min / loop_gain_max specs, their bounds as columns min_bound_db and
+// max_bound_db: the bound at each frequency their range covers, nan elsewhere.
+void write_bode_csv(const TransferFunction& L, const std::vector<SpecCheck>& specs,
+                    const std::filesystem::path& file) {
   const FrequencyResponse r = frequency_response(L, bode_grid(L));
+  const auto has = [&](const char* metric) {
+    return std::any_of(specs.begin(), specs.end(),
+                       [&](const SpecCheck& s) { return s.metric == metric; });
+  };
+  const bool lower = has("loop_gain_min"), upper = has("loop_gain_max");
   std::ostringstream csv;
-  csv << std::setprecision(12) << "frequency_rad_s,magnitude_db,phase_deg\n";
+  const auto write_bound = [&](bool is_lower, double w) {
+    const double b = loop_gain_bound_db(specs, is_lower, w);
+    if (std::isnan(b)) {
+      csv << ",nan";
+    } else {
+      csv << "," << b;
+    }
+  };
+  csv << std::setprecision(12) << "frequency_rad_s,magnitude_db,phase_deg"
+      << (lower ? ",min_bound_db" : "") << (upper ? ",max_bound_db" : "") << "\n";
   for (std::size_t i = 0; i < r.frequency_rad_s.size(); ++i) {
-    csv << r.frequency_rad_s[i] << "," << r.magnitude_db[i] << "," << r.phase_deg[i] << "\n";
+    const double w = r.frequency_rad_s[i];
+    csv << w << "," << r.magnitude_db[i] << "," << r.phase_deg[i];
+    if (lower) write_bound(true, w);
+    if (upper) write_bound(false, w);
+    csv << "\n";
   }
   write_file_atomically(file, csv.str());
 }
@@ -344,13 +459,17 @@ json analyze(const ScenarioRun& run) {
     zoh_json = state_space_json(*zoh);
     zoh_json["period"] = zoh->period_s;
   }
-  const std::optional<LoopGain> gain = loop_gain(run.linear_loop(), zoh);
+  const std::optional<LoopGain> gain = loop_gain(run);
   return {{"scenario", run.scenario().name},
           {"plant", plant_json(run)},
+          {"operating_point", run.linear_loop().output_names.empty()
+                                  ? json(nullptr)  // no continuous plant
+                                  : operating_point_json(operating_point(run))},
           {"zoh", zoh_json},
           {"controller", c ? controller_json(run) : json(nullptr)},
           {"closed_loop", run.loop_poles() ? run.loop_poles()->to_json() : json(nullptr)},
-          {"loop_gain", gain ? loop_gain_json(*gain) : json(nullptr)}};
+          {"loop_gain", gain ? loop_gain_json(*gain) : json(nullptr)},
+          {"specs", frequency_specs_json(run.scenario().specs, gain)}};
 }
 
 namespace {
@@ -377,9 +496,9 @@ int analyze_command(const AnalyzeRequest& request, std::ostream& out) {
   const json analysis = analyze(run);
   std::optional<std::filesystem::path> bode;
   if (request.bode) {
-    const std::optional<LoopGain> gain = loop_gain(run.linear_loop(), zoh_model(run));
+    const std::optional<LoopGain> gain = loop_gain(run);
     bode = bode_file(request, run, gain);
-    write_bode_csv(gain->L, *bode);
+    write_bode_csv(gain->L, run.scenario().specs, *bode);
   }
   if (request.json) {
     out << analysis.dump(2) << "\n";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "app/loop_gain.hpp"
 #include "app/mat_results.hpp"
 #include "engine/atomic_file.hpp"
 #include "engine/csv_trace_writer.hpp"
@@ -26,7 +27,9 @@ RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir, boo
   RunOutcome outcome;
   outcome.stats = run.run({&csv});
   const MemoryLog& log = run.trace();
-  outcome.metrics = compute_run_metrics(s, log.t_s, log.r, log.y, log.u);
+  const std::optional<LoopGain> gain = loop_gain(run);
+  outcome.metrics = compute_run_metrics(s, log.t_s, log.r, log.y, log.u,
+                                        gain ? std::optional(gain->L) : std::nullopt);
   outcome.verdicts = check_specs(s.specs, outcome.metrics);
   outcome.summary = summary_json(s, outcome.metrics, outcome.verdicts, run.controller_description(),
                                  outcome.stats);

@@ -16,6 +16,18 @@ namespace {
 constexpr const char* kAnalogController = "controller";
 constexpr const char* kAnalogReference = "r";
 constexpr const char* kAnalogNoise = "sensor_noise";
+constexpr const char* kSensorFilter = "sensor_filter";
+
+// What the sensor reads: the anti-aliasing filter's output when there is one.
+std::string measured_output(const Scenario& s) {
+  return s.anti_aliasing_cutoff_hz ? std::string(kSensorFilter) + ".y" : s.plant.output.value;
+}
+
+// The noise signal enters the plant, and the filter sees it, when the loop reads the
+// measurement continuously (analog) or through the filter; else the sensor adds it.
+bool noise_in_plant(const Scenario& s, bool analog) {
+  return s.sensor_noise.signal && (analog || s.anti_aliasing_cutoff_hz);
+}
 
 std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
@@ -26,14 +38,16 @@ Eigen::VectorXd to_eigen(const std::vector<double>& v) {
 // The analog baseline closes the loop inside the plant: controller.u = r - (y + n), and
 // the controller's output drives the component input that the command input drives.
 // An analog controller sees the sensor's noise signal n(t) as the continuous signal it
-// is (a plant input driven by it), where a digital one sees its samples.
+// is (a plant input driven by it), where a digital one sees its samples. With an
+// anti-aliasing filter it reads the filter, which has the noise in it.
 void add_analog_controller(Plant& plant, const Scenario& s, const TransferFunction& c_of_s) {
   const StateSpace ss = to_state_space(c_of_s);
   plant.add(std::make_unique<LtiComponent>(kAnalogController, LinearBlock{ss.A, ss.B, ss.C, ss.D}));
   const std::string in = std::string(kAnalogController) + ".u";
   plant.connect_input(kAnalogReference, in);
-  plant.connect(s.plant.output.value, in, -1.0);
-  if (s.sensor_noise.signal) plant.connect_input(kAnalogNoise, in, -1.0);
+  plant.connect(measured_output(s), in, -1.0);
+  if (s.sensor_noise.signal && !s.anti_aliasing_cutoff_hz)
+    plant.connect_input(kAnalogNoise, in, -1.0);
   for (const auto& [input, to] : s.plant.inputs) {
     if (input == s.controller->command) plant.connect(std::string(kAnalogController) + ".y", to);
   }
@@ -88,6 +102,17 @@ std::unique_ptr<Plant> build_plant(const Scenario& s,
     plant->connect(c.value.from, c.value.to);
   }
   for (const auto& [input, to] : s.plant.inputs) plant->connect_input(input, to);
+  if (s.anti_aliasing_cutoff_hz) {
+    plant->add(std::make_unique<LtiComponent>(kSensorFilter,
+                                              anti_aliasing_filter(*s.anti_aliasing_cutoff_hz)));
+    const std::string in = std::string(kSensorFilter) + ".u";
+    const Component* measured = component_of(*plant, s.plant.output.value);
+    const std::string out = s.plant.output.value.substr(s.plant.output.value.find('.') + 1);
+    // A wrong plant.output is reported below, at its own line.
+    if (measured && contains(measured->output_names(), out))
+      plant->connect(s.plant.output.value, in);
+    if (noise_in_plant(s, analog.has_value())) plant->connect_input(kAnalogNoise, in);
+  }
   if (analog) add_analog_controller(*plant, s, *analog);
   try {
     plant->finalize();
@@ -147,8 +172,13 @@ LinearLoop linear_loop_of(const Scenario& s, const Plant& bare_plant,
   const std::string& command = s.controller ? s.controller->command : s.plant.inputs.front().first;
   LinearLoop loop{command,
                   siso_plant_model(bare_plant, *bare_plant.find_input(command),
-                                   *bare_plant.find_output(s.plant.output.value)),
-                  bare_plant.state_names(), analog, std::nullopt};
+                                   *bare_plant.find_output(measured_output(s))),
+                  bare_plant.state_names(),
+                  analog,
+                  std::nullopt,
+                  bare_plant.linear_model(),
+                  bare_plant.input_names(),
+                  bare_plant.output_names()};
   if (analog || !s.controller) return loop;
   if (description.at("type") == "state_feedback") {
     loop.feedback_gain = feedback_gain(bare_plant, *s.controller, description);
@@ -172,7 +202,9 @@ ScenarioRun::ScenarioRun(Scenario scenario) : scenario_(std::move(scenario)) {
   const std::optional<TransferFunction> analog =
       s.controller ? analog_controller(*s.controller) : std::nullopt;
   plant_ = build_plant(s, analog);
-  sensor_ = std::make_unique<Sensor>(SensorParameters{s.sensor_noise.signal, s.sensor_noise.std,
+  // Through the filter the noise signal is in the filter's output already.
+  const SignalPtr sensor_signal = s.anti_aliasing_cutoff_hz ? nullptr : s.sensor_noise.signal;
+  sensor_ = std::make_unique<Sensor>(SensorParameters{sensor_signal, s.sensor_noise.std,
                                                       s.sensor_noise.seed, s.quantization_step});
   SimulationOptions options;
   options.duration = seconds_to_simtime(s.duration_s);
@@ -182,13 +214,15 @@ ScenarioRun::ScenarioRun(Scenario scenario) : scenario_(std::move(scenario)) {
   simulator_ = std::make_unique<Simulator>(*plant_, initial_state(*plant_, s.plant), options);
   simulator_->set_reference(s.setpoint);
   simulator_->set_output(*plant_->find_output(s.plant.output.value), sensor_.get());
+  simulator_->set_measured_output(*plant_->find_output(measured_output(s)));
+  if (noise_in_plant(s, analog.has_value())) {
+    simulator_->add_input_signal(*plant_->find_input(kAnalogNoise), s.sensor_noise.signal);
+  }
   for (const auto& [input, signal] : s.input_disturbances) {
     simulator_->add_input_signal(*plant_->find_input(input), signal);
   }
   if (analog) {
     simulator_->add_input_signal(*plant_->find_input(kAnalogReference), s.setpoint);
-    if (s.sensor_noise.signal)
-      simulator_->add_input_signal(*plant_->find_input(kAnalogNoise), s.sensor_noise.signal);
     simulator_->set_command_output(*plant_->find_output(std::string(kAnalogController) + ".y"));
     controller_description_ = {
         {"type", "continuous"},
@@ -198,7 +232,7 @@ ScenarioRun::ScenarioRun(Scenario scenario) : scenario_(std::move(scenario)) {
     const ControllerSpec& c = *s.controller;
     const std::size_t command = *plant_->find_input(c.command);
     ControllerBuild b =
-        make_controller(c, *plant_, command, *plant_->find_output(s.plant.output.value));
+        make_controller(c, *plant_, command, *plant_->find_output(measured_output(s)));
     controller_description_ = b.controller->describe();
     controller_description_["period"] = c.period_s;
     if (!b.design.is_null()) controller_description_["design"] = b.design;

@@ -26,6 +26,8 @@ struct LinearLoop {
   std::vector<std::string> state_names;        // the plant model's states, in its order
   std::optional<TransferFunction> controller;  // C(z), or C(s) when analog, on e = r - y
   std::optional<Eigen::RowVectorXd> feedback_gain;  // K of u = -K x + kr r, plant state order
+  LinearBlock model;  // the plant alone over every plant input and output (operating point)
+  std::vector<std::string> input_names, output_names;  // model's B columns and C rows
 };
 
 class ScenarioRun {

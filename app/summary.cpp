@@ -5,7 +5,9 @@
 #include <charconv>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 
+#include "app/frequency_specs.hpp"
 #include "engine/band_metrics.hpp"
 #include "engine/error.hpp"
 
@@ -13,7 +15,9 @@ namespace cosim {
 
 namespace {
 
-bool is_parameterized(const SpecCheck& spec) { return spec.band || spec.after_s; }
+bool is_parameterized(const SpecCheck& spec) {
+  return spec.band || spec.after_s || is_frequency_spec(spec);
+}
 
 // The shortest text that reads back as v.
 std::string shortest(double v) {
@@ -23,7 +27,12 @@ std::string shortest(double v) {
 }
 
 double parameterized_value(const SpecCheck& spec, std::span<const double> t_s,
-                           std::span<const double> r, std::span<const double> y) {
+                           std::span<const double> r, std::span<const double> y,
+                           const std::optional<TransferFunction>& loop_gain) {
+  if (is_frequency_spec(spec)) {
+    return loop_gain ? evaluate_frequency_spec(spec, *loop_gain).value
+                     : std::numeric_limits<double>::quiet_NaN();
+  }
   if (spec.band) return time_in_band(t_s, r, y, *spec.band);
   return peak_deviation_after(t_s, r, y, *spec.after_s);  // disturbance_peak, noise_peak
 }
@@ -33,6 +42,13 @@ double parameterized_value(const SpecCheck& spec, std::span<const double> t_s,
 std::string metric_label(const SpecCheck& spec) {
   if (spec.band) return spec.metric + "(band=" + shortest(*spec.band) + ")";
   if (spec.after_s) return spec.metric + "(after=" + shortest(*spec.after_s) + ")";
+  if (spec.above_rad_s || spec.below_rad_s) {
+    std::string range;
+    if (spec.above_rad_s) range = "above=" + shortest(*spec.above_rad_s);
+    if (spec.below_rad_s)
+      range += (range.empty() ? "" : ",") + ("below=" + shortest(*spec.below_rad_s));
+    return spec.metric + "(" + range + ")";
+  }
   return spec.metric;
 }
 
@@ -48,7 +64,8 @@ std::vector<std::string> reported_metric_names(const Scenario& scenario) {
 
 RunMetrics compute_run_metrics(const Scenario& scenario, std::span<const double> t_s,
                                std::span<const double> r, std::span<const double> y,
-                               std::span<const double> u) {
+                               std::span<const double> u,
+                               const std::optional<TransferFunction>& loop_gain) {
   RunMetrics m{compute_step_metrics(t_s, r, y, u),
                compute_tracking_metrics(t_s, r, y, scenario.setpoint->sinusoid_omega_rad_per_s()),
                {}};
@@ -57,7 +74,7 @@ RunMetrics compute_run_metrics(const Scenario& scenario, std::span<const double>
     const bool known = std::any_of(m.parameterized.begin(), m.parameterized.end(),
                                    [&](const LabelledMetric& l) { return l.label == label; });
     if (is_parameterized(spec) && !known)
-      m.parameterized.push_back({label, parameterized_value(spec, t_s, r, y)});
+      m.parameterized.push_back({label, parameterized_value(spec, t_s, r, y, loop_gain)});
   }
   return m;
 }
@@ -108,6 +125,8 @@ nlohmann::json summary_json(const Scenario& scenario, const RunMetrics& metrics,
                         {"pass", v.pass}};
     if (v.spec.band) spec["band"] = *v.spec.band;
     if (v.spec.after_s) spec["after"] = *v.spec.after_s;
+    if (v.spec.above_rad_s) spec["above_rad_s"] = *v.spec.above_rad_s;
+    if (v.spec.below_rad_s) spec["below_rad_s"] = *v.spec.below_rad_s;
     specs.push_back(spec);
   }
   return {{"scenario", scenario.name},

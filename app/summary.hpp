@@ -3,6 +3,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "engine/simulator.hpp"
 #include "engine/step_metrics.hpp"
 #include "engine/tracking_metrics.hpp"
+#include "lti/transfer_function.hpp"
 
 namespace cosim {
 
@@ -34,9 +36,11 @@ std::string metric_label(const SpecCheck& spec);
 // spec_metric_names() followed by the labels of the scenario's parameterized specs.
 std::vector<std::string> reported_metric_names(const Scenario& scenario);
 
+// The frequency-domain specs read loop_gain (loop_gain(run)); without one they are NaN.
 RunMetrics compute_run_metrics(const Scenario& scenario, std::span<const double> t_s,
                                std::span<const double> r, std::span<const double> y,
-                               std::span<const double> u);
+                               std::span<const double> u,
+                               const std::optional<TransferFunction>& loop_gain = std::nullopt);
 
 struct SpecVerdict {
   SpecCheck spec;

@@ -7,6 +7,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -154,6 +155,11 @@ void CvodeIntegrator::reinitialize() {
   s.check(CVodeReInit(s.cvode.get(), t_s_, s.state.get()), "CVodeReInit", t_s_);
   before_reinit_ = so_far;
   ++before_reinit_.reinits;
+}
+
+void CvodeIntegrator::reinitialize(std::span<const double> x) {
+  std::copy(x.begin(), x.end(), N_VGetArrayPointer(s_->state.get()));
+  reinitialize();
 }
 
 std::span<const double> CvodeIntegrator::state() const {

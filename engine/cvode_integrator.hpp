@@ -41,6 +41,8 @@ class CvodeIntegrator {
   // Restarts the solver's history at the current time and state: the right-hand side
   // jumped there (a held input changed), so the old step history is no longer valid.
   void reinitialize();
+  // The same from state x: the state itself jumped (an impulse input).
+  void reinitialize(std::span<const double> x);
 
   double time() const { return t_s_; }
   std::span<const double> state() const;

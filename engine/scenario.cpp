@@ -146,6 +146,20 @@ void parse_metric_parameters(YamlMap& m, SpecCheck& spec, double duration_s) {
            wants_after ? spec.metric + " needs after [s] (the start of its window)"
                        : "after goes with metrics disturbance_peak and noise_peak only");
   }
+  const bool wants_range = spec.metric == "loop_gain_min" || spec.metric == "loop_gain_max";
+  if (wants_range != (m.has("above_rad_s") || m.has("below_rad_s"))) {
+    m.fail(wants_range ? "metric" : (m.has("above_rad_s") ? "above_rad_s" : "below_rad_s"),
+           wants_range
+               ? spec.metric + " needs above_rad_s and/or below_rad_s (its frequency range)"
+               : "above_rad_s and below_rad_s go with loop_gain_min and loop_gain_max only");
+  }
+  if (m.has("above_rad_s")) spec.above_rad_s = m.positive_number("above_rad_s");
+  if (m.has("below_rad_s")) spec.below_rad_s = m.positive_number("below_rad_s");
+  m.allow("above_rad_s");
+  m.allow("below_rad_s");
+  if (spec.above_rad_s && spec.below_rad_s && *spec.above_rad_s >= *spec.below_rad_s) {
+    m.fail("below_rad_s", "must be above above_rad_s");
+  }
   if (wants_band) spec.band = m.positive_number("band");
   if (wants_after) {
     spec.after_s = m.non_negative_number("after");
@@ -158,11 +172,14 @@ std::vector<SpecCheck> parse_specs(YamlMap& root, double duration_s) {
   const auto items = root.sequence("specs");
   for (std::size_t i = 0; i < items.size(); ++i) {
     YamlMap m(items[i], root.file(), "specs." + std::to_string(i));
-    SpecCheck spec{m.string("metric"), true, 0.0, std::nullopt, std::nullopt};
+    SpecCheck spec{};
+    spec.metric = m.string("metric");
     if (!is_one_of(spec_metric_names(), spec.metric) &&
-        !is_one_of(parameterized_metric_names(), spec.metric)) {
+        !is_one_of(parameterized_metric_names(), spec.metric) &&
+        !is_one_of(frequency_metric_names(), spec.metric)) {
       std::string list;
-      for (const auto* names : {&spec_metric_names(), &parameterized_metric_names()}) {
+      for (const auto* names :
+           {&spec_metric_names(), &parameterized_metric_names(), &frequency_metric_names()}) {
         for (const auto& n : *names) list += (list.empty() ? "" : ", ") + n;
       }
       m.fail("metric", "unknown metric '" + spec.metric + "' (known: " + list + ")");
@@ -173,6 +190,12 @@ std::vector<SpecCheck> parse_specs(YamlMap& root, double duration_s) {
     if (max.has_value() == min.has_value()) m.fail_here("a spec needs exactly one of max and min");
     spec.is_upper_bound = max.has_value();
     spec.bound = max ? *max : *min;
+    // The name says which bound: the least |L| over the range is at least min, and so on.
+    const bool names_bound = is_one_of(frequency_metric_names(), spec.metric);
+    if (names_bound && spec.is_upper_bound != (spec.metric == "loop_gain_max")) {
+      m.fail(spec.is_upper_bound ? "max" : "min",
+             spec.metric + " takes " + (spec.metric == "loop_gain_max" ? "max" : "min"));
+    }
     m.reject_unknown_keys();
     specs.push_back(spec);
   }
@@ -208,6 +231,11 @@ const std::vector<std::string>& spec_metric_names() {
 
 const std::vector<std::string>& parameterized_metric_names() {
   static const std::vector<std::string> names{"time_in_band", "disturbance_peak", "noise_peak"};
+  return names;
+}
+
+const std::vector<std::string>& frequency_metric_names() {
+  static const std::vector<std::string> names{"loop_gain_min", "loop_gain_max", "phase_margin_min"};
   return names;
 }
 
@@ -252,6 +280,12 @@ Scenario load_scenario(const std::filesystem::path& path,
     if (sensor.has("quantization"))
       s.quantization_step = sensor.non_negative_number("quantization");
     sensor.allow("quantization");
+    if (sensor.has("anti_aliasing")) {
+      YamlMap filter = sensor.map("anti_aliasing");
+      s.anti_aliasing_cutoff_hz = filter.positive_number("cutoff_hz");
+      filter.reject_unknown_keys();
+    }
+    sensor.allow("anti_aliasing");
     sensor.reject_unknown_keys();
   }
   m.allow("sensor");

@@ -66,6 +66,8 @@ struct SpecCheck {
   // The parameters of a parameterized metric (parameterized_metric_names()):
   std::optional<double> band;     // time_in_band: half-width around the final set-point
   std::optional<double> after_s;  // disturbance_peak, noise_peak: start of the window [s]
+  // loop_gain_min, loop_gain_max: the frequency range [above, below]; one end may be open.
+  std::optional<double> above_rad_s, below_rad_s;
 };
 
 struct Scenario {
@@ -79,6 +81,7 @@ struct Scenario {
   // A plant in discrete time instead of `plant` (then run sample by sample, without CVODE).
   std::optional<DiscretePlantSpec> discrete_plant;
   double quantization_step = 0.0;
+  std::optional<double> anti_aliasing_cutoff_hz;  // sensor.anti_aliasing.cutoff_hz
   std::optional<ControllerSpec> controller;
   SignalPtr setpoint;
   std::vector<std::pair<std::string, SignalPtr>> input_disturbances;  // plant input, signal
@@ -92,6 +95,8 @@ struct Scenario {
 // the ones that take a parameter from the spec (reported for the specs that ask).
 const std::vector<std::string>& spec_metric_names();
 const std::vector<std::string>& parameterized_metric_names();
+// The metrics of the linear loop (the loop gain and its margins), not of the trace.
+const std::vector<std::string>& frequency_metric_names();
 
 // Parses and validates a scenario file after applying `--set key.path=value` overrides.
 // Throws InputError naming the file, the line and the key for anything wrong.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "engine/error.hpp"
 
@@ -16,6 +17,42 @@ struct EventBreakpoint {
 };
 
 constexpr SimTime kNever = std::numeric_limits<SimTime>::max();
+
+// A Dirac delta of `area` on a plant input, as the state jump x += area B(:, input) it
+// causes: exact for a plant linear in its inputs, which integrates them.
+struct StateJump {
+  SimTime time;
+  std::vector<double> dx;
+};
+
+// Refuses an impulse where the jump would not be exact or the Dirac would reach an output.
+std::vector<StateJump> state_jumps(const Plant& plant, std::size_t plant_input,
+                                   const std::vector<Impulse>& impulses) {
+  const std::string input = "an impulse on plant input '" + plant.input_names()[plant_input] + "'";
+  const LinearBlock lin = plant.linear_model();
+  const auto u = static_cast<Eigen::Index>(plant_input);
+  for (Eigen::Index y = 0; y < lin.D.rows(); ++y) {
+    if (lin.D(y, u) != 0.0) {
+      throw InputError(input + ": output '" + plant.output_names()[static_cast<std::size_t>(y)] +
+                       "' depends on that input directly (feedthrough), so it would carry the "
+                       "Dirac delta itself");
+    }
+  }
+  const std::vector<std::string> notes = plant.linearization_notes();
+  if (!notes.empty()) {
+    throw InputError(input + ": the plant is not linear in its inputs (" + notes.front() +
+                     "), so the state jump B * area would not be exact");
+  }
+  std::vector<StateJump> jumps;
+  for (const Impulse& i : impulses) {
+    std::vector<double> dx(plant.state_count());
+    for (std::size_t k = 0; k < dx.size(); ++k) {
+      dx[k] = i.area * lin.B(static_cast<Eigen::Index>(k), u);
+    }
+    jumps.push_back({seconds_to_simtime(i.time_s), std::move(dx)});
+  }
+  return jumps;
+}
 
 }  // namespace
 
@@ -38,6 +75,7 @@ void Simulator::set_reference(SignalPtr reference) { reference_ = std::move(refe
 
 void Simulator::set_output(std::size_t plant_output, Measurement* sensor) {
   output_ = plant_output;
+  measured_output_ = plant_output;
   sensor_ = sensor;
 }
 
@@ -94,19 +132,25 @@ RunStats Simulator::run() {
   const double end_s = simtime_to_seconds(end);
 
   std::vector<EventBreakpoint> breakpoints;
+  std::vector<StateJump> jumps;
   {
     std::vector<Breakpoint> raw;
     for (const InputSignal& s : input_signals_) s.signal->append_breakpoints(end_s, raw);
-    std::vector<Impulse> impulses;
-    for (const InputSignal& s : input_signals_) s.signal->append_impulses(end_s, impulses);
-    if (!impulses.empty()) {
-      throw InputError("an impulse input to a continuous plant is not supported yet");
+    for (const InputSignal& s : input_signals_) {
+      std::vector<Impulse> impulses;
+      s.signal->append_impulses(end_s, impulses);
+      if (impulses.empty()) continue;
+      for (StateJump& j : state_jumps(plant_, s.plant_input, impulses))
+        jumps.push_back(std::move(j));
     }
+    std::stable_sort(jumps.begin(), jumps.end(),
+                     [](const StateJump& a, const StateJump& b) { return a.time < b.time; });
     for (const Breakpoint& b : raw) breakpoints.push_back({seconds_to_simtime(b.time_s), b.jumps});
     std::sort(breakpoints.begin(), breakpoints.end(),
               [](const EventBreakpoint& a, const EventBreakpoint& b) { return a.time < b.time; });
   }
   std::size_t next_breakpoint = 0;
+  std::size_t next_jump = 0;
 
   const PeriodicTask log_task(options_.log_period, 0);
   std::int64_t next_log = 0;
@@ -134,6 +178,14 @@ RunStats Simulator::run() {
       jumped |= breakpoints[next_breakpoint].jumps && breakpoints[next_breakpoint].time == t;
       ++next_breakpoint;
     }
+    // Impulses: the state after the jump is the state at t (right-continuous), so the
+    // sample and the log at t see it.
+    bool state_jumped = false;
+    while (next_jump < jumps.size() && jumps[next_jump].time <= t) {
+      for (std::size_t k = 0; k < x.size(); ++k) x[k] += jumps[next_jump].dx[k];
+      state_jumped = true;
+      ++next_jump;
+    }
 
     // 2. Sample the plant with the holds as they were just before t.
     update_inputs(t_s);
@@ -141,7 +193,7 @@ RunStats Simulator::run() {
     const bool log_due = log_task.tick(next_log) == t;
     bool any_task_due = false;
     for (const TaskState& ts : tasks_) any_task_due |= ts.task.schedule.tick(ts.next_tick) == t;
-    const double y_true = plant_.outputs()[output_];
+    const double y_true = plant_.outputs()[measured_output_];
     if (any_task_due || (tasks_.empty() && log_due)) {
       y_meas = sensor_ != nullptr ? sensor_->measure(t_s, y_true) : y_true;
     }
@@ -192,9 +244,12 @@ RunStats Simulator::run() {
     if (next_breakpoint < breakpoints.size()) {
       next = std::min(next, breakpoints[next_breakpoint].time);
     }
+    if (next_jump < jumps.size()) next = std::min(next, jumps[next_jump].time);
     if (!integrator) {
       OdeSystem& system = *this;
       integrator = std::make_unique<CvodeIntegrator>(system, options_.integrator, t_s, x);
+    } else if (state_jumped) {
+      integrator->reinitialize(x);
     } else if (jumped) {
       integrator->reinitialize();
     }

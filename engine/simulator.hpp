@@ -1,10 +1,11 @@
 // The hybrid simulation loop (docs/timing.md): a continuous plant integrated by CVODE,
 // discrete controllers at their own ticks, zero-order holds in between. At each event
-// time t, in this order: apply scenario events (delayed hold writes, signal jumps);
-// sample the plant (the value just before t; the state is continuous); run the
-// controllers that are due; write their commands to the holds (at t, or at t + delay);
-// notify the observers; integrate to the next event with the stop time set there,
-// re-initialising CVODE only when a held value or an input signal jumped.
+// time t, in this order: apply scenario events (delayed hold writes, signal jumps, the
+// state jumps x += area * B(:, input) of impulse inputs); sample the plant (the value
+// just before t; the state is continuous but for impulses); run the controllers that are
+// due; write their commands to the holds (at t, or at t + delay); notify the observers;
+// integrate to the next event with the stop time set there, re-initialising CVODE only
+// when a held value, an input signal or the state jumped.
 #pragma once
 
 #include <memory>
@@ -48,6 +49,8 @@ class Simulator final : private OdeSystem {
   void set_reference(SignalPtr reference);
   // y: the plant output that the trace, the metrics and the sensor read.
   void set_output(std::size_t plant_output, Measurement* sensor);
+  // The plant output the sensor reads instead of y (an anti-aliasing filter's).
+  void set_measured_output(std::size_t plant_output) { measured_output_ = plant_output; }
   // What the trace shows as u: a plant input (the held command, plus any signal added
   // to it) or a plant output (the analog controller's output inside the plant).
   void set_command_input(std::size_t plant_input);
@@ -86,6 +89,7 @@ class Simulator final : private OdeSystem {
   SimulationOptions options_;
   SignalPtr reference_;
   std::size_t output_ = 0;
+  std::size_t measured_output_ = 0;
   Measurement* sensor_ = nullptr;
   std::optional<std::size_t> command_input_;
   std::optional<std::size_t> command_output_;

@@ -1,6 +1,7 @@
 # Linear-system math: polynomials, transfer functions, state space, discretization, design.
 add_library(cosim_lti
   cancel_common_roots.cpp
+  damping.cpp
   deadbeat.cpp
   discretization_method.cpp
   discretize_request.cpp

@@ -1,6 +1,7 @@
 #include "models/sensor.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "engine/error.hpp"
 
@@ -10,6 +11,15 @@ Sensor::Sensor(SensorParameters p)
     : p_(std::move(p)), generator_(p_.noise_seed), gaussian_(0.0, 1.0) {
   if (!(p_.noise_std >= 0.0)) throw InputError("sensor: noise std must be >= 0");
   if (!(p_.quantization_step >= 0.0)) throw InputError("sensor: quantization step must be >= 0");
+}
+
+LinearBlock anti_aliasing_filter(double cutoff_hz) {
+  if (!(cutoff_hz > 0.0) || !std::isfinite(cutoff_hz)) {
+    throw InputError("sensor: the anti-aliasing cutoff must be > 0 Hz");
+  }
+  const double wc = 2.0 * std::numbers::pi * cutoff_hz;
+  return {Eigen::MatrixXd::Constant(1, 1, -wc), Eigen::MatrixXd::Constant(1, 1, wc),
+          Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Zero(1, 1)};
 }
 
 double Sensor::measure(double t_s, double true_value) {

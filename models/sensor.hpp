@@ -2,11 +2,14 @@
 // noise signal n(t) and seeded Gaussian noise, then quantizes to a step. It runs only at
 // sensor ticks, so a run draws exactly one random number per tick and the same seed
 // gives the same measurements on any machine built with the same standard library.
+// An optional anti-aliasing filter in front of it is continuous, so it is not part of
+// this class but a state of the plant (anti_aliasing_filter(), wired by the scenario).
 #pragma once
 
 #include <cstdint>
 #include <random>
 
+#include "engine/component.hpp"
 #include "engine/ports.hpp"
 #include "engine/signal.hpp"
 
@@ -18,6 +21,10 @@ struct SensorParameters {
   std::uint64_t noise_seed = 0;    // seed of the generator
   double quantization_step = 0.0;  // > 0: round to a multiple of it; 0: none
 };
+
+// The first-order low-pass 1 / (s / wc + 1), wc = 2 pi cutoff_hz, as a linear block
+// (state: the filtered value); throws InputError unless cutoff_hz > 0 and finite.
+LinearBlock anti_aliasing_filter(double cutoff_hz);
 
 class Sensor final : public Measurement {
  public:

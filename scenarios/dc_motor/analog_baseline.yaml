@@ -39,3 +39,7 @@ specs:
   - {metric: peak, max: 12.0}                      # rad/s
   - {metric: steady_state_error, max: 1.0e-3}      # rad/s: integral action, |r - y| at
   - {metric: steady_state_error, min: -1.0e-3}     # the end below 1e-3 rad/s
+  # Frequency domain, on the loop gain L = C G (a digital loop: C(z) P_zoh(z), up to pi/T):
+  - {metric: loop_gain_min, below_rad_s: 6.283185307179586, min: 30.0}  # e2: dB below 2 pi rad/s
+  - {metric: loop_gain_max, above_rad_s: 2.0e4, max: -20.0}             # e3: dB above 2e4 rad/s
+  - {metric: phase_margin_min, min: 45.0}                               # e1: the seed's ~46 deg

@@ -13,5 +13,6 @@ cosim_add_test_runner(cosim_tests_lti
     discrete_response_test.cpp
     deadbeat_test.cpp
     realization_test.cpp
+    damping_test.cpp
     root_locus_test.cpp
   LIBS cosim_lti nlohmann_json::nlohmann_json)

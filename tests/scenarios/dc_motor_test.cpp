@@ -5,6 +5,7 @@
 // controller by the Tustin substitution done by hand, the loop's poles by Eigen.
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
@@ -12,11 +13,14 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
+#include "app/analyze_command.hpp"
+#include "app/loop_gain.hpp"
 #include "app/scenario_run.hpp"
 #include "app/summary.hpp"
 #include "engine/error.hpp"
@@ -48,7 +52,9 @@ FinishedRun run_scenario(const std::string& file, const std::vector<std::string>
   FinishedRun r{std::make_unique<ScenarioRun>(load_scenario(kScenarios + file, overrides)), {}, {}};
   r.run->run();
   const MemoryLog& log = r.run->trace();
-  r.metrics = compute_run_metrics(r.run->scenario(), log.t_s, log.r, log.y, log.u);
+  const std::optional<LoopGain> gain = loop_gain(*r.run);
+  r.metrics = compute_run_metrics(r.run->scenario(), log.t_s, log.r, log.y, log.u,
+                                  gain ? std::optional(gain->L) : std::nullopt);
   r.verdicts = check_specs(r.run->scenario().specs, r.metrics);
   return r;
 }
@@ -198,7 +204,7 @@ TEST_CASE("dc motor analog baseline: step metrics of the continuous reference",
         Approx(ref.at("speed_at_10ms").get<double>()).margin(1e-6));
   // e1: in 10 +- 0.5 within 10 ms, peak below 12, zero steady-state error.
   CHECK(ref.at("spec_ok_10ms_and_12rads").get<bool>());
-  CHECK(r.verdicts.size() == 4);
+  CHECK(r.verdicts.size() == 7);  // and the frequency-domain specs (tested below)
   CHECK(all_pass(r.verdicts));
   // The loop's poles in the s-plane, as the reference has them (the rotor angle's pole
   // at 0, outside the speed loop, does not change the largest magnitude).
@@ -276,7 +282,8 @@ TEST_CASE("dc motor digital Tustin: stability and specs at 1e-4 s and 1e-3 s fro
     const bool at_setpoint = std::abs(w.back() - kStep_rad_s) <= 1e-3;
     CHECK(r.verdicts.at(0).pass == in_band);
     CHECK(r.verdicts.at(1).pass == below_12);
-    CHECK(all_pass(r.verdicts) == (in_band && below_12 && at_setpoint));
+    const std::vector<SpecVerdict> time_domain(r.verdicts.begin(), r.verdicts.begin() + 4);
+    CHECK(all_pass(time_domain) == (in_band && below_12 && at_setpoint));
   }
 }
 
@@ -336,4 +343,432 @@ TEST_CASE("dc motor spec parameters: each metric takes its own, with file, line 
              Contains(line + ".after: must be below the duration"));
   CHECK_THAT(error_of(with_spec("{metric: peak, after: 0.01, max: 12}")),
              Contains(line + ".after: after goes with metrics disturbance_peak and noise_peak"));
+}
+
+namespace {
+
+// The seed's parameters, as the scenarios give them.
+constexpr double kR_ohm = 10.0, kL_H = 8.0e-3, kK = 0.05, kJ = 3.5e-7, kB = 1.0e-4;
+
+std::size_t index_of(const nlohmann::json& names, const std::string& name) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return i;
+  }
+  FAIL("no '" << name << "' in " << names.dump());
+  return 0;
+}
+
+const nlohmann::json& channel(const nlohmann::json& op, const std::string& input) {
+  for (const auto& c : op.at("channels")) {
+    if (c.at("input") == input) return c;
+  }
+  FAIL("no channel from '" << input << "'");
+  return op;
+}
+
+// |L(jw)| in dB from the seed's polynomials: C(s) = num_C / den_C and Gv = num / den_monic.
+double loop_gain_db_by_hand(double w_rad_s) {
+  const auto polyval = [](const nlohmann::json& p, std::complex<double> s) {
+    std::complex<double> v = 0.0;
+    for (const auto& c : p) v = v * s + c.get<double>();
+    return v;
+  };
+  const std::complex<double> s(0.0, w_rad_s);
+  const auto& cs = reference().at("controller_s");
+  const auto& p = reference().at("plant");
+  const std::complex<double> L = polyval(cs.at("num"), s) / polyval(cs.at("den"), s) *
+                                 polyval(p.at("Gv_num_monic"), s) /
+                                 polyval(p.at("Gv_den_monic"), s);
+  return 20.0 * std::log10(std::abs(L));
+}
+
+// L(exp(j w T)) = C(z) P_zoh(z), P_zoh(z) = [0 1] (zI - Phi)^-1 Gamma, worked here.
+std::complex<double> digital_loop_gain(const Zoh& d, const Controller2& C, double T_s,
+                                       double w_rad_s) {
+  const std::complex<double> z = std::polar(1.0, w_rad_s * T_s);
+  const auto poly = [&](const std::vector<double>& q) { return (q[0] * z + q[1]) * z + q[2]; };
+  const Eigen::Matrix2cd zI_A =
+      z * Eigen::Matrix2cd::Identity() - d.Phi.cast<std::complex<double>>();
+  const std::complex<double> P = (zI_A.inverse() * d.Gamma.cast<std::complex<double>>())(1);
+  return poly(C.num) / poly(C.den) * P;
+}
+
+}  // namespace
+
+TEST_CASE("dc motor analyze: equilibrium, both inputs' models, Gv and Gtau against the seed",
+          "[scenarios][dc_motor][analyze]") {
+  // A mean load torque of 2 mN m under the 1 Hz sine, which averages out over the run.
+  const double tau_N_m = 2.0e-3;
+  const ScenarioRun run(load_scenario(kScenarios + "load_disturbance.yaml",
+                                      {"disturbances.inputs.tau_load.offset=0.002"}));
+  const nlohmann::json op = analyze(run).at("operating_point");
+  // The controller holds w at the set-point: the seed's equilibrium
+  // w = (k v - R tau) / (k^2 + b R) solved for v, then c = (b v + k tau) / (k^2 + b R).
+  const double den = kK * kK + kB * kR_ohm;
+  const double v = (kStep_rad_s * den + kR_ohm * tau_N_m) / kK;
+  const double c = (kB * v + kK * tau_N_m) / den;
+  REQUIRE(op.at("inputs").size() == 2);
+  CHECK(op["inputs"][0].at("name") == "v");
+  CHECK(op["inputs"][0].at("value").get<double>() == Approx(v).epsilon(1e-12));
+  CHECK(op["inputs"][1].at("name") == "tau_load");
+  CHECK(op["inputs"][1].at("value").get<double>() == Approx(tau_N_m).epsilon(1e-9));
+  const nlohmann::json& states = op.at("states");
+  REQUIRE(states.size() == 2);  // the rotor angle has no rest value: it drifts at w
+  const std::size_t ic = index_of(states, "motor.i"), iw = index_of(states, "rotor.w");
+  CHECK(op.at("equilibrium")[ic].get<double>() == Approx(c).epsilon(1e-12));
+  CHECK(op.at("equilibrium")[iw].get<double>() == Approx(kStep_rad_s).epsilon(1e-12));
+  REQUIRE(op.at("drifting").size() == 1);
+  CHECK(op["drifting"][0].at("state") == "rotor.theta");
+  CHECK(op["drifting"][0].at("rate_per_s").get<double>() == Approx(kStep_rad_s).epsilon(1e-12));
+
+  // The model over [c, w] and both inputs: A, B and the load column E from the reference.
+  const auto& p = reference().at("plant");
+  const std::array<std::size_t, 2> at{ic, iw};
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (std::size_t j = 0; j < 2; ++j) {
+      CHECK(op.at("A")[at[i]][at[j]].get<double>() ==
+            Approx(p.at("A")[i][j].get<double>()).epsilon(1e-12));
+    }
+    CHECK(op.at("B")[at[i]][0].get<double>() == Approx(p.at("B")[i].get<double>()).margin(1e-9));
+    CHECK(op.at("B")[at[i]][1].get<double>() ==
+          Approx(p.at("E_load")[i].get<double>()).margin(1e-6));
+  }
+
+  // Gv = 1.786e7 / (s^2 + 1536 s + 1.25e6) as the reference's monic form; Gtau =
+  // -(L s + R) / (L J) over the same denominator, worked from the parameters.
+  const nlohmann::json& gv = channel(op, "v");
+  const nlohmann::json& gt = channel(op, "tau_load");
+  for (const nlohmann::json* g : {&gv, &gt}) {
+    const auto& tf_den = g->at("transfer_function").at("den");
+    REQUIRE(tf_den.size() == 3);
+    for (std::size_t i = 0; i < 3; ++i) {
+      CHECK(tf_den[i].get<double>() == Approx(p.at("Gv_den_monic")[i].get<double>()).epsilon(1e-9));
+    }
+    // The poles -767.86 +- 812.65j: omega_n = |p| (the reference's abs_max, the seed's
+    // 1.12e3 rad/s) and the damping -Re(p)/|p| = 0.6868 (the seed prints 0.67).
+    const double re = p.at("poles").at("re")[0], wn = p.at("poles").at("abs_max");
+    REQUIRE(g->at("modes").size() == 2);
+    for (const auto& m : g->at("modes")) {
+      CHECK(m.at("re").get<double>() == Approx(re).epsilon(1e-9));
+      CHECK(std::abs(m.at("im").get<double>()) ==
+            Approx(std::abs(p.at("poles").at("im")[0].get<double>())).epsilon(1e-9));
+      CHECK(m.at("natural_frequency_rad_s").get<double>() == Approx(wn).epsilon(1e-9));
+      CHECK(m.at("damping").get<double>() == Approx(-re / wn).epsilon(1e-9));
+    }
+  }
+  const auto& gv_num = gv.at("transfer_function").at("num");
+  REQUIRE(gv_num.size() == 1);
+  CHECK(gv_num[0].get<double>() == Approx(p.at("Gv_num_monic")[0].get<double>()).epsilon(1e-9));
+  const auto& gt_num = gt.at("transfer_function").at("num");
+  REQUIRE(gt_num.size() == 2);
+  CHECK(gt_num[0].get<double>() == Approx(-1.0 / kJ).epsilon(1e-9));
+  CHECK(gt_num[1].get<double>() == Approx(-kR_ohm / (kL_H * kJ)).epsilon(1e-9));
+  // Static gains k / (k^2 + b R) and -R / (k^2 + b R): the seed's 2857.1 (69.1 dB).
+  CHECK(gv.at("static_gain").get<double>() == Approx(kK / den).epsilon(1e-9));
+  CHECK(gt.at("static_gain").get<double>() == Approx(-kR_ohm / den).epsilon(1e-9));
+  CHECK(gt.at("static_gain").get<double>() == Approx(-2857.1).margin(0.05));
+  CHECK(gt.at("static_gain_db").get<double>() == Approx(69.12).margin(0.005));
+}
+
+TEST_CASE("dc motor analyze: an open-loop plant with an integrator has no equilibrium",
+          "[scenarios][dc_motor][analyze]") {
+  // Output theta, no controller: the angle now feeds the output, so it cannot be set aside
+  // as drifting, and A x + B u = 0 has no unique solution. (With a controller holding
+  // theta at r there is one: w = 0, c = 0, v = 0.)
+  const ScenarioRun open(
+      load_scenario(kScenarios + "impulse_response.yaml", {"plant.output=rotor.theta"}));
+  const nlohmann::json op = analyze(open).at("operating_point");
+  CHECK(op.at("equilibrium").is_null());
+  REQUIRE(op.at("notes").size() == 1);
+  CHECK_THAT(op["notes"][0].get<std::string>(), Catch::Matchers::Contains("singular"));
+  const ScenarioRun held(
+      load_scenario(kScenarios + "analog_baseline.yaml", {"plant.output=rotor.theta"}));
+  const nlohmann::json hp = analyze(held).at("operating_point");
+  REQUIRE(hp.at("states").size() == 3);
+  const std::size_t theta = index_of(hp["states"], "rotor.theta");
+  CHECK(hp.at("equilibrium")[theta].get<double>() == Approx(kStep_rad_s).epsilon(1e-12));
+  CHECK(hp.at("inputs")[0].at("value").get<double>() == Approx(0.0).margin(1e-12));
+}
+
+TEST_CASE("dc motor frequency specs: |L| bounds and the phase margin, analog and digital",
+          "[scenarios][dc_motor][analyze]") {
+  // The analog loop against |L(jw)| worked from the seed's polynomials: the least |L|
+  // below 2 pi rad/s and the greatest above 2e4 rad/s sit at the range's ends (|L| falls
+  // monotonically there), the phase margin is the reference's.
+  const ScenarioRun analog(load_scenario(kScenarios + "analog_baseline.yaml"));
+  const nlohmann::json specs = analyze(analog).at("specs");
+  REQUIRE(specs.size() == 3);
+  CHECK(specs[0].at("label") == "loop_gain_min(below=6.283185307179586)");
+  CHECK(specs[0].at("value").get<double>() ==
+        Approx(loop_gain_db_by_hand(2.0 * std::numbers::pi)).margin(1e-9));
+  CHECK(specs[0].at("at_rad_s").get<double>() == Approx(2.0 * std::numbers::pi).epsilon(1e-12));
+  CHECK(specs[1].at("value").get<double>() == Approx(loop_gain_db_by_hand(2.0e4)).margin(1e-9));
+  CHECK(specs[1].at("at_rad_s").get<double>() == Approx(2.0e4).epsilon(1e-12));
+  const auto& margins = reference().at("closed_loop_continuous").at("margins");
+  CHECK(specs[2].at("value").get<double>() ==
+        Approx(margins.at("phase_margin_deg").get<double>()).margin(1e-6));
+  CHECK(specs[2].at("at_rad_s").get<double>() ==
+        Approx(margins.at("gain_crossover_w").get<double>()).epsilon(1e-6));
+  for (const auto& s : specs) CHECK(s.at("pass").get<bool>());
+  // A finer scan by hand finds nothing worse inside the ranges.
+  for (double w = 1e-3; w <= 2.0 * std::numbers::pi; w *= 1.001)
+    CHECK(loop_gain_db_by_hand(w) >= specs[0]["value"].get<double>() - 1e-9);
+  for (double w = 2.0e4; w <= 1e9; w *= 1.001)
+    CHECK(loop_gain_db_by_hand(w) <= specs[1]["value"].get<double>() + 1e-9);
+
+  // The same verdicts in the run's summary, as the time-domain ones are.
+  const FinishedRun r = run_scenario("analog_baseline.yaml");
+  REQUIRE(r.verdicts.size() == 7);
+  for (std::size_t i = 0; i < 3; ++i) {
+    CHECK(r.verdicts[4 + i].value == Approx(specs[i].at("value").get<double>()).epsilon(1e-12));
+  }
+  CHECK(all_pass(r.verdicts));
+
+  // The digital loop at 1e-4 s: L(z) = C(z) P_zoh(z) from the reference's Tustin C(z) and
+  // the plant sampled here by expm, evaluated on the unit circle up to pi/T only.
+  const double T = 1e-4;
+  const Zoh d = zoh(reference_plant(), T);
+  const Controller2 C = reference_tustin_1e4();
+  const auto L_by_hand = [&](double w) { return digital_loop_gain(d, C, T, w); };
+  const ScenarioRun digital(load_scenario(kScenarios + "digital_tustin.yaml"));
+  const nlohmann::json dspecs = analyze(digital).at("specs");
+  REQUIRE(dspecs.size() == 3);
+  const double nyquist = std::numbers::pi / T;
+  CHECK(dspecs[0].at("value").get<double>() ==
+        Approx(20.0 * std::log10(std::abs(L_by_hand(2.0 * std::numbers::pi)))).margin(1e-6));
+  CHECK(dspecs[0].at("pass").get<bool>());
+  CHECK_THAT(dspecs[1].at("note").get<std::string>(),
+             Catch::Matchers::Contains("up to the Nyquist frequency 31415.9"));
+  double worst_db = -1e300;
+  for (double w = 2.0e4; w <= nyquist; w *= 1.0001)
+    worst_db = std::max(worst_db, 20.0 * std::log10(std::abs(L_by_hand(w))));
+  worst_db = std::max(worst_db, 20.0 * std::log10(std::abs(L_by_hand(nyquist))));
+  CHECK(dspecs[1].at("value").get<double>() == Approx(worst_db).margin(1e-3));
+  CHECK(dspecs[1].at("pass").get<bool>() == (worst_db <= -20.0));
+  // The phase margin where |L| = 1, worked from L by hand at the reported crossover.
+  const double wc = dspecs[2].at("at_rad_s").get<double>();
+  CHECK(std::abs(L_by_hand(wc)) == Approx(1.0).epsilon(1e-8));
+  const double pm = 180.0 + std::arg(L_by_hand(wc)) * 180.0 / std::numbers::pi;
+  CHECK(dspecs[2].at("value").get<double>() == Approx(std::remainder(pm, 360.0)).margin(1e-6));
+  CHECK(dspecs[2].at("pass").get<bool>() == (dspecs[2]["value"].get<double>() >= 45.0));
+}
+
+namespace {
+
+// The trace's speed against C exp(A t) x0+ at every log point, x0+ the state just after
+// t = 0 (the initial state plus any impulse's jump), to 1e-6 of the largest |w|: CVODE's
+// rtol 1e-10 over a smooth decay, restarted at the jump.
+void check_against_closed_form(const FinishedRun& r, const Eigen::Vector2d& x0) {
+  const Plant2 plant = reference_plant();
+  const MemoryLog& log = r.run->trace();
+  REQUIRE(log.t_s.size() > 100);
+  std::vector<double> w;
+  for (const double t : log.t_s) w.push_back((Eigen::Matrix2d(plant.A * t).exp() * x0)(1));
+  double scale = 0.0;
+  for (const double v : w) scale = std::max(scale, std::abs(v));
+  double worst = 0.0;
+  for (std::size_t i = 0; i < w.size(); ++i) worst = std::max(worst, std::abs(log.y[i] - w[i]));
+  INFO("largest |w| " << scale << ", largest error " << worst);
+  CHECK(worst <= 1e-6 * scale);
+}
+
+}  // namespace
+
+TEST_CASE("dc motor impulse responses of Gv and Gtau: the state jumps by B area",
+          "[scenarios][dc_motor][impulse]") {
+  const Plant2 plant = reference_plant();
+  const auto& p = reference().at("plant");
+  SECTION("1 V s on v: x(0+) = B") {
+    const FinishedRun r = run_scenario("impulse_response.yaml");
+    check_against_closed_form(r, plant.B);
+    const MemoryLog& log = r.run->trace();
+    const auto c = std::find(log.state_names.begin(), log.state_names.end(), "motor.i");
+    REQUIRE(c != log.state_names.end());
+    CHECK(log.states[static_cast<std::size_t>(c - log.state_names.begin())].front() ==
+          Approx(p.at("B")[0].get<double>()).epsilon(1e-12));
+  }
+  SECTION("1 mN m s on the load torque: x(0+) = E 1e-3") {
+    const FinishedRun r = run_scenario(
+        "impulse_response.yaml", {"setpoint.area=0", "disturbances.inputs.tau_load.area=1.0e-3"});
+    const Eigen::Vector2d E(p.at("E_load")[0].get<double>(), p.at("E_load")[1].get<double>());
+    check_against_closed_form(r, 1e-3 * E);
+  }
+  SECTION("an impulse later in the run jumps the state there") {
+    const FinishedRun r = run_scenario("impulse_response.yaml", {"setpoint.time=0.005"});
+    const MemoryLog& log = r.run->trace();
+    for (std::size_t i = 0; i < log.t_s.size(); ++i) {
+      const double t = log.t_s[i];
+      const double w =
+          t < 0.005 - 1e-12 ? 0.0 : (Eigen::Matrix2d(plant.A * (t - 0.005)).exp() * plant.B)(1);
+      CHECK(log.y[i] == Approx(w).margin(1e-6 * 7000.0));
+    }
+  }
+}
+
+TEST_CASE("dc motor free response from an initial state: exp(A t) x0",
+          "[scenarios][dc_motor][impulse]") {
+  const FinishedRun r = run_scenario("free_response.yaml");
+  check_against_closed_form(r, Eigen::Vector2d(0.1, 10.0));
+}
+
+TEST_CASE("an impulse is refused where the Dirac would reach an output",
+          "[scenarios][dc_motor][impulse][errors]") {
+  // With L = 0 the current is algebraic: torque = k (v - k w) / R carries v directly.
+  ScenarioRun run(
+      load_scenario(kScenarios + "impulse_response.yaml", {"plant.components.motor.L=0"}));
+  try {
+    run.run();
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("an impulse on plant input 'v'") &&
+                             Catch::Matchers::Contains("feedthrough"));
+  }
+}
+
+TEST_CASE("dc motor seeded Gaussian noise: repeatable, and the speed moves by |T| std",
+          "[scenarios][dc_motor][noise]") {
+  const std::string file = "sensor_noise_gaussian.yaml";
+  const FinishedRun a = run_scenario(file), b = run_scenario(file);
+  const FinishedRun other = run_scenario(file, {"disturbances.sensor_noise.seed=7"});
+  CHECK(a.run->trace().y == b.run->trace().y);
+  CHECK(a.run->trace().y_meas == b.run->trace().y_meas);
+  CHECK(a.run->trace().y != other.run->trace().y);
+
+  // White noise of variance std^2 at the ticks reaches the speed at the ticks through
+  // -T(z), T = L / (1 + L): var = std^2 (1/pi) int_0^pi |T(exp(j theta))|^2 dtheta
+  // (Parseval), integrated here by the midpoint rule on L worked by hand.
+  const double T = 1e-4, std_rad_s = 0.5, after_s = 0.05;
+  const Zoh d = zoh(reference_plant(), T);
+  const Controller2 C = reference_tustin_1e4();
+  constexpr int kSteps = 200000;
+  double mean_T2 = 0.0;
+  for (int i = 0; i < kSteps; ++i) {
+    const double theta = (i + 0.5) * std::numbers::pi / kSteps;
+    const std::complex<double> L = digital_loop_gain(d, C, T, theta / T);
+    mean_T2 += std::norm(L / (1.0 + L)) / kSteps;
+  }
+  const double predicted = std_rad_s * std::sqrt(mean_T2);
+  const MemoryLog& log = a.run->trace();
+  double sum2 = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < log.t_s.size(); ++i) {
+    if (log.t_s[i] < after_s) continue;
+    sum2 += (log.y[i] - kStep_rad_s) * (log.y[i] - kStep_rad_s);
+    ++n;
+  }
+  const double measured = std::sqrt(sum2 / n);
+  INFO("predicted std " << predicted << " rad/s, measured " << measured << " over " << n);
+  // 2000 correlated samples: the estimate's spread is a few percent; 15% is generous.
+  CHECK(measured == Approx(predicted).epsilon(0.15));
+  // The largest deviation of ~2000 draws lies a few standard deviations out.
+  const double peak = metric(a, "noise_peak(after=0.05)");
+  CHECK(peak > 2.0 * predicted);
+  CHECK(peak < 6.0 * predicted);
+}
+
+TEST_CASE("dc motor sensor anti-aliasing filter: a first-order low-pass state of the plant",
+          "[scenarios][dc_motor][sensor]") {
+  // The free response measured through 1 / (s / wc + 1): the filter state f obeys
+  // f' = wc (w - f), so [c, w, f] evolves by exp(A3 t) with A3 = [[A, 0], [wc e_w, -wc]].
+  const double cutoff_hz = 200.0, wc = 2.0 * std::numbers::pi * cutoff_hz;
+  const test::TempDir dir;
+  std::ifstream in(kScenarios + "free_response.yaml");
+  const std::string text(std::istreambuf_iterator<char>(in), {});
+  const FinishedRun r{
+      std::make_unique<ScenarioRun>(load_scenario(
+          dir.write("filtered.yaml", text + "sensor: {anti_aliasing: {cutoff_hz: 200.0}}\n"))),
+      {},
+      {}};
+  r.run->run();
+  const MemoryLog& log = r.run->trace();
+  Eigen::Matrix3d A3 = Eigen::Matrix3d::Zero();
+  A3.topLeftCorner<2, 2>() = reference_plant().A;
+  A3(2, 1) = wc;
+  A3(2, 2) = -wc;
+  const Eigen::Vector3d x0(0.1, 10.0, 0.0);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < log.t_s.size(); ++i) {
+    const Eigen::Vector3d x = Eigen::Matrix3d(A3 * log.t_s[i]).exp() * x0;
+    worst = std::max({worst, std::abs(log.y_meas[i] - x(2)), std::abs(log.y[i] - x(1))});
+  }
+  CHECK(worst <= 1e-6 * 10.0);       // of the initial speed
+  CHECK(log.y_meas.front() == 0.0);  // the filter starts at rest, the speed at 10
+  // A bad cutoff is an error at its key.
+  try {
+    load_scenario(dir.write("bad.yaml", text + "sensor: {anti_aliasing: {cutoff_hz: -1}}\n"));
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("sensor.anti_aliasing.cutoff_hz: must be > 0"));
+  }
+}
+
+TEST_CASE("dc motor sensor noise per frequency: each sine reaches the speed by |T(jw)|",
+          "[scenarios][dc_motor][noise]") {
+  // Once the step has settled, y - r = -T nu: at each of the three noise frequencies a
+  // sine of amplitude |T(jw)| times the noise's. The amplitudes come from a least-squares
+  // fit of sin and cos at the three frequencies (and a constant for what is left of the
+  // step) over the steady window; |T| from the reference.
+  const FinishedRun r = run_scenario("sensor_noise.yaml");
+  const auto& noise = reference().at("noise");
+  const MemoryLog& log = r.run->trace();
+  std::vector<std::size_t> rows;
+  for (std::size_t i = 0; i < log.t_s.size(); ++i) {
+    if (log.t_s[i] >= 0.045) rows.push_back(i);
+  }
+  const auto n = static_cast<Eigen::Index>(rows.size());
+  Eigen::MatrixXd M(n, 7);
+  Eigen::VectorXd e(n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const double t = log.t_s[rows[static_cast<std::size_t>(k)]];
+    for (int f = 0; f < 3; ++f) {
+      const double w = noise.at("w")[f].get<double>();
+      M(k, 2 * f) = std::sin(w * t);
+      M(k, 2 * f + 1) = std::cos(w * t);
+    }
+    M(k, 6) = 1.0;
+    e(k) = log.y[rows[static_cast<std::size_t>(k)]] - kStep_rad_s;
+  }
+  const Eigen::VectorXd c = M.colPivHouseholderQr().solve(e);
+  for (int f = 0; f < 3; ++f) {
+    const double amplitude = std::hypot(c(2 * f), c(2 * f + 1));
+    const double predicted =
+        noise.at("amplitudes")[f].get<double>() * noise.at("abs_T_at_w")[f].get<double>();
+    INFO("w = " << noise.at("w")[f] << " rad/s: " << amplitude << " vs " << predicted);
+    // 1e-3 relative, and 1e-5 rad/s for the smallest (9e-3 rad/s at 1e5 rad/s): the slow
+    // mode's remainder (< 5e-4 rad/s, decaying) is not quite the constant of the fit.
+    CHECK(amplitude == Approx(predicted).epsilon(1e-3).margin(1e-5));
+  }
+}
+
+TEST_CASE("dc motor analyze --bode: the spec bounds as columns min_bound_db, max_bound_db",
+          "[scenarios][dc_motor][analyze]") {
+  const test::TempDir dir;
+  AnalyzeRequest request;
+  request.scenario_file = kScenarios + "analog_baseline.yaml";
+  request.bode = true;
+  request.out_dir = dir.path();
+  std::ostringstream out;
+  REQUIRE(analyze_command(request, out) == 0);
+  std::ifstream csv(dir.path() / "bode.csv");
+  std::string line;
+  std::getline(csv, line);
+  CHECK(line == "frequency_rad_s,magnitude_db,phase_deg,min_bound_db,max_bound_db");
+  int below = 0, above = 0, rows = 0;
+  while (std::getline(csv, line)) {
+    std::istringstream row(line);
+    std::vector<std::string> cells;
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    REQUIRE(cells.size() == 5);
+    const double w = std::stod(cells[0]);
+    // e2: 30 dB up to 2 pi rad/s; e3: -20 dB from 2e4 rad/s on; `nan` outside.
+    CHECK(cells[3] == (w <= 2.0 * std::numbers::pi ? "30" : "nan"));
+    CHECK(cells[4] == (w >= 2.0e4 ? "-20" : "nan"));
+    CHECK(std::stod(cells[1]) == Approx(loop_gain_db_by_hand(w)).margin(1e-6));
+    below += w <= 2.0 * std::numbers::pi;
+    above += w >= 2.0e4;
+    ++rows;
+  }
+  CHECK(below > 10);
+  CHECK(above > 10);
+  CHECK(rows > below + above);
 }
