@@ -36,8 +36,8 @@ Roots desired_poles(YamlMap& p, double period_s) {
   const bool in_z = p.has("poles");
   if (in_z == p.has("poles_s")) p.fail_here("give exactly one of K, poles (z) and poles_s (s)");
   Roots poles;
-  for (const double v : p.numbers(in_z ? "poles" : "poles_s")) {
-    poles.emplace_back(in_z ? v : std::exp(v * period_s));
+  for (const std::complex<double> v : p.complex_numbers(in_z ? "poles" : "poles_s")) {
+    poles.push_back(in_z ? v : std::exp(v * period_s));
   }
   p.allow(in_z ? "poles_s" : "poles");
   return poles;

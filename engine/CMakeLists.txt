@@ -1,6 +1,7 @@
 add_library(cosim_engine
   atomic_file.cpp
   band_metrics.cpp
+  complex_text.cpp
   cvode_integrator.cpp
   discrete_loop.cpp
   discrete_plant.cpp

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "engine/complex_text.hpp"
 #include "engine/error.hpp"
 
 namespace cosim {
@@ -96,6 +97,21 @@ std::vector<double> YamlMap::numbers(std::string_view key) {
   if (!n.IsSequence()) fail(key, "expected a list of numbers");
   std::vector<double> out;
   for (const auto& item : n) out.push_back(as_number(item, key));
+  return out;
+}
+
+std::vector<std::complex<double>> YamlMap::complex_numbers(std::string_view key) {
+  const YAML::Node n = required(key);
+  if (!n.IsSequence()) fail(key, "expected a list of numbers");
+  std::vector<std::complex<double>> out;
+  for (const auto& item : n) {
+    const auto value = item.IsScalar() ? parse_complex(item.Scalar()) : std::nullopt;
+    if (!value) {
+      fail(key, "expected real or complex numbers such as 0.5 or 0.8+0.2j, got '" +
+                    (item.IsScalar() ? item.Scalar() : std::string("a nested value")) + "'");
+    }
+    out.push_back(*value);
+  }
   return out;
 }
 

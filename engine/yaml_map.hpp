@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <complex>
 #include <optional>
 #include <set>
 #include <string>
@@ -29,6 +30,8 @@ class YamlMap {
   std::string string(std::string_view key);
   std::optional<std::string> optional_string(std::string_view key);
   std::vector<double> numbers(std::string_view key);
+  // Real or complex items: 0.5, "0.8+0.2j" (engine/complex_text.hpp).
+  std::vector<std::complex<double>> complex_numbers(std::string_view key);
   std::vector<std::string> strings(std::string_view key);
   YamlMap map(std::string_view key);
   std::vector<YAML::Node> sequence(std::string_view key);

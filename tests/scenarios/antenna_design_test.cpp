@@ -2,8 +2,10 @@
 // against numbers from outside the engine: the seed references (scipy/Octave), the
 // substitution formulas of the discretization methods worked by hand, the exact
 // matrix-exponential recursion of the sampled loop, and the hold's phase lag omega T / 2.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -83,6 +85,34 @@ TEST_CASE("pole placement: K, kr and the closed-loop poles of the seed", "[scena
   CHECK(r.metrics.step.settling_time_5 ==
         Approx(ref.at("hybrid_continuous_metrics").at("settling_time_5pct").get<double>())
             .epsilon(1e-3));
+}
+
+TEST_CASE("pole placement with a complex pair: the loop's eigenvalues are the poles asked for",
+          "[scenarios][design]") {
+  // 0.5 +- 0.3j (|z| = 0.583, about 31 deg per sample) and 0.2, as text in the file.
+  const FinishedRun r = run_scenario(
+      "pole_placement.yaml",
+      {"controller.poles.0=0.5+0.3j", "controller.poles.1=0.5 - 0.3j", "controller.poles.2=0.2"});
+  const nlohmann::json& loop = r.run->controller_description().at("closed_loop_poles");
+  std::vector<std::complex<double>> poles;
+  for (std::size_t i = 0; i < 3; ++i) {
+    poles.emplace_back(loop.at("re").at(i).get<double>(), loop.at("im").at(i).get<double>());
+  }
+  for (const std::complex<double> wanted :
+       {std::complex<double>(0.5, 0.3), std::complex<double>(0.5, -0.3),
+        std::complex<double>(0.2, 0.0)}) {
+    const auto closest = *std::min_element(poles.begin(), poles.end(), [&](auto a, auto b) {
+      return std::abs(a - wanted) < std::abs(b - wanted);
+    });
+    CHECK(std::abs(closest - wanted) < 1e-9);
+  }
+  CHECK(std::abs(r.metrics.step.steady_state_error) < 1e-6);  // kr: auto still holds
+
+  // A complex pole without its conjugate cannot come from a real K.
+  CHECK_THROWS_WITH(run_scenario("pole_placement.yaml", {"controller.poles.0=0.5+0.3j"}),
+                    Catch::Contains("pole_placement.yaml") && Catch::Contains("conjugate"));
+  CHECK_THROWS_WITH(run_scenario("pole_placement.yaml", {"controller.poles.0=0.5+0.3"}),
+                    Catch::Contains("controller.poles") && Catch::Contains("0.5+0.3"));
 }
 
 TEST_CASE("lead controller: forward Euler unstable, backward Euler and Tustin stable and close",
