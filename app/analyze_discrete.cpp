@@ -180,6 +180,40 @@ json forced_json(const TransferFunction& g, const ScaledInput& u, int count,
   return j;
 }
 
+std::vector<double> free_output(const StateSpace& ss, const Eigen::VectorXd& x0, int count) {
+  return simulate(ss, x0, std::vector<double>(static_cast<std::size_t>(count), 0.0)).outputs;
+}
+
+// Each state x_i(k) as a closed form (the output row e_i') and as the recursion's sequence:
+// free from x0 when input is null, else forced from x0 = 0 by c times the input.
+json state_evolution(const StateSpace& ss, const Eigen::VectorXd& x0, const ScaledInput* input,
+                     int count) {
+  std::vector<double> u(static_cast<std::size_t>(count), 0.0);
+  if (input) {
+    for (int k = 0; k < count; ++k) {
+      u[static_cast<std::size_t>(k)] = input->scale * input_sample(input->input, k);
+    }
+  }
+  const StateTrajectory trajectory = simulate(ss, x0, u);
+  json states = json::array();
+  for (Eigen::Index i = 0; i < ss.states(); ++i) {
+    const std::string name = "x" + std::to_string(i + 1);
+    StateSpace row = ss;
+    row.C = Eigen::RowVectorXd::Unit(ss.states(), i);
+    row.D = Eigen::MatrixXd::Zero(1, 1);
+    std::vector<double> sequence;
+    for (int k = 0; k < count; ++k) {
+      sequence.push_back(trajectory.states[static_cast<std::size_t>(k)][i]);
+    }
+    const ModalResponse closed =
+        input ? scaled(forced_response(row, input->input), input->scale) : free_response(row, x0);
+    json j = closed_form_json(closed, sequence, name);
+    j["state"] = name;
+    states.push_back(j);
+  }
+  return states;
+}
+
 json plant_json(const DiscreteScenario& d, const DiscretePlantSpec& spec) {
   const TransferFunction& P = d.plant();
   const ForwardDifferenceEquation fwd = to_forward_difference_equation(P);
@@ -253,14 +287,12 @@ json analyze_discrete(const ScenarioRun& run) {
   if (d.plant_state_space()) {
     const StateSpace& ss = *d.plant_state_space();
     const Eigen::VectorXd& x0 = s.discrete_plant->x0;
-    const StateTrajectory trajectory =
-        simulate(ss, x0, std::vector<double>(static_cast<std::size_t>(count), 0.0));
-    a["free"] = closed_form_json(free_response(ss, x0), trajectory.outputs, "y");
+    a["free"] = closed_form_json(free_response(ss, x0), free_output(ss, x0, count), "y");
     a["free"]["of"] = "free: y = C A^k x0";
-    json states = json::array();
-    for (int k = 0; k < count; ++k)
-      states.push_back(vector_json(trajectory.states[static_cast<std::size_t>(k)]));
-    a["free"]["states"] = states;
+    a["free"]["states"] = state_evolution(ss, x0, nullptr, count);
+    if (r && !d.controller()) {
+      a["response"]["states"] = state_evolution(ss, Eigen::VectorXd::Zero(x0.size()), &*r, count);
+    }
   }
   return {{"scenario", s.name}, {"discrete", a}};
 }
@@ -356,6 +388,12 @@ void print_response(std::ostream& out, const std::string& title, const json& r) 
   }
   line(out, "sequence", list_text(r.at("sequence")));
   line(out, "check", "closed form - recursion: max " + number_text(r.at("max_difference")));
+  if (r.contains("states")) {
+    for (const auto& x : r["states"]) {
+      line(out, "state", x.at("formula").get<std::string>());
+      line(out, "", list_text(x.at("sequence")));
+    }
+  }
 }
 
 }  // namespace

@@ -176,9 +176,11 @@ class SampledSequenceSignal : public Signal {
   }
   void append_breakpoints(double horizon_s, std::vector<Breakpoint>& out) const final {
     if (amplitude_ == 0.0) return;
-    for (long k = 0; static_cast<double>(k) * period_s_ <= horizon_s; ++k) {
+    const long last = sample_index(horizon_s, period_s_);  // 0.3 s at 0.1 s is sample 3
+    for (long k = 0; k <= last; ++k) {
+      // k T may exceed the horizon by rounding when k is the horizon's sample.
       if (at(k) != (k == 0 ? 0.0 : at(k - 1)))
-        out.push_back({static_cast<double>(k) * period_s_, true});
+        out.push_back({std::min(static_cast<double>(k) * period_s_, horizon_s), true});
     }
   }
 

@@ -147,7 +147,10 @@ TEST_CASE("free_and_forced analysis: both closed forms, G(z), and no split for p
   const ScenarioRun run(load_scenario(kScenarios + "free_and_forced.yaml"));
   const json a = analyze_discrete(run).at("discrete");
   const json& g = a.at("plant").at("transfer_function");
-  CHECK(numbers(g.at("num")) == std::vector<double>{4.0, -5.0});
+  const std::vector<double> num = numbers(g.at("num"));  // through det(zI - A + B C)
+  REQUIRE(num.size() == 2);
+  CHECK(num[0] == Approx(4.0));
+  CHECK(num[1] == Approx(-5.0));
   const std::vector<double> den = numbers(g.at("den"));
   REQUIRE(den.size() == 3);
   CHECK(den[1] == Approx(-2.5));
@@ -166,6 +169,36 @@ TEST_CASE("free_and_forced analysis: both closed forms, G(z), and no split for p
   CHECK(forced.contains("no_split_reason"));
   CHECK(!forced.contains("transient"));
   CHECK(a.at("plant").at("realization").at("realizes").get<bool>());
+  // States: free x = (0.5^k, 2 * 2^k); forced (worked by hand from x(k+1) = A x + B (-1)^k):
+  // x1 = 4/3 (0.5^k - (-1)^k), x2 = 1/3 (2^k - (-1)^k).
+  const json& free_x = a.at("free").at("states");
+  REQUIRE(free_x.size() == 2);
+  CHECK(free_x[0].at("formula") == "x1(k) = 1 * 0.5000^k");
+  CHECK(free_x[1].at("formula") == "x2(k) = 2 * 2.0000^k");
+  const json& forced_x = forced.at("states");
+  REQUIRE(forced_x.size() == 2);
+  for (int k = 0; k <= 20; ++k) {
+    INFO("k = " << k);
+    const double alt = k % 2 == 0 ? 1.0 : -1.0;
+    CHECK(forced_x[0].at("sequence")[k].get<double>() ==
+          Approx(4.0 / 3.0 * (std::pow(0.5, k) - alt)).margin(1e-12));
+    CHECK(forced_x[1].at("closed_form")[k].get<double>() ==
+          Approx((std::pow(2.0, k) - alt) / 3.0).epsilon(1e-12).margin(1e-12));
+  }
+  for (const auto* x : {&free_x, &forced_x}) {
+    for (const auto& state : *x) CHECK(state.at("max_difference").get<double>() < 1e-6);
+  }
+}
+
+TEST_CASE("analyze prints the discrete report as text", "[discrete][analyze]") {
+  const ScenarioRun run(load_scenario(kScenarios + "ramp_response.yaml"));
+  std::ostringstream out;
+  print_discrete_analysis(out, analyze_discrete(run));
+  CHECK_THAT(out.str(), Catch::Contains("forward       y(k+2) - 0.75 y(k) = 0.25 u(k)"));
+  CHECK_THAT(out.str(), Catch::Contains("delay         y(k) - 0.75 y(k-2) = 0.25 u(k-2)"));
+  CHECK_THAT(out.str(), Catch::Contains("residues      pole 1 (multiplicity 2): [-8, 1]"));
+  CHECK_THAT(out.str(),
+             Catch::Contains("y(k) = 8.0415 * 0.8660^k - 0.0415 * (-0.8660)^k - 8 + 1 * k"));
 }
 
 TEST_CASE("deadbeat_first_order: W = 1/z gives (z - 0.9)/(z - 1) and y(k) = r(k-1)", "[discrete]") {
@@ -273,4 +306,38 @@ TEST_CASE("discrete plant errors name the file, line, key and reason", "[discret
            "controller: {type: transfer_function, num: [1], den: [1]}\n"),
       Catch::Contains("plant.discrete.transfer_function.num") && Catch::Contains("feedthrough"));
   CHECK_THROWS_WITH(load(tf, "log_period: 0.1\n"), Catch::Contains("log_period: does not apply"));
+}
+
+TEST_CASE("geometric and impulse inputs of a discrete run, and their closed forms",
+          "[discrete][analyze]") {
+  const test::TempDir dir;
+  const auto scenario = [&](const std::string& setpoint) {
+    return load_scenario(dir.write("g.yaml",
+                                   "name: g\nduration: 20\nplant:\n  discrete:\n"
+                                   "    transfer_function: {num: [1], den: [1, -0.5]}\n"
+                                   "setpoint: " +
+                                       setpoint + "\n"));
+  };
+  // y(k+1) = 0.5 y(k) + u(k) from rest, u = 0.8^k: y(k) = (0.8^k - 0.5^k) / 0.3.
+  ScenarioRun geometric(scenario("{type: geometric, ratio: 0.8}"));
+  geometric.run();
+  const json a = analyze_discrete(geometric).at("discrete");
+  CHECK(a.at("input").at("kind") == "geometric");
+  CHECK(a.at("input").at("parameter").get<double>() == Approx(0.8));
+  for (int k = 0; k <= 20; ++k) {
+    INFO("k = " << k);
+    const double exact = (std::pow(0.8, k) - std::pow(0.5, k)) / 0.3;
+    CHECK(geometric.trace().y[k] == Approx(exact).margin(1e-12));
+    CHECK(a.at("response").at("closed_form")[k].get<double>() == Approx(exact).margin(1e-12));
+  }
+  // A Kronecker delta of area 2 at k = 3: y(k) = 2 * 0.5^(k-4) from k = 4.
+  ScenarioRun impulse(scenario("{type: impulse, area: 2, time: 3}"));
+  impulse.run();
+  for (int k = 0; k <= 20; ++k) {
+    INFO("k = " << k);
+    CHECK(impulse.trace().r[k] == (k == 3 ? 2.0 : 0.0));
+    CHECK(impulse.trace().y[k] == Approx(k < 4 ? 0.0 : 2.0 * std::pow(0.5, k - 4)).margin(1e-15));
+  }
+  CHECK_THROWS_WITH(ScenarioRun(scenario("{type: impulse, time: 2.5}")),
+                    Catch::Contains("setpoint") && Catch::Contains("not a sample time"));
 }
