@@ -188,7 +188,7 @@ TEST_CASE("alternating is exactly (-1)^k at t = k T, held over the period, 0 bef
   }
   CHECK(s->value(-0.05) == 0.0);
   const auto b = breakpoints_of(*s, 0.3);
-  REQUIRE(b.size() == 4);  // 0, 0.1, 0.2, 0.3: every sample jumps
+  REQUIRE(b.size() == 4);             // 0, 0.1, 0.2, 0.3: every sample jumps
   CHECK(b[3].time_s == Approx(0.3));  // the horizon's sample, although 3 * 0.1 > 0.3
   CHECK(b[3].time_s <= 0.3);
   CHECK(b[3].jumps);
