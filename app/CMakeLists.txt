@@ -1,18 +1,22 @@
 add_library(cosim_app
   analyze_command.cpp
   analyze_discrete.cpp
+  analyze_figures.cpp
+  analyze_scripts.cpp
   commands.cpp
   compare_command.cpp
   compare_variants.cpp
   discrete_scenario.cpp
   frequency_specs.cpp
   loop_gain.cpp
+  gnuplot_script.cpp
   operating_point.cpp
   mat_results.cpp
   plot_command.cpp
   plot_data.cpp
   plot_scripts.cpp
   progress.cpp
+  report.cpp
   run_output.cpp
   scenario_run.cpp
   summary.cpp

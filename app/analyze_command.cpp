@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/analyze_discrete.hpp"
+#include "app/analyze_figures.hpp"
 #include "app/frequency_specs.hpp"
 #include "app/loop_gain.hpp"
 #include "app/operating_point.hpp"
@@ -495,7 +496,7 @@ int analyze_command(const AnalyzeRequest& request, std::ostream& out) {
   if (run.discrete()) return analyze_discrete_command(request, run, out);
   const json analysis = analyze(run);
   std::optional<std::filesystem::path> bode;
-  if (request.bode) {
+  if (request.bode || request.plot) {
     const std::optional<LoopGain> gain = loop_gain(run);
     bode = bode_file(request, run, gain);
     write_bode_csv(gain->L, run.scenario().specs, *bode);
@@ -505,6 +506,11 @@ int analyze_command(const AnalyzeRequest& request, std::ostream& out) {
   } else {
     print_analysis(out, analysis);
     if (bode) out << "wrote        " << bode->string() << "\n";
+  }
+  if (request.plot) {
+    // The figures' line would break the one JSON object --json prints.
+    std::ostringstream quiet;
+    write_analyze_figures(analysis, bode->parent_path(), request.json ? quiet : out);
   }
   return 0;
 }

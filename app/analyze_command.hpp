@@ -20,6 +20,7 @@ struct AnalyzeRequest {
   bool json = false;                             // one JSON object instead of the text report
   bool bode = false;                             // also write the loop gain's bode.csv
   std::optional<std::filesystem::path> out_dir;  // for bode.csv; default results/<name>
+  bool plot = false;  // also bode.csv and the figures there (analyze_figures.hpp)
 };
 
 // The analysis as one JSON object (keys in docs/analyze.md).

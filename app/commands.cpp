@@ -1,6 +1,7 @@
 #include "app/commands.hpp"
 
 #include "app/plot_command.hpp"
+#include "app/report.hpp"
 #include "app/run_output.hpp"
 #include "app/scenario_run.hpp"
 
@@ -17,7 +18,11 @@ int run_command(const RunRequest& request, std::ostream& out) {
                 outcome.stats);
   out << "wrote       " << (dir / "trace.csv").string() << ", " << (dir / "summary.json").string()
       << (request.mat ? ", " + (dir / "results.mat").string() : "") << "\n";
-  if (request.plot) plot_response(dir, out);
+  if (request.report) {
+    report_run(request, run, dir, out);
+  } else if (request.plot) {
+    plot_response(dir, out);
+  }
   return outcome.all_specs_pass() ? 0 : kExitSpecFailed;
 }
 

@@ -19,6 +19,7 @@ struct RunRequest {
   std::optional<std::filesystem::path> out_dir;  // default: results/<scenario name>
   std::vector<std::string> overrides;            // key.path=value
   bool plot = false;                             // also draw the figures (gnuplot)
+  bool report = false;                           // also report.html (and the figures)
   bool mat = false;                              // also write results.mat (--format mat)
 };
 

@@ -11,6 +11,7 @@
 #include "app/compare_variants.hpp"
 #include "app/plot_command.hpp"
 #include "app/progress.hpp"
+#include "app/report.hpp"
 #include "app/run_output.hpp"
 #include "engine/atomic_file.hpp"
 #include "engine/error.hpp"
@@ -247,7 +248,11 @@ int compare_command(const RunRequest& request, std::ostream& out, unsigned threa
   }
   out << "wrote       " << (dir / "compare.csv").string() << ", " << (dir / "compare.json").string()
       << ", " << (dir / "variants").string() << "/\n";
-  if (request.plot) plot_compare(dir, out);
+  if (request.report) {
+    report_compare(dir, base.description, out);
+  } else if (request.plot) {
+    plot_compare(dir, out);
+  }
   return 0;
 }
 

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "output folder (default: results/<scenario name>)");
   run->add_option("--set", request.overrides, "override a value of the file: key.path=value");
   run->add_flag("--plot", request.plot, "also draw response.png/.svg with gnuplot");
+  run->add_flag("--report", request.report,
+                "also write report.html with the figures (response and analyze figures)");
   std::string format = "csv";
   const auto add_format = [&format](CLI::App* command) {
     command->add_option("--format", format, "csv (default), or mat: also results.mat")
@@ -38,6 +40,7 @@ int main(int argc, char** argv) {
   compare->add_option("--set", request.overrides, "override a value of the file: key.path=value");
   compare->add_flag("--plot", request.plot,
                     "also draw compare.png/.svg and compare_metrics.png/.svg");
+  compare->add_flag("--report", request.report, "also write report.html with the figures");
   add_format(compare);
 
   std::filesystem::path plot_dir;
@@ -56,6 +59,8 @@ int main(int argc, char** argv) {
   analyze->add_option("FILE", analysis.scenario_file, "scenario file (YAML)")->required();
   analyze->add_flag("--json", analysis.json, "print one JSON object instead of text");
   analyze->add_flag("--bode", analysis.bode, "write the loop gain's bode.csv");
+  analyze->add_flag("--plot", analysis.plot,
+                    "also draw pole_zero, bode and root_locus .png/.svg (writes bode.csv)");
   analyze->add_option("--out", analysis_out_dir, "bode.csv folder (default: results/<name>)");
   analyze->add_option("--set", analysis.overrides, "override a value of the file: key.path=value");
 

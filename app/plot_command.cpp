@@ -10,6 +10,7 @@
 #include <sstream>
 #include <vector>
 
+#include "app/analyze_scripts.hpp"
 #include "app/plot_scripts.hpp"
 #include "engine/error.hpp"
 
@@ -96,14 +97,22 @@ void plot_compare(const std::filesystem::path& dir, std::ostream& out) {
   print_figures(out, dir, script, {"compare", "compare_metrics"});
 }
 
+void plot_analyze(const std::filesystem::path& dir, std::ostream& out) {
+  const std::string script = write_analyze_script(dir);
+  run_gnuplot(dir, script);
+  print_figures(out, dir, script, {"pole_zero", "bode", "root_locus"});
+}
+
 int plot_command(const std::filesystem::path& dir, std::ostream& out) {
   const bool compare = std::filesystem::exists(dir / "compare.csv");
   const bool response = std::filesystem::exists(dir / "trace.csv");
-  if (!compare && !response) {
-    throw InputError(dir.string() + ": no trace.csv or compare.csv to plot");
+  const bool analysis = std::filesystem::exists(dir / "analysis.json");
+  if (!compare && !response && !analysis) {
+    throw InputError(dir.string() + ": no trace.csv, compare.csv or analysis.json to plot");
   }
   if (response) plot_response(dir, out);
   if (compare) plot_compare(dir, out);
+  if (analysis) plot_analyze(dir, out);
   return 0;
 }
 

@@ -1,6 +1,6 @@
 // Figures of a results folder: writes the gnuplot scripts next to the data (plot_scripts)
 // and runs gnuplot on them, found on PATH and started without a shell, in the folder.
-// `cosim run --plot`, `cosim compare --plot` and `cosim plot DIR`.
+// `cosim run --plot`, `cosim compare --plot`, `cosim analyze --plot` and `cosim plot DIR`.
 #pragma once
 
 #include <filesystem>
@@ -14,8 +14,12 @@ void plot_response(const std::filesystem::path& dir, std::ostream& out);
 // compare.png/.svg and compare_metrics.png/.svg from DIR's compare.csv/json and variants.
 void plot_compare(const std::filesystem::path& dir, std::ostream& out);
 
-// `cosim plot DIR`: the figures of whatever DIR holds (compare.csv, trace.csv or both);
-// throws InputError when it holds neither. Returns 0.
+// pole_zero, bode and root_locus (.png/.svg) from DIR's analysis.json, pole_zero.csv,
+// root_locus.csv and bode.csv (analyze_figures.hpp).
+void plot_analyze(const std::filesystem::path& dir, std::ostream& out);
+
+// `cosim plot DIR`: the figures of whatever DIR holds (compare.csv, trace.csv,
+// analysis.json, any of them); throws InputError when it holds none. Returns 0.
 int plot_command(const std::filesystem::path& dir, std::ostream& out);
 
 // Runs `gnuplot SCRIPT` in DIR. Throws InputError naming gnuplot when it is not on PATH

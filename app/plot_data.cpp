@@ -73,6 +73,40 @@ TraceExtent read_trace_extent(const std::filesystem::path& trace_csv) {
   return extent;
 }
 
+bool NumberTable::has(const std::string& name) const {
+  return std::find(header.begin(), header.end(), name) != header.end();
+}
+
+const std::vector<double>& NumberTable::column(const std::string& name) const {
+  const auto it = std::find(header.begin(), header.end(), name);
+  if (it == header.end()) throw InputError("no column '" + name + "'");
+  return columns[static_cast<std::size_t>(it - header.begin())];
+}
+
+NumberTable read_number_table(const std::filesystem::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  if (!in || !std::getline(in, line)) throw InputError(csv.string() + ": cannot read");
+  NumberTable table;
+  table.header = split_commas(line);
+  table.columns.resize(table.header.size());
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> fields = split_commas(line);
+    ++rows;
+    if (fields.size() != table.header.size()) {
+      throw InputError(csv.string() + ": row " + std::to_string(rows) + " has " +
+                       std::to_string(fields.size()) + " fields, the header " +
+                       std::to_string(table.header.size()));
+    }
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      table.columns[i].push_back(parse_number(fields[i], csv));
+    }
+  }
+  if (rows == 0) throw InputError(csv.string() + ": no data rows");
+  return table;
+}
+
 nlohmann::json read_json_file(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw InputError(file.string() + ": cannot read");

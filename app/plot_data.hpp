@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 namespace cosim {
 
@@ -21,6 +23,20 @@ struct TraceExtent {
 // Reads trace.csv's t, r and y columns; throws InputError naming the file when it cannot
 // be read or has no rows.
 TraceExtent read_trace_extent(const std::filesystem::path& trace_csv);
+
+// A CSV file of numbers with a header row (bode.csv): one vector per column, by name.
+struct NumberTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> columns;  // in header order
+
+  bool has(const std::string& name) const;
+  // Throws InputError when there is no such column.
+  const std::vector<double>& column(const std::string& name) const;
+};
+
+// Reads every column as numbers ("nan" and "inf" included); throws InputError naming the
+// file when it cannot be read, has no rows, or holds a field that is not a number.
+NumberTable read_number_table(const std::filesystem::path& csv);
 
 // Throws InputError naming the file when it cannot be read or parsed.
 nlohmann::json read_json_file(const std::filesystem::path& file);

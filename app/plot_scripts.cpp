@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
-#include <iomanip>
 #include <sstream>
 #include <vector>
 
+#include "app/gnuplot_script.hpp"
 #include "app/plot_data.hpp"
 #include "engine/atomic_file.hpp"
 
@@ -17,75 +16,13 @@ namespace {
 
 using nlohmann::json;
 
-const char* const kPass = "#2ca02c";
-const char* const kFail = "#d62728";
-
-// A gnuplot single-quoted string: only the quote itself is special, written twice.
-std::string quoted(const std::string& text) {
-  std::string q = "'";
-  for (const char c : text) q += c == '\'' ? std::string("''") : std::string(1, c);
-  return q + "'";
-}
-
-// A number placed in the script (a band edge, a range): the shortest exact form.
-std::string exact(double v) {
-  std::array<char, 32> text{};
-  const auto end = std::to_chars(text.data(), text.data() + text.size(), v).ptr;
-  return {text.data(), end};
-}
-
-// A number shown to a reader (a legend entry): four significant digits.
-std::string brief(double v) {
-  std::ostringstream text;
-  text << std::setprecision(4) << v;
-  return text.str();
-}
-
-// The plot elements of one plot command, joined with line continuations.
-std::string plot_line(const std::vector<std::string>& elements) {
-  std::string command = "  plot ";
-  for (std::size_t i = 0; i < elements.size(); ++i) {
-    command += (i == 0 ? "" : ", \\\n       ") + elements[i];
-  }
-  return command + "\n";
-}
-
-// The figure's drawing commands run once per format, so the PNG and the SVG show the same
-// thing and a restyled script changes both. Settings made before the loop hold for both.
-void render_as_png_and_svg(std::ostream& gp, const std::string& figure, FigureSize size,
-                           const std::string& drawing) {
-  const std::string dims = "size " + std::to_string(size.width) + "," + std::to_string(size.height);
-  gp << "do for [format in \"png svg\"] {\n"
-     << "  if (format eq \"png\") {\n"
-     << "    set terminal pngcairo " << dims << " noenhanced font \"sans,11\"\n"
-     << "  } else {\n"
-     << "    set terminal svg " << dims << " noenhanced font \"sans,11\" background \"white\"\n"
-     << "  }\n"
-     << "  set output " << quoted(figure + ".") << ".format\n"
-     << drawing << "  unset output\n"
-     << "}\n";
-}
-
-bool has_number(const json& object, const char* key) {
-  return object.is_object() && object.contains(key) && object.at(key).is_number();
-}
-
-// "settling_time_5 <= 1.1", "time_in_band(band=0.5) <= 0.01", as `cosim run` prints it.
-std::string spec_text(const json& spec) {
-  std::string text = spec.at("metric").get<std::string>();
-  if (has_number(spec, "band")) text += "(band=" + brief(spec.at("band").get<double>()) + ")";
-  if (has_number(spec, "after")) text += "(after=" + brief(spec.at("after").get<double>()) + ")";
-  const bool upper = spec.contains("max");
-  return text + (upper ? " <= " : " >= ") + brief(spec.at(upper ? "max" : "min").get<double>());
-}
-
 std::string verdict_entry(const json& spec) {
   const bool pass = spec.at("pass").get<bool>();
   const std::string value =
-      has_number(spec, "value") ? brief(spec.at("value").get<double>()) : "none";
-  return "keyentry with points pt 7 ps 1.3 lc rgb '" + std::string(pass ? kPass : kFail) +
-         "' title " +
-         quoted(std::string(pass ? "PASS  " : "FAIL  ") + spec_text(spec) + ": " + value);
+      has_number(spec, "value") ? brief_number(spec.at("value").get<double>()) : "none";
+  return "keyentry with points pt 7 ps 1.3 lc rgb '" +
+         std::string(pass ? kPassColour : kFailColour) + "' title " +
+         gnuplot_quoted(std::string(pass ? "PASS  " : "FAIL  ") + spec_text(spec) + ": " + value);
 }
 
 // The sampled measurement: at the controller ticks when the summary gives the period
@@ -96,8 +33,8 @@ std::string measurement_element(std::ostream& gp, const json& controller, std::s
     const double offset =
         has_number(controller, "offset") ? controller.at("offset").get<double>() : 0.0;
     gp << "# Controller ticks: t = t0 + k T (the rows of trace.csv also include the log points).\n"
-       << "T = " << exact(controller.at("period").get<double>()) << "\n"
-       << "t0 = " << exact(offset) << "\n"
+       << "T = " << exact_number(controller.at("period").get<double>()) << "\n"
+       << "t0 = " << exact_number(offset) << "\n"
        << "is_tick(t) = abs((t - t0) / T - floor((t - t0) / T + 0.5)) < 1e-6\n";
     return "'' using \"t\":(is_tick(column(\"t\")) ? column(\"y_meas\") : NaN)" + style +
            "'measurement y_meas at the controller ticks'";
@@ -114,16 +51,17 @@ void settling_elements(std::ostream& gp, const json& metrics, const TraceExtent&
   if (!has_number(metrics, "settling_time_5")) return;
   const double half_width = 0.05 * std::abs(trace.y_last - trace.y_first);
   const double settling = metrics.at("settling_time_5").get<double>();
-  gp << "# 5% band around the final value y_final = " << exact(trace.y_last) << "\n"
-     << "set object 1 rect from graph 0, first " << exact(trace.y_last - half_width)
-     << " to graph 1, first " << exact(trace.y_last + half_width) << " fc rgb '" << kPass
-     << "' fillstyle transparent solid 0.15 noborder behind\n"
-     << "set arrow 1 from first " << exact(settling) << ", graph 0 to first " << exact(settling)
-     << ", graph 1 nohead dt 2 lw 1.5 lc rgb '" << kPass << "'\n";
+  gp << "# 5% band around the final value y_final = " << exact_number(trace.y_last) << "\n"
+     << "set object 1 rect from graph 0, first " << exact_number(trace.y_last - half_width)
+     << " to graph 1, first " << exact_number(trace.y_last + half_width) << " fc rgb '"
+     << kPassColour << "' fillstyle transparent solid 0.15 noborder behind\n"
+     << "set arrow 1 from first " << exact_number(settling) << ", graph 0 to first "
+     << exact_number(settling) << ", graph 1 nohead dt 2 lw 1.5 lc rgb '" << kPassColour << "'\n";
   elements.push_back("keyentry with boxes fillstyle transparent solid 0.15 lc rgb '" +
-                     std::string(kPass) + "' title '5% band around y_final'");
-  elements.push_back("keyentry with lines dt 2 lw 1.5 lc rgb '" + std::string(kPass) + "' title " +
-                     quoted("settling time (5%) " + brief(settling) + " s"));
+                     std::string(kPassColour) + "' title '5% band around y_final'");
+  elements.push_back("keyentry with lines dt 2 lw 1.5 lc rgb '" + std::string(kPassColour) +
+                     "' title " +
+                     gnuplot_quoted("settling time (5%) " + brief_number(settling) + " s"));
 }
 
 // Limits a reader checks by eye: a peak bound as a horizontal line, a time_in_band spec
@@ -135,16 +73,17 @@ void spec_limit_elements(std::ostream& gp, const json& specs, const TraceExtent&
     const std::string metric = spec.at("metric").get<std::string>();
     const double bound = spec.at(spec.contains("max") ? "max" : "min").get<double>();
     if (metric == "peak") {
-      elements.push_back(exact(bound) + " with lines dt 4 lw 1.5 lc rgb '" + kFail + "' title " +
-                         quoted("peak limit " + brief(bound)));
+      elements.push_back(exact_number(bound) + " with lines dt 4 lw 1.5 lc rgb '" + kFailColour +
+                         "' title " + gnuplot_quoted("peak limit " + brief_number(bound)));
     } else if (metric == "time_in_band" && has_number(spec, "band")) {
       const double band = spec.at("band").get<double>();
-      gp << "set object " << object++ << " rect from first " << exact(bound) << ", first "
-         << exact(trace.r_last - band) << " to graph 1, first " << exact(trace.r_last + band)
+      gp << "set object " << object++ << " rect from first " << exact_number(bound) << ", first "
+         << exact_number(trace.r_last - band) << " to graph 1, first "
+         << exact_number(trace.r_last + band)
          << " fc rgb '#17becf' fillstyle transparent solid 0.2 noborder behind\n";
       elements.push_back(
           "keyentry with boxes fillstyle transparent solid 0.2 lc rgb '#17becf' title " +
-          quoted("r +- " + brief(band) + " from " + brief(bound) + " s on"));
+          gnuplot_quoted("r +- " + brief_number(band) + " from " + brief_number(bound) + " s on"));
     }
   }
 }
@@ -157,6 +96,17 @@ std::string passed_text(const json& specs) {
 
 }  // namespace
 
+std::string spec_text(const nlohmann::json& spec) {
+  std::string text = spec.at("metric").get<std::string>();
+  if (has_number(spec, "band"))
+    text += "(band=" + brief_number(spec.at("band").get<double>()) + ")";
+  if (has_number(spec, "after"))
+    text += "(after=" + brief_number(spec.at("after").get<double>()) + ")";
+  const bool upper = spec.contains("max");
+  return text + (upper ? " <= " : " >= ") +
+         brief_number(spec.at(upper ? "max" : "min").get<double>());
+}
+
 std::string write_response_script(const std::filesystem::path& dir) {
   const TraceExtent trace = read_trace_extent(dir / "trace.csv");
   const json summary = read_json_file(dir / "summary.json");
@@ -166,7 +116,8 @@ std::string write_response_script(const std::filesystem::path& dir) {
      << " rows).\n# Restyle it and re-render with `gnuplot response.gp` in this folder.\n"
      << "set datafile separator comma\n"
      << "set title "
-     << quoted(summary.at("scenario").get<std::string>() + ": response, " + passed_text(specs))
+     << gnuplot_quoted(summary.at("scenario").get<std::string>() + ": response, " +
+                       passed_text(specs))
      << "\n"
      << "set xlabel 'time [s]'\nset ylabel 'output y, set-point r'\nset y2label 'command u'\n"
      << "set ytics nomirror\nset y2tics\nset grid\n"
@@ -206,7 +157,7 @@ void write_overlay(std::ostream& gp, const std::filesystem::path& dir, const jso
     const bool stable = v.at("stable").get<bool>();
     if (!std::filesystem::exists(dir / trace)) {
       elements.push_back("keyentry with lines dt 2 lw 1.5" + colour + " title " +
-                         quoted(label + " (unstable: the simulation failed)"));
+                         gnuplot_quoted(label + " (unstable: the simulation failed)"));
       continue;
     }
     if (stable) {
@@ -215,22 +166,24 @@ void write_overlay(std::ostream& gp, const std::filesystem::path& dir, const jso
       high = std::max(high, extent.y_max);
     }
     if (setpoint.empty()) {
-      setpoint = quoted(trace) +
+      setpoint = gnuplot_quoted(trace) +
                  " using \"t\":\"r\" with lines lw 1.5 dt 2 lc rgb '#444444' title 'set-point r'";
     }
-    elements.push_back(quoted(trace) + " using \"t\":\"y\" with lines lw " +
+    elements.push_back(gnuplot_quoted(trace) + " using \"t\":\"y\" with lines lw " +
                        (stable ? "2" : "1.5 dt 2") + colour + " title " +
-                       quoted(stable ? label : label + " (unstable)"));
+                       gnuplot_quoted(stable ? label : label + " (unstable)"));
   }
   if (!setpoint.empty()) elements.insert(elements.begin(), setpoint);
   gp << "set title "
-     << quoted(compare.at("scenario").get<std::string>() + ": output y of each variant") << "\n"
+     << gnuplot_quoted(compare.at("scenario").get<std::string>() + ": output y of each variant")
+     << "\n"
      << "set xlabel 'time [s]'\nset ylabel 'output y'\nset grid\n"
      << "set key outside right top Left reverse\n";
   if (low <= high) {
     const double margin = 0.1 * std::max(high - low, 1e-9);
     gp << "# The stable variants' range: an unstable one leaves the axes.\n"
-       << "set yrange [" << exact(low - margin) << ":" << exact(high + margin) << "]\n";
+       << "set yrange [" << exact_number(low - margin) << ":" << exact_number(high + margin)
+       << "]\n";
   }
   render_as_png_and_svg(gp, "compare", kCompareFigure, plot_line(elements));
 }
@@ -260,21 +213,22 @@ void write_metric_bars(std::ostream& gp, const json& compare) {
      << "set datafile separator comma\nset datafile columnheaders\n"
      << "stable_value(name) = strcol(\"stable\") eq \"true\" ? column(name) : NaN\n"
      << "set style fill solid 0.75 border -1\nset boxwidth 0.6\nset grid ytics\n"
-     << "set xrange [-0.6:" << exact(static_cast<double>(count) - 0.4) << "]\n"
+     << "set xrange [-0.6:" << exact_number(static_cast<double>(count) - 0.4) << "]\n"
      << "set yrange [0:*]\nset offsets 0, 0, graph 0.15, 0\nset xtics rotate by -15\n";
   std::ostringstream drawing;
   drawing << "  set multiplot layout 1,2 title "
-          << quoted(compare.at("scenario").get<std::string>() + ": metrics per variant") << "\n";
+          << gnuplot_quoted(compare.at("scenario").get<std::string>() + ": metrics per variant")
+          << "\n";
   for (const MetricPanel& panel : metric_panels(compare)) {
     const std::string value = "stable_value(\"" + std::string(panel.column) + "\")";
-    drawing << "  set title " << quoted(panel.title) << "\n"
+    drawing << "  set title " << gnuplot_quoted(panel.title) << "\n"
             << plot_line({"'compare.csv' using 0:(" + value +
                               "):xtic(1) with boxes lc rgb '#1f77b4' notitle",
                           "'' using 0:(" + value + "):(sprintf(\"%.4g\", " + value +
                               ")) with labels offset 0,0.8 notitle",
                           "'' using 0:(0):(strcol(\"stable\") eq \"true\" ? \"\" : \"unstable\") "
                           "with labels offset 0,1 tc rgb '" +
-                              std::string(kFail) + "' notitle"});
+                              std::string(kFailColour) + "' notitle"});
   }
   drawing << "  unset multiplot\n";
   render_as_png_and_svg(gp, "compare_metrics", kCompareMetricsFigure, drawing.str());

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace cosim {
@@ -18,6 +19,10 @@ struct FigureSize {
 inline constexpr FigureSize kResponseFigure{1100, 650};
 inline constexpr FigureSize kCompareFigure{1100, 650};
 inline constexpr FigureSize kCompareMetricsFigure{1100, 500};
+
+// A spec of summary.json as `cosim run` prints it: "settling_time_5 <= 1.1",
+// "time_in_band(band=0.5) <= 0.01".
+std::string spec_text(const nlohmann::json& spec);
 
 // DIR/response.gp, drawing response.png/.svg from DIR/trace.csv and DIR/summary.json.
 // Returns the script's file name.

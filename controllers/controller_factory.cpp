@@ -85,9 +85,11 @@ ControllerBuild build_state_feedback(YamlMap& p, const ControllerSpec& spec, con
                          std::to_string(plant.state_count()));
   }
   StateFeedbackDesign d;
+  Roots requested;
   try {
+    requested = desired_poles(p, spec.period_s);
     d = design_state_feedback(siso_plant_model(plant, command_input, output), spec.period_s,
-                              desired_poles(p, spec.period_s), kr);
+                              requested, kr);
   } catch (const InputError& e) {
     if (std::string(e.what()).rfind(p.file(), 0) == 0) throw;
     p.fail_here(e.what());
@@ -99,7 +101,15 @@ ControllerBuild build_state_feedback(YamlMap& p, const ControllerSpec& spec, con
   }
   b.controller = std::make_unique<StateFeedback>(K, d.kr);
   b.loop = state_feedback_loop_poles(d.zoh_plant, d.K);
-  b.design = {{"method", "pole placement on the ZOH model"}, {"states", states}};
+  // The requested z-plane poles, for the figures that mark them next to the achieved ones.
+  nlohmann::json re = nlohmann::json::array(), im = nlohmann::json::array();
+  for (const auto& z : requested) {
+    re.push_back(z.real());
+    im.push_back(z.imag());
+  }
+  b.design = {{"method", "pole placement on the ZOH model"},
+              {"states", states},
+              {"requested_poles", {{"re", re}, {"im", im}}}};
   return b;
 }
 

@@ -1,0 +1,21 @@
+// The gnuplot script of `cosim analyze --plot`'s figures (analyze.gp), written next to the
+// data it draws (analysis.json, pole_zero.csv, root_locus.csv, bode.csv) like the run and
+// compare scripts (plot_scripts.hpp).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "app/plot_scripts.hpp"
+
+namespace cosim {
+
+inline constexpr FigureSize kPoleZeroFigure{900, 750};
+inline constexpr FigureSize kBodeFigure{1100, 800};
+inline constexpr FigureSize kRootLocusFigure{900, 750};
+
+// DIR/analyze.gp, drawing pole_zero, bode and root_locus (.png/.svg). Returns the script's
+// file name.
+std::string write_analyze_script(const std::filesystem::path& dir);
+
+}  // namespace cosim

@@ -1,0 +1,246 @@
+#include "app/report.hpp"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include "app/analyze_command.hpp"
+#include "app/commands.hpp"
+#include "app/gnuplot_script.hpp"
+#include "app/plot_command.hpp"
+#include "app/plot_data.hpp"
+#include "app/plot_scripts.hpp"
+#include "app/scenario_run.hpp"
+#include "engine/atomic_file.hpp"
+#include "engine/error.hpp"
+
+namespace cosim {
+
+namespace {
+
+using nlohmann::json;
+
+// Inline, so that the page needs nothing else.
+const char* const kStyle =
+    R"(body{font-family:sans-serif;margin:2em auto;max-width:1150px;color:#222}
+table{border-collapse:collapse;margin:0.5em 0 1.5em}
+th,td{border:1px solid #ccc;padding:0.25em 0.6em;text-align:left;vertical-align:top}
+th{background:#f3f3f3}
+td.pass{color:#2ca02c;font-weight:bold}
+td.fail{color:#d62728;font-weight:bold}
+figure{margin:1em 0}
+figure svg{max-width:100%;height:auto}
+)";
+
+std::string value_html(const json& v) {
+  if (v.is_null()) return "none";
+  if (v.is_string()) return html_escaped(v.get<std::string>());
+  if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
+  if (v.is_number()) return brief_number(v.get<double>());
+  if (v.is_array()) {
+    std::string text = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) text += (i == 0 ? "" : ", ") + value_html(v[i]);
+    return text + "]";
+  }
+  // An object (a design's C(s), the closed-loop poles): a nested table of its keys.
+  std::string rows = "<table>";
+  for (const auto& [key, value] : v.items()) {
+    rows += "<tr><th>" + html_escaped(key) + "</th><td>" + value_html(value) + "</td></tr>";
+  }
+  return rows + "</table>";
+}
+
+std::string verdict_cell(const json& spec) {
+  const bool pass = spec.at("pass").get<bool>();
+  return std::string("<td class=\"") + (pass ? "pass\">PASS" : "fail\">FAIL") + "</td>";
+}
+
+void verdict_table(std::ostream& html, const json& specs) {
+  html << "<table class=\"verdicts\">\n<tr><th>spec</th><th>value</th><th>verdict</th></tr>\n";
+  for (const json& spec : specs) {
+    html << "<tr><td>" << html_escaped(spec_text(spec)) << "</td><td>"
+         << value_html(spec.value("value", json())) << "</td>" << verdict_cell(spec) << "</tr>\n";
+  }
+  html << "</table>\n";
+}
+
+void key_value_table(std::ostream& html, const char* css_class, const json& object) {
+  html << "<table class=\"" << css_class << "\">\n";
+  for (const auto& [key, value] : object.items()) {
+    html << "<tr><th>" << html_escaped(key) << "</th><td>" << value_html(value) << "</td></tr>\n";
+  }
+  html << "</table>\n";
+}
+
+// The SVG element gnuplot wrote, without the XML prolog that only a standalone file has.
+std::string inline_svg(const std::filesystem::path& svg) {
+  std::ifstream in(svg, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string content = text.str();
+  const auto start = content.find("<svg");
+  if (!in || start == std::string::npos) throw InputError(svg.string() + ": not an SVG file");
+  return content.substr(start);
+}
+
+void figures(std::ostream& html, const std::filesystem::path& dir,
+             const std::vector<std::pair<const char*, const char*>>& names) {
+  html << "<h2>Figures</h2>\n";
+  for (const auto& [name, caption] : names) {
+    const std::filesystem::path svg = dir / (std::string(name) + ".svg");
+    if (!std::filesystem::exists(svg)) continue;
+    html << "<figure id=\"" << name << "\">\n"
+         << inline_svg(svg) << "\n<figcaption>" << caption << " (" << name
+         << ".svg, script next to it)</figcaption>\n</figure>\n";
+  }
+}
+
+void page_start(std::ostream& html, const std::string& scenario, const std::string& description,
+                const std::string& kind) {
+  html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+       << "<title>cosim report: " << html_escaped(scenario) << "</title>\n<style>\n"
+       << kStyle << "</style>\n</head>\n<body>\n<h1>" << html_escaped(scenario) << "</h1>\n"
+       << "<p class=\"description\">" << html_escaped(description) << "</p>\n<p>" << kind
+       << "</p>\n";
+}
+
+void save(const std::filesystem::path& dir, const std::ostringstream& html, std::ostream& out) {
+  write_file_atomically(dir / "report.html", html.str() + "</body>\n</html>\n");
+  out << "report      " << (dir / "report.html").string() << "\n";
+}
+
+}  // namespace
+
+std::string html_escaped(const std::string& text) {
+  std::string escaped;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        escaped += "&amp;";
+        break;
+      case '<':
+        escaped += "&lt;";
+        break;
+      case '>':
+        escaped += "&gt;";
+        break;
+      case '"':
+        escaped += "&quot;";
+        break;
+      case '\'':
+        escaped += "&#39;";
+        break;
+      default:
+        escaped += c;
+    }
+  }
+  return escaped;
+}
+
+void write_run_report(const std::filesystem::path& dir, const std::string& description,
+                      std::ostream& out) {
+  const json summary = read_json_file(dir / "summary.json");
+  std::ostringstream html;
+  page_start(html, summary.at("scenario").get<std::string>(), description,
+             "<code>cosim run</code>: one simulation of the scenario.");
+  html << "<h2>Specs</h2>\n";
+  verdict_table(html, summary.at("specs"));
+  html << "<h2>Metrics</h2>\n";
+  key_value_table(html, "metrics", summary.at("metrics"));
+  html << "<h2>Design</h2>\n";
+  key_value_table(html, "design", summary.at("controller"));
+  figures(html, dir,
+          {{"response", "Response: set-point, output, sampled measurement, held command"},
+           {"pole_zero", "Poles and zeros of the loop gain, closed-loop poles"},
+           {"bode", "Bode diagram of the loop gain"},
+           {"root_locus", "Root locus of the loop over a gain factor"}});
+  save(dir, html, out);
+}
+
+void write_compare_report(const std::filesystem::path& dir, const std::string& description,
+                          std::ostream& out) {
+  const json compare = read_json_file(dir / "compare.json");
+  const json& variants = compare.at("variants");
+  std::ostringstream html;
+  page_start(html, compare.at("scenario").get<std::string>(), description,
+             "<code>cosim compare</code>: " + std::to_string(variants.size()) +
+                 " variants of the scenario.");
+  // One column per spec, in the order of the first variant that ran.
+  std::vector<std::string> specs;
+  for (const json& v : variants) {
+    if (!v.contains("specs")) continue;
+    for (const json& spec : v["specs"]) specs.push_back(spec_text(spec));
+    break;
+  }
+  html << "<h2>Specs</h2>\n<table class=\"verdicts\">\n<tr><th>variant</th><th>stable</th>";
+  for (const std::string& s : specs) html << "<th>" << html_escaped(s) << "</th>";
+  html << "</tr>\n";
+  for (const json& v : variants) {
+    html << "<tr><td>" << html_escaped(v.at("variant").get<std::string>()) << "</td><td>"
+         << value_html(v.at("stable")) << "</td>";
+    if (!v.contains("specs")) {
+      html << "<td class=\"fail\" colspan=\"" << specs.size() << "\">"
+           << html_escaped(v.value("error", std::string("no result"))) << "</td>";
+    } else {
+      for (const json& spec : v["specs"]) {
+        html << "<td class=\"" << (spec.at("pass").get<bool>() ? "pass" : "fail") << "\">"
+             << (spec.at("pass").get<bool>() ? "PASS " : "FAIL ")
+             << value_html(spec.value("value", json())) << "</td>";
+      }
+    }
+    html << "</tr>\n";
+  }
+  html << "</table>\n<h2>Metrics</h2>\n<table class=\"metrics\">\n<tr><th>variant</th>";
+  std::set<std::string> seen;
+  std::vector<std::string> metrics;
+  for (const json& v : variants) {
+    if (!v.at("metrics").is_object()) continue;
+    for (const auto& [key, value] : v["metrics"].items()) {
+      if (seen.insert(key).second) metrics.push_back(key);
+    }
+  }
+  for (const std::string& m : metrics) html << "<th>" << html_escaped(m) << "</th>";
+  html << "</tr>\n";
+  for (const json& v : variants) {
+    html << "<tr><td>" << html_escaped(v.at("variant").get<std::string>()) << "</td>";
+    for (const std::string& m : metrics) {
+      const json& values = v.at("metrics");
+      html << "<td>" << (values.is_object() ? value_html(values.value(m, json())) : "-") << "</td>";
+    }
+    html << "</tr>\n";
+  }
+  html << "</table>\n<h2>Design</h2>\n";
+  for (const json& v : variants) {
+    html << "<h3>" << html_escaped(v.at("variant").get<std::string>()) << "</h3>\n";
+    key_value_table(html, "design", v.at("controller"));
+  }
+  figures(html, dir,
+          {{"compare", "Output of each variant"}, {"compare_metrics", "Metrics per variant"}});
+  save(dir, html, out);
+}
+
+void report_run(const RunRequest& request, const ScenarioRun& run, const std::filesystem::path& dir,
+                std::ostream& out) {
+  plot_response(dir, out);
+  if (!analyze(run).at("loop_gain").is_null()) {
+    AnalyzeRequest figures{request.scenario_file, request.overrides, false, false, dir};
+    figures.plot = true;
+    // Of analyze's report only the line naming the figures belongs on a run's terminal.
+    std::ostringstream analysis;
+    analyze_command(figures, analysis);
+    std::istringstream lines(analysis.str());
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind("plotted", 0) == 0) out << line << "\n";
+    }
+  }
+  write_run_report(dir, run.scenario().description, out);
+}
+
+void report_compare(const std::filesystem::path& dir, const std::string& description,
+                    std::ostream& out) {
+  plot_compare(dir, out);
+  write_compare_report(dir, description, out);
+}
+
+}  // namespace cosim
