@@ -31,10 +31,6 @@ bool noise_in_plant(const Scenario& s, bool analog) {
 
 std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
-Eigen::VectorXd to_eigen(const std::vector<double>& v) {
-  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-}
-
 // The analog baseline closes the loop inside the plant: controller.u = r - (y + n), and
 // the controller's output drives the component input that the command input drives.
 // An analog controller sees the sensor's noise signal n(t) as the continuous signal it
@@ -168,6 +164,7 @@ std::optional<Eigen::RowVectorXd> feedback_gain(const Plant& plant, const Contro
 
 LinearLoop linear_loop_of(const Scenario& s, const Plant& bare_plant,
                           const std::optional<TransferFunction>& analog,
+                          const std::optional<TransferFunction>& c_of_z,
                           const nlohmann::json& description) {
   const std::string& command = s.controller ? s.controller->command : s.plant.inputs.front().first;
   LinearLoop loop{command,
@@ -182,9 +179,8 @@ LinearLoop linear_loop_of(const Scenario& s, const Plant& bare_plant,
   if (analog || !s.controller) return loop;
   if (description.at("type") == "state_feedback") {
     loop.feedback_gain = feedback_gain(bare_plant, *s.controller, description);
-  } else if (description.contains("num")) {
-    loop.controller = make_transfer_function(
-        to_eigen(description.at("num")), to_eigen(description.at("den")), s.controller->period_s);
+  } else {
+    loop.controller = c_of_z;
   }
   return loop;
 }
@@ -221,6 +217,7 @@ ScenarioRun::ScenarioRun(Scenario scenario) : scenario_(std::move(scenario)) {
   for (const auto& [input, signal] : s.input_disturbances) {
     simulator_->add_input_signal(*plant_->find_input(input), signal);
   }
+  std::optional<TransferFunction> c_of_z;  // of a discrete controller acting on e = r - y
   if (analog) {
     simulator_->add_input_signal(*plant_->find_input(kAnalogReference), s.setpoint);
     simulator_->set_command_output(*plant_->find_output(std::string(kAnalogController) + ".y"));
@@ -237,6 +234,7 @@ ScenarioRun::ScenarioRun(Scenario scenario) : scenario_(std::move(scenario)) {
     controller_description_["period"] = c.period_s;
     if (!b.design.is_null()) controller_description_["design"] = b.design;
     loop_poles_ = b.loop;
+    c_of_z = b.c_of_z;
     if (loop_poles_) controller_description_["closed_loop_poles"] = loop_poles_->to_json();
     const SimTime period = seconds_to_simtime(c.period_s);
     if (period <= 0) throw InputError(s.file + ": controller.period: below 1 ns");
@@ -253,8 +251,8 @@ ScenarioRun::ScenarioRun(Scenario scenario) : scenario_(std::move(scenario)) {
   }
   // The analog controller is part of plant_, so its loop model needs the plant alone.
   const std::unique_ptr<Plant> bare_plant = analog ? build_plant(s, std::nullopt) : nullptr;
-  linear_loop_ =
-      linear_loop_of(s, bare_plant ? *bare_plant : *plant_, analog, controller_description_);
+  linear_loop_ = linear_loop_of(s, bare_plant ? *bare_plant : *plant_, analog, c_of_z,
+                                controller_description_);
   if (analog) {
     loop_poles_ = analog_loop_poles(*analog, linear_loop_.plant);
     controller_description_["closed_loop_poles"] = loop_poles_->to_json();

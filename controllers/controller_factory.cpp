@@ -130,8 +130,7 @@ TransferFunction zoh_plant_tf(const Plant& plant, std::size_t command_input, std
       c2d(siso_plant_model(plant, command_input, output), period_s, DiscretizationMethod::zoh));
 }
 
-ControllerBuild build_continuous(YamlMap& p, const ControllerSpec& spec, const Plant& plant,
-                                 std::size_t command_input, std::size_t output) {
+ControllerBuild build_continuous(YamlMap& p, const ControllerSpec& spec) {
   const ContinuousControllerSpec c = parse_continuous_controller(p);
   if (!c.method) throw Error("the analog baseline is not a discrete controller");
   TransferFunction cz;
@@ -141,7 +140,7 @@ ControllerBuild build_continuous(YamlMap& p, const ControllerSpec& spec, const P
     p.fail("discretize", e.what());
   }
   ControllerBuild b = build_transfer_function(p, cz.num, cz.den);
-  b.loop = unity_feedback_loop_poles(cz, zoh_plant_tf(plant, command_input, output, spec.period_s));
+  b.c_of_z = cz;
   b.design = {{"method", std::string(to_string(*c.method))},
               {"c_of_s", {{"num", to_vector(c.c_of_s.num)}, {"den", to_vector(c.c_of_s.den)}}}};
   if (c.prewarp_rad_s > 0.0) b.design["prewarp"] = c.prewarp_rad_s;
@@ -150,8 +149,7 @@ ControllerBuild build_continuous(YamlMap& p, const ControllerSpec& spec, const P
 
 // Parameter errors of the PID itself (Tf with Kd, the limits, impulse on the derivative)
 // are reported at the controller mapping; `loop` is the unlimited linear loop.
-ControllerBuild build_pid(YamlMap& p, const ControllerSpec& spec, const Plant& plant,
-                          std::size_t command_input, std::size_t output) {
+ControllerBuild build_pid(YamlMap& p, const ControllerSpec& spec) {
   PidParameters pid;
   pid.Kp = p.number("Kp");
   pid.Ki = p.number_or("Ki", 0.0);
@@ -171,8 +169,7 @@ ControllerBuild build_pid(YamlMap& p, const ControllerSpec& spec, const Plant& p
     p.fail_here(e.what());
   }
   ControllerBuild b;
-  b.loop = unity_feedback_loop_poles(controller->transfer_function(),
-                                     zoh_plant_tf(plant, command_input, output, spec.period_s));
+  b.c_of_z = controller->transfer_function();
   b.controller = std::move(controller);
   b.samplers.emplace_back(Sampler::Source::measured_output, 0);
   b.design = {{"method", std::string(to_string(pid.method))}};
@@ -189,19 +186,21 @@ ControllerBuild make_controller(ControllerSpec spec, const Plant& plant, std::si
     b = build_state_feedback(p, spec, plant, command_input, output);
   } else if (spec.type == "transfer_function") {
     b = build_transfer_function(p, to_eigen(p.numbers("num")), to_eigen(p.numbers("den")));
-    const TransferFunction cz = make_transfer_function(to_eigen(p.numbers("num")),
-                                                       to_eigen(p.numbers("den")), spec.period_s);
-    b.loop =
-        unity_feedback_loop_poles(cz, zoh_plant_tf(plant, command_input, output, spec.period_s));
+    b.c_of_z = make_transfer_function(to_eigen(p.numbers("num")), to_eigen(p.numbers("den")),
+                                      spec.period_s);
   } else if (spec.type == "continuous") {
-    b = build_continuous(p, spec, plant, command_input, output);
+    b = build_continuous(p, spec);
   } else if (spec.type == "pid") {
-    b = build_pid(p, spec, plant, command_input, output);
+    b = build_pid(p, spec);
   } else {
     p.fail("type", "unknown controller type '" + spec.type +
                        "' (known: state_feedback, transfer_function, continuous, pid)");
   }
   p.reject_unknown_keys();
+  if (b.c_of_z) {
+    b.loop = unity_feedback_loop_poles(*b.c_of_z,
+                                       zoh_plant_tf(plant, command_input, output, spec.period_s));
+  }
   return b;
 }
 

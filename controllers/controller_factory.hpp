@@ -20,6 +20,9 @@ struct ControllerBuild {
   std::vector<Sampler> samplers;  // one per measurement
   nlohmann::json design;          // how the controller was obtained, for summaries
   std::optional<LoopPoles> loop;  // the closed loop on the plant's ZOH model, when known
+  // C(z) of a controller acting on e = r - y (transfer_function, continuous, pid: its
+  // linear part, limits ignored); nullopt for state feedback.
+  std::optional<TransferFunction> c_of_z;
 };
 
 // Types: state_feedback (states, K or poles/poles_s, kr or auto), transfer_function

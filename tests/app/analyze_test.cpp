@@ -220,6 +220,28 @@ TEST_CASE("analyze: the lead controller by forward Euler makes the loop unstable
   CHECK(a.at("closed_loop").at("largest_magnitude").get<double>() > 1.0);
 }
 
+TEST_CASE("analyze: a pid's C(z) is its backward-Euler formula, and its loop gain is reported",
+          "[analyze]") {
+  // pid_limited.yaml: Kp 200, Ki 100, Kd 20, Tf 0.01 s, T 0.05 s, backward Euler s = (z-1)/(T z):
+  // C(z) = Kp + Ki T z/(z - 1) + Kd (z - 1)/((Tf + T) z - Tf).
+  const json a = analyze_json("pid_limited.yaml");
+  const json& cz = a.at("controller").at("transfer_function");
+  CHECK(cz.at("period") == 0.05);
+  const double Kp = 200.0, Ki = 100.0, Kd = 20.0, Tf = 0.01, T = 0.05;
+  for (const std::complex<double> z : {std::complex<double>(0.3, 0.7), {-0.5, 0.2}, {2.0, 0.0}}) {
+    const std::complex<double> expected =
+        Kp + Ki * T * z / (z - 1.0) + Kd * (z - 1.0) / ((Tf + T) * z - Tf);
+    CHECK(std::abs(tf_at(cz, z) - expected) < 1e-9 * std::abs(expected));
+  }
+  const json& gain = a.at("loop_gain");
+  CHECK(gain.at("form") == "C(z) P_zoh(z)");
+  const json& pz = a.at("zoh").at("transfer_function");
+  check_margins(gain, [&](double w) {
+    const std::complex<double> z = on_unit_circle(w, T);
+    return tf_at(cz, z) * tf_at(pz, z);
+  });
+}
+
 TEST_CASE("analyze: the analog baseline is analysed on the plant alone, in s", "[analyze]") {
   const json a = analyze_json("lead_discretization.yaml", {"controller.discretize.method=none"});
   CHECK(a.at("plant").at("states").size() == 3);  // not the controller's state
