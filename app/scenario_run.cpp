@@ -232,6 +232,10 @@ ScenarioRun::ScenarioRun(Scenario scenario) : scenario_(std::move(scenario)) {
         make_controller(c, *plant_, command, *plant_->find_output(measured_output(s)));
     controller_description_ = b.controller->describe();
     controller_description_["period"] = c.period_s;
+    // Only when set, so that the common case reads as before; the response figure
+    // places its tick markers at offset + k period.
+    if (c.offset_s != 0.0) controller_description_["offset"] = c.offset_s;
+    if (c.delay_s != 0.0) controller_description_["delay"] = c.delay_s;
     if (!b.design.is_null()) controller_description_["design"] = b.design;
     loop_poles_ = b.loop;
     c_of_z = b.c_of_z;

@@ -121,6 +121,22 @@ TEST_CASE("summary.json has exactly the documented keys", "[run][summary]") {
   CHECK(summary.at("integrator").at("steps").get<long>() > 0);
 }
 
+TEST_CASE("summary.json's controller has the offset and delay when the scenario sets them",
+          "[run][summary]") {
+  const TempDir dir;
+  REQUIRE(run(dir.write("plain.yaml", kTinyScenario), dir.path() / "plain") == 0);
+  const nlohmann::json plain = read_json(dir.path() / "plain" / "summary.json").at("controller");
+  CHECK_FALSE(plain.contains("offset"));
+  CHECK_FALSE(plain.contains("delay"));
+  const auto file = dir.write(
+      "shifted.yaml",
+      replace_line(kTinyScenario, "  period: 0.1", "  period: 0.1\n  offset: 0.05\n  delay: 0.02"));
+  REQUIRE(run(file, dir.path() / "shifted") == 0);
+  const nlohmann::json c = read_json(dir.path() / "shifted" / "summary.json").at("controller");
+  CHECK(c.at("offset") == 0.05);
+  CHECK(c.at("delay") == 0.02);
+}
+
 TEST_CASE("trace.csv: header, then a row at every log point, every controller tick and the end",
           "[run][trace]") {
   // Log period 0.03 s and ticks at 0.05 + 0.1 k s do not nest, so both sets show.
