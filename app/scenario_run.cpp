@@ -89,8 +89,41 @@ void check_connection(const Plant& plant, const Located<Connection>& c) {
   }
 }
 
+// The analog baseline and the anti-aliasing filter add components and plant inputs of
+// their own; the scenario's names must leave them free.
+void check_internal_names(const Scenario& s, bool analog) {
+  struct Taken {
+    std::string name;
+    const char* by;
+  };
+  std::vector<Taken> components, inputs;
+  if (analog) {
+    components.push_back({kAnalogController, "the analog baseline's controller"});
+    inputs.push_back({kAnalogReference, "the analog baseline's set-point"});
+  }
+  if (s.anti_aliasing_cutoff_hz) {
+    components.push_back({kSensorFilter, "the sensor's anti-aliasing filter"});
+  }
+  if (noise_in_plant(s, analog)) inputs.push_back({kAnalogNoise, "the sensor's noise signal"});
+  const auto check = [&](const std::string& name, const std::vector<Taken>& taken,
+                         const char* section, const char* what) {
+    for (const Taken& t : taken) {
+      if (name == t.name) {
+        throw InputError(s.file + ": plant." + section + "." + name + ": the " + what + " name '" +
+                         name + "' is used by " + t.by + " in this scenario; " + "rename the " +
+                         what);
+      }
+    }
+  };
+  for (const ComponentSpec& c : s.plant.components) {
+    check(c.name, components, "components", "component");
+  }
+  for (const auto& [input, to] : s.plant.inputs) check(input, inputs, "inputs", "input");
+}
+
 std::unique_ptr<Plant> build_plant(const Scenario& s,
                                    const std::optional<TransferFunction>& analog) {
+  check_internal_names(s, analog.has_value());
   auto plant = std::make_unique<Plant>();
   for (const ComponentSpec& c : s.plant.components) plant->add(make_component(c));
   for (const auto& c : s.plant.connections) {

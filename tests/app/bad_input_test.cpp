@@ -212,3 +212,14 @@ TEST_CASE("an algebraic loop", "[bad_input]") {
                   "plant.connections",
                   "algebraic loop"});
 }
+
+TEST_CASE("a plant name that the analog baseline needs for itself", "[bad_input]") {
+  const std::string file = COSIM_SOURCE_DIR "/scenarios/dc_motor/analog_baseline.yaml";
+  // The baseline drives its controller with a plant input named r.
+  CHECK_THROWS_WITH(ScenarioRun(load_scenario(file, {"plant.inputs.r=rotor.tau_load"})),
+                    Catch::Contains("analog_baseline.yaml: plant.inputs.r:") &&
+                        Catch::Contains("the analog baseline's set-point"));
+  // Discretized, the controller is not part of the plant: the name is free again.
+  CHECK_NOTHROW(ScenarioRun(
+      load_scenario(file, {"plant.inputs.r=rotor.tau_load", "controller.discretize=tustin"})));
+}
