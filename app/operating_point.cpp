@@ -107,10 +107,21 @@ std::optional<Eigen::VectorXd> equilibrium(const Scenario& s, OperatingPoint& op
   return Eigen::VectorXd(xu.head(n));
 }
 
+// The static gain from the state-space model, D - C A^-1 B: the transfer function's
+// constant terms carry the rounding noise of det(sI - A), so an integrator's pole comes
+// out near, not at, s = 0 and G(0) would be a huge finite number.
+double static_gain(const StateSpace& siso) {
+  try {
+    return dc_gain(siso)(0, 0);
+  } catch (const InputError&) {  // A is singular: an integrator the output sees
+    return std::numeric_limits<double>::infinity();
+  }
+}
+
 InputChannel channel(const StateSpace& m, Index input, const std::string& name) {
   const StateSpace siso{m.A, m.B.col(input), m.C, m.D.col(input), 0.0};
   const TransferFunction G = cancel_common_roots(to_transfer_function(siso)).reduced;
-  return {name, G, pole_damping(poles(G)), dc_gain(G)};
+  return {name, G, pole_damping(poles(G)), static_gain(siso)};
 }
 
 }  // namespace

@@ -269,15 +269,13 @@ TEST_CASE("dc motor digital Tustin: stability and specs at 1e-4 s and 1e-3 s fro
 
     // e1 on the exact loop: in the band from 10 ms on, the peak below 12 rad/s, and at
     // the set-point at the end; the run's verdicts must say the same. `peak` is the
-    // largest excursion in the step's direction (y_final - y0): on the diverging loop,
-    // which ends below 0, that is its deepest swing, not its largest speed.
+    // largest excursion towards the set-point (r_final - y0 > 0): on the diverging loop,
+    // which ends below 0, its largest speed, not its far swing.
     bool in_band = true;
     for (std::size_t i = 0; i < w.size(); ++i) {
       if (log.t_s[i] >= 0.01 - 1e-12 && std::abs(w[i] - kStep_rad_s) > 0.5) in_band = false;
     }
-    const double direction = w.back() > w.front() ? 1.0 : -1.0;
-    const double peak = *std::max_element(
-        w.begin(), w.end(), [&](double a, double b) { return direction * a < direction * b; });
+    const double peak = *std::max_element(w.begin(), w.end());
     const bool below_12 = peak <= 12.0;
     const bool at_setpoint = std::abs(w.back() - kStep_rad_s) <= 1e-3;
     CHECK(r.verdicts.at(0).pass == in_band);
