@@ -195,7 +195,7 @@ std::vector<double> doubles_of(const matvar_t& var) {
 
 }  // namespace
 
-TEST_CASE("--format mat: results.mat holds every trace column and the metrics, read back by matio",
+TEST_CASE("results.mat (--format mat) holds every trace column and the metrics, read back by matio",
           "[run][mat]") {
   const TempDir dir;
   RunRequest request;
