@@ -223,7 +223,8 @@ void write_compare_report(const std::filesystem::path& dir, const std::string& d
 void report_run(const RunRequest& request, const ScenarioRun& run, const std::filesystem::path& dir,
                 std::ostream& out) {
   plot_response(dir, out);
-  if (!analyze(run).at("loop_gain").is_null()) {
+  // A discrete plant's analysis (residues, closed forms) has no figures of its own.
+  if (!run.discrete() && !analyze(run).at("loop_gain").is_null()) {
     AnalyzeRequest figures{request.scenario_file, request.overrides, false, false, dir};
     figures.plot = true;
     // Of analyze's report only the line naming the figures belongs on a run's terminal.

@@ -21,6 +21,7 @@ namespace {
 
 const std::string kPolePlacement = COSIM_SOURCE_DIR "/scenarios/antenna/pole_placement.yaml";
 const std::string kLead = COSIM_SOURCE_DIR "/scenarios/antenna/lead_discretization.yaml";
+const std::string kRamp = COSIM_SOURCE_DIR "/scenarios/discrete/ramp_response.yaml";
 const char* const kChromium = "/usr/bin/chromium";
 constexpr FigureSize kWindow{1200, 2400};
 
@@ -132,6 +133,18 @@ TEST_CASE("compare --report: the lead discretizations side by side", "[report]")
   }
   CHECK(occurrences(dom, "<svg") == 2);
   check_screenshot(dir.path() / "report.html");
+}
+
+TEST_CASE("run --report of a discrete plant: the response figure alone", "[report]") {
+  const TempDir dir;
+  RunRequest request{kRamp, dir.path(), {}};
+  request.report = true;
+  std::ostringstream terminal;
+  run_command(request, terminal);
+  const std::string html = read_text(dir.path() / "report.html");
+  CHECK(html.find("<title>cosim report: ") != std::string::npos);
+  CHECK(occurrences(html, "<svg") == 1);
+  CHECK_FALSE(std::filesystem::exists(dir.path() / "pole_zero.svg"));
 }
 
 TEST_CASE("report.html escapes the scenario's strings", "[report]") {
