@@ -397,8 +397,9 @@ void print_analysis(std::ostream& out, const json& a) {
 
 // 100 points per decade. Discrete: the five decades below the Nyquist frequency pi/T,
 // where the response ends. Continuous: three decades either side of the crossovers (or
-// 0.01 to 1000 rad/s without any), wide enough for bounds far from crossover.
-std::vector<double> bode_grid(const TransferFunction& L) {
+// 0.01 to 1000 rad/s without any), widened to a decade beyond the given ends of the
+// loop-gain specs' ranges so that each bound shows over its whole range.
+std::vector<double> bode_grid(const TransferFunction& L, const std::vector<SpecCheck>& specs) {
   constexpr double kPerDecade = 100.0;
   double first = -2.0, last = 3.0;
   if (L.is_discrete()) {
@@ -414,6 +415,14 @@ std::vector<double> bode_grid(const TransferFunction& L) {
       first = std::floor(*std::min_element(crossovers.begin(), crossovers.end())) - 3.0;
       last = std::ceil(*std::max_element(crossovers.begin(), crossovers.end())) + 3.0;
     }
+    for (const SpecCheck& s : specs) {
+      for (const auto& end : {s.above_rad_s, s.below_rad_s}) {
+        if (end && *end > 0.0) {
+          first = std::min(first, std::floor(std::log10(*end)) - 1.0);
+          last = std::max(last, std::ceil(std::log10(*end)) + 1.0);
+        }
+      }
+    }
   }
   return logspace(first, last,
                   static_cast<std::size_t>(std::lround((last - first) * kPerDecade)) + 1);
@@ -423,7 +432,7 @@ std::vector<double> bode_grid(const TransferFunction& L) {
 // max_bound_db: the bound at each frequency their range covers, nan elsewhere.
 void write_bode_csv(const TransferFunction& L, const std::vector<SpecCheck>& specs,
                     const std::filesystem::path& file) {
-  const FrequencyResponse r = frequency_response(L, bode_grid(L));
+  const FrequencyResponse r = frequency_response(L, bode_grid(L, specs));
   const auto has = [&](const char* metric) {
     return std::any_of(specs.begin(), specs.end(),
                        [&](const SpecCheck& s) { return s.metric == metric; });
@@ -479,9 +488,9 @@ namespace {
 std::filesystem::path bode_file(const AnalyzeRequest& request, const ScenarioRun& run,
                                 const std::optional<LoopGain>& gain) {
   if (!gain) {
-    throw InputError(request.scenario_file.string() +
-                     ": --bode: the scenario's loop has no loop gain (no controller, or state "
-                     "feedback over part of the states)");
+    throw InputError(request.scenario_file.string() + (request.plot ? ": --plot" : ": --bode") +
+                     ": the scenario's loop has no loop gain (no controller, or state feedback "
+                     "over part of the states)");
   }
   const std::filesystem::path dir =
       request.out_dir.value_or(std::filesystem::path("results") / run.scenario().name);

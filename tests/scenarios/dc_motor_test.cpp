@@ -752,12 +752,14 @@ TEST_CASE("dc motor analyze --bode: the spec bounds as columns min_bound_db, max
   std::getline(csv, line);
   CHECK(line == "frequency_rad_s,magnitude_db,phase_deg,min_bound_db,max_bound_db");
   int below = 0, above = 0, rows = 0;
+  double first_w = 0.0;
   while (std::getline(csv, line)) {
     std::istringstream row(line);
     std::vector<std::string> cells;
     for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
     REQUIRE(cells.size() == 5);
     const double w = std::stod(cells[0]);
+    if (rows == 0) first_w = w;
     // e2: 30 dB up to 2 pi rad/s; e3: -20 dB from 2e4 rad/s on; `nan` outside.
     CHECK(cells[3] == (w <= 2.0 * std::numbers::pi ? "30" : "nan"));
     CHECK(cells[4] == (w >= 2.0e4 ? "-20" : "nan"));
@@ -769,4 +771,7 @@ TEST_CASE("dc motor analyze --bode: the spec bounds as columns min_bound_db, max
   CHECK(below > 10);
   CHECK(above > 10);
   CHECK(rows > below + above);
+  // The grid reaches a decade below the bound's end at 2 pi rad/s: 0.1 rad/s, so the
+  // bound shows over its range and not only near the crossover.
+  CHECK(first_w <= 0.1 * (1.0 + 1e-9));
 }
