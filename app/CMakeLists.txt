@@ -1,4 +1,5 @@
 add_library(cosim_app
+  analysis_text.cpp
   analyze_command.cpp
   analyze_discrete.cpp
   analyze_figures.cpp
@@ -9,6 +10,7 @@ add_library(cosim_app
   discrete_scenario.cpp
   frequency_specs.cpp
   loop_gain.cpp
+  lti_json.cpp
   gnuplot_script.cpp
   operating_point.cpp
   mat_results.cpp

@@ -7,10 +7,12 @@
 #include <optional>
 #include <sstream>
 
+#include "app/analysis_text.hpp"
 #include "app/analyze_discrete.hpp"
 #include "app/analyze_figures.hpp"
 #include "app/frequency_specs.hpp"
 #include "app/loop_gain.hpp"
+#include "app/lti_json.hpp"
 #include "app/operating_point.hpp"
 #include "app/run_output.hpp"
 #include "app/scenario_run.hpp"
@@ -28,42 +30,7 @@ using nlohmann::json;
 
 // ---- the analysis as JSON: the one source the text report is printed from ----
 
-json vector_json(const Eigen::VectorXd& v) {
-  return std::vector<double>(v.data(), v.data() + v.size());
-}
-
-// Matrices are arrays of rows, a column vector included.
-json matrix_json(const Eigen::MatrixXd& m) {
-  json rows = json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) rows.push_back(vector_json(m.row(i).transpose()));
-  return rows;
-}
-
-json roots_json(const Roots& roots) {
-  json re = json::array(), im = json::array();
-  for (const auto& r : roots) {
-    re.push_back(r.real());
-    im.push_back(r.imag());
-  }
-  return {{"re", re}, {"im", im}};
-}
-
 json optional_json(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
-
-json transfer_function_json(const TransferFunction& tf) {
-  const ZeroPoleGain zpk = to_zero_pole_gain(tf);
-  return {{"num", vector_json(tf.num)},     {"den", vector_json(tf.den)},
-          {"period", tf.period_s},          {"zeros", roots_json(zpk.zeros)},
-          {"poles", roots_json(zpk.poles)}, {"gain", zpk.gain}};
-}
-
-json state_space_json(const StateSpace& ss) {
-  return {{"A", matrix_json(ss.A)},
-          {"B", matrix_json(ss.B)},
-          {"C", matrix_json(ss.C)},
-          {"D", matrix_json(ss.D)},
-          {"transfer_function", transfer_function_json(to_transfer_function(ss))}};
-}
 
 // From the state-space model, because the transfer function's denominator carries the
 // rounding noise of det(sI - A): an integrator's pole comes out near, not at, s = 0. JSON
@@ -176,48 +143,10 @@ json controller_json(const ScenarioRun& run) {
 
 // ---- the text report ----
 
-std::string number_text(double v) {
-  std::ostringstream s;
-  s << std::setprecision(6) << v;
-  return s.str();
-}
-
 std::string value_text(const json& v) {
   if (v.is_null()) return "none";
   if (v.is_string()) return v.get<std::string>();
   return number_text(v.get<double>());
-}
-
-// "2 s^2 - 3 s + 1", skipping zero coefficients.
-std::string polynomial_text(const json& coefficients, char variable) {
-  const std::size_t n = coefficients.size();
-  std::string text;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double c = coefficients[i];
-    const std::size_t power = n - 1 - i;
-    if (c == 0.0 && !(text.empty() && power == 0)) continue;
-    if (text.empty()) {
-      text += c < 0.0 ? "-" : "";
-    } else {
-      text += c < 0.0 ? " - " : " + ";
-    }
-    const bool unit = std::abs(c) == 1.0 && power > 0;
-    if (!unit) text += number_text(std::abs(c)) + (power > 0 ? " " : "");
-    if (power > 0) text += std::string(1, variable);
-    if (power > 1) text += "^" + std::to_string(power);
-  }
-  return text;
-}
-
-std::string roots_text(const json& roots) {
-  if (roots.at("re").empty()) return "none";
-  std::string text;
-  for (std::size_t i = 0; i < roots.at("re").size(); ++i) {
-    const double re = roots["re"][i], im = roots["im"][i];
-    text += (text.empty() ? "" : ", ") + number_text(re);
-    if (im != 0.0) text += (im < 0.0 ? "-" : "+") + number_text(std::abs(im)) + "j";
-  }
-  return text;
 }
 
 void print_line(std::ostream& out, const std::string& label, const std::string& text) {
@@ -237,7 +166,7 @@ void print_matrix(std::ostream& out, const std::string& label, const json& rows)
 }
 
 void print_transfer_function(std::ostream& out, const std::string& name, const json& tf) {
-  const char variable = tf.at("period").get<double>() > 0.0 ? 'z' : 's';
+  const std::string variable = tf.at("period").get<double>() > 0.0 ? "z" : "s";
   print_line(out, name,
              "(" + polynomial_text(tf.at("num"), variable) + ") / (" +
                  polynomial_text(tf.at("den"), variable) + ")");
@@ -328,8 +257,8 @@ void print_controller(std::ostream& out, const json& c) {
   const json& c_of_s = c.contains("design") ? c["design"].value("c_of_s", json()) : json();
   if (!c_of_s.is_null()) {
     print_line(out, "C(s)",
-               "(" + polynomial_text(c_of_s.at("num"), 's') + ") / (" +
-                   polynomial_text(c_of_s.at("den"), 's') + ")");
+               "(" + polynomial_text(c_of_s.at("num"), "s") + ") / (" +
+                   polynomial_text(c_of_s.at("den"), "s") + ")");
   }
   if (c.contains("transfer_function")) {
     const bool discrete = c["transfer_function"].at("period").get<double>() > 0.0;

@@ -7,6 +7,8 @@
 #include <optional>
 #include <sstream>
 
+#include "app/analysis_text.hpp"
+#include "app/lti_json.hpp"
 #include "app/scenario_run.hpp"
 #include "engine/error.hpp"
 #include "lti/difference_equation.hpp"
@@ -20,37 +22,7 @@ namespace {
 
 using nlohmann::json;
 
-json vector_json(const Eigen::VectorXd& v) {
-  return std::vector<double>(v.data(), v.data() + v.size());
-}
-
-json matrix_json(const Eigen::MatrixXd& m) {
-  json rows = json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) rows.push_back(vector_json(m.row(i).transpose()));
-  return rows;
-}
-
 json complex_json(std::complex<double> c) { return {{"re", c.real()}, {"im", c.imag()}}; }
-
-json roots_json(const Roots& roots) {
-  json out = json::array();
-  for (const auto& r : roots) out.push_back(complex_json(r));
-  return out;
-}
-
-json tf_json(const TransferFunction& tf) {
-  return {{"num", vector_json(tf.num)},
-          {"den", vector_json(tf.den)},
-          {"zeros", roots_json(zeros(tf))},
-          {"poles", roots_json(poles(tf))}};
-}
-
-json ss_json(const StateSpace& ss) {
-  return {{"A", matrix_json(ss.A)},
-          {"B", matrix_json(ss.B)},
-          {"C", matrix_json(ss.C)},
-          {"D", matrix_json(ss.D)}};
-}
 
 // The scenario's input as c times a standard input, recognized from its samples (every one
 // must agree), so that its closed form is exact; nullopt for any other sequence.
@@ -174,7 +146,7 @@ json forced_json(const TransferFunction& g, const ScaledInput& u, int count,
   std::vector<double> sequence = forced_response_sequence(g, u.input, count);
   for (double& v : sequence) v *= u.scale;
   json j = closed_form_json(scaled(forced_response(g, u.input), u.scale), sequence, name);
-  j["transfer_function"] = tf_json(g);
+  j["transfer_function"] = transfer_function_json(g);
   j["y_over_z_residues"] = residues;
   j["y_over_z_direct"] = vector_json(f.direct * u.scale);
   return j;
@@ -219,17 +191,17 @@ json plant_json(const DiscreteScenario& d, const DiscretePlantSpec& spec) {
   const ForwardDifferenceEquation fwd = to_forward_difference_equation(P);
   const DelayDifferenceEquation del = to_delay_difference_equation(P);
   const StateSpace canonical = to_state_space(P);
-  json j{{"transfer_function", tf_json(P)},
+  json j{{"transfer_function", transfer_function_json(P)},
          {"forward_difference_equation",
           {{"y", vector_json(fwd.y_coefficients)}, {"u", vector_json(fwd.u_coefficients)}}},
          {"delay_difference_equation",
           {{"y", vector_json(del.y_coefficients)}, {"u", vector_json(del.u_coefficients)}}},
-         {"realization", ss_json(canonical)}};
+         {"realization", state_space_json(canonical)}};
   j["realization"]["form"] = "controllable canonical";
   j["realization"]["error"] = realization_error(canonical, P);
   j["realization"]["realizes"] = realizes(canonical, P);
   if (d.plant_state_space()) {
-    j["state_space"] = ss_json(*d.plant_state_space());
+    j["state_space"] = state_space_json(*d.plant_state_space());
     j["state_space"]["x0"] = vector_json(spec.x0);
   }
   const auto nonzero = [](const std::vector<double>& v) {
@@ -268,10 +240,11 @@ json analyze_discrete(const ScenarioRun& run) {
   }
   if (d.controller()) {
     const TransferFunction closed = unity_feedback(series(*d.controller(), d.plant()));
-    json c{{"transfer_function", tf_json(*d.controller())},
-           {"closed_loop", tf_json(closed)},
+    json c{{"transfer_function", transfer_function_json(*d.controller())},
+           {"closed_loop", transfer_function_json(closed)},
            {"loop_poles", d.loop_poles()->to_json()}};
-    if (d.desired_closed_loop()) c["desired_closed_loop"] = tf_json(*d.desired_closed_loop());
+    if (d.desired_closed_loop())
+      c["desired_closed_loop"] = transfer_function_json(*d.desired_closed_loop());
     a["controller"] = c;
     if (r) {
       a["response"] = forced_json(closed, *r, count, "y");
@@ -299,12 +272,6 @@ json analyze_discrete(const ScenarioRun& run) {
 
 namespace {
 
-std::string number_text(double v) {
-  std::ostringstream s;
-  s << std::setprecision(6) << v + 0.0;  // + 0.0: -0 prints as 0
-  return s.str();
-}
-
 std::string complex_text(const json& c) {
   const double re = c.at("re"), im = c.at("im");
   if (im == 0.0) return number_text(re);
@@ -317,20 +284,6 @@ std::string list_text(const json& values) {
     text += (text.empty() ? "" : ", ") + (v.is_object() ? complex_text(v) : number_text(v));
   }
   return "[" + text + "]";
-}
-
-// "4 z^2 - 3", descending powers of `variable`.
-std::string polynomial_text(const json& c, const std::string& variable) {
-  std::string text;
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    const double v = c[i];
-    const std::size_t power = c.size() - 1 - i;
-    if (v == 0.0) continue;
-    text += text.empty() ? (v < 0.0 ? "-" : "") : (v < 0.0 ? " - " : " + ");
-    if (std::abs(v) != 1.0 || power == 0) text += number_text(std::abs(v)) + (power ? " " : "");
-    if (power > 0) text += variable + (power > 1 ? "^" + std::to_string(power) : "");
-  }
-  return text.empty() ? "0" : text;
 }
 
 // "a_0 y(k) + a_1 y(k-1)" (delay) or "a_n y(k+n) + ... + a_0 y(k)" (forward).
@@ -356,8 +309,8 @@ void print_tf(std::ostream& out, const std::string& name, const json& tf) {
   line(out, name,
        "(" + polynomial_text(tf.at("num"), "z") + ") / (" + polynomial_text(tf.at("den"), "z") +
            ")");
-  line(out, "zeros", list_text(tf.at("zeros")));
-  line(out, "poles", list_text(tf.at("poles")));
+  line(out, "zeros", roots_text(tf.at("zeros")));
+  line(out, "poles", roots_text(tf.at("poles")));
 }
 
 void print_matrices(std::ostream& out, const json& ss) {

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "app/analysis_text.hpp"
 #include "lti/frequency_response.hpp"
 #include "lti/stability_margins.hpp"
 
@@ -15,13 +16,6 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPointsPerDecade = 1000.0;
 constexpr double kOpenEndDecades = 3.0;
-
-std::string number_text(double v) {
-  std::string text = std::to_string(v);
-  text.erase(text.find_last_not_of('0') + 1);
-  if (text.back() == '.') text.pop_back();
-  return text;
-}
 
 // Nonzero |poles| and |zeros| in rad/s (a z-plane root mapped by s = ln(z) / T).
 std::vector<double> characteristic_frequencies(const TransferFunction& L) {
