@@ -395,9 +395,10 @@ void print_discrete_analysis(std::ostream& out, const json& analysis) {
 
 int analyze_discrete_command(const AnalyzeRequest& request, const ScenarioRun& run,
                              std::ostream& out) {
-  if (request.bode) {
-    throw InputError(request.scenario_file.string() +
-                     ": --bode: not available for a discrete plant yet");
+  if (request.bode || request.plot) {
+    throw InputError(request.scenario_file.string() + (request.plot ? ": --plot" : ": --bode") +
+                     ": not available for a discrete plant yet (its report is text and JSON; "
+                     "`cosim run --plot` draws its response)");
   }
   const json analysis = analyze_discrete(run);
   if (request.json) {

@@ -146,9 +146,14 @@ void print_summary(std::ostream& out, const Scenario& scenario, const RunMetrics
   if (!scenario.description.empty()) out << ": " << scenario.description;
   out << "\n";
   if (!controller.is_null()) out << "controller  " << controller.dump() << "\n";
-  out << "integrator  " << stats.integrator.steps << " steps, " << stats.integrator.rhs_evals
-      << " rhs evaluations, " << stats.integrator.reinits << " reinits, " << stats.controller_ticks
-      << " controller ticks\n";
+  if (scenario.discrete_plant) {
+    out << "integrator  none: a discrete plant, run sample by sample; " << stats.controller_ticks
+        << " controller ticks\n";
+  } else {
+    out << "integrator  " << stats.integrator.steps << " steps, " << stats.integrator.rhs_evals
+        << " rhs evaluations, " << stats.integrator.reinits << " reinits, "
+        << stats.controller_ticks << " controller ticks\n";
+  }
   out << "metrics    ";
   for (const std::string& name : reported_metric_names(scenario)) {
     out << " " << name << "=" << std::setprecision(6) << metric_value(metrics, name);

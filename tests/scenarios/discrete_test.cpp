@@ -12,7 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "app/analyze_command.hpp"
 #include "app/analyze_discrete.hpp"
+#include "app/commands.hpp"
 #include "app/compare_command.hpp"
 #include "app/scenario_run.hpp"
 #include "engine/error.hpp"
@@ -199,6 +201,32 @@ TEST_CASE("analyze prints the discrete report as text", "[discrete][analyze]") {
   CHECK_THAT(out.str(), Catch::Contains("residues      pole 1 (multiplicity 2): [-8, 1]"));
   CHECK_THAT(out.str(),
              Catch::Contains("y(k) = 8.0415 * 0.8660^k - 0.0415 * (-0.8660)^k - 8 + 1 * k"));
+}
+
+TEST_CASE("cosim run of a discrete plant says that no integrator ran", "[discrete]") {
+  const test::TempDir dir;
+  std::ostringstream out;
+  RunRequest request;
+  request.scenario_file = kScenarios + "ramp_response.yaml";
+  request.out_dir = dir.path();
+  run_command(request, out);
+  CHECK_THAT(out.str(),
+             Catch::Contains("integrator  none: a discrete plant, run sample by sample"));
+  CHECK(std::filesystem::exists(dir.path() / "trace.csv"));
+}
+
+TEST_CASE("analyze --plot and --bode of a discrete plant are refused, not silently skipped",
+          "[discrete][analyze]") {
+  for (const bool plot : {true, false}) {
+    AnalyzeRequest request;
+    request.scenario_file = kScenarios + "ramp_response.yaml";
+    request.plot = plot;
+    request.bode = !plot;
+    std::ostringstream out;
+    CHECK_THROWS_WITH(analyze_command(request, out),
+                      Catch::Contains(plot ? "--plot: not available for a discrete plant"
+                                           : "--bode: not available for a discrete plant"));
+  }
 }
 
 TEST_CASE("deadbeat_first_order: W = 1/z gives (z - 0.9)/(z - 1) and y(k) = r(k-1)", "[discrete]") {
