@@ -17,8 +17,10 @@ TransferFunction loop_plant(const StateSpace& plant) {
 
 }  // namespace
 
-// The discrete loop sees the plant through the hold; the analog baseline does not.
+// The discrete loop sees the plant through the hold; the analog baseline does not. A
+// discrete plant has no continuous model to sample (app/analyze_discrete analyses it).
 std::optional<StateSpace> zoh_model(const ScenarioRun& run) {
+  if (run.discrete()) return std::nullopt;
   const auto& c = run.scenario().controller;
   const LinearLoop& loop = run.linear_loop();
   if (!c || (loop.controller && !loop.controller->is_discrete())) return std::nullopt;
