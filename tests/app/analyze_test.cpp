@@ -15,7 +15,7 @@
 #include <sstream>
 
 #include "tests/app/temp_dir.hpp"
-#include "tests/lti/seed_references.hpp"
+#include "tests/seed_references.hpp"
 
 using namespace cosim;
 using cosim::test::json_matrix;

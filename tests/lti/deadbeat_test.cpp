@@ -8,7 +8,7 @@
 #include "lti/cancel_common_roots.hpp"
 #include "lti/discrete_response.hpp"
 #include "tests/lti/lti_test_support.hpp"
-#include "tests/lti/seed_references.hpp"
+#include "tests/seed_references.hpp"
 
 using Catch::Contains;
 using cosim::DiscreteInput;

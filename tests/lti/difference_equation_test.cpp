@@ -6,7 +6,7 @@
 
 #include "engine/error.hpp"
 #include "tests/lti/lti_test_support.hpp"
-#include "tests/lti/seed_references.hpp"
+#include "tests/seed_references.hpp"
 
 using cosim::DelayDifferenceEquation;
 using cosim::ForwardDifferenceEquation;

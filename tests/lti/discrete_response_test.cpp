@@ -12,7 +12,7 @@
 #include "lti/difference_equation.hpp"
 #include "lti/state_space_response.hpp"
 #include "tests/lti/lti_test_support.hpp"
-#include "tests/lti/seed_references.hpp"
+#include "tests/seed_references.hpp"
 
 using Catch::Contains;
 using cosim::DiscreteInput;

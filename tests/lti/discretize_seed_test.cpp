@@ -5,7 +5,7 @@
 
 #include "lti/discretize.hpp"
 #include "tests/lti/lti_test_support.hpp"
-#include "tests/lti/seed_references.hpp"
+#include "tests/seed_references.hpp"
 
 using cosim::DiscretizationMethod;
 using cosim::StateSpace;

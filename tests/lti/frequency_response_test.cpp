@@ -8,7 +8,7 @@
 
 #include "lti/stability_margins.hpp"
 #include "tests/lti/lti_test_support.hpp"
-#include "tests/lti/seed_references.hpp"
+#include "tests/seed_references.hpp"
 
 using cosim::TransferFunction;
 using cosim::test::tf;

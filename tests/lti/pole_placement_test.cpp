@@ -8,7 +8,7 @@
 
 #include "engine/error.hpp"
 #include "lti/discretize.hpp"
-#include "tests/lti/seed_references.hpp"
+#include "tests/seed_references.hpp"
 
 using cosim::Roots;
 using cosim::StateSpace;

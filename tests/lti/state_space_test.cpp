@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "engine/error.hpp"
-#include "tests/lti/seed_references.hpp"
+#include "tests/seed_references.hpp"
 
 using cosim::StateSpace;
 using cosim::TransferFunction;

@@ -1,18 +1,17 @@
 // The assembled antenna plant against the seed's model, computed independently
 // (tests/data/seed-references.json: scipy/Octave from the seed's equations).
 #include <catch2/catch.hpp>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "models/antenna_plant.hpp"
+#include "tests/seed_references.hpp"
 
 using namespace cosim;
 
 namespace {
 
-nlohmann::json antenna_reference() {
-  std::ifstream in(COSIM_TEST_DATA_DIR "/seed-references.json");
-  return nlohmann::json::parse(in).at("antenna").at("plant");
+const nlohmann::json& antenna_reference() {
+  return test::seed_references().at("antenna").at("plant");
 }
 
 }  // namespace
@@ -54,8 +53,7 @@ TEST_CASE("a DC motor with inductance adds the current state (seed case 3 model)
   plant.connect_input("tau_load", "rotor.tau_load");
   plant.finalize();
   const LinearBlock lin = plant.linear_model();
-  std::ifstream in(COSIM_TEST_DATA_DIR "/seed-references.json");
-  const auto ref = nlohmann::json::parse(in).at("dc_motor").at("plant");
+  const nlohmann::json& ref = test::seed_references().at("dc_motor").at("plant");
   const auto c = static_cast<Eigen::Index>(*plant.find_state("motor.i"));
   const auto w = static_cast<Eigen::Index>(*plant.find_state("rotor.w"));
   const Eigen::Index idx[2] = {c, w};

@@ -20,6 +20,7 @@
 #include "app/summary.hpp"
 #include "engine/scenario.hpp"
 #include "tests/app/temp_dir.hpp"
+#include "tests/seed_references.hpp"
 
 using namespace cosim;
 
@@ -27,13 +28,7 @@ namespace {
 
 const std::string kScenarios = COSIM_SOURCE_DIR "/scenarios/antenna/";
 
-const nlohmann::json& antenna_reference() {
-  static const nlohmann::json reference = [] {
-    std::ifstream in(COSIM_TEST_DATA_DIR "/seed-references.json");
-    return nlohmann::json::parse(in).at("antenna");
-  }();
-  return reference;
-}
+const nlohmann::json& antenna_reference() { return test::seed_references().at("antenna"); }
 
 struct FinishedRun {
   std::unique_ptr<ScenarioRun> run;

@@ -3,7 +3,6 @@
 // scipy and Octave (tests/data/seed-references.json).
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -11,6 +10,7 @@
 #include "app/scenario_run.hpp"
 #include "engine/scenario.hpp"
 #include "engine/step_metrics.hpp"
+#include "tests/seed_references.hpp"
 
 using namespace cosim;
 
@@ -19,11 +19,7 @@ namespace {
 const std::string kScenarios = COSIM_SOURCE_DIR "/scenarios/antenna/";
 
 const nlohmann::json& pole_placement_reference() {
-  static const nlohmann::json reference = [] {
-    std::ifstream in(COSIM_TEST_DATA_DIR "/seed-references.json");
-    return nlohmann::json::parse(in);
-  }();
-  return reference.at("antenna").at("pole_placement");
+  return test::seed_references().at("antenna").at("pole_placement");
 }
 
 // The reference's full-precision gains, as --set overrides of the rounded ones in the file.

@@ -26,6 +26,7 @@
 #include "engine/error.hpp"
 #include "engine/scenario.hpp"
 #include "tests/app/temp_dir.hpp"
+#include "tests/seed_references.hpp"
 
 using namespace cosim;
 
@@ -34,13 +35,7 @@ namespace {
 const std::string kScenarios = COSIM_SOURCE_DIR "/scenarios/dc_motor/";
 constexpr double kStep_rad_s = 10.0;  // the scenarios' set-point
 
-const nlohmann::json& reference() {
-  static const nlohmann::json ref = [] {
-    std::ifstream in(COSIM_TEST_DATA_DIR "/seed-references.json");
-    return nlohmann::json::parse(in).at("dc_motor");
-  }();
-  return ref;
-}
+const nlohmann::json& reference() { return test::seed_references().at("dc_motor"); }
 
 struct FinishedRun {
   std::unique_ptr<ScenarioRun> run;

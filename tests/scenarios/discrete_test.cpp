@@ -20,6 +20,7 @@
 #include "engine/error.hpp"
 #include "engine/scenario.hpp"
 #include "tests/app/temp_dir.hpp"
+#include "tests/seed_references.hpp"
 
 using namespace cosim;
 using nlohmann::json;
@@ -28,13 +29,7 @@ namespace {
 
 const std::string kScenarios = COSIM_SOURCE_DIR "/scenarios/discrete/";
 
-const json& seed() {
-  static const json reference = [] {
-    std::ifstream in(COSIM_TEST_DATA_DIR "/seed-references.json");
-    return json::parse(in).at("discrete");
-  }();
-  return reference;
-}
+const json& seed() { return test::seed_references().at("discrete"); }
 
 // The scenario run once, its trace kept.
 std::unique_ptr<ScenarioRun> run_scenario(const std::string& file,

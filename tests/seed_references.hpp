@@ -1,5 +1,6 @@
 // Access to tests/data/seed-references.json (numbers computed with scipy and Octave, see
-// tests/data/README.md) as Eigen objects, so lti tests compare against independent values.
+// tests/data/README.md), read once, and its vectors and matrices as Eigen objects, so every
+// test compares against the same independent values.
 #pragma once
 
 #include <fstream>
