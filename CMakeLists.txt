@@ -21,9 +21,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
-# Compile options shared by every cosim target.
+# Compile options shared by every cosim target (build tree only: not exported).
 add_library(cosim_options INTERFACE)
-target_include_directories(cosim_options INTERFACE ${PROJECT_SOURCE_DIR})
 target_compile_options(cosim_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                -Wno-sign-conversion)
 if(COSIM_WERROR)
@@ -38,10 +37,24 @@ if(COSIM_SANITIZE)
   target_link_options(cosim_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+# cosim_add_library(NAME SOURCES...): the library cosim_NAME (alias cosim::NAME) of one
+# layer folder. Its public headers are include/cosim/NAME/; a folder includes only headers
+# of the layers below it (docs/architecture.md).
+function(cosim_add_library name)
+  add_library(cosim_${name} ${ARGN})
+  add_library(cosim::${name} ALIAS cosim_${name})
+  target_include_directories(cosim_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  target_link_libraries(cosim_${name} PRIVATE $<BUILD_INTERFACE:cosim_options>)
+endfunction()
+
+add_subdirectory(core)
 add_subdirectory(lti)
 add_subdirectory(engine)
 add_subdirectory(models)
 add_subdirectory(controllers)
+add_subdirectory(assembly)
+add_subdirectory(analysis)
 add_subdirectory(app)
 
 if(COSIM_BUILD_TESTS)

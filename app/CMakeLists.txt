@@ -7,12 +7,8 @@ add_library(cosim_app
   commands.cpp
   compare_command.cpp
   compare_variants.cpp
-  discrete_scenario.cpp
-  frequency_specs.cpp
-  loop_gain.cpp
   lti_json.cpp
   gnuplot_script.cpp
-  operating_point.cpp
   mat_results.cpp
   plot_command.cpp
   plot_data.cpp
@@ -20,13 +16,13 @@ add_library(cosim_app
   progress.cpp
   report.cpp
   run_output.cpp
-  scenario_run.cpp
   summary.cpp
 )
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
-target_link_libraries(cosim_app PUBLIC cosim_engine cosim_models cosim_controllers Threads::Threads
+target_include_directories(cosim_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cosim_app PUBLIC cosim_analysis cosim_options Threads::Threads
                       PRIVATE PkgConfig::MATIO)
 
 add_executable(cosim main.cpp)

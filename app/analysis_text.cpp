@@ -6,12 +6,6 @@
 
 namespace cosim {
 
-std::string number_text(double v) {
-  std::ostringstream s;
-  s << std::setprecision(6) << v + 0.0;  // + 0.0: -0 prints as 0
-  return s.str();
-}
-
 std::string polynomial_text(const nlohmann::json& coefficients, const std::string& variable) {
   const std::size_t n = coefficients.size();
   std::string text;

@@ -4,11 +4,10 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include "cosim/core/text.hpp"
 
 namespace cosim {
 
-// 6 significant digits; -0 prints as 0.
-std::string number_text(double v);
 // "2 s^2 - 3 s + 1" from coefficients in descending powers of `variable`, zero terms
 // skipped ("0" when every coefficient is 0).
 std::string polynomial_text(const nlohmann::json& coefficients, const std::string& variable);

@@ -9,12 +9,12 @@
 
 #include "app/analysis_text.hpp"
 #include "app/lti_json.hpp"
-#include "app/scenario_run.hpp"
-#include "engine/error.hpp"
-#include "lti/difference_equation.hpp"
-#include "lti/discrete_response.hpp"
-#include "lti/realization.hpp"
-#include "lti/state_space_response.hpp"
+#include "cosim/assembly/scenario_run.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/lti/difference_equation.hpp"
+#include "cosim/lti/discrete_response.hpp"
+#include "cosim/lti/realization.hpp"
+#include "cosim/lti/state_space_response.hpp"
 
 namespace cosim {
 

@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "app/plot_command.hpp"
-#include "engine/atomic_file.hpp"
-#include "engine/error.hpp"
-#include "lti/frequency_response.hpp"
-#include "lti/root_locus.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/engine/atomic_file.hpp"
+#include "cosim/lti/frequency_response.hpp"
+#include "cosim/lti/root_locus.hpp"
 
 namespace cosim {
 

@@ -8,7 +8,7 @@
 
 #include "app/gnuplot_script.hpp"
 #include "app/plot_data.hpp"
-#include "engine/atomic_file.hpp"
+#include "cosim/engine/atomic_file.hpp"
 
 namespace cosim {
 

@@ -3,7 +3,7 @@
 #include "app/plot_command.hpp"
 #include "app/report.hpp"
 #include "app/run_output.hpp"
-#include "app/scenario_run.hpp"
+#include "cosim/assembly/scenario_run.hpp"
 
 namespace cosim {
 

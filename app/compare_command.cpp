@@ -13,8 +13,8 @@
 #include "app/progress.hpp"
 #include "app/report.hpp"
 #include "app/run_output.hpp"
-#include "engine/atomic_file.hpp"
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/engine/atomic_file.hpp"
 
 namespace cosim {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/scenario.hpp"
+#include "cosim/assembly/scenario.hpp"
 
 namespace cosim {
 

@@ -6,9 +6,9 @@
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
-#include "lti/polynomial.hpp"
-#include "lti/state_space.hpp"
-#include "lti/transfer_function.hpp"
+#include "cosim/lti/polynomial.hpp"
+#include "cosim/lti/state_space.hpp"
+#include "cosim/lti/transfer_function.hpp"
 
 namespace cosim {
 

@@ -7,7 +7,7 @@
 #include "app/compare_command.hpp"
 #include "app/plot_command.hpp"
 #include "app/progress.hpp"
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"cosim: co-simulation of digital controllers on continuous plants"};

@@ -7,8 +7,8 @@
 #include <memory>
 #include <vector>
 
-#include "engine/atomic_file.hpp"
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/engine/atomic_file.hpp"
 
 namespace cosim {
 namespace {

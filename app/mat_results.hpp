@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "engine/memory_log.hpp"
+#include "cosim/engine/memory_log.hpp"
 
 namespace cosim {
 

@@ -12,7 +12,7 @@
 
 #include "app/analyze_scripts.hpp"
 #include "app/plot_scripts.hpp"
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 extern char** environ;
 

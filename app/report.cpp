@@ -11,9 +11,9 @@
 #include "app/plot_command.hpp"
 #include "app/plot_data.hpp"
 #include "app/plot_scripts.hpp"
-#include "app/scenario_run.hpp"
-#include "engine/atomic_file.hpp"
-#include "engine/error.hpp"
+#include "cosim/assembly/scenario_run.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/engine/atomic_file.hpp"
 
 namespace cosim {
 

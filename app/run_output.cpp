@@ -2,11 +2,11 @@
 
 #include <algorithm>
 
-#include "app/loop_gain.hpp"
 #include "app/mat_results.hpp"
-#include "engine/atomic_file.hpp"
-#include "engine/csv_trace_writer.hpp"
-#include "engine/error.hpp"
+#include "cosim/analysis/loop_gain.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/engine/atomic_file.hpp"
+#include "cosim/engine/csv_trace_writer.hpp"
 
 namespace cosim {
 

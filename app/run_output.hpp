@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "app/scenario_run.hpp"
 #include "app/summary.hpp"
+#include "cosim/assembly/scenario_run.hpp"
 
 namespace cosim {
 

@@ -7,9 +7,9 @@
 #include <iomanip>
 #include <limits>
 
-#include "app/frequency_specs.hpp"
-#include "engine/band_metrics.hpp"
-#include "engine/error.hpp"
+#include "cosim/analysis/frequency_specs.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/engine/band_metrics.hpp"
 
 namespace cosim {
 

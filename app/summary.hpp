@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "engine/scenario.hpp"
-#include "engine/simulator.hpp"
-#include "engine/step_metrics.hpp"
-#include "engine/tracking_metrics.hpp"
-#include "lti/transfer_function.hpp"
+#include "cosim/assembly/scenario.hpp"
+#include "cosim/engine/simulator.hpp"
+#include "cosim/engine/step_metrics.hpp"
+#include "cosim/engine/tracking_metrics.hpp"
+#include "cosim/lti/transfer_function.hpp"
 
 namespace cosim {
 

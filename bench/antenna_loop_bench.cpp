@@ -34,10 +34,10 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
-#include "controllers/state_feedback.hpp"
-#include "engine/memory_log.hpp"
-#include "engine/simulator.hpp"
-#include "models/antenna_plant.hpp"
+#include "cosim/controllers/state_feedback.hpp"
+#include "cosim/engine/memory_log.hpp"
+#include "cosim/engine/simulator.hpp"
+#include "cosim/models/antenna_plant.hpp"
 
 namespace {
 

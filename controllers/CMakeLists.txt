@@ -1,6 +1,5 @@
-add_library(cosim_controllers
-  continuous_controller.cpp
-  controller_factory.cpp
+# Discrete controllers and their design methods.
+cosim_add_library(controllers
   loop_poles.cpp
   pid_controller.cpp
   plant_model.cpp

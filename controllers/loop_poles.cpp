@@ -1,4 +1,4 @@
-#include "controllers/loop_poles.hpp"
+#include "cosim/controllers/loop_poles.hpp"
 
 #include <algorithm>
 

@@ -1,11 +1,11 @@
-#include "controllers/pid_controller.hpp"
+#include "cosim/controllers/pid_controller.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "engine/error.hpp"
-#include "lti/discretize.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/lti/discretize.hpp"
 
 namespace cosim {
 

@@ -1,4 +1,4 @@
-#include "controllers/plant_model.hpp"
+#include "cosim/controllers/plant_model.hpp"
 
 namespace cosim {
 

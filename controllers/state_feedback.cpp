@@ -1,6 +1,6 @@
-#include "controllers/state_feedback.hpp"
+#include "cosim/controllers/state_feedback.hpp"
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 

@@ -1,7 +1,7 @@
-#include "controllers/state_feedback_design.hpp"
+#include "cosim/controllers/state_feedback_design.hpp"
 
-#include "lti/discretize.hpp"
-#include "lti/pole_placement.hpp"
+#include "cosim/lti/discretize.hpp"
+#include "cosim/lti/pole_placement.hpp"
 
 namespace cosim {
 

@@ -1,8 +1,9 @@
-#include "controllers/transfer_function_controller.hpp"
+#include "cosim/controllers/transfer_function_controller.hpp"
 
 #include <cmath>
 
-#include "engine/error.hpp"
+#include "cosim/core/eigen_conversions.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 
@@ -14,8 +15,6 @@ Eigen::VectorXd without_leading_zeros(const Eigen::VectorXd& p) {
   while (first + 1 < p.size() && p[first] == 0.0) ++first;
   return p.tail(p.size() - first);
 }
-
-std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
 }  // namespace
 

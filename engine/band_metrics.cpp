@@ -1,4 +1,4 @@
-#include "engine/band_metrics.hpp"
+#include "cosim/engine/band_metrics.hpp"
 
 #include <algorithm>
 #include <cmath>

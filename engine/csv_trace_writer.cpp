@@ -1,4 +1,4 @@
-#include "engine/csv_trace_writer.hpp"
+#include "cosim/engine/csv_trace_writer.hpp"
 
 #include <charconv>
 

@@ -1,4 +1,4 @@
-#include "engine/cvode_integrator.hpp"
+#include "cosim/engine/cvode_integrator.hpp"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -12,7 +12,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 

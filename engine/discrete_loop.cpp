@@ -1,10 +1,10 @@
-#include "engine/discrete_loop.hpp"
+#include "cosim/engine/discrete_loop.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 

@@ -1,4 +1,4 @@
-#include "engine/discrete_plant.hpp"
+#include "cosim/engine/discrete_plant.hpp"
 
 #include <algorithm>
 

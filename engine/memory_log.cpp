@@ -1,4 +1,4 @@
-#include "engine/memory_log.hpp"
+#include "cosim/engine/memory_log.hpp"
 
 namespace cosim {
 

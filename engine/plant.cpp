@@ -1,9 +1,10 @@
-#include "engine/plant.hpp"
+#include "cosim/engine/plant.hpp"
 
 #include <algorithm>
 #include <numeric>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/core/text.hpp"
 
 namespace cosim {
 
@@ -13,12 +14,6 @@ std::optional<std::size_t> index_of(const std::vector<std::string>& names, std::
   const auto it = std::find(names.begin(), names.end(), name);
   if (it == names.end()) return std::nullopt;
   return static_cast<std::size_t>(it - names.begin());
-}
-
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
 }
 
 }  // namespace

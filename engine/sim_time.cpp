@@ -1,10 +1,10 @@
-#include "engine/sim_time.hpp"
+#include "cosim/engine/sim_time.hpp"
 
 #include <cmath>
 #include <limits>
 #include <string>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 

@@ -1,11 +1,11 @@
-#include "engine/simulator.hpp"
+#include "cosim/engine/simulator.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 

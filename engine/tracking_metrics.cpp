@@ -1,4 +1,4 @@
-#include "engine/tracking_metrics.hpp"
+#include "cosim/engine/tracking_metrics.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>

@@ -1,13 +1,13 @@
 # Linear-system math: polynomials, transfer functions, state space, discretization, design.
-add_library(cosim_lti
+cosim_add_library(lti
   cancel_common_roots.cpp
   damping.cpp
   deadbeat.cpp
+  difference_equation.cpp
+  discrete_response.cpp
   discretization_method.cpp
   discretize_request.cpp
   discretize_state_space.cpp
-  difference_equation.cpp
-  discrete_response.cpp
   discretize_transfer_function.cpp
   frequency_response.cpp
   modal_response.cpp
@@ -21,5 +21,6 @@ add_library(cosim_lti
   stability_margins.cpp
   state_space.cpp
   state_space_response.cpp
-  transfer_function.cpp)
-target_link_libraries(cosim_lti PUBLIC cosim_options Eigen3::Eigen)
+  transfer_function.cpp
+)
+target_link_libraries(cosim_lti PUBLIC cosim_core Eigen3::Eigen)

@@ -1,9 +1,9 @@
-#include "lti/cancel_common_roots.hpp"
+#include "cosim/lti/cancel_common_roots.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "lti/polynomial_division.hpp"
+#include "cosim/lti/polynomial_division.hpp"
 
 namespace cosim {
 namespace {

@@ -1,8 +1,8 @@
-#include "lti/damping.hpp"
+#include "cosim/lti/damping.hpp"
 
 #include <cmath>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 

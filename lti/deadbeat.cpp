@@ -1,11 +1,11 @@
-#include "lti/deadbeat.hpp"
+#include "cosim/lti/deadbeat.hpp"
 
 #include <cmath>
 #include <sstream>
 #include <string>
 
-#include "engine/error.hpp"
-#include "lti/cancel_common_roots.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/lti/cancel_common_roots.hpp"
 
 namespace cosim {
 namespace {

@@ -1,10 +1,10 @@
-#include "lti/difference_equation.hpp"
+#include "cosim/lti/difference_equation.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 namespace {

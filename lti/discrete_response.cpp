@@ -1,10 +1,10 @@
-#include "lti/discrete_response.hpp"
+#include "cosim/lti/discrete_response.hpp"
 
 #include <cmath>
 #include <numbers>
 
-#include "engine/error.hpp"
-#include "lti/difference_equation.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/lti/difference_equation.hpp"
 
 namespace cosim {
 

@@ -1,10 +1,10 @@
-#include "lti/discretization_method.hpp"
+#include "cosim/lti/discretization_method.hpp"
 
 #include <array>
 #include <string>
 #include <utility>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 namespace {

@@ -1,10 +1,10 @@
-#include "lti/discretize_request.hpp"
+#include "cosim/lti/discretize_request.hpp"
 
 #include <cmath>
 #include <numbers>
 #include <string>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim::detail {
 

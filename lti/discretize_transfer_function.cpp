@@ -5,9 +5,9 @@
 #include <limits>
 #include <string>
 
-#include "engine/error.hpp"
-#include "lti/discretize.hpp"
-#include "lti/discretize_request.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/lti/discretize.hpp"
+#include "cosim/lti/discretize_request.hpp"
 
 namespace cosim {
 namespace {

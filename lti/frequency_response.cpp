@@ -1,10 +1,10 @@
-#include "lti/frequency_response.hpp"
+#include "cosim/lti/frequency_response.hpp"
 
 #include <cmath>
 #include <numbers>
 #include <string>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 namespace {

@@ -1,9 +1,9 @@
-#include "lti/modal_response.hpp"
+#include "cosim/lti/modal_response.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 namespace {

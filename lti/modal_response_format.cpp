@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <string>
 
-#include "lti/modal_response.hpp"
+#include "cosim/lti/modal_response.hpp"
 
 namespace cosim {
 namespace {

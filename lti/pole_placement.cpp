@@ -1,8 +1,8 @@
-#include "lti/pole_placement.hpp"
+#include "cosim/lti/pole_placement.hpp"
 
 #include <string>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 namespace {

@@ -1,11 +1,11 @@
-#include "lti/polynomial.hpp"
+#include "cosim/lti/polynomial.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 namespace {

@@ -1,6 +1,6 @@
-#include "lti/polynomial_division.hpp"
+#include "cosim/lti/polynomial_division.hpp"
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 

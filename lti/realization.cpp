@@ -1,11 +1,11 @@
-#include "lti/realization.hpp"
+#include "cosim/lti/realization.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 

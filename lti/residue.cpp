@@ -1,12 +1,12 @@
-#include "lti/residue.hpp"
+#include "cosim/lti/residue.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <tuple>
 
-#include "engine/error.hpp"
-#include "lti/polynomial_division.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/lti/polynomial_division.hpp"
 
 namespace cosim {
 namespace {

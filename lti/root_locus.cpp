@@ -1,8 +1,8 @@
-#include "lti/root_locus.hpp"
+#include "cosim/lti/root_locus.hpp"
 
 #include <cmath>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 

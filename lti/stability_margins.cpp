@@ -1,4 +1,4 @@
-#include "lti/stability_margins.hpp"
+#include "cosim/lti/stability_margins.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <numbers>
 #include <string>
 
-#include "engine/error.hpp"
-#include "lti/frequency_response.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/lti/frequency_response.hpp"
 
 namespace cosim {
 namespace {

@@ -1,11 +1,11 @@
-#include "lti/state_space.hpp"
+#include "cosim/lti/state_space.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 namespace {

@@ -1,8 +1,8 @@
-#include "lti/state_space_response.hpp"
+#include "cosim/lti/state_space_response.hpp"
 
 #include <string>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 namespace {

@@ -1,10 +1,10 @@
-#include "lti/transfer_function.hpp"
+#include "cosim/lti/transfer_function.hpp"
 
 #include <cmath>
 #include <limits>
 #include <string>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 namespace {

@@ -1,5 +1,5 @@
-add_library(cosim_models
-  component_factory.cpp
+# Plant components: converter, DC motor, rotor, sensor, linear block.
+cosim_add_library(models
   converter.cpp
   dc_motor.cpp
   lti_component.cpp

@@ -1,9 +1,9 @@
-#include "models/converter.hpp"
+#include "cosim/models/converter.hpp"
 
 #include <algorithm>
 #include <limits>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 

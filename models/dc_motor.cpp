@@ -1,6 +1,6 @@
-#include "models/dc_motor.hpp"
+#include "cosim/models/dc_motor.hpp"
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 

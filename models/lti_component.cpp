@@ -1,6 +1,6 @@
-#include "models/lti_component.hpp"
+#include "cosim/models/lti_component.hpp"
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 

@@ -1,6 +1,6 @@
-#include "models/rotor.hpp"
+#include "cosim/models/rotor.hpp"
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 

@@ -1,9 +1,9 @@
-#include "models/sensor.hpp"
+#include "cosim/models/sensor.hpp"
 
 #include <cmath>
 #include <numbers>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 

@@ -5,9 +5,9 @@
 #include <utility>
 #include <vector>
 
-#include "app/scenario_run.hpp"
-#include "engine/error.hpp"
-#include "engine/scenario.hpp"
+#include "cosim/assembly/scenario.hpp"
+#include "cosim/assembly/scenario_run.hpp"
+#include "cosim/core/error.hpp"
 #include "tests/app/scenario_text.hpp"
 #include "tests/app/temp_dir.hpp"
 

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "app/scenario_run.hpp"
-#include "engine/error.hpp"
-#include "engine/scenario.hpp"
+#include "cosim/assembly/scenario.hpp"
+#include "cosim/assembly/scenario_run.hpp"
+#include "cosim/core/error.hpp"
 
 using namespace cosim;
 

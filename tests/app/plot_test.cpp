@@ -10,7 +10,7 @@
 #include "app/commands.hpp"
 #include "app/compare_command.hpp"
 #include "app/plot_scripts.hpp"
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 #include "tests/app/figure_checks.hpp"
 #include "tests/app/temp_dir.hpp"
 

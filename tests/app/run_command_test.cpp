@@ -15,7 +15,7 @@
 #include <sstream>
 
 #include "app/mat_results.hpp"
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 #include "tests/app/scenario_text.hpp"
 #include "tests/app/temp_dir.hpp"
 

@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 #include <vector>
 
-#include "engine/discrete_controller.hpp"
+#include "cosim/engine/discrete_controller.hpp"
 
 namespace cosim::test {
 

@@ -2,7 +2,7 @@
 // substitution formula of its method, and the clamping rule of pid_controller.hpp tick by
 // tick. Gains and periods are small binary fractions where possible, so most products
 // are exact; the 1e-12 margin absorbs the rounding of c2d's polynomial arithmetic.
-#include "controllers/pid_controller.hpp"
+#include "cosim/controllers/pid_controller.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -11,7 +11,7 @@
 #include <vector>
 #include "tests/controllers/controller_test_support.hpp"
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 using namespace cosim;
 

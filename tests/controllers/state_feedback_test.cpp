@@ -1,12 +1,12 @@
 // u = -K x + kr r worked by hand with exactly representable numbers (margin 1e-12 for
 // the summation order only).
-#include "controllers/state_feedback.hpp"
+#include "cosim/controllers/state_feedback.hpp"
 
 #include <catch2/catch.hpp>
 #include <limits>
 #include <vector>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 using namespace cosim;
 

@@ -1,14 +1,14 @@
 // The DF2T controller against difference equations worked by hand. The inputs are
 // small binary fractions, so every product is exact; the 1e-12 margin only absorbs
 // the order in which DF2T adds the same terms.
-#include "controllers/transfer_function_controller.hpp"
+#include "cosim/controllers/transfer_function_controller.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <vector>
 #include "tests/controllers/controller_test_support.hpp"
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 using namespace cosim;
 

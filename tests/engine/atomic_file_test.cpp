@@ -1,4 +1,4 @@
-#include "engine/atomic_file.hpp"
+#include "cosim/engine/atomic_file.hpp"
 
 #include <unistd.h>
 
@@ -11,7 +11,7 @@
 #include <string>
 #include <system_error>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 using namespace cosim;
 namespace fs = std::filesystem;

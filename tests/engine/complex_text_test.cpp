@@ -1,5 +1,5 @@
 // Complex numbers as scenario text.
-#include "engine/complex_text.hpp"
+#include "cosim/core/complex_text.hpp"
 
 #include <catch2/catch.hpp>
 

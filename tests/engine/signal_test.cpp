@@ -1,4 +1,4 @@
-#include "engine/signal.hpp"
+#include "cosim/engine/signal.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/error.hpp"
-#include "engine/signal_parser.hpp"
+#include "cosim/assembly/signal_parser.hpp"
+#include "cosim/core/error.hpp"
 
 using namespace cosim;
 

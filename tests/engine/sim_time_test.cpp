@@ -1,9 +1,9 @@
-#include "engine/sim_time.hpp"
+#include "cosim/engine/sim_time.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 using namespace cosim;
 

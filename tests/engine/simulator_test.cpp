@@ -1,17 +1,17 @@
 // The hybrid loop against independent numbers: closed-form continuous responses, and
 // the exact discrete recursion x(k+1) = Ad x(k) + Bd u(k) with Ad, Bd from the matrix
 // exponential of the augmented matrix [[A, B], [0, 0]] T (Eigen's expm, not CVODE).
-#include "engine/simulator.hpp"
+#include "cosim/engine/simulator.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "controllers/state_feedback.hpp"
-#include "engine/memory_log.hpp"
-#include "engine/step_metrics.hpp"
-#include "models/antenna_plant.hpp"
-#include "models/converter.hpp"
+#include "cosim/controllers/state_feedback.hpp"
+#include "cosim/engine/memory_log.hpp"
+#include "cosim/engine/step_metrics.hpp"
+#include "cosim/models/antenna_plant.hpp"
+#include "cosim/models/converter.hpp"
 
 using namespace cosim;
 

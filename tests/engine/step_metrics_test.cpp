@@ -1,4 +1,4 @@
-#include "engine/step_metrics.hpp"
+#include "cosim/engine/step_metrics.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <numbers>
 #include <vector>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 using namespace cosim;
 

@@ -4,9 +4,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "engine/error.hpp"
-#include "engine/memory_log.hpp"
-#include "engine/simulator.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/engine/memory_log.hpp"
+#include "cosim/engine/simulator.hpp"
 
 using namespace cosim;
 

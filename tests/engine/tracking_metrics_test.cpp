@@ -1,4 +1,4 @@
-#include "engine/tracking_metrics.hpp"
+#include "cosim/engine/tracking_metrics.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>

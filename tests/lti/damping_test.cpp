@@ -4,8 +4,8 @@
 #include <cmath>
 #include <complex>
 
-#include "engine/error.hpp"
-#include "lti/damping.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/lti/damping.hpp"
 
 using namespace cosim;
 

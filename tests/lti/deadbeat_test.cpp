@@ -1,12 +1,12 @@
 // Deadbeat design against the seed (seed-cases.md case 2, seed-references.json
 // "discrete"/"C3_deadbeat") and designs worked by hand.
-#include "lti/deadbeat.hpp"
+#include "cosim/lti/deadbeat.hpp"
 
 #include <catch2/catch.hpp>
 
-#include "engine/error.hpp"
-#include "lti/cancel_common_roots.hpp"
-#include "lti/discrete_response.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/lti/cancel_common_roots.hpp"
+#include "cosim/lti/discrete_response.hpp"
 #include "tests/lti/lti_test_support.hpp"
 #include "tests/seed_references.hpp"
 

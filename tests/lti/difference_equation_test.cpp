@@ -1,10 +1,10 @@
 // Difference equations against transfer functions worked by hand and the seed's recursion
 // (seed-cases.md case 2).
-#include "lti/difference_equation.hpp"
+#include "cosim/lti/difference_equation.hpp"
 
 #include <catch2/catch.hpp>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 #include "tests/lti/lti_test_support.hpp"
 #include "tests/seed_references.hpp"
 

@@ -1,16 +1,16 @@
 // Closed-form discrete responses against the seed (seed-cases.md case 2, seed-references.json
 // "discrete"), against the recursion of the difference equation (the definition), and
 // against closed forms worked here.
-#include "lti/discrete_response.hpp"
+#include "cosim/lti/discrete_response.hpp"
 
 #include <cmath>
 #include <numbers>
 
 #include <catch2/catch.hpp>
 
-#include "engine/error.hpp"
-#include "lti/difference_equation.hpp"
-#include "lti/state_space_response.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/lti/difference_equation.hpp"
+#include "cosim/lti/state_space_response.hpp"
 #include "tests/lti/lti_test_support.hpp"
 #include "tests/seed_references.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "lti/discretize.hpp"
+#include "cosim/lti/discretize.hpp"
 #include "tests/lti/lti_test_support.hpp"
 
 using cosim::DiscretizationMethod;

@@ -7,8 +7,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "engine/error.hpp"
-#include "lti/discretize.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/lti/discretize.hpp"
 #include "tests/lti/lti_test_support.hpp"
 
 using cosim::DiscretizationMethod;

@@ -3,7 +3,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "lti/discretize.hpp"
+#include "cosim/lti/discretize.hpp"
 #include "tests/lti/lti_test_support.hpp"
 #include "tests/seed_references.hpp"
 

@@ -1,12 +1,12 @@
 // Frequency response and margins against closed forms and the seed DC-motor loop.
-#include "lti/frequency_response.hpp"
+#include "cosim/lti/frequency_response.hpp"
 
 #include <cmath>
 #include <numbers>
 
 #include <catch2/catch.hpp>
 
-#include "lti/stability_margins.hpp"
+#include "cosim/lti/stability_margins.hpp"
 #include "tests/lti/lti_test_support.hpp"
 #include "tests/seed_references.hpp"
 

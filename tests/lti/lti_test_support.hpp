@@ -9,8 +9,8 @@
 
 #include <Eigen/Dense>
 
-#include "lti/state_space.hpp"
-#include "lti/transfer_function.hpp"
+#include "cosim/lti/state_space.hpp"
+#include "cosim/lti/transfer_function.hpp"
 
 namespace cosim::test {
 

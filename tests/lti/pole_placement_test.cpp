@@ -1,13 +1,13 @@
 // place and reference_gain against the eigenvalues they promise, the seed antenna design
 // (scipy/Octave) and closed forms.
-#include "lti/pole_placement.hpp"
+#include "cosim/lti/pole_placement.hpp"
 
 #include <algorithm>
 
 #include <catch2/catch.hpp>
 
-#include "engine/error.hpp"
-#include "lti/discretize.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/lti/discretize.hpp"
 #include "tests/seed_references.hpp"
 
 using cosim::Roots;

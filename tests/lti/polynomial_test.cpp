@@ -1,11 +1,11 @@
 // Polynomial helpers against products and roots worked by hand.
-#include "lti/polynomial.hpp"
+#include "cosim/lti/polynomial.hpp"
 
 #include <algorithm>
 
 #include <catch2/catch.hpp>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 
 using cosim::Roots;
 

@@ -1,12 +1,12 @@
 // Partial fractions against expansions worked by hand (simple, complex, double and triple
 // poles, a direct term) and MATLAB's documented `residue` example.
-#include "lti/residue.hpp"
+#include "cosim/lti/residue.hpp"
 
 #include <complex>
 
 #include <catch2/catch.hpp>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 #include "tests/lti/lti_test_support.hpp"
 
 using cosim::PartialFractions;

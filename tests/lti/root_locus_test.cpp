@@ -1,12 +1,12 @@
 // Root locus against loops whose closed-loop poles are known in closed form.
-#include "lti/root_locus.hpp"
+#include "cosim/lti/root_locus.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <catch2/catch.hpp>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 #include "tests/lti/lti_test_support.hpp"
 
 using cosim::Roots;

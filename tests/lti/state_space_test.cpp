@@ -1,9 +1,9 @@
 // State-space conversions and structure against hand-worked forms and the seed antenna plant.
-#include "lti/state_space.hpp"
+#include "cosim/lti/state_space.hpp"
 
 #include <catch2/catch.hpp>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 #include "tests/seed_references.hpp"
 
 using cosim::StateSpace;

@@ -1,12 +1,12 @@
 // Transfer functions against products, roots and gains worked by hand.
-#include "lti/transfer_function.hpp"
+#include "cosim/lti/transfer_function.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <catch2/catch.hpp>
 
-#include "engine/error.hpp"
+#include "cosim/core/error.hpp"
 #include "tests/lti/lti_test_support.hpp"
 
 using cosim::make_transfer_function;

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include "models/antenna_plant.hpp"
+#include "cosim/models/antenna_plant.hpp"
 #include "tests/seed_references.hpp"
 
 using namespace cosim;

@@ -1,4 +1,4 @@
-#include "models/sensor.hpp"
+#include "cosim/models/sensor.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>

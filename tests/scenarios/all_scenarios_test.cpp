@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "app/scenario_run.hpp"
-#include "engine/scenario.hpp"
+#include "cosim/assembly/scenario.hpp"
+#include "cosim/assembly/scenario_run.hpp"
 
 using namespace cosim;
 

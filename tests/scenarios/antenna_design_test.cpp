@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "app/compare_command.hpp"
-#include "app/scenario_run.hpp"
 #include "app/summary.hpp"
-#include "engine/scenario.hpp"
+#include "cosim/assembly/scenario.hpp"
+#include "cosim/assembly/scenario_run.hpp"
 #include "tests/app/temp_dir.hpp"
 #include "tests/seed_references.hpp"
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "app/scenario_run.hpp"
-#include "engine/scenario.hpp"
-#include "engine/step_metrics.hpp"
+#include "cosim/assembly/scenario.hpp"
+#include "cosim/assembly/scenario_run.hpp"
+#include "cosim/engine/step_metrics.hpp"
 #include "tests/seed_references.hpp"
 
 using namespace cosim;

@@ -20,11 +20,11 @@
 #include <vector>
 
 #include "app/analyze_command.hpp"
-#include "app/loop_gain.hpp"
-#include "app/scenario_run.hpp"
 #include "app/summary.hpp"
-#include "engine/error.hpp"
-#include "engine/scenario.hpp"
+#include "cosim/analysis/loop_gain.hpp"
+#include "cosim/assembly/scenario.hpp"
+#include "cosim/assembly/scenario_run.hpp"
+#include "cosim/core/error.hpp"
 #include "tests/app/temp_dir.hpp"
 #include "tests/seed_references.hpp"
 

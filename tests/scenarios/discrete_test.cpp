@@ -16,9 +16,9 @@
 #include "app/analyze_discrete.hpp"
 #include "app/commands.hpp"
 #include "app/compare_command.hpp"
-#include "app/scenario_run.hpp"
-#include "engine/error.hpp"
-#include "engine/scenario.hpp"
+#include "cosim/assembly/scenario.hpp"
+#include "cosim/assembly/scenario_run.hpp"
+#include "cosim/core/error.hpp"
 #include "tests/app/temp_dir.hpp"
 #include "tests/seed_references.hpp"
 

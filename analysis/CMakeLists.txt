@@ -1,0 +1,7 @@
+# The loop's linear analysis: loop gain, operating point, frequency-domain specs.
+cosim_add_library(analysis
+  frequency_specs.cpp
+  loop_gain.cpp
+  operating_point.cpp
+)
+target_link_libraries(cosim_analysis PUBLIC cosim_assembly)

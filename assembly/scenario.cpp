@@ -1,0 +1,311 @@
+#include "cosim/assembly/scenario.hpp"
+
+#include <algorithm>
+
+#include "cosim/assembly/scenario_overrides.hpp"
+#include "cosim/assembly/signal_parser.hpp"
+#include "cosim/core/error.hpp"
+
+namespace cosim {
+
+namespace {
+
+// "a.b -> c.d" in plant.connections.
+Located<Connection> parse_connection(const YAML::Node& node, const std::string& file) {
+  const std::string text = node.IsScalar() ? node.Scalar() : "";
+  const std::size_t arrow = text.find("->");
+  const auto trim = [](std::string s) {
+    s.erase(0, s.find_first_not_of(" \t"));
+    s.erase(s.find_last_not_of(" \t") + 1);
+    return s;
+  };
+  if (arrow == std::string::npos || trim(text.substr(0, arrow)).empty() ||
+      trim(text.substr(arrow + 2)).empty()) {
+    throw InputError(yaml_location(file, node) +
+                     ": plant.connections: expected 'component.output -> component.input'");
+  }
+  return {{trim(text.substr(0, arrow)), trim(text.substr(arrow + 2))}, yaml_location(file, node)};
+}
+
+PlantSpec parse_plant(ParameterMap m) {
+  PlantSpec plant;
+  ParameterMap components = m.map("components");
+  for (const std::string& name : components.keys()) {
+    ParameterMap c = components.map(name);
+    std::string type = c.string("type");
+    plant.components.push_back({name, std::move(type), std::move(c)});
+  }
+  if (plant.components.empty()) m.fail("components", "the plant needs at least one component");
+  if (m.has("connections")) {
+    for (const YAML::Node& item : m.sequence("connections")) {
+      plant.connections.push_back(parse_connection(item, m.file()));
+    }
+  }
+  m.allow("connections");  // a plant of one component needs none
+  ParameterMap inputs = m.map("inputs");
+  for (const std::string& name : inputs.keys()) {
+    plant.inputs.emplace_back(name, inputs.string(name));
+  }
+  plant.output = {m.string("output"), m.location(m.node("output"))};
+  if (m.has("initial_state")) {
+    ParameterMap initial = m.map("initial_state");
+    for (const std::string& name : initial.keys()) {
+      plant.initial_state.push_back(
+          {{name, initial.number(name)}, initial.location(initial.node(name))});
+    }
+  }
+  m.allow("initial_state");
+  m.reject_unknown_keys();
+  return plant;
+}
+
+IntegratorOptions parse_solver(ParameterMap m) {
+  IntegratorOptions o;
+  const std::string method = m.optional_string("method").value_or("bdf");
+  if (method == "bdf") {
+    o.method = IntegratorOptions::Method::bdf;
+  } else if (method == "adams") {
+    o.method = IntegratorOptions::Method::adams;
+  } else {
+    m.fail("method", "unknown method '" + method + "' (known: bdf, adams)");
+  }
+  if (m.has("rtol")) o.rtol = m.positive_number("rtol");
+  if (m.has("atol")) o.atol = m.positive_number("atol");
+  if (m.has("max_step")) o.max_step_s = m.positive_number("max_step");
+  m.allow("rtol");
+  m.allow("atol");
+  m.allow("max_step");
+  m.reject_unknown_keys();
+  return o;
+}
+
+ControllerSpec parse_controller(ParameterMap m, const PlantSpec& plant) {
+  ControllerSpec c{m.string("type"), m.positive_number("period"), 0.0, 0.0, {}, m};
+  if (m.has("offset")) c.offset_s = m.non_negative_number("offset");
+  if (m.has("delay")) c.delay_s = m.non_negative_number("delay");
+  if (c.delay_s >= c.period_s) m.fail("delay", "the computation delay must be below the period");
+  c.command =
+      m.optional_string("command").value_or(plant.inputs.empty() ? "" : plant.inputs[0].first);
+  const bool known = std::any_of(plant.inputs.begin(), plant.inputs.end(),
+                                 [&](const auto& in) { return in.first == c.command; });
+  if (!known) m.fail("command", "'" + c.command + "' is not one of plant.inputs");
+  m.allow("offset");
+  m.allow("delay");
+  c.parameters = m;  // keeps the marks: the controller factory checks the rest
+  return c;
+}
+
+SensorNoiseSpec parse_sensor_noise(ParameterMap m) {
+  SensorNoiseSpec noise;
+  if (m.has("signal"))
+    noise.signal = parse_signal(m.node("signal"), m.file(), m.key_path("signal"));
+  m.allow("signal");
+  if (m.has("std")) noise.std = m.non_negative_number("std");
+  m.allow("std");
+  const double seed = m.number_or("seed", 0.0);
+  if (seed < 0.0 || seed != static_cast<double>(static_cast<std::uint64_t>(seed))) {
+    m.fail("seed", "must be a whole number >= 0");
+  }
+  noise.seed = static_cast<std::uint64_t>(seed);
+  m.reject_unknown_keys();
+  return noise;
+}
+
+void parse_disturbances(ParameterMap m, Scenario& s) {
+  if (m.has("inputs")) {
+    ParameterMap inputs = m.map("inputs");
+    for (const std::string& name : inputs.keys()) {
+      const bool known = std::any_of(s.plant.inputs.begin(), s.plant.inputs.end(),
+                                     [&](const auto& in) { return in.first == name; });
+      if (!known) inputs.fail(name, "'" + name + "' is not one of plant.inputs");
+      s.input_disturbances.emplace_back(
+          name, parse_signal(inputs.node(name), m.file(), inputs.key_path(name)));
+    }
+  }
+  m.allow("inputs");
+  if (m.has("sensor_noise")) s.sensor_noise = parse_sensor_noise(m.map("sensor_noise"));
+  m.allow("sensor_noise");
+  m.reject_unknown_keys();
+}
+
+bool is_one_of(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// band for time_in_band, after for the peak deviations; each only with its metrics.
+void parse_metric_parameters(ParameterMap& m, SpecCheck& spec, double duration_s) {
+  const bool wants_band = spec.metric == "time_in_band";
+  const bool wants_after = spec.metric == "disturbance_peak" || spec.metric == "noise_peak";
+  if (wants_band != m.has("band")) {
+    m.fail(wants_band ? "metric" : "band",
+           wants_band ? "time_in_band needs band (the half-width around the final set-point)"
+                      : "band goes with metric time_in_band only");
+  }
+  if (wants_after != m.has("after")) {
+    m.fail(wants_after ? "metric" : "after",
+           wants_after ? spec.metric + " needs after [s] (the start of its window)"
+                       : "after goes with metrics disturbance_peak and noise_peak only");
+  }
+  const bool wants_range = spec.metric == "loop_gain_min" || spec.metric == "loop_gain_max";
+  if (wants_range != (m.has("above_rad_s") || m.has("below_rad_s"))) {
+    m.fail(wants_range ? "metric" : (m.has("above_rad_s") ? "above_rad_s" : "below_rad_s"),
+           wants_range
+               ? spec.metric + " needs above_rad_s and/or below_rad_s (its frequency range)"
+               : "above_rad_s and below_rad_s go with loop_gain_min and loop_gain_max only");
+  }
+  if (m.has("above_rad_s")) spec.above_rad_s = m.positive_number("above_rad_s");
+  if (m.has("below_rad_s")) spec.below_rad_s = m.positive_number("below_rad_s");
+  m.allow("above_rad_s");
+  m.allow("below_rad_s");
+  if (spec.above_rad_s && spec.below_rad_s && *spec.above_rad_s >= *spec.below_rad_s) {
+    m.fail("below_rad_s", "must be above above_rad_s");
+  }
+  if (wants_band) spec.band = m.positive_number("band");
+  if (wants_after) {
+    spec.after_s = m.non_negative_number("after");
+    if (*spec.after_s >= duration_s) m.fail("after", "must be below the duration");
+  }
+}
+
+std::vector<SpecCheck> parse_specs(ParameterMap& root, double duration_s) {
+  std::vector<SpecCheck> specs;
+  const auto items = root.sequence("specs");
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    ParameterMap m(items[i], root.file(), "specs." + std::to_string(i));
+    SpecCheck spec{};
+    spec.metric = m.string("metric");
+    if (!is_one_of(spec_metric_names(), spec.metric) &&
+        !is_one_of(parameterized_metric_names(), spec.metric) &&
+        !is_one_of(frequency_metric_names(), spec.metric)) {
+      std::string list;
+      for (const auto* names :
+           {&spec_metric_names(), &parameterized_metric_names(), &frequency_metric_names()}) {
+        for (const auto& n : *names) list += (list.empty() ? "" : ", ") + n;
+      }
+      m.fail("metric", "unknown metric '" + spec.metric + "' (known: " + list + ")");
+    }
+    parse_metric_parameters(m, spec, duration_s);
+    const auto max = m.optional_number("max");
+    const auto min = m.optional_number("min");
+    if (max.has_value() == min.has_value()) m.fail_here("a spec needs exactly one of max and min");
+    spec.is_upper_bound = max.has_value();
+    spec.bound = max ? *max : *min;
+    // The name says which bound: the least |L| over the range is at least min, and so on.
+    const bool names_bound = is_one_of(frequency_metric_names(), spec.metric);
+    if (names_bound && spec.is_upper_bound != (spec.metric == "loop_gain_max")) {
+      m.fail(spec.is_upper_bound ? "max" : "min",
+             spec.metric + " takes " + (spec.metric == "loop_gain_max" ? "max" : "min"));
+    }
+    m.reject_unknown_keys();
+    specs.push_back(spec);
+  }
+  return specs;
+}
+
+// Each key is a --set path; its values are scalars, checked when each variant loads.
+std::vector<std::pair<std::string, std::vector<std::string>>> parse_compare(ParameterMap m) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> axes;
+  for (const std::string& key : m.keys()) {
+    const YAML::Node values = m.node(key);
+    if (!values.IsSequence() || values.size() == 0)
+      m.fail(key, "expected a non-empty list of values");
+    std::vector<std::string> texts;
+    for (const auto& v : values) {
+      if (!v.IsScalar()) m.fail(key, "expected a list of values");
+      texts.push_back(v.Scalar());
+    }
+    axes.emplace_back(key, std::move(texts));
+  }
+  return axes;
+}
+
+}  // namespace
+
+const std::vector<std::string>& spec_metric_names() {
+  static const std::vector<std::string> names{
+      "rise_time", "settling_time_5", "settling_time_2",    "overshoot_pct",
+      "peak",      "peak_time",       "steady_state_error", "iae",
+      "max_abs_u", "phase_lag_deg",   "amplitude_ratio"};
+  return names;
+}
+
+const std::vector<std::string>& parameterized_metric_names() {
+  static const std::vector<std::string> names{"time_in_band", "disturbance_peak", "noise_peak"};
+  return names;
+}
+
+const std::vector<std::string>& frequency_metric_names() {
+  static const std::vector<std::string> names{"loop_gain_min", "loop_gain_max", "phase_margin_min"};
+  return names;
+}
+
+Scenario load_scenario(const std::filesystem::path& path,
+                       const std::vector<std::string>& overrides) {
+  const std::string file = path.string();
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw InputError(file + ": cannot open the scenario file");
+  } catch (const YAML::ParserException& e) {
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  for (const std::string& o : overrides) apply_override(root, o);
+
+  ParameterMap m(root, file, "");
+  Scenario s;
+  s.file = file;
+  s.name = m.string("name");
+  if (s.name.empty() || s.name.find_first_of("/\\") != std::string::npos || s.name == "." ||
+      s.name == "..") {
+    m.fail("name", "must be a non-empty name without '/' (it names the results folder)");
+  }
+  s.description = m.optional_string("description").value_or("");
+  s.duration_s = m.positive_number("duration");
+  s.log_period_s = m.has("log_period") ? m.positive_number("log_period") : s.duration_s / 1000.0;
+  m.allow("log_period");
+  if (m.has("solver")) s.solver = parse_solver(m.map("solver"));
+  m.allow("solver");
+  ParameterMap plant = m.map("plant");
+  if (plant.has("discrete")) {
+    s.discrete_plant = parse_discrete_plant(plant);
+    for (const char* key : {"log_period", "solver", "sensor", "disturbances"}) {
+      if (m.has(key)) m.fail(key, "does not apply to a discrete plant (run sample by sample)");
+    }
+  } else {
+    s.plant = parse_plant(plant);
+  }
+  if (m.has("sensor")) {
+    ParameterMap sensor = m.map("sensor");
+    if (sensor.has("quantization"))
+      s.quantization_step = sensor.non_negative_number("quantization");
+    sensor.allow("quantization");
+    if (sensor.has("anti_aliasing")) {
+      ParameterMap filter = sensor.map("anti_aliasing");
+      s.anti_aliasing_cutoff_hz = filter.positive_number("cutoff_hz");
+      filter.reject_unknown_keys();
+    }
+    sensor.allow("anti_aliasing");
+    sensor.reject_unknown_keys();
+  }
+  m.allow("sensor");
+  if (m.has("controller")) {
+    s.controller = s.discrete_plant
+                       ? parse_discrete_controller(m.map("controller"), *s.discrete_plant)
+                       : parse_controller(m.map("controller"), s.plant);
+  }
+  m.allow("controller");
+  const std::optional<double> sample_period_s =
+      s.discrete_plant ? std::optional(s.discrete_plant->sample_period_s()) : std::nullopt;
+  s.setpoint = parse_signal(m.node("setpoint"), file, "setpoint", sample_period_s);
+  if (m.has("disturbances")) parse_disturbances(m.map("disturbances"), s);
+  m.allow("disturbances");
+  if (m.has("specs")) s.specs = parse_specs(m, s.duration_s);
+  m.allow("specs");
+  if (m.has("compare")) s.compare = parse_compare(m.map("compare"));
+  m.allow("compare");
+  m.reject_unknown_keys();
+  return s;
+}
+
+}  // namespace cosim

@@ -1,0 +1,303 @@
+#include "cosim/assembly/scenario_run.hpp"
+
+#include <algorithm>
+
+#include "cosim/assembly/component_factory.hpp"
+#include "cosim/assembly/controller_factory.hpp"
+#include "cosim/controllers/plant_model.hpp"
+#include "cosim/core/eigen_conversions.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/core/text.hpp"
+#include "cosim/lti/state_space.hpp"
+#include "cosim/models/lti_component.hpp"
+
+namespace cosim {
+
+namespace {
+
+constexpr const char* kAnalogController = "controller";
+constexpr const char* kAnalogReference = "r";
+constexpr const char* kAnalogNoise = "sensor_noise";
+constexpr const char* kSensorFilter = "sensor_filter";
+
+// What the sensor reads: the anti-aliasing filter's output when there is one.
+std::string measured_output(const Scenario& s) {
+  return s.anti_aliasing_cutoff_hz ? std::string(kSensorFilter) + ".y" : s.plant.output.value;
+}
+
+// The noise signal enters the plant, and the filter sees it, when the loop reads the
+// measurement continuously (analog) or through the filter; else the sensor adds it.
+bool noise_in_plant(const Scenario& s, bool analog) {
+  return s.sensor_noise.signal && (analog || s.anti_aliasing_cutoff_hz);
+}
+
+// The analog baseline closes the loop inside the plant: controller.u = r - (y + n), and
+// the controller's output drives the component input that the command input drives.
+// An analog controller sees the sensor's noise signal n(t) as the continuous signal it
+// is (a plant input driven by it), where a digital one sees its samples. With an
+// anti-aliasing filter it reads the filter, which has the noise in it.
+void add_analog_controller(Plant& plant, const Scenario& s, const TransferFunction& c_of_s) {
+  const StateSpace ss = to_state_space(c_of_s);
+  plant.add(std::make_unique<LtiComponent>(kAnalogController, LinearBlock{ss.A, ss.B, ss.C, ss.D}));
+  const std::string in = std::string(kAnalogController) + ".u";
+  plant.connect_input(kAnalogReference, in);
+  plant.connect(measured_output(s), in, -1.0);
+  if (s.sensor_noise.signal && !s.anti_aliasing_cutoff_hz)
+    plant.connect_input(kAnalogNoise, in, -1.0);
+  for (const auto& [input, to] : s.plant.inputs) {
+    if (input == s.controller->command) plant.connect(std::string(kAnalogController) + ".y", to);
+  }
+}
+
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+const Component* component_of(const Plant& plant, const std::string& port) {
+  const std::string component = port.substr(0, port.find('.'));
+  for (const auto& c : plant.components()) {
+    if (c->name() == component) return c.get();
+  }
+  return nullptr;
+}
+
+// Checks both ends of a connection against the components' ports, at its own line.
+void check_connection(const Plant& plant, const Located<Connection>& c) {
+  const auto fail = [&](const std::string& what) {
+    throw InputError(c.location + ": plant.connections: '" + c.value.from + " -> " + c.value.to +
+                     "': " + what);
+  };
+  const Component* from = component_of(plant, c.value.from);
+  const Component* to = component_of(plant, c.value.to);
+  if (from == nullptr) fail("no component named in '" + c.value.from + "'");
+  if (to == nullptr) fail("no component named in '" + c.value.to + "'");
+  const std::string out = c.value.from.substr(c.value.from.find('.') + 1);
+  const std::string in = c.value.to.substr(c.value.to.find('.') + 1);
+  if (!contains(from->output_names(), out)) {
+    fail("'" + from->name() + "' has no output '" + out +
+         "' (outputs: " + joined(from->output_names()) + ")");
+  }
+  if (!contains(to->input_names(), in)) {
+    fail("'" + to->name() + "' has no input '" + in + "' (inputs: " + joined(to->input_names()) +
+         ")");
+  }
+}
+
+// The analog baseline and the anti-aliasing filter add components and plant inputs of
+// their own; the scenario's names must leave them free.
+void check_internal_names(const Scenario& s, bool analog) {
+  struct Taken {
+    std::string name;
+    const char* by;
+  };
+  std::vector<Taken> components, inputs;
+  if (analog) {
+    components.push_back({kAnalogController, "the analog baseline's controller"});
+    inputs.push_back({kAnalogReference, "the analog baseline's set-point"});
+  }
+  if (s.anti_aliasing_cutoff_hz) {
+    components.push_back({kSensorFilter, "the sensor's anti-aliasing filter"});
+  }
+  if (noise_in_plant(s, analog)) inputs.push_back({kAnalogNoise, "the sensor's noise signal"});
+  const auto check = [&](const std::string& name, const std::vector<Taken>& taken,
+                         const char* section, const char* what) {
+    for (const Taken& t : taken) {
+      if (name == t.name) {
+        throw InputError(s.file + ": plant." + section + "." + name + ": the " + what + " name '" +
+                         name + "' is used by " + t.by + " in this scenario; " + "rename the " +
+                         what);
+      }
+    }
+  };
+  for (const ComponentSpec& c : s.plant.components) {
+    check(c.name, components, "components", "component");
+  }
+  for (const auto& [input, to] : s.plant.inputs) check(input, inputs, "inputs", "input");
+}
+
+std::unique_ptr<Plant> build_plant(const Scenario& s,
+                                   const std::optional<TransferFunction>& analog) {
+  check_internal_names(s, analog.has_value());
+  auto plant = std::make_unique<Plant>();
+  for (const ComponentSpec& c : s.plant.components) plant->add(make_component(c));
+  for (const auto& c : s.plant.connections) {
+    check_connection(*plant, c);
+    plant->connect(c.value.from, c.value.to);
+  }
+  for (const auto& [input, to] : s.plant.inputs) plant->connect_input(input, to);
+  if (s.anti_aliasing_cutoff_hz) {
+    plant->add(std::make_unique<LtiComponent>(kSensorFilter,
+                                              anti_aliasing_filter(*s.anti_aliasing_cutoff_hz)));
+    const std::string in = std::string(kSensorFilter) + ".u";
+    const Component* measured = component_of(*plant, s.plant.output.value);
+    const std::string out = s.plant.output.value.substr(s.plant.output.value.find('.') + 1);
+    // A wrong plant.output is reported below, at its own line.
+    if (measured && contains(measured->output_names(), out))
+      plant->connect(s.plant.output.value, in);
+    if (noise_in_plant(s, analog.has_value())) plant->connect_input(kAnalogNoise, in);
+  }
+  if (analog) add_analog_controller(*plant, s, *analog);
+  try {
+    plant->finalize();
+  } catch (const InputError& e) {
+    // Ports are checked above, so this is an algebraic loop: name the first connection
+    // between two feedthrough components, which is part of it.
+    std::string where = s.file;
+    for (const auto& c : s.plant.connections) {
+      if (component_of(*plant, c.value.from)->has_direct_feedthrough() &&
+          component_of(*plant, c.value.to)->has_direct_feedthrough()) {
+        where = c.location;
+        break;
+      }
+    }
+    throw InputError(where + ": plant.connections: " + e.what());
+  }
+  if (!plant->find_output(s.plant.output.value)) {
+    throw InputError(s.plant.output.location + ": plant.output: '" + s.plant.output.value +
+                     "' is not a component output (outputs: " + joined(plant->output_names()) +
+                     ")");
+  }
+  return plant;
+}
+
+std::vector<double> initial_state(const Plant& plant, const PlantSpec& spec) {
+  std::vector<double> x0(plant.state_count(), 0.0);
+  for (const auto& entry : spec.initial_state) {
+    const auto& [name, value] = entry.value;
+    const auto index = plant.find_state(name);
+    if (!index) {
+      throw InputError(entry.location + ": plant.initial_state." + name +
+                       ": not a plant state (states: " + joined(plant.state_names()) + ")");
+    }
+    x0[*index] = value;
+  }
+  return x0;
+}
+
+// K of a state-feedback controller in the plant's state order, when it feeds back every
+// state (the controller itself holds K in the order of its `states` list).
+std::optional<Eigen::RowVectorXd> feedback_gain(const Plant& plant, const ControllerSpec& c,
+                                                const nlohmann::json& description) {
+  ParameterMap parameters = c.parameters;  // a copy: reading marks keys as known
+  const std::vector<std::string> states = parameters.strings("states");
+  const std::vector<double> K = description.at("K");
+  if (states.size() != plant.state_count()) return std::nullopt;
+  Eigen::RowVectorXd K_plant = Eigen::RowVectorXd::Zero(static_cast<Eigen::Index>(K.size()));
+  for (std::size_t i = 0; i < K.size(); ++i) {
+    K_plant[static_cast<Eigen::Index>(*plant.find_state(states[i]))] = K[i];
+  }
+  return K_plant;
+}
+
+LinearLoop linear_loop_of(const Scenario& s, const Plant& bare_plant,
+                          const std::optional<TransferFunction>& analog,
+                          const std::optional<TransferFunction>& c_of_z,
+                          const nlohmann::json& description) {
+  const std::string& command = s.controller ? s.controller->command : s.plant.inputs.front().first;
+  LinearLoop loop{command,
+                  siso_plant_model(bare_plant, *bare_plant.find_input(command),
+                                   *bare_plant.find_output(measured_output(s))),
+                  bare_plant.state_names(),
+                  analog,
+                  std::nullopt,
+                  bare_plant.linear_model(),
+                  bare_plant.input_names(),
+                  bare_plant.output_names()};
+  if (analog || !s.controller) return loop;
+  if (description.at("type") == "state_feedback") {
+    loop.feedback_gain = feedback_gain(bare_plant, *s.controller, description);
+  } else {
+    loop.controller = c_of_z;
+  }
+  return loop;
+}
+
+}  // namespace
+
+ScenarioRun::ScenarioRun(Scenario scenario) : scenario_(std::move(scenario)) {
+  const Scenario& s = scenario_;
+  if (s.discrete_plant) {  // sample by sample, no continuous plant, no integrator
+    discrete_ = std::make_unique<DiscreteScenario>(s);
+    controller_description_ = discrete_->controller_description();
+    loop_poles_ = discrete_->loop_poles();
+    return;
+  }
+  const std::optional<TransferFunction> analog =
+      s.controller ? analog_controller(*s.controller) : std::nullopt;
+  plant_ = build_plant(s, analog);
+  // Through the filter the noise signal is in the filter's output already.
+  const SignalPtr sensor_signal = s.anti_aliasing_cutoff_hz ? nullptr : s.sensor_noise.signal;
+  sensor_ = std::make_unique<Sensor>(SensorParameters{sensor_signal, s.sensor_noise.std,
+                                                      s.sensor_noise.seed, s.quantization_step});
+  SimulationOptions options;
+  options.duration = seconds_to_simtime(s.duration_s);
+  options.log_period = seconds_to_simtime(s.log_period_s);
+  if (options.log_period <= 0) throw InputError(s.file + ": log_period: below 1 ns");
+  options.integrator = s.solver;
+  simulator_ = std::make_unique<Simulator>(*plant_, initial_state(*plant_, s.plant), options);
+  simulator_->set_reference(s.setpoint);
+  simulator_->set_output(*plant_->find_output(s.plant.output.value), sensor_.get());
+  simulator_->set_measured_output(*plant_->find_output(measured_output(s)));
+  if (noise_in_plant(s, analog.has_value())) {
+    simulator_->add_input_signal(*plant_->find_input(kAnalogNoise), s.sensor_noise.signal);
+  }
+  for (const auto& [input, signal] : s.input_disturbances) {
+    simulator_->add_input_signal(*plant_->find_input(input), signal);
+  }
+  std::optional<TransferFunction> c_of_z;  // of a discrete controller acting on e = r - y
+  if (analog) {
+    simulator_->add_input_signal(*plant_->find_input(kAnalogReference), s.setpoint);
+    simulator_->set_command_output(*plant_->find_output(std::string(kAnalogController) + ".y"));
+    controller_description_ = {
+        {"type", "continuous"},
+        {"discretize", "none"},
+        {"c_of_s", {{"num", to_vector(analog->num)}, {"den", to_vector(analog->den)}}}};
+  } else if (s.controller) {
+    const ControllerSpec& c = *s.controller;
+    const std::size_t command = *plant_->find_input(c.command);
+    ControllerBuild b =
+        make_controller(c, *plant_, command, *plant_->find_output(measured_output(s)));
+    controller_description_ = b.controller->describe();
+    controller_description_["period"] = c.period_s;
+    // Only when set, so that the common case reads as before; the response figure
+    // places its tick markers at offset + k period.
+    if (c.offset_s != 0.0) controller_description_["offset"] = c.offset_s;
+    if (c.delay_s != 0.0) controller_description_["delay"] = c.delay_s;
+    if (!b.design.is_null()) controller_description_["design"] = b.design;
+    loop_poles_ = b.loop;
+    c_of_z = b.c_of_z;
+    if (loop_poles_) controller_description_["closed_loop_poles"] = loop_poles_->to_json();
+    const SimTime period = seconds_to_simtime(c.period_s);
+    if (period <= 0) throw InputError(s.file + ": controller.period: below 1 ns");
+    simulator_->add_control_task({PeriodicTask(period, seconds_to_simtime(c.offset_s)),
+                                  seconds_to_simtime(c.delay_s), std::move(b.controller),
+                                  std::move(b.samplers), command});
+    simulator_->set_command_input(command);
+  } else {
+    // Open loop: the set-point drives the first plant input directly.
+    if (s.plant.inputs.empty()) throw InputError(s.file + ": plant.inputs: no input to drive");
+    const std::size_t command = *plant_->find_input(s.plant.inputs.front().first);
+    simulator_->add_input_signal(command, s.setpoint);
+    simulator_->set_command_input(command);
+  }
+  // The analog controller is part of plant_, so its loop model needs the plant alone.
+  const std::unique_ptr<Plant> bare_plant = analog ? build_plant(s, std::nullopt) : nullptr;
+  linear_loop_ = linear_loop_of(s, bare_plant ? *bare_plant : *plant_, analog, c_of_z,
+                                controller_description_);
+  if (analog) {
+    loop_poles_ = analog_loop_poles(*analog, linear_loop_.plant);
+    controller_description_["closed_loop_poles"] = loop_poles_->to_json();
+  }
+}
+
+RunStats ScenarioRun::run(std::vector<Observer*> observers) {
+  if (discrete_) {
+    observers.insert(observers.begin(), &trace_);
+    return discrete_->run(observers);
+  }
+  simulator_->add_observer(trace_);
+  for (Observer* o : observers) simulator_->add_observer(*o);
+  return simulator_->run();
+}
+
+}  // namespace cosim

@@ -1,0 +1,102 @@
+#include "cosim/assembly/signal_parser.hpp"
+
+#include <numbers>
+
+#include "cosim/core/error.hpp"
+#include "cosim/core/parameter_map.hpp"
+
+namespace cosim {
+
+namespace {
+
+SignalPtr parse_sine(ParameterMap& m) {
+  const double amplitude = m.number("amplitude");
+  const auto hz = m.optional_number("frequency_hz");
+  const auto omega = m.optional_number("omega");
+  if (hz.has_value() == omega.has_value()) {
+    m.fail_here("a sine needs exactly one of frequency_hz [Hz] and omega [rad/s]");
+  }
+  const double omega_rad_s = omega ? *omega : 2.0 * std::numbers::pi * *hz;
+  const auto phase_deg = m.optional_number("phase_deg");
+  const auto phase_rad = m.optional_number("phase");
+  if (phase_deg && phase_rad) m.fail_here("give the phase once: phase [rad] or phase_deg [deg]");
+  const double phase = phase_rad ? *phase_rad : phase_deg.value_or(0.0) * std::numbers::pi / 180.0;
+  return sine_signal(amplitude, omega_rad_s, phase, m.number_or("offset", 0.0));
+}
+
+SignalPtr parse_table(ParameterMap& m) {
+  std::vector<double> times, values;
+  for (const YAML::Node& point : m.sequence("points")) {
+    double t = 0.0, v = 0.0;
+    if (!point.IsSequence() || point.size() != 2 || !YAML::convert<double>::decode(point[0], t) ||
+        !YAML::convert<double>::decode(point[1], v)) {
+      throw InputError(m.location(point) + ": " + m.key_path("points") +
+                       ": each point is [time_s, value]");
+    }
+    times.push_back(t);
+    values.push_back(v);
+  }
+  try {
+    return table_signal(std::move(times), std::move(values));
+  } catch (const InputError& e) {
+    m.fail("points", e.what());
+  }
+}
+
+// The sample period of alternating and geometric: `period`, else the scenario's default.
+double sequence_period(ParameterMap& m, std::optional<double> sample_period_s) {
+  if (m.has("period") || !sample_period_s) return m.positive_number("period");
+  return *sample_period_s;
+}
+
+}  // namespace
+
+SignalPtr parse_signal(const YAML::Node& node, const std::string& file, const std::string& path,
+                       std::optional<double> sample_period_s) {
+  if (node.IsScalar()) {
+    double value = 0.0;
+    if (!YAML::convert<double>::decode(node, value)) {
+      throw InputError(yaml_location(file, node) + ": " + path +
+                       ": expected a number or a signal mapping with a type");
+    }
+    return constant_signal(value);
+  }
+  ParameterMap m(node, file, path);
+  const std::string type = m.string("type");
+  SignalPtr signal;
+  if (type == "constant") {
+    signal = constant_signal(m.number("value"));
+  } else if (type == "step") {
+    signal = step_signal(m.number("value"), m.number_or("time", 0.0), m.number_or("initial", 0.0));
+  } else if (type == "ramp") {
+    signal = ramp_signal(m.number("slope"), m.number_or("start", 0.0), m.number_or("initial", 0.0));
+  } else if (type == "sine") {
+    signal = parse_sine(m);
+  } else if (type == "impulse") {
+    signal = impulse_signal(m.number_or("area", 1.0), m.number_or("time", 0.0));
+  } else if (type == "sum") {
+    std::vector<SignalPtr> terms;
+    const auto items = m.sequence("terms");
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      terms.push_back(parse_signal(items[i], file, m.key_path("terms") + "." + std::to_string(i),
+                                   sample_period_s));
+    }
+    signal = sum_signal(std::move(terms));
+  } else if (type == "table") {
+    signal = parse_table(m);
+  } else if (type == "alternating") {
+    signal = alternating_signal(m.number_or("amplitude", 1.0), sequence_period(m, sample_period_s));
+  } else if (type == "geometric") {
+    const double ratio = m.number("ratio");
+    signal =
+        geometric_signal(ratio, sequence_period(m, sample_period_s), m.number_or("amplitude", 1.0));
+  } else {
+    m.fail("type", "unknown signal type '" + type +
+                       "' (known: constant, step, ramp, sine, impulse, sum, table, alternating, "
+                       "geometric)");
+  }
+  m.reject_unknown_keys();
+  return signal;
+}
+
+}  // namespace cosim

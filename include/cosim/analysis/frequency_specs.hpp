@@ -1,0 +1,30 @@
+// The frequency-domain specs (docs/metrics.md), checked on the linear loop gain L rather
+// than on the trace: loop_gain_min (the least 20 log10 |L| over a frequency range),
+// loop_gain_max (the greatest) and phase_margin_min (the phase margin in deg). A discrete
+// loop is evaluated up to its Nyquist frequency pi/T only.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cosim/assembly/scenario.hpp"
+#include "cosim/lti/transfer_function.hpp"
+
+namespace cosim {
+
+struct FrequencySpecValue {
+  double value;                    // dB or deg; NaN when it does not exist (then it fails)
+  std::optional<double> at_rad_s;  // where the worst value occurs (the gain crossover for PM)
+  std::string note;                // e.g. the range cut at the Nyquist frequency
+};
+
+bool is_frequency_spec(const SpecCheck& spec);
+
+FrequencySpecValue evaluate_frequency_spec(const SpecCheck& spec, const TransferFunction& L);
+
+// The bound [dB] that loop_gain_min (lower = true) or loop_gain_max specs put on |L| at
+// w_rad_s, the strictest where several cover it; NaN where none does.
+double loop_gain_bound_db(const std::vector<SpecCheck>& specs, bool lower, double w_rad_s);
+
+}  // namespace cosim

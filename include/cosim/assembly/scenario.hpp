@@ -1,0 +1,106 @@
+// A scenario file parsed into plain structs (docs/scenario-format.md). Generic keys are
+// validated here; the keys of a component or controller type are kept as a ParameterMap for
+// the factory that knows that type, which reports unknown keys with file and line too.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cosim/assembly/discrete_plant_spec.hpp"
+#include "cosim/core/parameter_map.hpp"
+#include "cosim/engine/cvode_integrator.hpp"
+#include "cosim/engine/signal.hpp"
+
+namespace cosim {
+
+struct ComponentSpec {
+  std::string name;
+  std::string type;
+  ParameterMap parameters;  // the component's map; "type" already read
+};
+
+// A value of the plant section with the "file:line" it came from, for the errors that
+// only the assembled plant can detect (unknown ports, algebraic loops).
+template <typename T>
+struct Located {
+  T value;
+  std::string location;
+};
+
+struct Connection {
+  std::string from;  // "component.output"
+  std::string to;    // "component.input"
+};
+
+struct PlantSpec {
+  std::vector<ComponentSpec> components;
+  std::vector<Located<Connection>> connections;
+  std::vector<std::pair<std::string, std::string>> inputs;  // plant input, component input
+  Located<std::string> output;                              // "component.output"
+  std::vector<Located<std::pair<std::string, double>>> initial_state;  // state, value
+};
+
+struct ControllerSpec {
+  std::string type;
+  double period_s = 0.0;
+  double offset_s = 0.0;
+  double delay_s = 0.0;
+  std::string command;      // the plant input the hold drives
+  ParameterMap parameters;  // the controller's map; the keys above already read
+};
+
+struct SensorNoiseSpec {
+  SignalPtr signal;  // deterministic noise added to the measurement; null for none
+  double std = 0.0;  // Gaussian noise, drawn at sensor ticks only
+  std::uint64_t seed = 0;
+};
+
+struct SpecCheck {
+  std::string metric;
+  bool is_upper_bound;  // max: value <= bound; min: value >= bound
+  double bound;
+  // The parameters of a parameterized metric (parameterized_metric_names()):
+  std::optional<double> band;     // time_in_band: half-width around the final set-point
+  std::optional<double> after_s;  // disturbance_peak, noise_peak: start of the window [s]
+  // loop_gain_min, loop_gain_max: the frequency range [above, below]; one end may be open.
+  std::optional<double> above_rad_s, below_rad_s;
+};
+
+struct Scenario {
+  std::string file;
+  std::string name;
+  std::string description;
+  double duration_s = 0.0;
+  double log_period_s = 0.0;
+  IntegratorOptions solver;
+  PlantSpec plant;
+  // A plant in discrete time instead of `plant` (then run sample by sample, without CVODE).
+  std::optional<DiscretePlantSpec> discrete_plant;
+  double quantization_step = 0.0;
+  std::optional<double> anti_aliasing_cutoff_hz;  // sensor.anti_aliasing.cutoff_hz
+  std::optional<ControllerSpec> controller;
+  SignalPtr setpoint;
+  std::vector<std::pair<std::string, SignalPtr>> input_disturbances;  // plant input, signal
+  SensorNoiseSpec sensor_noise;
+  std::vector<SpecCheck> specs;
+  // compare: key path -> the values `cosim compare` runs (every combination).
+  std::vector<std::pair<std::string, std::vector<std::string>>> compare;
+};
+
+// The metric names a spec may name, in report order: the ones every run reports, and
+// the ones that take a parameter from the spec (reported for the specs that ask).
+const std::vector<std::string>& spec_metric_names();
+const std::vector<std::string>& parameterized_metric_names();
+// The metrics of the linear loop (the loop gain and its margins), not of the trace.
+const std::vector<std::string>& frequency_metric_names();
+
+// Parses and validates a scenario file after applying `--set key.path=value` overrides.
+// Throws InputError naming the file, the line and the key for anything wrong.
+Scenario load_scenario(const std::filesystem::path& file,
+                       const std::vector<std::string>& overrides = {});
+
+}  // namespace cosim

@@ -1,0 +1,65 @@
+// A scenario built into a runnable simulation: the plant from its components, the
+// sensor, the controller and its ports, the set-point and disturbances. Building is
+// what `cosim validate` checks; run() is what `cosim run` does.
+#pragma once
+
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "cosim/assembly/discrete_scenario.hpp"
+#include "cosim/assembly/scenario.hpp"
+#include "cosim/controllers/loop_poles.hpp"
+#include "cosim/engine/memory_log.hpp"
+#include "cosim/engine/simulator.hpp"
+#include "cosim/lti/state_space.hpp"
+#include "cosim/lti/transfer_function.hpp"
+#include "cosim/models/sensor.hpp"
+
+namespace cosim {
+
+// The loop's linear pieces, for `cosim analyze`: the plant alone (an analog controller is
+// built into the simulated plant, not into this model) and the controller as one of a
+// transfer function or a state-feedback gain; neither when the loop has no linear form.
+struct LinearLoop {
+  std::string command;                         // the plant input the loop drives
+  StateSpace plant;                            // continuous, from the command input to the output
+  std::vector<std::string> state_names;        // the plant model's states, in its order
+  std::optional<TransferFunction> controller;  // C(z), or C(s) when analog, on e = r - y
+  std::optional<Eigen::RowVectorXd> feedback_gain;  // K of u = -K x + kr r, plant state order
+  LinearBlock model;  // the plant alone over every plant input and output (operating point)
+  std::vector<std::string> input_names, output_names;  // model's B columns and C rows
+};
+
+class ScenarioRun {
+ public:
+  // Throws InputError (with file, line and key) for anything that cannot be built.
+  explicit ScenarioRun(Scenario scenario);
+
+  const Scenario& scenario() const { return scenario_; }
+  const Plant& plant() const { return *plant_; }
+  // The controller's design as reported in summary.json; null without a controller.
+  const nlohmann::json& controller_description() const { return controller_description_; }
+  // The closed loop's poles from the linear models, when the controller allows it.
+  const std::optional<LoopPoles>& loop_poles() const { return loop_poles_; }
+  const LinearLoop& linear_loop() const { return linear_loop_; }
+  // The discrete plant's models and run; null for a continuous plant (then plant(),
+  // linear_loop() are not built and must not be used).
+  const DiscreteScenario* discrete() const { return discrete_.get(); }
+
+  // Runs once; the observers see every log point (the trace also goes to trace()).
+  RunStats run(std::vector<Observer*> observers = {});
+  const MemoryLog& trace() const { return trace_; }
+
+ private:
+  Scenario scenario_;
+  std::unique_ptr<Plant> plant_;
+  std::unique_ptr<Sensor> sensor_;
+  std::unique_ptr<Simulator> simulator_;
+  nlohmann::json controller_description_;
+  std::optional<LoopPoles> loop_poles_;
+  LinearLoop linear_loop_;
+  MemoryLog trace_;
+  std::unique_ptr<DiscreteScenario> discrete_;
+};
+
+}  // namespace cosim

@@ -1,0 +1,56 @@
+// Controller types by name (the `type` of the controller section). A factory builds one
+// controller from its parameters and what the assembly knows of the plant it will control;
+// keys the factory did not read are refused after it returns, with the file, line and key.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cosim/core/parameter_map.hpp"
+#include "cosim/core/registry.hpp"
+#include "cosim/engine/discrete_controller.hpp"
+#include "cosim/engine/ports.hpp"
+#include "cosim/lti/state_space.hpp"
+#include "cosim/lti/transfer_function.hpp"
+
+namespace cosim {
+
+// The plant as a controller's design sees it: the loop from the command input to the
+// measured output (through the sensor's anti-aliasing filter when there is one), computed
+// once by the assembly.
+struct ControlledPlant {
+  std::vector<std::string> state_names;  // what a Sampler of Source::state indexes
+  // The continuous model; absent for a plant in discrete time.
+  std::optional<StateSpace> continuous;
+  // The model at the controller period: the continuous one sampled through the zero-order
+  // hold, or the discrete plant itself. States in state_names order.
+  StateSpace discrete;
+  // Its transfer function with the modes the output does not see cancelled, as the loop
+  // sees the plant (lti/cancel_common_roots.hpp: loop_transfer_function).
+  TransferFunction discrete_loop;
+};
+
+struct ControllerContext {
+  std::string type;
+  double period_s;           // the controller's sample period T
+  ParameterMap& parameters;  // its keys; type, period, offset, delay and command already read
+  const ControlledPlant& plant;
+};
+
+struct ControllerBuild {
+  std::unique_ptr<DiscreteController> controller;  // null for an analog controller
+  std::vector<Sampler> samplers;                   // one per measurement, in its order
+  nlohmann::json design;  // how it was obtained (method, requested poles, C(s)), for reports
+  // C(s) on e = r - y run in continuous time inside the plant instead of a discrete
+  // controller (the analog baseline).
+  std::optional<TransferFunction> analog_c_of_s;
+};
+
+using ControllerFactory = std::function<ControllerBuild(ControllerContext&)>;
+using ControllerRegistry = Registry<ControllerFactory>;
+
+}  // namespace cosim

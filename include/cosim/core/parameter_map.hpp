@@ -1,0 +1,67 @@
+// Reads one YAML mapping of a scenario file, remembering which keys were asked for, so
+// that unknown keys, wrong types and out-of-range values are reported with the file,
+// the line and the full key path: "antenna.yaml:12: controller.period: must be > 0".
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <complex>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace cosim {
+
+class ParameterMap {
+ public:
+  // `path` is the key path of this map ("" for the document root).
+  ParameterMap(YAML::Node node, std::string file, std::string path);
+
+  bool has(std::string_view key) const;
+  // Marks an optional key as known without reading it (its reader is elsewhere).
+  void allow(std::string_view key) { known_.emplace(key); }
+  double number(std::string_view key);
+  double positive_number(std::string_view key);
+  double non_negative_number(std::string_view key);
+  std::optional<double> optional_number(std::string_view key);
+  double number_or(std::string_view key, double fallback);
+  std::string string(std::string_view key);
+  std::optional<std::string> optional_string(std::string_view key);
+  std::vector<double> numbers(std::string_view key);
+  // Real or complex items: 0.5, "0.8+0.2j" (engine/complex_text.hpp).
+  std::vector<std::complex<double>> complex_numbers(std::string_view key);
+  std::vector<std::string> strings(std::string_view key);
+  ParameterMap map(std::string_view key);
+  std::vector<YAML::Node> sequence(std::string_view key);
+  // The raw node of a key (marked as known), for values of several shapes.
+  YAML::Node node(std::string_view key);
+  // Every key of the map in file order, all marked as known (for maps of names).
+  std::vector<std::string> keys();
+
+  // Throws InputError for a key that no accessor asked for.
+  void reject_unknown_keys() const;
+
+  // "file:line: path.key: reason", as an InputError.
+  [[noreturn]] void fail(std::string_view key, const std::string& reason) const;
+  [[noreturn]] void fail_here(const std::string& reason) const;
+
+  const std::string& file() const { return file_; }
+  std::string key_path(std::string_view key) const;
+  std::string location(const YAML::Node& node) const;
+
+ private:
+  YAML::Node required(std::string_view key);
+  double as_number(const YAML::Node& node, std::string_view key) const;
+
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+  std::set<std::string, std::less<>> known_;
+};
+
+// The description of where a node sits, for messages about nodes outside any map.
+std::string yaml_location(const std::string& file, const YAML::Node& node);
+
+}  // namespace cosim

@@ -1,0 +1,58 @@
+// CVODE (SUNDIALS 6) behind an RAII wrapper: BDF with the dense direct solver, or
+// Adams-Moulton with functional iteration for non-stiff plants. The stop time is set
+// before every advance, so the solver never steps past an event; reinitialize() is
+// called by the simulator only when an input jumped. Every SUNDIALS call is checked and
+// a failure throws SimulationError naming the call, the time and CVODE's flag.
+#pragma once
+
+#include <memory>
+#include <span>
+
+#include "cosim/engine/ode_system.hpp"
+
+namespace cosim {
+
+struct IntegratorOptions {
+  enum class Method { bdf, adams };
+  Method method = Method::bdf;
+  double rtol = 1e-8;
+  double atol = 1e-10;
+  double max_step_s = 0.0;  // 0: no limit
+  long max_steps_per_advance = 100000;
+};
+
+struct IntegratorStats {
+  long steps = 0;
+  long rhs_evals = 0;
+  long reinits = 0;
+};
+
+class CvodeIntegrator {
+ public:
+  // Throws InputError for bad options, SimulationError when SUNDIALS refuses them.
+  CvodeIntegrator(OdeSystem& system, const IntegratorOptions& options, double t0_s,
+                  std::span<const double> x0);
+  ~CvodeIntegrator();
+  CvodeIntegrator(const CvodeIntegrator&) = delete;
+  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
+
+  // Integrates to exactly t_stop_s (> time()).
+  void advance_to(double t_stop_s);
+  // Restarts the solver's history at the current time and state: the right-hand side
+  // jumped there (a held input changed), so the old step history is no longer valid.
+  void reinitialize();
+  // The same from state x: the state itself jumped (an impulse input).
+  void reinitialize(std::span<const double> x);
+
+  double time() const { return t_s_; }
+  std::span<const double> state() const;
+  IntegratorStats stats() const;
+
+ private:
+  struct Sundials;  // the SUNDIALS objects and their deleters
+  std::unique_ptr<Sundials> s_;
+  double t_s_;
+  IntegratorStats before_reinit_;  // CVodeReInit zeroes CVODE's own counters
+};
+
+}  // namespace cosim

@@ -1,0 +1,104 @@
+// The hybrid simulation loop (docs/timing.md): a continuous plant integrated by CVODE,
+// discrete controllers at their own ticks, zero-order holds in between. At each event
+// time t, in this order: apply scenario events (delayed hold writes, signal jumps, the
+// state jumps x += area * B(:, input) of impulse inputs); sample the plant (the value
+// just before t; the state is continuous but for impulses); run the controllers that are
+// due; write their commands to the holds (at t, or at t + delay); notify the observers;
+// integrate to the next event with the stop time set there, re-initialising CVODE only
+// when a held value, an input signal or the state jumped.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "cosim/engine/cvode_integrator.hpp"
+#include "cosim/engine/discrete_controller.hpp"
+#include "cosim/engine/observer.hpp"
+#include "cosim/engine/plant.hpp"
+#include "cosim/engine/ports.hpp"
+#include "cosim/engine/signal.hpp"
+#include "cosim/engine/sim_time.hpp"
+
+namespace cosim {
+
+struct SimulationOptions {
+  SimTime duration = 0;    // > 0
+  SimTime log_period = 0;  // > 0; log points also fall on every controller tick
+  IntegratorOptions integrator;
+};
+
+struct ControlTask {
+  PeriodicTask schedule;
+  SimTime computation_delay = 0;  // 0 <= delay < period: the hold is written at t + delay
+  std::unique_ptr<DiscreteController> controller;
+  std::vector<Sampler> samplers;  // one per measurement, in the controller's order
+  std::size_t command_input;      // the plant input the hold drives
+};
+
+struct RunStats {
+  IntegratorStats integrator;
+  long controller_ticks = 0;
+};
+
+class Simulator final : private OdeSystem {
+ public:
+  // plant must be finalized; initial_state has one value per plant state.
+  Simulator(Plant& plant, std::vector<double> initial_state, SimulationOptions options);
+
+  void set_reference(SignalPtr reference);
+  // y: the plant output that the trace, the metrics and the sensor read.
+  void set_output(std::size_t plant_output, Measurement* sensor);
+  // The plant output the sensor reads instead of y (an anti-aliasing filter's).
+  void set_measured_output(std::size_t plant_output) { measured_output_ = plant_output; }
+  // What the trace shows as u: a plant input (the held command, plus any signal added
+  // to it) or a plant output (the analog controller's output inside the plant).
+  void set_command_input(std::size_t plant_input);
+  void set_command_output(std::size_t plant_output);
+  // Adds signal(t) to a plant input (a load torque, or the set-point in open loop).
+  void add_input_signal(std::size_t plant_input, SignalPtr signal);
+  void add_control_task(ControlTask task);
+  void add_observer(Observer& observer);
+
+  // Runs once; throws SimulationError when the integration fails.
+  RunStats run();
+
+ private:
+  struct TaskState {
+    ControlTask task;
+    HeldInput hold;
+    std::int64_t next_tick = 0;
+    std::vector<double> measurements;                   // scratch, one per sampler
+    std::optional<std::pair<SimTime, double>> pending;  // a delayed hold write
+  };
+  struct InputSignal {
+    std::size_t plant_input;
+    SignalPtr signal;
+  };
+
+  std::size_t size() const override { return plant_.state_count(); }
+  void rhs(double t_s, std::span<const double> x, std::span<double> dxdt) override;
+  // At an event: collects the holds' values, then adds the signals at t.
+  void update_inputs(double t_s);
+  // Between events: the collected holds plus the signals at t.
+  void add_input_signals(double t_s);
+  void validate() const;
+
+  Plant& plant_;
+  std::vector<double> initial_state_;
+  SimulationOptions options_;
+  SignalPtr reference_;
+  std::size_t output_ = 0;
+  std::size_t measured_output_ = 0;
+  Measurement* sensor_ = nullptr;
+  std::optional<std::size_t> command_input_;
+  std::optional<std::size_t> command_output_;
+  std::vector<InputSignal> input_signals_;
+  std::vector<TaskState> tasks_;
+  std::vector<Observer*> observers_;
+  std::vector<double> held_inputs_;  // the holds' part of the plant inputs, per event
+  std::vector<double> inputs_;       // plant input values, rebuilt at every evaluation
+  bool ran_ = false;
+};
+
+}  // namespace cosim
