@@ -2,6 +2,7 @@
 cosim_add_library(analysis
   frequency_specs.cpp
   loop_gain.cpp
+  loop_poles.cpp
   operating_point.cpp
 )
 target_link_libraries(cosim_analysis PUBLIC cosim_assembly)

@@ -120,7 +120,7 @@ double static_gain(const StateSpace& siso) {
 
 InputChannel channel(const StateSpace& m, Index input, const std::string& name) {
   const StateSpace siso{m.A, m.B.col(input), m.C, m.D.col(input), 0.0};
-  const TransferFunction G = cancel_common_roots(to_transfer_function(siso)).reduced;
+  const TransferFunction G = loop_transfer_function(siso);
   return {name, G, pole_damping(poles(G)), static_gain(siso)};
 }
 

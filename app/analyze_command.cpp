@@ -21,6 +21,7 @@
 #include "cosim/engine/atomic_file.hpp"
 #include "cosim/lti/frequency_response.hpp"
 #include "cosim/lti/stability_margins.hpp"
+#include "cosim/analysis/loop_poles.hpp"
 
 namespace cosim {
 
@@ -130,8 +131,7 @@ json frequency_specs_json(const std::vector<SpecCheck>& specs, const std::option
 }
 
 json controller_json(const ScenarioRun& run) {
-  json c = run.controller_description();
-  c.erase("closed_loop_poles");  // reported once, as closed_loop
+  json c = run.controller_description();  // its loop poles are reported as closed_loop
   const LinearLoop& loop = run.linear_loop();
   if (loop.controller) c["transfer_function"] = transfer_function_json(*loop.controller);
   if (loop.feedback_gain) {
@@ -399,6 +399,7 @@ json analyze(const ScenarioRun& run) {
     zoh_json["period"] = zoh->period_s;
   }
   const std::optional<LoopGain> gain = loop_gain(run);
+  const std::optional<LoopPoles> poles = loop_poles(run);
   return {{"scenario", run.scenario().name},
           {"plant", plant_json(run)},
           {"operating_point", run.linear_loop().output_names.empty()
@@ -406,7 +407,7 @@ json analyze(const ScenarioRun& run) {
                                   : operating_point_json(operating_point(run))},
           {"zoh", zoh_json},
           {"controller", c ? controller_json(run) : json(nullptr)},
-          {"closed_loop", run.loop_poles() ? run.loop_poles()->to_json() : json(nullptr)},
+          {"closed_loop", poles ? poles->to_json() : json(nullptr)},
           {"loop_gain", gain ? loop_gain_json(*gain) : json(nullptr)},
           {"specs", frequency_specs_json(run.scenario().specs, gain)}};
 }

@@ -15,6 +15,8 @@
 #include "cosim/lti/discrete_response.hpp"
 #include "cosim/lti/realization.hpp"
 #include "cosim/lti/state_space_response.hpp"
+#include "cosim/analysis/loop_poles.hpp"
+#include "cosim/core/eigen_conversions.hpp"
 
 namespace cosim {
 
@@ -242,9 +244,15 @@ json analyze_discrete(const ScenarioRun& run) {
     const TransferFunction closed = unity_feedback(series(*d.controller(), d.plant()));
     json c{{"transfer_function", transfer_function_json(*d.controller())},
            {"closed_loop", transfer_function_json(closed)},
-           {"loop_poles", d.loop_poles()->to_json()}};
-    if (d.desired_closed_loop())
-      c["desired_closed_loop"] = transfer_function_json(*d.desired_closed_loop());
+           {"loop_poles", loop_poles(run)->to_json()}};
+    // A deadbeat design's wanted closed loop W(z), as its design reports it.
+    const json& design = d.controller_description().value("design", json::object());
+    if (design.contains("closed_loop")) {
+      const json& w = design["closed_loop"];
+      c["desired_closed_loop"] = transfer_function_json(
+          make_transfer_function(to_eigen(w.at("num").get<std::vector<double>>()),
+                                 to_eigen(w.at("den").get<std::vector<double>>()), d.period_s()));
+    }
     a["controller"] = c;
     if (r) {
       a["response"] = forced_json(closed, *r, count, "y");

@@ -15,6 +15,7 @@
 #include "app/run_output.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/engine/atomic_file.hpp"
+#include "cosim/analysis/loop_poles.hpp"
 
 namespace cosim {
 
@@ -52,8 +53,8 @@ VariantResult run_variant(const RunRequest& request, const CompareVariant& varia
   overrides.insert(overrides.end(), variant.assignments.begin(), variant.assignments.end());
   ScenarioRun run(load_scenario(request.scenario_file, overrides));
   VariantResult result;
-  result.loop = run.loop_poles();
-  result.controller = run.controller_description();
+  result.loop = loop_poles(run);
+  result.controller = controller_report(run);
   create_output_folder(dir);
   try {
     result.outcome = run_and_write(run, dir, request.mat);

@@ -7,6 +7,7 @@
 #include "cosim/core/error.hpp"
 #include "cosim/engine/atomic_file.hpp"
 #include "cosim/engine/csv_trace_writer.hpp"
+#include "cosim/analysis/loop_poles.hpp"
 
 namespace cosim {
 
@@ -31,7 +32,7 @@ RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir, boo
   outcome.metrics = compute_run_metrics(s, log.t_s, log.r, log.y, log.u,
                                         gain ? std::optional(gain->L) : std::nullopt);
   outcome.verdicts = check_specs(s.specs, outcome.metrics);
-  outcome.summary = summary_json(s, outcome.metrics, outcome.verdicts, run.controller_description(),
+  outcome.summary = summary_json(s, outcome.metrics, outcome.verdicts, controller_report(run),
                                  outcome.stats);
   AtomicFile summary_file(dir / "summary.json");
   summary_file.stream() << outcome.summary.dump(2) << "\n";

@@ -1,13 +1,18 @@
 # Scenario files parsed into typed specs and assembled into a runnable simulation.
 cosim_add_library(assembly
   component_factory.cpp
-  continuous_controller.cpp
   controller_factory.cpp
   discrete_plant_spec.cpp
   discrete_scenario.cpp
+  plant_model.cpp
+  registries.cpp
   scenario.cpp
   scenario_overrides.cpp
   scenario_run.cpp
   signal_parser.cpp
+  yaml_document.cpp
 )
 target_link_libraries(cosim_assembly PUBLIC cosim_models cosim_controllers)
+# yaml-cpp is read in one place (assembly/yaml_document.cpp), behind an internal header.
+target_include_directories(cosim_assembly PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(cosim_assembly PRIVATE yaml-cpp)

@@ -18,24 +18,22 @@ Eigen::VectorXd coefficients(ParameterMap& m, std::string_view key) {
 
 // A matrix as a list of rows; a plain list of numbers is one row (or one column for B).
 Eigen::MatrixXd matrix(ParameterMap& m, std::string_view key, bool list_is_column) {
-  const YAML::Node n = m.node(key);
-  if (n.IsScalar()) return Eigen::MatrixXd::Constant(1, 1, m.number(key));
-  if (!n.IsSequence() || n.size() == 0) m.fail(key, "expected a number, a list or a list of rows");
-  if (!n[0].IsSequence()) {
+  const ParameterNode& n = m.node(key);
+  if (n.is_scalar()) return Eigen::MatrixXd::Constant(1, 1, m.number(key));
+  if (!n.is_list() || n.size() == 0) m.fail(key, "expected a number, a list or a list of rows");
+  if (!n[0].is_list()) {
     const Eigen::VectorXd v = to_eigen(m.numbers(key));
     return list_is_column ? Eigen::MatrixXd(v) : Eigen::MatrixXd(v.transpose());
   }
   Eigen::MatrixXd out(static_cast<Eigen::Index>(n.size()), static_cast<Eigen::Index>(n[0].size()));
   for (std::size_t i = 0; i < n.size(); ++i) {
-    if (!n[i].IsSequence() || n[i].size() != n[0].size()) {
+    if (!n[i].is_list() || n[i].size() != n[0].size()) {
       m.fail(key, "rows must be lists of the same length");
     }
     for (std::size_t j = 0; j < n[i].size(); ++j) {
-      double v = 0.0;
-      if (!YAML::convert<double>::decode(n[i][j], v) || !std::isfinite(v)) {
-        m.fail(key, "expected finite numbers");
-      }
-      out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = v;
+      const std::optional<double> v = n[i][j].number();
+      if (!v || !std::isfinite(*v)) m.fail(key, "expected finite numbers");
+      out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = *v;
     }
   }
   return out;

@@ -1,9 +1,9 @@
 #include "cosim/assembly/discrete_scenario.hpp"
 
-#include "cosim/controllers/transfer_function_controller.hpp"
-#include "cosim/core/eigen_conversions.hpp"
+#include <algorithm>
+
+#include "cosim/assembly/controller_factory.hpp"
 #include "cosim/core/error.hpp"
-#include "cosim/lti/deadbeat.hpp"
 #include "cosim/lti/difference_equation.hpp"
 
 namespace cosim {
@@ -53,19 +53,9 @@ BuiltPlant build_plant(const DiscretePlantSpec& p) {
   return b;
 }
 
-TransferFunction tf_of(ParameterMap& m, double period_s) {
-  const Eigen::VectorXd num = to_eigen(m.numbers("num"));
-  const Eigen::VectorXd den = to_eigen(m.numbers("den"));
-  try {
-    return make_transfer_function(num, den, period_s);
-  } catch (const InputError& e) {
-    m.fail_here(e.what());
-  }
-}
-
 }  // namespace
 
-DiscreteScenario::DiscreteScenario(const Scenario& s)
+DiscreteScenario::DiscreteScenario(const Scenario& s, const ControllerRegistry& controllers)
     : period_s_(s.discrete_plant->sample_period_s()),
       samples_(sample_index(s.duration_s, period_s_) + 1) {
   BuiltPlant built = build_plant(*s.discrete_plant);
@@ -73,38 +63,32 @@ DiscreteScenario::DiscreteScenario(const Scenario& s)
   plant_ss_ = built.ss;
   plant_ = std::move(built.plant);
   if (s.controller) {
+    const StateSpace model = plant_ss_ ? *plant_ss_
+                                       : located(s.discrete_plant->location,
+                                                 [&] { return to_state_space(plant_tf_); });
+    const ControlledPlant controlled{plant_->state_names(), std::nullopt, model, plant_tf_};
+    ControllerBuild b = make_controller(*s.controller, controlled, controllers);
     ParameterMap p = s.controller->parameters;
-    if (s.controller->type == "transfer_function") {
-      controller_tf_ = tf_of(p, period_s_);
-    } else if (s.controller->type == "deadbeat") {
-      ParameterMap w = p.map("closed_loop");
-      desired_ = tf_of(w, period_s_);
-      w.reject_unknown_keys();
-      try {
-        controller_tf_ = design_deadbeat(plant_tf_, *desired_).controller;
-      } catch (const InputError& e) {
-        p.fail("closed_loop", e.what());
-      }
-    } else {
-      p.fail("type", "unknown controller type '" + s.controller->type +
-                         "' for a discrete plant (known: transfer_function, deadbeat)");
+    if (b.analog_c_of_s) {
+      p.fail("discretize", "a discrete plant runs sample by sample: there is no continuous time "
+                           "for an analog controller (discretize: none) to run in");
     }
-    p.reject_unknown_keys();
-    try {
-      controller_ =
-          std::make_unique<TransferFunctionController>(controller_tf_->num, controller_tf_->den);
-    } catch (const InputError& e) {
-      p.fail_here(e.what());
+    const bool reads_output_only =
+        std::all_of(b.samplers.begin(), b.samplers.end(), [](const Sampler& m) {
+          return m.source() == Sampler::Source::measured_output;
+        });
+    if (b.samplers.size() != 1 || !reads_output_only) {
+      p.fail("type", "controller type '" + s.controller->type +
+                         "' samples more than the plant's output; a discrete plant's loop "
+                         "feeds back y(k) only");
+    }
+    controller_ = std::move(b.controller);
+    if (const std::optional<ControlLaw> law = controller_->control_law()) {
+      controller_tf_ = law->error_feedback;
     }
     description_ = controller_->describe();
     description_["period"] = period_s_;
-    if (desired_) {
-      description_["design"] = {
-          {"method", "deadbeat"},
-          {"closed_loop", {{"num", to_vector(desired_->num)}, {"den", to_vector(desired_->den)}}}};
-    }
-    loop_poles_ = unity_feedback_loop_poles(*controller_tf_, plant_tf_);
-    description_["closed_loop_poles"] = loop_poles_->to_json();
+    if (!b.design.is_null()) description_["design"] = b.design;
   }
   if (controller_ && plant_->has_direct_feedthrough()) {
     throw InputError(

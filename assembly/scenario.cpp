@@ -4,6 +4,7 @@
 
 #include "cosim/assembly/scenario_overrides.hpp"
 #include "cosim/assembly/signal_parser.hpp"
+#include "assembly/yaml_document.hpp"
 #include "cosim/core/error.hpp"
 
 namespace cosim {
@@ -11,8 +12,8 @@ namespace cosim {
 namespace {
 
 // "a.b -> c.d" in plant.connections.
-Located<Connection> parse_connection(const YAML::Node& node, const std::string& file) {
-  const std::string text = node.IsScalar() ? node.Scalar() : "";
+Located<Connection> parse_connection(const ParameterNode& node, const std::string& file) {
+  const std::string text = node.is_scalar() ? node.text() : "";
   const std::size_t arrow = text.find("->");
   const auto trim = [](std::string s) {
     s.erase(0, s.find_first_not_of(" \t"));
@@ -21,10 +22,11 @@ Located<Connection> parse_connection(const YAML::Node& node, const std::string& 
   };
   if (arrow == std::string::npos || trim(text.substr(0, arrow)).empty() ||
       trim(text.substr(arrow + 2)).empty()) {
-    throw InputError(yaml_location(file, node) +
+    throw InputError(parameter_location(file, node.line()) +
                      ": plant.connections: expected 'component.output -> component.input'");
   }
-  return {{trim(text.substr(0, arrow)), trim(text.substr(arrow + 2))}, yaml_location(file, node)};
+  return {{trim(text.substr(0, arrow)), trim(text.substr(arrow + 2))},
+          parameter_location(file, node.line())};
 }
 
 PlantSpec parse_plant(ParameterMap m) {
@@ -37,7 +39,7 @@ PlantSpec parse_plant(ParameterMap m) {
   }
   if (plant.components.empty()) m.fail("components", "the plant needs at least one component");
   if (m.has("connections")) {
-    for (const YAML::Node& item : m.sequence("connections")) {
+    for (const ParameterNode& item : m.sequence("connections")) {
       plant.connections.push_back(parse_connection(item, m.file()));
     }
   }
@@ -206,13 +208,13 @@ std::vector<SpecCheck> parse_specs(ParameterMap& root, double duration_s) {
 std::vector<std::pair<std::string, std::vector<std::string>>> parse_compare(ParameterMap m) {
   std::vector<std::pair<std::string, std::vector<std::string>>> axes;
   for (const std::string& key : m.keys()) {
-    const YAML::Node values = m.node(key);
-    if (!values.IsSequence() || values.size() == 0)
+    const ParameterNode& values = m.node(key);
+    if (!values.is_list() || values.size() == 0)
       m.fail(key, "expected a non-empty list of values");
     std::vector<std::string> texts;
     for (const auto& v : values) {
-      if (!v.IsScalar()) m.fail(key, "expected a list of values");
-      texts.push_back(v.Scalar());
+      if (!v.is_scalar()) m.fail(key, "expected a list of values");
+      texts.push_back(v.text());
     }
     axes.emplace_back(key, std::move(texts));
   }
@@ -242,14 +244,7 @@ const std::vector<std::string>& frequency_metric_names() {
 Scenario load_scenario(const std::filesystem::path& path,
                        const std::vector<std::string>& overrides) {
   const std::string file = path.string();
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw InputError(file + ": cannot open the scenario file");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-  }
+  ParameterNode root = load_yaml_file(file);
   for (const std::string& o : overrides) apply_override(root, o);
 
   ParameterMap m(root, file, "");

@@ -21,39 +21,31 @@ std::vector<std::string> split_path(const std::string& path) {
   return parts;
 }
 
-// Walks the parts recursively: yaml-cpp's Node assignment copies values, so a path is
-// followed by recursion rather than by rebinding one Node variable.
-void assign(YAML::Node node, const std::vector<std::string>& parts, std::size_t i,
-            const std::string& value, const std::string& assignment) {
+// The node a path part names under `node`: a list item by index, a mapping's key (added
+// when missing, as is a mapping in place of a null value).
+ParameterNode& child(ParameterNode& node, const std::vector<std::string>& parts, std::size_t i,
+                     const std::string& assignment) {
   const std::string& key = parts[i];
-  const bool last = i + 1 == parts.size();
-  if (node.IsSequence()) {
+  if (node.is_list()) {
     std::size_t index = 0;
     const auto [end, ec] = std::from_chars(key.data(), key.data() + key.size(), index);
     if (ec != std::errc() || end != key.data() + key.size() || index >= node.size()) {
       throw InputError("--set " + assignment + ": '" + key + "' is not an index of that list (" +
                        std::to_string(node.size()) + " items)");
     }
-    if (last) {
-      node[index] = value;
-    } else {
-      assign(node[index], parts, i + 1, value, assignment);
-    }
-    return;
+    return node[index];
   }
-  if (node.IsScalar()) {
+  if (node.is_scalar()) {
     throw InputError("--set " + assignment + ": '" + parts[i - 1] + "' is a value, not a mapping");
   }
-  if (last) {
-    node[key] = value;
-  } else {
-    assign(node[key], parts, i + 1, value, assignment);
-  }
+  if (ParameterNode* existing = node.find(key)) return *existing;
+  node.insert(key, 0, ParameterNode());
+  return *node.find(key);
 }
 
 }  // namespace
 
-void apply_override(YAML::Node& root, const std::string& assignment) {
+void apply_override(ParameterNode& root, const std::string& assignment) {
   const std::size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
     throw InputError("--set " + assignment + ": expected key.path=value");
@@ -62,7 +54,9 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
   for (const auto& p : parts) {
     if (p.empty()) throw InputError("--set " + assignment + ": empty key in the path");
   }
-  assign(root, parts, 0, assignment.substr(eq + 1), assignment);
+  ParameterNode* node = &root;
+  for (std::size_t i = 0; i < parts.size(); ++i) node = &child(*node, parts, i, assignment);
+  *node = ParameterNode::scalar(assignment.substr(eq + 1));
 }
 
 }  // namespace cosim

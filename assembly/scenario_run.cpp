@@ -4,11 +4,12 @@
 
 #include "cosim/assembly/component_factory.hpp"
 #include "cosim/assembly/controller_factory.hpp"
-#include "cosim/controllers/plant_model.hpp"
+#include "cosim/assembly/plant_model.hpp"
 #include "cosim/core/eigen_conversions.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/core/text.hpp"
-#include "cosim/lti/state_space.hpp"
+#include "cosim/lti/cancel_common_roots.hpp"
+#include "cosim/lti/discretize.hpp"
 #include "cosim/models/lti_component.hpp"
 
 namespace cosim {
@@ -115,11 +116,11 @@ void check_internal_names(const Scenario& s, bool analog) {
   for (const auto& [input, to] : s.plant.inputs) check(input, inputs, "inputs", "input");
 }
 
-std::unique_ptr<Plant> build_plant(const Scenario& s,
+std::unique_ptr<Plant> build_plant(const Scenario& s, const ComponentRegistry& registry,
                                    const std::optional<TransferFunction>& analog) {
   check_internal_names(s, analog.has_value());
   auto plant = std::make_unique<Plant>();
-  for (const ComponentSpec& c : s.plant.components) plant->add(make_component(c));
+  for (const ComponentSpec& c : s.plant.components) plant->add(make_component(c, registry));
   for (const auto& c : s.plant.connections) {
     check_connection(*plant, c);
     plant->connect(c.value.from, c.value.to);
@@ -174,57 +175,63 @@ std::vector<double> initial_state(const Plant& plant, const PlantSpec& spec) {
   return x0;
 }
 
-// K of a state-feedback controller in the plant's state order, when it feeds back every
-// state (the controller itself holds K in the order of its `states` list).
-std::optional<Eigen::RowVectorXd> feedback_gain(const Plant& plant, const ControllerSpec& c,
-                                                const nlohmann::json& description) {
-  ParameterMap parameters = c.parameters;  // a copy: reading marks keys as known
-  const std::vector<std::string> states = parameters.strings("states");
-  const std::vector<double> K = description.at("K");
-  if (states.size() != plant.state_count()) return std::nullopt;
-  Eigen::RowVectorXd K_plant = Eigen::RowVectorXd::Zero(static_cast<Eigen::Index>(K.size()));
-  for (std::size_t i = 0; i < K.size(); ++i) {
-    K_plant[static_cast<Eigen::Index>(*plant.find_state(states[i]))] = K[i];
+// K of a state-feedback law in the plant's state order, when it feeds back every state (the
+// controller holds K in the order of its samplers).
+std::optional<Eigen::RowVectorXd> feedback_gain(const Plant& plant, const ControlLaw& law,
+                                                const std::vector<Sampler>& samplers) {
+  const Eigen::RowVectorXd& K = *law.state_gain;
+  if (samplers.size() != plant.state_count()) return std::nullopt;
+  Eigen::RowVectorXd K_plant = Eigen::RowVectorXd::Zero(K.size());
+  for (std::size_t i = 0; i < samplers.size(); ++i) {
+    if (samplers[i].source() != Sampler::Source::state) return std::nullopt;
+    K_plant[static_cast<Eigen::Index>(samplers[i].index())] = K[static_cast<Eigen::Index>(i)];
   }
   return K_plant;
 }
 
-LinearLoop linear_loop_of(const Scenario& s, const Plant& bare_plant,
-                          const std::optional<TransferFunction>& analog,
-                          const std::optional<TransferFunction>& c_of_z,
-                          const nlohmann::json& description) {
-  const std::string& command = s.controller ? s.controller->command : s.plant.inputs.front().first;
-  LinearLoop loop{command,
-                  siso_plant_model(bare_plant, *bare_plant.find_input(command),
-                                   *bare_plant.find_output(measured_output(s))),
-                  bare_plant.state_names(),
-                  analog,
-                  std::nullopt,
-                  bare_plant.linear_model(),
-                  bare_plant.input_names(),
-                  bare_plant.output_names()};
-  if (analog || !s.controller) return loop;
-  if (description.at("type") == "state_feedback") {
-    loop.feedback_gain = feedback_gain(bare_plant, *s.controller, description);
-  } else {
-    loop.controller = c_of_z;
-  }
-  return loop;
-}
-
 }  // namespace
 
-ScenarioRun::ScenarioRun(Scenario scenario) : scenario_(std::move(scenario)) {
+ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
+    : scenario_(std::move(scenario)) {
   const Scenario& s = scenario_;
   if (s.discrete_plant) {  // sample by sample, no continuous plant, no integrator
-    discrete_ = std::make_unique<DiscreteScenario>(s);
+    discrete_ = std::make_unique<DiscreteScenario>(s, registries.controllers);
     controller_description_ = discrete_->controller_description();
-    loop_poles_ = discrete_->loop_poles();
     return;
   }
+  // The plant alone: what the controller's design and the loop's analysis see (an analog
+  // controller becomes part of the simulated plant, built below).
+  std::unique_ptr<Plant> bare_plant = build_plant(s, registries.components, std::nullopt);
+  const std::string command =
+      s.controller ? s.controller->command
+                   : (s.plant.inputs.empty() ? std::string() : s.plant.inputs.front().first);
+  if (command.empty()) throw InputError(s.file + ": plant.inputs: no input to drive");
+  const std::size_t command_input = *bare_plant->find_input(command);
+  const std::size_t measured = *bare_plant->find_output(measured_output(s));
+  linear_loop_ = {command,
+                  siso_plant_model(*bare_plant, command_input, measured),
+                  bare_plant->state_names(),
+                  std::nullopt,
+                  std::nullopt,
+                  std::nullopt,
+                  bare_plant->linear_model(),
+                  bare_plant->input_names(),
+                  bare_plant->output_names()};
+
+  std::optional<ControllerBuild> controller;
+  if (s.controller) {
+    const SimTime period = seconds_to_simtime(s.controller->period_s);
+    if (period <= 0) throw InputError(s.file + ": controller.period: below 1 ns");
+    const StateSpace zoh = c2d(linear_loop_.plant, s.controller->period_s, DiscretizationMethod::zoh);
+    const ControlledPlant controlled{bare_plant->state_names(), linear_loop_.plant, zoh,
+                                     loop_transfer_function(zoh)};
+    controller = make_controller(*s.controller, controlled, registries.controllers);
+    if (!controller->analog_c_of_s) linear_loop_.zoh = zoh;
+  }
   const std::optional<TransferFunction> analog =
-      s.controller ? analog_controller(*s.controller) : std::nullopt;
-  plant_ = build_plant(s, analog);
+      controller ? controller->analog_c_of_s : std::nullopt;
+  plant_ = analog ? build_plant(s, registries.components, analog) : std::move(bare_plant);
+
   // Through the filter the noise signal is in the filter's output already.
   const SignalPtr sensor_signal = s.anti_aliasing_cutoff_hz ? nullptr : s.sensor_noise.signal;
   sensor_ = std::make_unique<Sensor>(SensorParameters{sensor_signal, s.sensor_noise.std,
@@ -244,49 +251,38 @@ ScenarioRun::ScenarioRun(Scenario scenario) : scenario_(std::move(scenario)) {
   for (const auto& [input, signal] : s.input_disturbances) {
     simulator_->add_input_signal(*plant_->find_input(input), signal);
   }
-  std::optional<TransferFunction> c_of_z;  // of a discrete controller acting on e = r - y
   if (analog) {
     simulator_->add_input_signal(*plant_->find_input(kAnalogReference), s.setpoint);
     simulator_->set_command_output(*plant_->find_output(std::string(kAnalogController) + ".y"));
     controller_description_ = {
-        {"type", "continuous"},
+        {"type", s.controller->type},
         {"discretize", "none"},
         {"c_of_s", {{"num", to_vector(analog->num)}, {"den", to_vector(analog->den)}}}};
-  } else if (s.controller) {
+    linear_loop_.controller = analog;
+  } else if (controller) {
     const ControllerSpec& c = *s.controller;
-    const std::size_t command = *plant_->find_input(c.command);
-    ControllerBuild b =
-        make_controller(c, *plant_, command, *plant_->find_output(measured_output(s)));
-    controller_description_ = b.controller->describe();
+    controller_description_ = controller->controller->describe();
     controller_description_["period"] = c.period_s;
     // Only when set, so that the common case reads as before; the response figure
     // places its tick markers at offset + k period.
     if (c.offset_s != 0.0) controller_description_["offset"] = c.offset_s;
     if (c.delay_s != 0.0) controller_description_["delay"] = c.delay_s;
-    if (!b.design.is_null()) controller_description_["design"] = b.design;
-    loop_poles_ = b.loop;
-    c_of_z = b.c_of_z;
-    if (loop_poles_) controller_description_["closed_loop_poles"] = loop_poles_->to_json();
-    const SimTime period = seconds_to_simtime(c.period_s);
-    if (period <= 0) throw InputError(s.file + ": controller.period: below 1 ns");
-    simulator_->add_control_task({PeriodicTask(period, seconds_to_simtime(c.offset_s)),
-                                  seconds_to_simtime(c.delay_s), std::move(b.controller),
-                                  std::move(b.samplers), command});
-    simulator_->set_command_input(command);
+    if (!controller->design.is_null()) controller_description_["design"] = controller->design;
+    if (const std::optional<ControlLaw> law = controller->controller->control_law()) {
+      linear_loop_.controller = law->error_feedback;
+      if (law->state_gain) {
+        linear_loop_.feedback_gain = feedback_gain(*plant_, *law, controller->samplers);
+      }
+    }
+    simulator_->add_control_task({PeriodicTask(seconds_to_simtime(c.period_s),
+                                               seconds_to_simtime(c.offset_s)),
+                                  seconds_to_simtime(c.delay_s), std::move(controller->controller),
+                                  std::move(controller->samplers), command_input});
+    simulator_->set_command_input(command_input);
   } else {
     // Open loop: the set-point drives the first plant input directly.
-    if (s.plant.inputs.empty()) throw InputError(s.file + ": plant.inputs: no input to drive");
-    const std::size_t command = *plant_->find_input(s.plant.inputs.front().first);
-    simulator_->add_input_signal(command, s.setpoint);
-    simulator_->set_command_input(command);
-  }
-  // The analog controller is part of plant_, so its loop model needs the plant alone.
-  const std::unique_ptr<Plant> bare_plant = analog ? build_plant(s, std::nullopt) : nullptr;
-  linear_loop_ = linear_loop_of(s, bare_plant ? *bare_plant : *plant_, analog, c_of_z,
-                                controller_description_);
-  if (analog) {
-    loop_poles_ = analog_loop_poles(*analog, linear_loop_.plant);
-    controller_description_["closed_loop_poles"] = loop_poles_->to_json();
+    simulator_->add_input_signal(command_input, s.setpoint);
+    simulator_->set_command_input(command_input);
   }
 }
 

@@ -26,15 +26,16 @@ SignalPtr parse_sine(ParameterMap& m) {
 
 SignalPtr parse_table(ParameterMap& m) {
   std::vector<double> times, values;
-  for (const YAML::Node& point : m.sequence("points")) {
-    double t = 0.0, v = 0.0;
-    if (!point.IsSequence() || point.size() != 2 || !YAML::convert<double>::decode(point[0], t) ||
-        !YAML::convert<double>::decode(point[1], v)) {
+  for (const ParameterNode& point : m.sequence("points")) {
+    const bool pair = point.is_list() && point.size() == 2;
+    const std::optional<double> t = pair ? point[0].number() : std::nullopt;
+    const std::optional<double> v = pair ? point[1].number() : std::nullopt;
+    if (!t || !v) {
       throw InputError(m.location(point) + ": " + m.key_path("points") +
                        ": each point is [time_s, value]");
     }
-    times.push_back(t);
-    values.push_back(v);
+    times.push_back(*t);
+    values.push_back(*v);
   }
   try {
     return table_signal(std::move(times), std::move(values));
@@ -51,15 +52,15 @@ double sequence_period(ParameterMap& m, std::optional<double> sample_period_s) {
 
 }  // namespace
 
-SignalPtr parse_signal(const YAML::Node& node, const std::string& file, const std::string& path,
+SignalPtr parse_signal(const ParameterNode& node, const std::string& file, const std::string& path,
                        std::optional<double> sample_period_s) {
-  if (node.IsScalar()) {
-    double value = 0.0;
-    if (!YAML::convert<double>::decode(node, value)) {
-      throw InputError(yaml_location(file, node) + ": " + path +
+  if (node.is_scalar()) {
+    const std::optional<double> value = node.number();
+    if (!value) {
+      throw InputError(parameter_location(file, node.line()) + ": " + path +
                        ": expected a number or a signal mapping with a type");
     }
-    return constant_signal(value);
+    return constant_signal(*value);
   }
   ParameterMap m(node, file, path);
   const std::string type = m.string("type");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "cosim/controllers/discretize_key.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/lti/discretize.hpp"
 
@@ -119,6 +120,33 @@ TransferFunction PidController::transfer_function() const {
   if (parameters_.Ki != 0.0) add_part(num, den, integral_part_);
   if (parameters_.Kd != 0.0) add_part(num, den, derivative_part_);
   return make_transfer_function(num, den, parameters_.period_s);
+}
+
+// Parameter errors of the PID itself (Tf with Kd, the limits, impulse on the derivative)
+// are reported at the controller mapping.
+ControllerBuild make_pid_controller(ControllerContext& context) {
+  ParameterMap& p = context.parameters;
+  PidParameters pid;
+  pid.Kp = p.number("Kp");
+  pid.Ki = p.number_or("Ki", 0.0);
+  pid.Kd = p.number_or("Kd", 0.0);
+  if (p.has("Tf")) pid.Tf_s = p.positive_number("Tf");
+  p.allow("Tf");
+  pid.u_min = p.number_or("u_min", pid.u_min);
+  pid.u_max = p.number_or("u_max", pid.u_max);
+  const DiscretizeKey d = parse_discretize_key(p, false);
+  pid.method = *d.method;
+  pid.prewarp_rad_s = d.prewarp_rad_s;
+  pid.period_s = context.period_s;
+  ControllerBuild b;
+  try {
+    b.controller = std::make_unique<PidController>(pid);
+  } catch (const InputError& e) {
+    p.fail_here(e.what());
+  }
+  b.samplers.emplace_back(Sampler::Source::measured_output, 0);
+  b.design = {{"method", std::string(to_string(pid.method))}};
+  return b;
 }
 
 }  // namespace cosim

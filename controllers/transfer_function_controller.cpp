@@ -7,27 +7,10 @@
 
 namespace cosim {
 
-namespace {
-
-// Drops leading zero coefficients so that degrees are the true ones.
-Eigen::VectorXd without_leading_zeros(const Eigen::VectorXd& p) {
-  Eigen::Index first = 0;
-  while (first + 1 < p.size() && p[first] == 0.0) ++first;
-  return p.tail(p.size() - first);
-}
-
-}  // namespace
-
-TransferFunctionController::TransferFunctionController(Eigen::VectorXd num, Eigen::VectorXd den) {
-  if (num.size() == 0 || den.size() == 0) {
-    throw InputError("transfer function controller: num and den must not be empty");
-  }
-  if (!num.allFinite() || !den.allFinite()) {
-    throw InputError("transfer function controller: coefficients must be finite");
-  }
-  num = without_leading_zeros(num);
-  den = without_leading_zeros(den);
-  if (den[0] == 0.0) throw InputError("transfer function controller: den is zero");
+TransferFunctionController::TransferFunctionController(const TransferFunction& c_of_z)
+    : c_of_z_(c_of_z) {
+  const Eigen::VectorXd& num = c_of_z_.num;
+  const Eigen::VectorXd& den = c_of_z_.den;
   if (num.size() > den.size()) {
     throw InputError("transfer function controller: C(z) is improper (deg num " +
                      std::to_string(num.size() - 1) + " > deg den " +
@@ -53,6 +36,20 @@ double TransferFunctionController::update(double reference, std::span<const doub
 
 nlohmann::json TransferFunctionController::describe() const {
   return {{"type", "transfer_function"}, {"num", to_vector(b_)}, {"den", to_vector(a_)}};
+}
+
+ControllerBuild make_transfer_function_controller(ControllerContext& context) {
+  ParameterMap& p = context.parameters;
+  ControllerBuild b;
+  try {
+    b.controller = std::make_unique<TransferFunctionController>(make_transfer_function(
+        to_eigen(p.numbers("num")), to_eigen(p.numbers("den")), context.period_s));
+  } catch (const InputError& e) {
+    if (std::string(e.what()).rfind(p.file(), 0) == 0) throw;
+    p.fail_here(e.what());
+  }
+  b.samplers.emplace_back(Sampler::Source::measured_output, 0);
+  return b;
 }
 
 }  // namespace cosim

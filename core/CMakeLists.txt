@@ -1,7 +1,9 @@
-# The floor: errors, the scenario parameter accessor, text and vector helpers.
+# The floor: errors, scenario parameters (a plain tree and its reader), registries by name,
+# text and vector helpers.
 cosim_add_library(core
   complex_text.cpp
   parameter_map.cpp
+  parameter_node.cpp
   text.cpp
 )
-target_link_libraries(cosim_core PUBLIC Eigen3::Eigen yaml-cpp)
+target_link_libraries(cosim_core PUBLIC Eigen3::Eigen)

@@ -4,25 +4,31 @@
 
 #include "cosim/core/complex_text.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/core/text.hpp"
 
 namespace cosim {
 
-std::string yaml_location(const std::string& file, const YAML::Node& node) {
-  const YAML::Mark mark = node.Mark();
-  if (mark.is_null()) return file + " (--set)";
-  return file + ":" + std::to_string(mark.line + 1);
+namespace {
+
+std::string shape(const ParameterNode& n) {
+  if (n.is_scalar()) return n.text();
+  return "a " + std::string(n.is_map() ? "mapping" : "list");
 }
 
-ParameterMap::ParameterMap(YAML::Node node, std::string file, std::string path)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
-  if (!node_.IsMap()) {
-    throw InputError(location(node_) + ": " + (path_.empty() ? "the document" : path_) +
+}  // namespace
+
+ParameterMap::ParameterMap(ParameterNode node, std::string file, std::string path)
+    : node_(std::make_shared<const ParameterNode>(std::move(node))),
+      file_(std::move(file)),
+      path_(std::move(path)) {
+  if (!node_->is_map()) {
+    throw InputError(location(*node_) + ": " + (path_.empty() ? "the document" : path_) +
                      ": expected a mapping of keys to values");
   }
 }
 
-std::string ParameterMap::location(const YAML::Node& node) const {
-  return yaml_location(file_, node);
+std::string ParameterMap::location(const ParameterNode& node) const {
+  return parameter_location(file_, node.line());
 }
 
 std::string ParameterMap::key_path(std::string_view key) const {
@@ -30,52 +36,51 @@ std::string ParameterMap::key_path(std::string_view key) const {
 }
 
 void ParameterMap::fail(std::string_view key, const std::string& reason) const {
-  const YAML::Node n = node_[std::string(key)];
-  throw InputError((n ? location(n) : location(node_)) + ": " + key_path(key) + ": " + reason);
+  const ParameterNode* n = node_->find(key);
+  throw InputError(location(n ? *n : *node_) + ": " + key_path(key) + ": " + reason);
 }
 
 void ParameterMap::fail_here(const std::string& reason) const {
-  throw InputError(location(node_) + ": " + (path_.empty() ? "the document" : path_) + ": " +
+  throw InputError(location(*node_) + ": " + (path_.empty() ? "the document" : path_) + ": " +
                    reason);
 }
 
-bool ParameterMap::has(std::string_view key) const { return bool(node_[std::string(key)]); }
+bool ParameterMap::has(std::string_view key) const { return node_->find(key) != nullptr; }
 
-YAML::Node ParameterMap::required(std::string_view key) {
+const ParameterNode& ParameterMap::required(std::string_view key) {
   known_.emplace(key);
-  const YAML::Node n = node_[std::string(key)];
-  if (!n || n.IsNull()) fail(key, "missing (required)");
-  return n;
+  const ParameterNode* n = node_->find(key);
+  if (n == nullptr || n->is_null()) fail(key, "missing (required)");
+  return *n;
 }
 
-double ParameterMap::as_number(const YAML::Node& n, std::string_view key) const {
-  double value = 0.0;
-  if (!n.IsScalar() || !YAML::convert<double>::decode(n, value) || !std::isfinite(value)) {
-    fail(key, "expected a finite number, got '" +
-                  (n.IsScalar() ? n.Scalar() : "a " + std::string(n.IsMap() ? "mapping" : "list")) +
-                  "'");
+double ParameterMap::as_number(const ParameterNode& n, std::string_view key) const {
+  const std::optional<double> value = n.number();
+  if (!value || !std::isfinite(*value)) {
+    fail(key, "expected a finite number, got '" + shape(n) + "'");
   }
-  return value;
+  return *value;
 }
 
 double ParameterMap::number(std::string_view key) { return as_number(required(key), key); }
 
 double ParameterMap::positive_number(std::string_view key) {
   const double v = number(key);
-  if (!(v > 0.0)) fail(key, "must be > 0 (got " + node_[std::string(key)].Scalar() + ")");
+  if (!(v > 0.0)) fail(key, "must be > 0 (got " + node_->find(key)->text() + ")");
   return v;
 }
 
 double ParameterMap::non_negative_number(std::string_view key) {
   const double v = number(key);
-  if (!(v >= 0.0)) fail(key, "must be >= 0 (got " + node_[std::string(key)].Scalar() + ")");
+  if (!(v >= 0.0)) fail(key, "must be >= 0 (got " + node_->find(key)->text() + ")");
   return v;
 }
 
 std::optional<double> ParameterMap::optional_number(std::string_view key) {
   known_.emplace(key);
-  if (!has(key) || node_[std::string(key)].IsNull()) return std::nullopt;
-  return as_number(node_[std::string(key)], key);
+  const ParameterNode* n = node_->find(key);
+  if (n == nullptr || n->is_null()) return std::nullopt;
+  return as_number(*n, key);
 }
 
 double ParameterMap::number_or(std::string_view key, double fallback) {
@@ -83,9 +88,9 @@ double ParameterMap::number_or(std::string_view key, double fallback) {
 }
 
 std::string ParameterMap::string(std::string_view key) {
-  const YAML::Node n = required(key);
-  if (!n.IsScalar()) fail(key, "expected a string");
-  return n.Scalar();
+  const ParameterNode& n = required(key);
+  if (!n.is_scalar()) fail(key, "expected a string");
+  return n.text();
 }
 
 std::optional<std::string> ParameterMap::optional_string(std::string_view key) {
@@ -95,22 +100,22 @@ std::optional<std::string> ParameterMap::optional_string(std::string_view key) {
 }
 
 std::vector<double> ParameterMap::numbers(std::string_view key) {
-  const YAML::Node n = required(key);
-  if (!n.IsSequence()) fail(key, "expected a list of numbers");
+  const ParameterNode& n = required(key);
+  if (!n.is_list()) fail(key, "expected a list of numbers");
   std::vector<double> out;
   for (const auto& item : n) out.push_back(as_number(item, key));
   return out;
 }
 
 std::vector<std::complex<double>> ParameterMap::complex_numbers(std::string_view key) {
-  const YAML::Node n = required(key);
-  if (!n.IsSequence()) fail(key, "expected a list of numbers");
+  const ParameterNode& n = required(key);
+  if (!n.is_list()) fail(key, "expected a list of numbers");
   std::vector<std::complex<double>> out;
   for (const auto& item : n) {
-    const auto value = item.IsScalar() ? parse_complex(item.Scalar()) : std::nullopt;
+    const auto value = item.is_scalar() ? parse_complex(item.text()) : std::nullopt;
     if (!value) {
       fail(key, "expected real or complex numbers such as 0.5 or 0.8+0.2j, got '" +
-                    (item.IsScalar() ? item.Scalar() : std::string("a nested value")) + "'");
+                    (item.is_scalar() ? item.text() : std::string("a nested value")) + "'");
     }
     out.push_back(*value);
   }
@@ -118,12 +123,12 @@ std::vector<std::complex<double>> ParameterMap::complex_numbers(std::string_view
 }
 
 std::vector<std::string> ParameterMap::strings(std::string_view key) {
-  const YAML::Node n = required(key);
-  if (!n.IsSequence()) fail(key, "expected a list of names");
+  const ParameterNode& n = required(key);
+  if (!n.is_list()) fail(key, "expected a list of names");
   std::vector<std::string> out;
   for (const auto& item : n) {
-    if (!item.IsScalar()) fail(key, "expected a list of names");
-    out.push_back(item.Scalar());
+    if (!item.is_scalar()) fail(key, "expected a list of names");
+    out.push_back(item.text());
   }
   return out;
 }
@@ -132,31 +137,30 @@ ParameterMap ParameterMap::map(std::string_view key) {
   return ParameterMap(required(key), file_, key_path(key));
 }
 
-std::vector<YAML::Node> ParameterMap::sequence(std::string_view key) {
-  const YAML::Node n = required(key);
-  if (!n.IsSequence()) fail(key, "expected a list");
+std::vector<ParameterNode> ParameterMap::sequence(std::string_view key) {
+  const ParameterNode& n = required(key);
+  if (!n.is_list()) fail(key, "expected a list");
   return {n.begin(), n.end()};
 }
 
-YAML::Node ParameterMap::node(std::string_view key) { return required(key); }
+const ParameterNode& ParameterMap::node(std::string_view key) { return required(key); }
 
 std::vector<std::string> ParameterMap::keys() {
   std::vector<std::string> out;
-  for (const auto& kv : node_) {
-    out.push_back(kv.first.Scalar());
+  for (std::size_t i = 0; i < node_->size(); ++i) {
+    out.push_back(node_->key(i));
     known_.insert(out.back());
   }
   return out;
 }
 
 void ParameterMap::reject_unknown_keys() const {
-  for (const auto& kv : node_) {
-    const std::string& key = kv.first.Scalar();
+  for (std::size_t i = 0; i < node_->size(); ++i) {
+    const std::string& key = node_->key(i);
     if (known_.count(key) != 0) continue;
-    std::string known_list;
-    for (const auto& k : known_) known_list += (known_list.empty() ? "" : ", ") + k;
-    throw InputError(location(kv.first) + ": " + key_path(key) +
-                     ": unknown key (known here: " + known_list + ")");
+    throw InputError(parameter_location(file_, node_->key_line(i)) + ": " + key_path(key) +
+                     ": unknown key (known here: " +
+                     joined(std::vector<std::string>(known_.begin(), known_.end())) + ")");
   }
 }
 

@@ -15,5 +15,5 @@ cosim_add_library(engine
   step_metrics.cpp
   tracking_metrics.cpp
 )
-target_link_libraries(cosim_engine PUBLIC cosim_core Eigen3::Eigen nlohmann_json::nlohmann_json
+target_link_libraries(cosim_engine PUBLIC cosim_core cosim_lti Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE SUNDIALS::cvode_shared)

@@ -1,5 +1,6 @@
 # Plant components: converter, DC motor, rotor, sensor, linear block.
 cosim_add_library(models
+  builtin_components.cpp
   converter.cpp
   dc_motor.cpp
   lti_component.cpp

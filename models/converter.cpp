@@ -46,4 +46,11 @@ nlohmann::json Converter::parameters() const {
   return j;
 }
 
+std::unique_ptr<Component> make_converter(ComponentContext& context) {
+  ParameterMap& p = context.parameters;
+  return std::make_unique<Converter>(
+      context.name, ConverterParameters{p.positive_number("tau"), p.optional_number("v_min"),
+                                        p.optional_number("v_max")});
+}
+
 }  // namespace cosim

@@ -48,4 +48,11 @@ nlohmann::json DcMotor::parameters() const {
   return {{"R", p_.R_ohm}, {"L", p_.L_H}, {"k", p_.k_Nm_per_A}};
 }
 
+std::unique_ptr<Component> make_dc_motor(ComponentContext& context) {
+  ParameterMap& p = context.parameters;
+  return std::make_unique<DcMotor>(
+      context.name, DcMotorParameters{p.positive_number("R"), p.non_negative_number("L"),
+                                      p.positive_number("k")});
+}
+
 }  // namespace cosim

@@ -32,4 +32,10 @@ LinearBlock Rotor::linearization() const {
 
 nlohmann::json Rotor::parameters() const { return {{"J", p_.J_kg_m2}, {"b", p_.b_Nm_s_per_rad}}; }
 
+std::unique_ptr<Component> make_rotor(ComponentContext& context) {
+  ParameterMap& p = context.parameters;
+  return std::make_unique<Rotor>(
+      context.name, RotorParameters{p.positive_number("J"), p.non_negative_number("b")});
+}
+
 }  // namespace cosim

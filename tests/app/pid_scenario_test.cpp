@@ -9,6 +9,7 @@
 
 #include "app/summary.hpp"
 #include "cosim/assembly/scenario.hpp"
+#include "cosim/analysis/loop_poles.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
 #include "tests/app/scenario_text.hpp"
@@ -75,9 +76,9 @@ TEST_CASE("a limited PID on the antenna reaches the set-point", "[pid_scenario]"
   // The plant's integrator gives a zero step error for any stabilizing PD. The linear
   // loop's slowest pole (about 0.78) shrinks an error by 0.78^20, about 7e-3, per second,
   // so after the ~1 s transient the remaining 4 s leave less than 1e-8 of |e| <= 1.
-  REQUIRE(r.loop_poles());
-  REQUIRE(r.loop_poles()->stable());
-  CHECK(r.loop_poles()->largest_magnitude() < 0.8);
+  REQUIRE(loop_poles(r));
+  REQUIRE(loop_poles(r)->stable());
+  CHECK(loop_poles(r)->largest_magnitude() < 0.8);
   CHECK(std::abs(m.step.steady_state_error) < 1e-6);
   // The 200 V/rad proportional kick of the 1 rad step meets the 100 V limit.
   CHECK(m.step.max_abs_u == Approx(100.0).margin(1e-12));

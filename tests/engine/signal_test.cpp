@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "cosim/assembly/signal_parser.hpp"
 #include "cosim/core/error.hpp"
 
 using namespace cosim;
@@ -207,15 +206,3 @@ TEST_CASE("geometric is exactly a^k at t = k T and jumps only where the value ch
   CHECK_THROWS_AS(alternating_signal(1.0, -1.0), InputError);
 }
 
-TEST_CASE("alternating and geometric parse with their period or the discrete plant's", "[signal]") {
-  const auto parse = [](const std::string& text, std::optional<double> period_s) {
-    return parse_signal(YAML::Load(text), "s.yaml", "setpoint", period_s);
-  };
-  CHECK(parse("{type: alternating}", 0.1)->value(0.3) == -1.0);
-  CHECK(parse("{type: alternating, period: 1, amplitude: 3}", 0.1)->value(0.3) == 3.0);
-  CHECK(parse("{type: geometric, ratio: 2}", 1.0)->value(5.0) == 32.0);
-  CHECK_THROWS_WITH(parse("{type: alternating}", std::nullopt),
-                    Catch::Contains("setpoint.period: missing"));
-  CHECK_THROWS_WITH(parse("{type: geometric, period: 1}", 1.0),
-                    Catch::Contains("setpoint.ratio: missing"));
-}

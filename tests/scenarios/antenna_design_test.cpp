@@ -18,6 +18,7 @@
 #include "app/compare_command.hpp"
 #include "app/summary.hpp"
 #include "cosim/assembly/scenario.hpp"
+#include "cosim/analysis/loop_poles.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "tests/app/temp_dir.hpp"
 #include "tests/seed_references.hpp"
@@ -62,7 +63,7 @@ const nlohmann::json& variant(const nlohmann::json& comparison, const std::strin
 
 TEST_CASE("pole placement: K, kr and the closed-loop poles of the seed", "[scenarios][design]") {
   const FinishedRun r = run_scenario("pole_placement.yaml");
-  const nlohmann::json& c = r.run->controller_description();
+  const nlohmann::json c = controller_report(*r.run);
   const auto& ref = antenna_reference().at("pole_placement");
   for (std::size_t i = 0; i < 3; ++i) {
     // 1e-4 relative: the seed prints K to four decimals; the reference has full precision.
@@ -88,7 +89,8 @@ TEST_CASE("pole placement with a complex pair: the loop's eigenvalues are the po
   const FinishedRun r = run_scenario(
       "pole_placement.yaml",
       {"controller.poles.0=0.5+0.3j", "controller.poles.1=0.5 - 0.3j", "controller.poles.2=0.2"});
-  const nlohmann::json& loop = r.run->controller_description().at("closed_loop_poles");
+  const nlohmann::json report = controller_report(*r.run);
+  const nlohmann::json& loop = report.at("closed_loop_poles");
   std::vector<std::complex<double>> poles;
   for (std::size_t i = 0; i < 3; ++i) {
     poles.emplace_back(loop.at("re").at(i).get<double>(), loop.at("im").at(i).get<double>());
@@ -215,7 +217,7 @@ TEST_CASE("steady-state errors: zero for a step, non-zero for a ramp", "[scenari
       std::make_unique<ScenarioRun>(load_scenario(dir.write("ramp.yaml", text), {"duration=8"})),
       {}};
   ramp.run->run();
-  const nlohmann::json& c = ramp.run->controller_description();
+  const nlohmann::json c = controller_report(*ramp.run);
   const auto& ref = antenna_reference().at("plant");
   Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
   for (int i = 0; i < 3; ++i) {

@@ -23,6 +23,7 @@
 #include "app/summary.hpp"
 #include "cosim/analysis/loop_gain.hpp"
 #include "cosim/assembly/scenario.hpp"
+#include "cosim/analysis/loop_poles.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
 #include "tests/app/temp_dir.hpp"
@@ -203,7 +204,7 @@ TEST_CASE("dc motor analog baseline: step metrics of the continuous reference",
   CHECK(all_pass(r.verdicts));
   // The loop's poles in the s-plane, as the reference has them (the rotor angle's pole
   // at 0, outside the speed loop, does not change the largest magnitude).
-  CHECK(r.run->loop_poles()->largest_magnitude() ==
+  CHECK(loop_poles(*r.run)->largest_magnitude() ==
         Approx(reference().at("closed_loop_continuous").at("poles").at("abs_max").get<double>())
             .epsilon(1e-9));
 }
@@ -236,7 +237,7 @@ TEST_CASE("dc motor digital Tustin: stability and specs at 1e-4 s and 1e-3 s fro
     std::ostringstream period;
     period << "controller.period=" << c.T_s;
     const FinishedRun r = run_scenario("digital_tustin.yaml", {period.str()});
-    const LoopPoles& loop = *r.run->loop_poles();
+    const LoopPoles loop = *loop_poles(*r.run);
     CHECK(loop.discrete);
     // The engine's loop poles are the ones worked here (1e-9: two eigenvalue computations
     // of the same polynomial). The rotor's angle integrates w but reaches neither the

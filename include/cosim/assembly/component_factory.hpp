@@ -1,15 +1,14 @@
-// Builds a plant component from its scenario entry (plant.components.NAME), reading the
-// parameters its type needs and rejecting any other key.
+// Builds a plant component from its scenario entry (plant.components.NAME) through the
+// registry of component types, and refuses the keys its factory did not read.
 #pragma once
 
 #include <memory>
 
 #include "cosim/assembly/scenario.hpp"
-#include "cosim/engine/component.hpp"
+#include "cosim/engine/component_registry.hpp"
 
 namespace cosim {
 
-// Types: converter (tau, v_min, v_max), dc_motor (R, L, k), rotor (J, b).
-std::unique_ptr<Component> make_component(ComponentSpec spec);
+std::unique_ptr<Component> make_component(ComponentSpec spec, const ComponentRegistry& registry);
 
 }  // namespace cosim

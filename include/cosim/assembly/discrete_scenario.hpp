@@ -1,7 +1,7 @@
-// A scenario with a discrete plant built into its models and its sample-by-sample run:
-// the plant's transfer function P(z) (and its state-space model when given so), the
-// controller C(z) (transfer_function, or deadbeat designed from a desired closed loop W(z)),
-// the closed-loop poles, and the DiscreteLoop that `cosim run` and `compare` execute.
+// A scenario with a discrete plant built into its models and its sample-by-sample run: the
+// plant's transfer function P(z) (and its state-space model when given so), the controller
+// from the registry of controller types (designed on P(z)), and the loop that `cosim run`
+// and `compare` execute.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "cosim/assembly/scenario.hpp"
-#include "cosim/controllers/loop_poles.hpp"
+#include "cosim/controllers/controller_registry.hpp"
 #include "cosim/engine/discrete_controller.hpp"
 #include "cosim/engine/discrete_loop.hpp"
 #include "cosim/engine/discrete_plant.hpp"
@@ -24,17 +24,15 @@ class DiscreteScenario {
  public:
   // s.discrete_plant must be set. Throws InputError (file, line, key, reason) for a model
   // that is improper or non-causal, a bad controller and a loop that cannot be closed.
-  explicit DiscreteScenario(const Scenario& s);
+  DiscreteScenario(const Scenario& s, const ControllerRegistry& controllers);
 
   double period_s() const { return period_s_; }
   std::int64_t samples() const { return samples_; }  // k = 0 .. samples - 1
   const TransferFunction& plant() const { return plant_tf_; }
   const std::optional<StateSpace>& plant_state_space() const { return plant_ss_; }
+  // C(z) of the controller's linear law on e = r - y; none without a controller.
   const std::optional<TransferFunction>& controller() const { return controller_tf_; }
-  // W(z) of a deadbeat design (the controller then is the designed C(z)).
-  const std::optional<TransferFunction>& desired_closed_loop() const { return desired_; }
   const nlohmann::json& controller_description() const { return description_; }
-  const std::optional<LoopPoles>& loop_poles() const { return loop_poles_; }
 
   RunStats run(const std::vector<Observer*>& observers) { return loop_->run(observers); }
 
@@ -44,9 +42,7 @@ class DiscreteScenario {
   TransferFunction plant_tf_;
   std::optional<StateSpace> plant_ss_;
   std::optional<TransferFunction> controller_tf_;
-  std::optional<TransferFunction> desired_;
   nlohmann::json description_;
-  std::optional<LoopPoles> loop_poles_;
   std::unique_ptr<DiscretePlant> plant_;
   std::unique_ptr<DiscreteController> controller_;
   std::unique_ptr<DiscreteLoop> loop_;

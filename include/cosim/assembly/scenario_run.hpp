@@ -1,14 +1,14 @@
-// A scenario built into a runnable simulation: the plant from its components, the
-// sensor, the controller and its ports, the set-point and disturbances. Building is
-// what `cosim validate` checks; run() is what `cosim run` does.
+// A scenario built into a runnable simulation: the plant from its components, the sensor,
+// the controller and its ports, the set-point and disturbances, with every type found in
+// the registries. Building is what `cosim validate` checks; run() is what `cosim run` does.
 #pragma once
 
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "cosim/assembly/discrete_scenario.hpp"
+#include "cosim/assembly/registries.hpp"
 #include "cosim/assembly/scenario.hpp"
-#include "cosim/controllers/loop_poles.hpp"
 #include "cosim/engine/memory_log.hpp"
 #include "cosim/engine/simulator.hpp"
 #include "cosim/lti/state_space.hpp"
@@ -17,13 +17,15 @@
 
 namespace cosim {
 
-// The loop's linear pieces, for `cosim analyze`: the plant alone (an analog controller is
-// built into the simulated plant, not into this model) and the controller as one of a
-// transfer function or a state-feedback gain; neither when the loop has no linear form.
+// The loop's linear pieces, for the analysis: the plant alone (an analog controller is
+// built into the simulated plant, not into this model) and the controller's linear law.
 struct LinearLoop {
-  std::string command;                         // the plant input the loop drives
-  StateSpace plant;                            // continuous, from the command input to the output
-  std::vector<std::string> state_names;        // the plant model's states, in its order
+  std::string command;                   // the plant input the loop drives
+  StateSpace plant;                      // continuous, from the command input to the output
+  std::vector<std::string> state_names;  // the plant model's states, in its order
+  // The plant at the controller period through the zero-order hold (the model every
+  // digital design and analysis uses); none without a digital controller.
+  std::optional<StateSpace> zoh;
   std::optional<TransferFunction> controller;  // C(z), or C(s) when analog, on e = r - y
   std::optional<Eigen::RowVectorXd> feedback_gain;  // K of u = -K x + kr r, plant state order
   LinearBlock model;  // the plant alone over every plant input and output (operating point)
@@ -33,14 +35,12 @@ struct LinearLoop {
 class ScenarioRun {
  public:
   // Throws InputError (with file, line and key) for anything that cannot be built.
-  explicit ScenarioRun(Scenario scenario);
+  explicit ScenarioRun(Scenario scenario, const Registries& registries = default_registries());
 
   const Scenario& scenario() const { return scenario_; }
   const Plant& plant() const { return *plant_; }
   // The controller's design as reported in summary.json; null without a controller.
   const nlohmann::json& controller_description() const { return controller_description_; }
-  // The closed loop's poles from the linear models, when the controller allows it.
-  const std::optional<LoopPoles>& loop_poles() const { return loop_poles_; }
   const LinearLoop& linear_loop() const { return linear_loop_; }
   // The discrete plant's models and run; null for a continuous plant (then plant(),
   // linear_loop() are not built and must not be used).
@@ -56,7 +56,6 @@ class ScenarioRun {
   std::unique_ptr<Sensor> sensor_;
   std::unique_ptr<Simulator> simulator_;
   nlohmann::json controller_description_;
-  std::optional<LoopPoles> loop_poles_;
   LinearLoop linear_loop_;
   MemoryLog trace_;
   std::unique_ptr<DiscreteScenario> discrete_;

@@ -10,16 +10,15 @@
 // without it the key is required.
 #pragma once
 
-#include <yaml-cpp/yaml.h>
-
 #include <optional>
 #include <string>
 
+#include "cosim/core/parameter_node.hpp"
 #include "cosim/engine/signal.hpp"
 
 namespace cosim {
 
-SignalPtr parse_signal(const YAML::Node& node, const std::string& file, const std::string& path,
+SignalPtr parse_signal(const ParameterNode& node, const std::string& file, const std::string& path,
                        std::optional<double> sample_period_s = std::nullopt);
 
 }  // namespace cosim

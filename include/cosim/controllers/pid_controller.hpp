@@ -18,6 +18,7 @@
 
 #include <limits>
 
+#include "cosim/controllers/controller_registry.hpp"
 #include "cosim/engine/discrete_controller.hpp"
 #include "cosim/lti/discretization_method.hpp"
 #include "cosim/lti/transfer_function.hpp"
@@ -46,6 +47,9 @@ class PidController final : public DiscreteController {
   std::size_t measurement_count() const override { return 1; }
   double update(double reference, std::span<const double> measurement) override;
   nlohmann::json describe() const override;
+  std::optional<ControlLaw> control_law() const override {
+    return ControlLaw{transfer_function(), {}, 0.0};
+  }
 
   // The unlimited controller Kp + I(z) + D(z) as one C(z), for the loop's linear model.
   TransferFunction transfer_function() const;
@@ -70,5 +74,8 @@ class PidController final : public DiscreteController {
   double derivative_ = 0.0;  // D(k-1) before an update, D(k) after
   double e_previous_ = 0.0;  // e(k-1); 0 before the first tick (the controller starts at rest)
 };
+
+// Controller type `pid`: Kp, Ki [1/s], Kd [s], Tf [s], u_min, u_max, discretize (a method).
+ControllerBuild make_pid_controller(ControllerContext& context);
 
 }  // namespace cosim

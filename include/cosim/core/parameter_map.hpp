@@ -1,23 +1,27 @@
-// Reads one YAML mapping of a scenario file, remembering which keys were asked for, so
-// that unknown keys, wrong types and out-of-range values are reported with the file,
+// Reads one mapping of a scenario (a ParameterNode), remembering which keys were asked for,
+// so that unknown keys, wrong types and out-of-range values are reported with the file,
 // the line and the full key path: "antenna.yaml:12: controller.period: must be > 0".
+// Component and controller factories, built in or written outside the project, read their
+// parameters through it.
 #pragma once
 
-#include <yaml-cpp/yaml.h>
-
 #include <complex>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "cosim/core/parameter_node.hpp"
+
 namespace cosim {
 
 class ParameterMap {
  public:
-  // `path` is the key path of this map ("" for the document root).
-  ParameterMap(YAML::Node node, std::string file, std::string path);
+  // `path` is the key path of this map ("" for the document root). Throws InputError
+  // when the node is not a mapping.
+  ParameterMap(ParameterNode node, std::string file, std::string path);
 
   bool has(std::string_view key) const;
   // Marks an optional key as known without reading it (its reader is elsewhere).
@@ -30,15 +34,17 @@ class ParameterMap {
   std::string string(std::string_view key);
   std::optional<std::string> optional_string(std::string_view key);
   std::vector<double> numbers(std::string_view key);
-  // Real or complex items: 0.5, "0.8+0.2j" (engine/complex_text.hpp).
+  // Real or complex items: 0.5, "0.8+0.2j" (core/complex_text.hpp).
   std::vector<std::complex<double>> complex_numbers(std::string_view key);
   std::vector<std::string> strings(std::string_view key);
   ParameterMap map(std::string_view key);
-  std::vector<YAML::Node> sequence(std::string_view key);
+  std::vector<ParameterNode> sequence(std::string_view key);
   // The raw node of a key (marked as known), for values of several shapes.
-  YAML::Node node(std::string_view key);
+  const ParameterNode& node(std::string_view key);
   // Every key of the map in file order, all marked as known (for maps of names).
   std::vector<std::string> keys();
+  // The whole mapping as read, for a reader that takes it as one value (a plugin).
+  const ParameterNode& root() const { return *node_; }
 
   // Throws InputError for a key that no accessor asked for.
   void reject_unknown_keys() const;
@@ -49,19 +55,16 @@ class ParameterMap {
 
   const std::string& file() const { return file_; }
   std::string key_path(std::string_view key) const;
-  std::string location(const YAML::Node& node) const;
+  std::string location(const ParameterNode& node) const;
 
  private:
-  YAML::Node required(std::string_view key);
-  double as_number(const YAML::Node& node, std::string_view key) const;
+  const ParameterNode& required(std::string_view key);
+  double as_number(const ParameterNode& node, std::string_view key) const;
 
-  YAML::Node node_;
+  std::shared_ptr<const ParameterNode> node_;  // shared: copies of a map are cheap
   std::string file_;
   std::string path_;
   std::set<std::string, std::less<>> known_;
 };
-
-// The description of where a node sits, for messages about nodes outside any map.
-std::string yaml_location(const std::string& file, const YAML::Node& node);
 
 }  // namespace cosim

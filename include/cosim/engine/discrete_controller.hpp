@@ -3,10 +3,24 @@
 // next tick. Implementations keep their own discrete state.
 #pragma once
 
+#include <Eigen/Dense>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <span>
 
+#include "cosim/lti/transfer_function.hpp"
+
 namespace cosim {
+
+// The linear part of a controller, as the loop analysis reads it: one of
+//  - error feedback u = C(z) e on e = r - y (y its one measurement), C with its period;
+//  - state feedback u = -K m + kr r on its measurements m, in its own order.
+// Limits and other nonlinear parts are left out.
+struct ControlLaw {
+  std::optional<TransferFunction> error_feedback;
+  std::optional<Eigen::RowVectorXd> state_gain;
+  double reference_gain = 0.0;  // kr, with state_gain
+};
 
 class DiscreteController {
  public:
@@ -17,6 +31,8 @@ class DiscreteController {
   virtual double update(double reference, std::span<const double> measurements) = 0;
   // The design as computed or given (gains, coefficients), for summaries.
   virtual nlohmann::json describe() const = 0;
+  // The linear law, for the loop's poles and margins; nullopt when it has none.
+  virtual std::optional<ControlLaw> control_law() const { return std::nullopt; }
 };
 
 }  // namespace cosim

@@ -44,6 +44,7 @@ class Sampler {
   };
   Sampler(Source source, std::size_t index) : source_(source), index_(index) {}
   Source source() const { return source_; }
+  std::size_t index() const { return index_; }  // of the state or output read
   double sample(std::span<const double> x, std::span<const double> outputs,
                 double measured_output) const {
     switch (source_) {

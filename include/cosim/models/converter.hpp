@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "cosim/engine/component.hpp"
+#include "cosim/engine/component_registry.hpp"
 
 namespace cosim {
 
@@ -35,5 +36,8 @@ class Converter final : public Component {
  private:
   ConverterParameters p_;
 };
+
+// The factory of type "converter": tau [s], optional v_min, v_max [V].
+std::unique_ptr<Component> make_converter(ComponentContext& context);
 
 }  // namespace cosim

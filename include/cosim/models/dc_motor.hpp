@@ -4,6 +4,7 @@
 #pragma once
 
 #include "cosim/engine/component.hpp"
+#include "cosim/engine/component_registry.hpp"
 
 namespace cosim {
 
@@ -33,5 +34,8 @@ class DcMotor final : public Component {
  private:
   DcMotorParameters p_;
 };
+
+// The factory of type "dc_motor": R [ohm], L [H] (0: no current state), k [N m/A].
+std::unique_ptr<Component> make_dc_motor(ComponentContext& context);
 
 }  // namespace cosim

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "cosim/engine/component.hpp"
+#include "cosim/engine/component_registry.hpp"
 
 namespace cosim {
 
@@ -30,5 +31,8 @@ class Rotor final : public Component {
  private:
   RotorParameters p_;
 };
+
+// The factory of type "rotor": J [kg m^2], b [N m s/rad].
+std::unique_ptr<Component> make_rotor(ComponentContext& context);
 
 }  // namespace cosim

@@ -1,4 +1,4 @@
-#include "cosim/controllers/plant_model.hpp"
+#include "cosim/assembly/plant_model.hpp"
 
 namespace cosim {
 

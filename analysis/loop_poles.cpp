@@ -1,6 +1,9 @@
-#include "cosim/controllers/loop_poles.hpp"
+#include "cosim/analysis/loop_poles.hpp"
 
 #include <algorithm>
+
+#include "cosim/assembly/scenario_run.hpp"
+#include "cosim/lti/cancel_common_roots.hpp"
 
 namespace cosim {
 
@@ -39,6 +42,30 @@ LoopPoles unity_feedback_loop_poles(const TransferFunction& controller,
   const Eigen::VectorXd characteristic =
       poly_add(poly_multiply(controller.den, plant.den), poly_multiply(controller.num, plant.num));
   return {poly_roots(characteristic), controller.is_discrete()};
+}
+
+std::optional<LoopPoles> loop_poles(const ScenarioRun& run) {
+  if (const DiscreteScenario* d = run.discrete()) {
+    if (!d->controller()) return std::nullopt;
+    return unity_feedback_loop_poles(*d->controller(), d->plant());
+  }
+  const LinearLoop& loop = run.linear_loop();
+  if (loop.feedback_gain && loop.zoh) return state_feedback_loop_poles(*loop.zoh, *loop.feedback_gain);
+  if (loop.controller && loop.zoh) {
+    return unity_feedback_loop_poles(*loop.controller, loop_transfer_function(*loop.zoh));
+  }
+  if (loop.controller) {
+    return unity_feedback_loop_poles(*loop.controller, loop_transfer_function(loop.plant));
+  }
+  return std::nullopt;
+}
+
+nlohmann::json controller_report(const ScenarioRun& run) {
+  nlohmann::json report = run.controller_description();
+  if (const std::optional<LoopPoles> poles = loop_poles(run)) {
+    report["closed_loop_poles"] = poles->to_json();
+  }
+  return report;
 }
 
 }  // namespace cosim

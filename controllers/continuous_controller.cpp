@@ -1,7 +1,10 @@
-#include "cosim/assembly/continuous_controller.hpp"
+#include "cosim/controllers/continuous_controller.hpp"
 
+#include "cosim/controllers/discretize_key.hpp"
+#include "cosim/controllers/transfer_function_controller.hpp"
 #include "cosim/core/eigen_conversions.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/lti/discretize.hpp"
 
 namespace cosim {
 
@@ -30,39 +33,31 @@ TransferFunction parse_c_of_s(ParameterMap& p) {
 
 }  // namespace
 
-ContinuousControllerSpec parse_continuous_controller(ParameterMap& p) {
-  ContinuousControllerSpec spec;
-  spec.c_of_s = parse_c_of_s(p);
+ControllerBuild make_continuous_controller(ControllerContext& context) {
+  ParameterMap& p = context.parameters;
+  const TransferFunction c_of_s = parse_c_of_s(p);
   const DiscretizeKey d = parse_discretize_key(p, true);
-  spec.method = d.method;
-  spec.prewarp_rad_s = d.prewarp_rad_s;
-  return spec;
-}
-
-DiscretizeKey parse_discretize_key(ParameterMap& p, bool analog_allowed) {
-  DiscretizeKey key;
-  const YAML::Node d = p.node("discretize");
-  std::string method;
-  if (d.IsScalar()) {
-    method = d.Scalar();
-  } else {
-    ParameterMap m(d, p.file(), p.key_path("discretize"));
-    method = m.string("method");
-    if (m.has("prewarp")) key.prewarp_rad_s = m.positive_number("prewarp");
-    m.allow("prewarp");
-    m.reject_unknown_keys();
+  ControllerBuild b;
+  if (!d.method) {
+    b.analog_c_of_s = c_of_s;
+    return b;
   }
-  if (analog_allowed && method == "none") return key;
+  TransferFunction c_of_z;
   try {
-    key.method = parse_discretization_method(method);
+    c_of_z = c2d(c_of_s, context.period_s, *d.method, d.prewarp_rad_s);
   } catch (const InputError& e) {
-    p.fail("discretize",
-           std::string(e.what()) + (analog_allowed ? " (or none: the analog baseline)" : ""));
+    p.fail("discretize", e.what());
   }
-  if ((*key.method == DiscretizationMethod::tustin_prewarp) != (key.prewarp_rad_s > 0.0)) {
-    p.fail("discretize", "prewarp [rad/s] goes with method prewarp, and only with it");
+  try {
+    b.controller = std::make_unique<TransferFunctionController>(c_of_z);
+  } catch (const InputError& e) {
+    p.fail_here(e.what());
   }
-  return key;
+  b.samplers.emplace_back(Sampler::Source::measured_output, 0);
+  b.design = {{"method", std::string(to_string(*d.method))},
+              {"c_of_s", {{"num", to_vector(c_of_s.num)}, {"den", to_vector(c_of_s.den)}}}};
+  if (d.prewarp_rad_s > 0.0) b.design["prewarp"] = d.prewarp_rad_s;
+  return b;
 }
 
 }  // namespace cosim

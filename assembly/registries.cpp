@@ -1,0 +1,20 @@
+#include "cosim/assembly/registries.hpp"
+
+#include "cosim/controllers/builtin_controllers.hpp"
+#include "cosim/models/builtin_components.hpp"
+
+namespace cosim {
+
+Registries builtin_registries() {
+  Registries r;
+  add_builtin_components(r.components);
+  add_builtin_controllers(r.controllers);
+  return r;
+}
+
+Registries& default_registries() {
+  static Registries registries = builtin_registries();
+  return registries;
+}
+
+}  // namespace cosim

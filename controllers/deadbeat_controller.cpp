@@ -1,0 +1,40 @@
+#include "cosim/controllers/deadbeat_controller.hpp"
+
+#include "cosim/controllers/transfer_function_controller.hpp"
+#include "cosim/core/eigen_conversions.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/lti/deadbeat.hpp"
+
+namespace cosim {
+
+ControllerBuild make_deadbeat_controller(ControllerContext& context) {
+  ParameterMap& p = context.parameters;
+  ParameterMap w = p.map("closed_loop");
+  TransferFunction desired;
+  try {
+    desired = make_transfer_function(to_eigen(w.numbers("num")), to_eigen(w.numbers("den")),
+                                     context.period_s);
+  } catch (const InputError& e) {
+    if (std::string(e.what()).rfind(p.file(), 0) == 0) throw;
+    w.fail_here(e.what());
+  }
+  w.reject_unknown_keys();
+  TransferFunction c_of_z;
+  try {
+    c_of_z = design_deadbeat(context.plant.discrete_loop, desired).controller;
+  } catch (const InputError& e) {
+    p.fail("closed_loop", e.what());
+  }
+  ControllerBuild b;
+  try {
+    b.controller = std::make_unique<TransferFunctionController>(c_of_z);
+  } catch (const InputError& e) {
+    p.fail_here(e.what());
+  }
+  b.samplers.emplace_back(Sampler::Source::measured_output, 0);
+  b.design = {{"method", "deadbeat"},
+              {"closed_loop", {{"num", to_vector(desired.num)}, {"den", to_vector(desired.den)}}}};
+  return b;
+}
+
+}  // namespace cosim
