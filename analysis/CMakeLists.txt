@@ -4,5 +4,6 @@ cosim_add_library(analysis
   loop_gain.cpp
   loop_poles.cpp
   operating_point.cpp
+  run_metrics.cpp
 )
 target_link_libraries(cosim_analysis PUBLIC cosim_assembly)

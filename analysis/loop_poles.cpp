@@ -50,7 +50,8 @@ std::optional<LoopPoles> loop_poles(const ScenarioRun& run) {
     return unity_feedback_loop_poles(*d->controller(), d->plant());
   }
   const LinearLoop& loop = run.linear_loop();
-  if (loop.feedback_gain && loop.zoh) return state_feedback_loop_poles(*loop.zoh, *loop.feedback_gain);
+  if (loop.feedback_gain && loop.zoh)
+    return state_feedback_loop_poles(*loop.zoh, *loop.feedback_gain);
   if (loop.controller && loop.zoh) {
     return unity_feedback_loop_poles(*loop.controller, loop_transfer_function(*loop.zoh));
   }

@@ -15,13 +15,13 @@
 #include "app/summary.hpp"
 #include "cosim/analysis/frequency_specs.hpp"
 #include "cosim/analysis/loop_gain.hpp"
+#include "cosim/analysis/loop_poles.hpp"
 #include "cosim/analysis/operating_point.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/engine/atomic_file.hpp"
 #include "cosim/lti/frequency_response.hpp"
 #include "cosim/lti/stability_margins.hpp"
-#include "cosim/analysis/loop_poles.hpp"
 
 namespace cosim {
 

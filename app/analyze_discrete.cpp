@@ -9,14 +9,14 @@
 
 #include "app/analysis_text.hpp"
 #include "app/lti_json.hpp"
+#include "cosim/analysis/loop_poles.hpp"
 #include "cosim/assembly/scenario_run.hpp"
+#include "cosim/core/eigen_conversions.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/lti/difference_equation.hpp"
 #include "cosim/lti/discrete_response.hpp"
 #include "cosim/lti/realization.hpp"
 #include "cosim/lti/state_space_response.hpp"
-#include "cosim/analysis/loop_poles.hpp"
-#include "cosim/core/eigen_conversions.hpp"
 
 namespace cosim {
 

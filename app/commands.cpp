@@ -3,8 +3,8 @@
 #include "app/plot_command.hpp"
 #include "app/report.hpp"
 #include "app/run_output.hpp"
-#include "cosim/assembly/scenario_run.hpp"
 #include "cosim/analysis/loop_poles.hpp"
+#include "cosim/assembly/scenario_run.hpp"
 
 namespace cosim {
 
@@ -15,8 +15,7 @@ int run_command(const RunRequest& request, std::ostream& out) {
       request.out_dir.value_or(std::filesystem::path("results") / s.name);
   create_output_folder(dir);
   const RunOutcome outcome = run_and_write(run, dir, request.mat);
-  print_summary(out, s, outcome.metrics, outcome.verdicts, controller_report(run),
-                outcome.stats);
+  print_summary(out, s, outcome.metrics, outcome.verdicts, controller_report(run), outcome.stats);
   out << "wrote       " << (dir / "trace.csv").string() << ", " << (dir / "summary.json").string()
       << (request.mat ? ", " + (dir / "results.mat").string() : "") << "\n";
   if (request.report) {

@@ -13,9 +13,9 @@
 #include "app/progress.hpp"
 #include "app/report.hpp"
 #include "app/run_output.hpp"
+#include "cosim/analysis/loop_poles.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/engine/atomic_file.hpp"
-#include "cosim/analysis/loop_poles.hpp"
 
 namespace cosim {
 

@@ -1,19 +1,12 @@
 #include "app/run_output.hpp"
 
-#include <algorithm>
-
 #include "app/mat_results.hpp"
-#include "cosim/analysis/loop_gain.hpp"
+#include "cosim/analysis/loop_poles.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/engine/atomic_file.hpp"
 #include "cosim/engine/csv_trace_writer.hpp"
-#include "cosim/analysis/loop_poles.hpp"
 
 namespace cosim {
-
-bool RunOutcome::all_specs_pass() const {
-  return std::all_of(verdicts.begin(), verdicts.end(), [](const SpecVerdict& v) { return v.pass; });
-}
 
 void create_output_folder(const std::filesystem::path& dir) {
   std::error_code ec;
@@ -27,16 +20,12 @@ RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir, boo
   CsvTraceWriter csv(trace_file.stream());
   RunOutcome outcome;
   outcome.stats = run.run({&csv});
-  const MemoryLog& log = run.trace();
-  const std::optional<LoopGain> gain = loop_gain(run);
-  outcome.metrics = compute_run_metrics(s, log.t_s, log.r, log.y, log.u,
-                                        gain ? std::optional(gain->L) : std::nullopt);
-  outcome.verdicts = check_specs(s.specs, outcome.metrics);
-  outcome.summary = summary_json(s, outcome.metrics, outcome.verdicts, controller_report(run),
-                                 outcome.stats);
+  static_cast<RunEvaluation&>(outcome) = evaluate_run(run);
+  outcome.summary =
+      summary_json(s, outcome.metrics, outcome.verdicts, controller_report(run), outcome.stats);
   AtomicFile summary_file(dir / "summary.json");
   summary_file.stream() << outcome.summary.dump(2) << "\n";
-  if (mat) write_results_mat(dir / "results.mat", s.name, log, outcome.summary["metrics"]);
+  if (mat) write_results_mat(dir / "results.mat", s.name, run.trace(), outcome.summary["metrics"]);
   trace_file.commit();
   summary_file.commit();
   return outcome;

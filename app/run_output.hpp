@@ -12,13 +12,9 @@
 
 namespace cosim {
 
-struct RunOutcome {
-  RunMetrics metrics;
-  std::vector<SpecVerdict> verdicts;
+struct RunOutcome : RunEvaluation {
   RunStats stats;
   nlohmann::json summary;
-
-  bool all_specs_pass() const;
 };
 
 // Creates the folder (and its parents); throws InputError naming it when that fails.

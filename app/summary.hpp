@@ -1,56 +1,16 @@
-// What a run reports: the step metrics, the spec verdicts, the controller's design and
-// the integrator's work, as printed on the terminal and written to summary.json.
+// What a run reports: the metrics, the spec verdicts, the controller's design and the
+// integrator's work, as printed on the terminal and written to summary.json.
 #pragma once
 
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <ostream>
-#include <string>
 #include <vector>
 
+#include "cosim/analysis/run_metrics.hpp"
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/engine/simulator.hpp"
-#include "cosim/engine/step_metrics.hpp"
-#include "cosim/engine/tracking_metrics.hpp"
-#include "cosim/lti/transfer_function.hpp"
 
 namespace cosim {
-
-// A parameterized metric as a spec asks for it, under the name it is reported by.
-struct LabelledMetric {
-  std::string label;  // metric_label() of the spec
-  double value;
-};
-
-// Every metric a run reports (spec_metric_names() lists them by name), and the
-// parameterized ones its scenario's specs ask for.
-struct RunMetrics {
-  StepMetrics step;
-  TrackingMetrics tracking;                   // NaN unless the set-point is a sinusoid
-  std::vector<LabelledMetric> parameterized;  // one per distinct label, in spec order
-};
-
-// The metric's name, with the spec's parameter for a parameterized one:
-// "time_in_band(band=0.5)", "disturbance_peak(after=2)".
-std::string metric_label(const SpecCheck& spec);
-// spec_metric_names() followed by the labels of the scenario's parameterized specs.
-std::vector<std::string> reported_metric_names(const Scenario& scenario);
-
-// The frequency-domain specs read loop_gain (loop_gain(run)); without one they are NaN.
-RunMetrics compute_run_metrics(const Scenario& scenario, std::span<const double> t_s,
-                               std::span<const double> r, std::span<const double> y,
-                               std::span<const double> u,
-                               const std::optional<TransferFunction>& loop_gain = std::nullopt);
-
-struct SpecVerdict {
-  SpecCheck spec;
-  double value;  // NaN when the metric does not exist for this run (then it fails)
-  bool pass;
-};
-
-// name: one of reported_metric_names(); throws Error for any other.
-double metric_value(const RunMetrics& m, const std::string& name);
-std::vector<SpecVerdict> check_specs(const std::vector<SpecCheck>& specs, const RunMetrics& m);
 
 nlohmann::json summary_json(const Scenario& scenario, const RunMetrics& metrics,
                             const std::vector<SpecVerdict>& verdicts,

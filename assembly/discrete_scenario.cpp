@@ -63,20 +63,20 @@ DiscreteScenario::DiscreteScenario(const Scenario& s, const ControllerRegistry& 
   plant_ss_ = built.ss;
   plant_ = std::move(built.plant);
   if (s.controller) {
-    const StateSpace model = plant_ss_ ? *plant_ss_
-                                       : located(s.discrete_plant->location,
-                                                 [&] { return to_state_space(plant_tf_); });
+    const StateSpace model =
+        plant_ss_ ? *plant_ss_
+                  : located(s.discrete_plant->location, [&] { return to_state_space(plant_tf_); });
     const ControlledPlant controlled{plant_->state_names(), std::nullopt, model, plant_tf_};
     ControllerBuild b = make_controller(*s.controller, controlled, controllers);
     ParameterMap p = s.controller->parameters;
     if (b.analog_c_of_s) {
-      p.fail("discretize", "a discrete plant runs sample by sample: there is no continuous time "
-                           "for an analog controller (discretize: none) to run in");
+      p.fail("discretize",
+             "a discrete plant runs sample by sample: there is no continuous time "
+             "for an analog controller (discretize: none) to run in");
     }
-    const bool reads_output_only =
-        std::all_of(b.samplers.begin(), b.samplers.end(), [](const Sampler& m) {
-          return m.source() == Sampler::Source::measured_output;
-        });
+    const bool reads_output_only = std::all_of(
+        b.samplers.begin(), b.samplers.end(),
+        [](const Sampler& m) { return m.source() == Sampler::Source::measured_output; });
     if (b.samplers.size() != 1 || !reads_output_only) {
       p.fail("type", "controller type '" + s.controller->type +
                          "' samples more than the plant's output; a discrete plant's loop "

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
+#include "assembly/yaml_document.hpp"
 #include "cosim/assembly/scenario_overrides.hpp"
 #include "cosim/assembly/signal_parser.hpp"
-#include "assembly/yaml_document.hpp"
 #include "cosim/core/error.hpp"
 
 namespace cosim {
@@ -209,8 +209,7 @@ std::vector<std::pair<std::string, std::vector<std::string>>> parse_compare(Para
   std::vector<std::pair<std::string, std::vector<std::string>>> axes;
   for (const std::string& key : m.keys()) {
     const ParameterNode& values = m.node(key);
-    if (!values.is_list() || values.size() == 0)
-      m.fail(key, "expected a non-empty list of values");
+    if (!values.is_list() || values.size() == 0) m.fail(key, "expected a non-empty list of values");
     std::vector<std::string> texts;
     for (const auto& v : values) {
       if (!v.is_scalar()) m.fail(key, "expected a list of values");

@@ -222,7 +222,8 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
   if (s.controller) {
     const SimTime period = seconds_to_simtime(s.controller->period_s);
     if (period <= 0) throw InputError(s.file + ": controller.period: below 1 ns");
-    const StateSpace zoh = c2d(linear_loop_.plant, s.controller->period_s, DiscretizationMethod::zoh);
+    const StateSpace zoh =
+        c2d(linear_loop_.plant, s.controller->period_s, DiscretizationMethod::zoh);
     const ControlledPlant controlled{bare_plant->state_names(), linear_loop_.plant, zoh,
                                      loop_transfer_function(zoh)};
     controller = make_controller(*s.controller, controlled, registries.controllers);
@@ -274,10 +275,10 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
         linear_loop_.feedback_gain = feedback_gain(*plant_, *law, controller->samplers);
       }
     }
-    simulator_->add_control_task({PeriodicTask(seconds_to_simtime(c.period_s),
-                                               seconds_to_simtime(c.offset_s)),
-                                  seconds_to_simtime(c.delay_s), std::move(controller->controller),
-                                  std::move(controller->samplers), command_input});
+    simulator_->add_control_task(
+        {PeriodicTask(seconds_to_simtime(c.period_s), seconds_to_simtime(c.offset_s)),
+         seconds_to_simtime(c.delay_s), std::move(controller->controller),
+         std::move(controller->samplers), command_input});
     simulator_->set_command_input(command_input);
   } else {
     // Open loop: the set-point drives the first plant input directly.

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "app/summary.hpp"
-#include "cosim/assembly/scenario.hpp"
 #include "cosim/analysis/loop_poles.hpp"
+#include "cosim/assembly/scenario.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
 #include "tests/app/scenario_text.hpp"

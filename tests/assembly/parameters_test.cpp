@@ -30,7 +30,8 @@ TEST_CASE("numbers read as YAML writes them", "[parameters]") {
   CHECK_FALSE(root.find("g")->number().has_value());
   // A finite number is what a parameter asks for.
   CHECK_THROWS_WITH(m.number("d"), Catch::Contains("p.yaml:4: d: expected a finite number"));
-  CHECK_THROWS_WITH(m.number("f"), Catch::Contains("p.yaml:6: f: expected a finite number, got '12abc'"));
+  CHECK_THROWS_WITH(m.number("f"),
+                    Catch::Contains("p.yaml:6: f: expected a finite number, got '12abc'"));
 }
 
 TEST_CASE("every node keeps its line, and unknown keys are named at theirs", "[parameters]") {
@@ -50,7 +51,8 @@ TEST_CASE("a key written twice in one mapping is refused with its line", "[param
 }
 
 TEST_CASE("an override (--set) replaces a value, adds a key, indexes a list", "[parameters]") {
-  ParameterNode root = parse_yaml_text("controller:\n  period: 0.1\nspecs:\n  - {max: 1}\n", "p.yaml");
+  ParameterNode root =
+      parse_yaml_text("controller:\n  period: 0.1\nspecs:\n  - {max: 1}\n", "p.yaml");
   apply_override(root, "controller.period=0.05");
   apply_override(root, "controller.offset=0.01");
   apply_override(root, "specs.0.max=2");

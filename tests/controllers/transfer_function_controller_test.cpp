@@ -67,9 +67,7 @@ TEST_CASE("leading zeros in num and den do not change C(z)", "[tf]") {
 }
 
 TEST_CASE("an improper C(z) is rejected with the degrees", "[tf]") {
-  CHECK_THROWS_WITH(
-      TransferFunctionController(c_of_z({1.0, 0.0, 0.0}, {1.0, 0.5})),
-      Catch::Contains("C(z) is improper (deg num 2 > deg den 1)"));
-  CHECK_THROWS_AS(TransferFunctionController(c_of_z({1.0, 0.0}, {0.0, 2.0})),
-                  InputError);
+  CHECK_THROWS_WITH(TransferFunctionController(c_of_z({1.0, 0.0, 0.0}, {1.0, 0.5})),
+                    Catch::Contains("C(z) is improper (deg num 2 > deg den 1)"));
+  CHECK_THROWS_AS(TransferFunctionController(c_of_z({1.0, 0.0}, {0.0, 2.0})), InputError);
 }

@@ -205,4 +205,3 @@ TEST_CASE("geometric is exactly a^k at t = k T and jumps only where the value ch
   CHECK_THROWS_AS(geometric_signal(0.5, 0.0), InputError);
   CHECK_THROWS_AS(alternating_signal(1.0, -1.0), InputError);
 }
-

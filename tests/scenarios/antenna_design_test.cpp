@@ -16,11 +16,12 @@
 #include <vector>
 
 #include "app/compare_command.hpp"
-#include "app/summary.hpp"
-#include "cosim/assembly/scenario.hpp"
 #include "cosim/analysis/loop_poles.hpp"
+#include "cosim/analysis/run_metrics.hpp"
+#include "cosim/assembly/scenario.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "tests/app/temp_dir.hpp"
+#include "tests/scenarios/finished_run.hpp"
 #include "tests/seed_references.hpp"
 
 using namespace cosim;
@@ -31,17 +32,10 @@ const std::string kScenarios = COSIM_SOURCE_DIR "/scenarios/antenna/";
 
 const nlohmann::json& antenna_reference() { return test::seed_references().at("antenna"); }
 
-struct FinishedRun {
-  std::unique_ptr<ScenarioRun> run;
-  RunMetrics metrics;
-};
+using test::FinishedRun;
 
 FinishedRun run_scenario(const std::string& file, const std::vector<std::string>& overrides = {}) {
-  FinishedRun r{std::make_unique<ScenarioRun>(load_scenario(kScenarios + file, overrides)), {}};
-  r.run->run();
-  const MemoryLog& log = r.run->trace();
-  r.metrics = compute_run_metrics(r.run->scenario(), log.t_s, log.r, log.y, log.u);
-  return r;
+  return test::run_to_end(kScenarios + file, overrides);
 }
 
 nlohmann::json compare(const std::string& file, const test::TempDir& dir) {
@@ -213,10 +207,7 @@ TEST_CASE("steady-state errors: zero for a step, non-zero for a ramp", "[scenari
   const std::string step_line = "setpoint: {type: step, value: 1.0}";
   REQUIRE(text.find(step_line) != std::string::npos);
   text.replace(text.find(step_line), step_line.size(), "setpoint: {type: ramp, slope: 1.0}");
-  FinishedRun ramp{
-      std::make_unique<ScenarioRun>(load_scenario(dir.write("ramp.yaml", text), {"duration=8"})),
-      {}};
-  ramp.run->run();
+  const FinishedRun ramp = test::run_to_end(dir.write("ramp.yaml", text), {"duration=8"});
   const nlohmann::json c = controller_report(*ramp.run);
   const auto& ref = antenna_reference().at("plant");
   Eigen::Matrix4d M = Eigen::Matrix4d::Zero();

@@ -20,13 +20,14 @@
 #include <vector>
 
 #include "app/analyze_command.hpp"
-#include "app/summary.hpp"
 #include "cosim/analysis/loop_gain.hpp"
-#include "cosim/assembly/scenario.hpp"
 #include "cosim/analysis/loop_poles.hpp"
+#include "cosim/analysis/run_metrics.hpp"
+#include "cosim/assembly/scenario.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
 #include "tests/app/temp_dir.hpp"
+#include "tests/scenarios/finished_run.hpp"
 #include "tests/seed_references.hpp"
 
 using namespace cosim;
@@ -38,21 +39,10 @@ constexpr double kStep_rad_s = 10.0;  // the scenarios' set-point
 
 const nlohmann::json& reference() { return test::seed_references().at("dc_motor"); }
 
-struct FinishedRun {
-  std::unique_ptr<ScenarioRun> run;
-  RunMetrics metrics;
-  std::vector<SpecVerdict> verdicts;
-};
+using test::FinishedRun;
 
 FinishedRun run_scenario(const std::string& file, const std::vector<std::string>& overrides = {}) {
-  FinishedRun r{std::make_unique<ScenarioRun>(load_scenario(kScenarios + file, overrides)), {}, {}};
-  r.run->run();
-  const MemoryLog& log = r.run->trace();
-  const std::optional<LoopGain> gain = loop_gain(*r.run);
-  r.metrics = compute_run_metrics(r.run->scenario(), log.t_s, log.r, log.y, log.u,
-                                  gain ? std::optional(gain->L) : std::nullopt);
-  r.verdicts = check_specs(r.run->scenario().specs, r.metrics);
-  return r;
+  return test::run_to_end(kScenarios + file, overrides);
 }
 
 double metric(const FinishedRun& r, const std::string& label) {

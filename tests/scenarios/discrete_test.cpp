@@ -324,9 +324,8 @@ TEST_CASE("discrete plant errors name the file, line, key and reason", "[discret
                     Catch::Contains("bad.yaml:7: controller") && Catch::Contains("improper"));
   CHECK_THROWS_WITH(load(tf, "controller: {type: lqg, Q: 1}\n"),
                     Catch::Contains("controller.type: unknown controller type 'lqg'"));
-  CHECK_THROWS_WITH(
-      load(tf, "controller: {type: state_feedback, states: [x1], K: [1], kr: 1}\n"),
-      Catch::Contains("controller.states: 'x1' is not a plant state"));
+  CHECK_THROWS_WITH(load(tf, "controller: {type: state_feedback, states: [x1], K: [1], kr: 1}\n"),
+                    Catch::Contains("controller.states: 'x1' is not a plant state"));
   CHECK_THROWS_WITH(
       load("    transfer_function: {num: [1, 0], den: [1, -0.5]}\n",
            "controller: {type: transfer_function, num: [1], den: [1]}\n"),

@@ -26,7 +26,7 @@ struct LinearLoop {
   // The plant at the controller period through the zero-order hold (the model every
   // digital design and analysis uses); none without a digital controller.
   std::optional<StateSpace> zoh;
-  std::optional<TransferFunction> controller;  // C(z), or C(s) when analog, on e = r - y
+  std::optional<TransferFunction> controller;       // C(z), or C(s) when analog, on e = r - y
   std::optional<Eigen::RowVectorXd> feedback_gain;  // K of u = -K x + kr r, plant state order
   LinearBlock model;  // the plant alone over every plant input and output (operating point)
   std::vector<std::string> input_names, output_names;  // model's B columns and C rows

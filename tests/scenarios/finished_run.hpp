@@ -1,0 +1,31 @@
+// A scenario file run to its end, with the metrics and spec verdicts of the run
+// (analysis/run_metrics), as the scenario tests read them.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cosim/analysis/run_metrics.hpp"
+#include "cosim/assembly/scenario.hpp"
+#include "cosim/assembly/scenario_run.hpp"
+
+namespace cosim::test {
+
+struct FinishedRun {
+  std::unique_ptr<ScenarioRun> run;
+  RunMetrics metrics;
+  std::vector<SpecVerdict> verdicts;
+};
+
+inline FinishedRun run_to_end(const std::string& file,
+                              const std::vector<std::string>& overrides = {}) {
+  FinishedRun r{std::make_unique<ScenarioRun>(load_scenario(file, overrides)), {}, {}};
+  r.run->run();
+  RunEvaluation e = evaluate_run(*r.run);
+  r.metrics = std::move(e.metrics);
+  r.verdicts = std::move(e.verdicts);
+  return r;
+}
+
+}  // namespace cosim::test
