@@ -46,6 +46,11 @@ function(cosim_add_library name)
   target_include_directories(cosim_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
   target_link_libraries(cosim_${name} PRIVATE $<BUILD_INTERFACE:cosim_options>)
+  # C++20 is part of the interface: a program using the installed package gets it too.
+  target_compile_features(cosim_${name} PUBLIC cxx_std_20)
+  # Installed and exported as cosim::NAME (cmake/cosimPackage.cmake).
+  set_target_properties(cosim_${name} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY COSIM_LIBRARIES cosim_${name})
 endfunction()
 
 add_subdirectory(core)
@@ -55,6 +60,7 @@ add_subdirectory(models)
 add_subdirectory(controllers)
 add_subdirectory(assembly)
 add_subdirectory(analysis)
+include(cmake/cosimPackage.cmake)
 add_subdirectory(app)
 
 if(COSIM_BUILD_TESTS)
