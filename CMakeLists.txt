@@ -14,11 +14,11 @@ option(COSIM_WERROR "Treat compiler warnings as errors" OFF)
 option(COSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(COSIM_BUILD_TESTS "Build the Catch2 tests" ON)
 option(COSIM_BUILD_BENCH "Build the benchmarks" ON)
+option(COSIM_BUILD_APP "Build the cosim command (OFF: only the libraries)" ON)
 
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 # Compile options shared by every cosim target (build tree only: not exported).
@@ -61,7 +61,9 @@ add_subdirectory(controllers)
 add_subdirectory(assembly)
 add_subdirectory(analysis)
 include(cmake/cosimPackage.cmake)
-add_subdirectory(app)
+if(COSIM_BUILD_APP)
+  add_subdirectory(app)
+endif()
 
 if(COSIM_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)

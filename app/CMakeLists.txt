@@ -18,6 +18,7 @@ add_library(cosim_app
   run_output.cpp
   summary.cpp
 )
+find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
