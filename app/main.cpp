@@ -8,10 +8,14 @@
 #include "app/plot_command.hpp"
 #include "app/progress.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"cosim: co-simulation of digital controllers on continuous plants"};
   app.require_subcommand(1);
+  // Handled while parsing, before the subcommand is required: prints on stdout, exits 0.
+  app.set_version_flag("--version", std::string("cosim ") + cosim::kVersion,
+                       "print the version and exit");
   // One line on stderr for a usage error, like every other error.
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
     return "cosim: usage: " + std::string(e.what()) + " (see cosim --help)\n";

@@ -10,6 +10,7 @@
 #include "cosim/analysis/frequency_specs.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/engine/band_metrics.hpp"
+#include "cosim/version.hpp"
 
 namespace cosim {
 
@@ -129,7 +130,8 @@ nlohmann::json summary_json(const Scenario& scenario, const RunMetrics& metrics,
     if (v.spec.below_rad_s) spec["below_rad_s"] = *v.spec.below_rad_s;
     specs.push_back(spec);
   }
-  return {{"scenario", scenario.name},
+  return {{"cosim_version", kVersion},
+          {"scenario", scenario.name},
           {"metrics", metric_map},
           {"specs", specs},
           {"controller", controller},

@@ -4,9 +4,11 @@
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
+#include "cosim/version.hpp"
 #include "tests/app/scenario_text.hpp"
 #include "tests/app/temp_dir.hpp"
 
@@ -19,19 +21,25 @@ const std::string kStateFeedback = COSIM_SOURCE_DIR "/scenarios/antenna/state_fe
 struct Outcome {
   int exit_status;
   std::string stderr_text;
+  std::string stdout_text;
 };
 
-// Runs `cosim ARGS` through the shell, stdout discarded, stderr kept.
-Outcome run_cosim(const TempDir& dir, const std::string& args) {
-  const auto err = dir.path() / "stderr.txt";
-  const std::string command =
-      std::string("'") + COSIM_EXE + "' " + args + " > /dev/null 2> '" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  REQUIRE(WIFEXITED(status));
-  std::ifstream in(err);
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
   std::ostringstream text;
   text << in.rdbuf();
-  return {WEXITSTATUS(status), text.str()};
+  return text.str();
+}
+
+// Runs `cosim ARGS` through the shell, stdout and stderr kept (each to a file).
+Outcome run_cosim(const TempDir& dir, const std::string& args) {
+  const auto out = dir.path() / "stdout.txt";
+  const auto err = dir.path() / "stderr.txt";
+  const std::string command = std::string("'") + COSIM_EXE + "' " + args + " > '" + out.string() +
+                              "' 2> '" + err.string() + "'";
+  const int status = std::system(command.c_str());
+  REQUIRE(WIFEXITED(status));
+  return {WEXITSTATUS(status), read_text(err), read_text(out)};
 }
 
 // One line: text, then exactly one newline at the end.
@@ -47,6 +55,26 @@ TEST_CASE("cosim exits 0 for a passing run", "[exe]") {
       run_cosim(dir, "run '" + kStateFeedback + "' --out '" + dir.path().string() + "/out'");
   CHECK(o.exit_status == 0);
   CHECK(o.stderr_text.empty());
+}
+
+TEST_CASE("cosim --version prints the version on stdout and exits 0", "[exe]") {
+  const TempDir dir;
+  const Outcome o = run_cosim(dir, "--version");
+  CHECK(o.exit_status == 0);
+  CHECK(o.stdout_text == std::string("cosim ") + cosim::kVersion + "\n");
+  CHECK(o.stderr_text.empty());
+  CHECK(std::string(cosim::kVersion) == std::to_string(cosim::kVersionMajor) + "." +
+                                            std::to_string(cosim::kVersionMinor) + "." +
+                                            std::to_string(cosim::kVersionPatch));
+}
+
+TEST_CASE("summary.json names the cosim version that wrote it", "[exe]") {
+  const TempDir dir;
+  const auto out = dir.path() / "out";
+  const Outcome o = run_cosim(dir, "run '" + kStateFeedback + "' --out '" + out.string() + "'");
+  REQUIRE(o.exit_status == 0);
+  const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
+  CHECK(summary.at("cosim_version") == cosim::kVersion);
 }
 
 TEST_CASE("cosim exits 1 when a spec fails", "[exe]") {
