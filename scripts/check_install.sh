@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# Installs a configured and built cosim build folder into a temporary prefix and builds
+# and runs tests/install_consumer against it, a program that sees the package through
+# CMAKE_PREFIX_PATH only (find_package(cosim), cosim::cosim). Used by CI (.ci/run).
+#
+#   scripts/check_install.sh [BUILD_DIR]     default: build
+#   environment: COSIM_KEEP_INSTALL=1 keeps the temporary folder (its path is printed)
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build_dir=${1:-build}
+case "$build_dir" in /*) ;; *) build_dir="$PWD/$build_dir" ;; esac
+if [ ! -f "$build_dir/cmake_install.cmake" ]; then
+  echo "check_install: $build_dir is not a configured cosim build folder" >&2
+  exit 2
+fi
+
+work=$(mktemp -d)
+if [ "${COSIM_KEEP_INSTALL:-0}" = 1 ]; then
+  echo "check_install: keeping $work"
+else
+  trap 'rm -rf "$work"' EXIT
+fi
+prefix="$work/prefix"
+libdir=$(sed -n 's/^CMAKE_INSTALL_LIBDIR:PATH=//p' "$build_dir/CMakeCache.txt")
+
+layers=(core lti engine models controllers assembly analysis)
+# The libraries, usually up to date already.
+cmake --build "$build_dir" --target "${layers[@]/#/cosim_}" >"$work/build.log" ||
+  { cat "$work/build.log" >&2; exit 1; }
+cmake --install "$build_dir" --prefix "$prefix" >"$work/install.log"
+expected=(include/cosim/cosim.hpp include/cosim/version.hpp include/cosim/engine/simulator.hpp
+          "$libdir/cmake/cosim/cosimConfig.cmake" "$libdir/cmake/cosim/cosimConfigVersion.cmake"
+          "$libdir/cmake/cosim/cosimTargets.cmake")
+for layer in "${layers[@]}"; do
+  expected+=("$libdir/libcosim_$layer.a")
+done
+for f in "${expected[@]}"; do
+  [ -f "$prefix/$f" ] || { echo "check_install: $f is not installed" >&2; exit 1; }
+done
+# The package is the libraries only: nothing of app/ (its headers, cosim_app, the command).
+if [ -e "$prefix/include/app" ] || [ -e "$prefix/$libdir/libcosim_app.a" ] || [ -e "$prefix/bin" ]
+then
+  echo "check_install: the package holds parts of the app" >&2
+  exit 1
+fi
+files=$(grep -c -E '^-- (Installing|Up-to-date):' "$work/install.log")
+echo "check_install: installed $files files into $prefix"
+
+# Nothing but the prefix: no package registry, the consumer's own build folder.
+if ! cmake -S "$root/tests/install_consumer" -B "$work/consumer" -G Ninja \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_PREFIX_PATH="$prefix" \
+    -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF >"$work/configure.log" 2>&1; then
+  cat "$work/configure.log" >&2
+  echo "check_install: the consumer does not configure against the package" >&2
+  exit 1
+fi
+found=$(sed -n 's/^cosim_DIR:PATH=//p' "$work/consumer/CMakeCache.txt")
+if [ "$found" != "$prefix/$libdir/cmake/cosim" ]; then
+  echo "check_install: the consumer found cosim in '$found', not in the prefix" >&2
+  exit 1
+fi
+grep -- '-- cosim ' "$work/configure.log" || true
+cmake --build "$work/consumer"
+"$work/consumer/install_consumer"
+echo "check_install: the consumer built against the package and ran"

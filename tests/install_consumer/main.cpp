@@ -1,0 +1,47 @@
+// Smoke test of the installed package (scripts/check_install.sh): the seed antenna plant
+// driven by the engine directly, 1 V on the converter for 1 s without a controller. Exits
+// non-zero when the run fails or a state is not finite.
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <iostream>
+#include <vector>
+
+#include "cosim/cosim.hpp"
+
+int main() {
+  if (std::strcmp(cosim::kVersion, COSIM_PACKAGE_VERSION) != 0) {
+    std::cerr << "install_consumer: cosim/version.hpp says " << cosim::kVersion << ", the package "
+              << COSIM_PACKAGE_VERSION << "\n";
+    return 1;
+  }
+  try {
+    cosim::Plant plant;
+    cosim::assemble_antenna_plant(plant);
+    cosim::SimulationOptions options;
+    options.duration = cosim::seconds_to_simtime(1.0);
+    options.log_period = cosim::seconds_to_simtime(0.01);
+    cosim::Simulator simulator(plant, std::vector<double>(plant.state_count(), 0.0), options);
+    simulator.add_input_signal(plant.find_input("v").value(), cosim::step_signal(1.0, 0.0));
+    simulator.set_output(plant.find_output("rotor.theta").value(), nullptr);
+    cosim::MemoryLog log;
+    simulator.add_observer(log);
+    const cosim::RunStats stats = simulator.run();
+
+    bool ok = !log.t_s.empty() && log.t_s.back() == 1.0 && stats.integrator.steps > 0 &&
+              plant.state_count() > 0 && log.states.size() == plant.state_count();
+    for (std::size_t i = 0; i < log.states.size(); ++i) {
+      const double x = log.states[i].empty() ? NAN : log.states[i].back();
+      std::cout << log.state_names[i] << "(1 s) = " << x << "\n";
+      ok = ok && std::isfinite(x);
+    }
+    // The step turns the antenna: theta(1 s) > 0.
+    ok = ok && std::isfinite(log.y.back()) && log.y.back() > 0.0;
+    std::cout << "cosim " << cosim::kVersion << ": " << stats.integrator.steps
+              << " integrator steps, " << (ok ? "ok" : "FAILED") << "\n";
+    return ok ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "install_consumer: " << e.what() << "\n";
+    return 1;
+  }
+}
