@@ -14,11 +14,11 @@ option(COSIM_WERROR "Treat compiler warnings as errors" OFF)
 option(COSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(COSIM_BUILD_TESTS "Build the Catch2 tests" ON)
 option(COSIM_BUILD_BENCH "Build the benchmarks" ON)
+option(COSIM_BUILD_APP "Build the cosim command (OFF: only the libraries)" ON)
 
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 # Compile options shared by every cosim target (build tree only: not exported).
@@ -46,6 +46,11 @@ function(cosim_add_library name)
   target_include_directories(cosim_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
   target_link_libraries(cosim_${name} PRIVATE $<BUILD_INTERFACE:cosim_options>)
+  # C++20 is part of the interface: a program using the installed package gets it too.
+  target_compile_features(cosim_${name} PUBLIC cxx_std_20)
+  # Installed and exported as cosim::NAME (cmake/cosimPackage.cmake).
+  set_target_properties(cosim_${name} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY COSIM_LIBRARIES cosim_${name})
 endfunction()
 
 add_subdirectory(core)
@@ -55,7 +60,10 @@ add_subdirectory(models)
 add_subdirectory(controllers)
 add_subdirectory(assembly)
 add_subdirectory(analysis)
-add_subdirectory(app)
+include(cmake/cosimPackage.cmake)
+if(COSIM_BUILD_APP)
+  add_subdirectory(app)
+endif()
 
 if(COSIM_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <iomanip>
 
+#include "cosim/version.hpp"
+
 namespace cosim {
 
 nlohmann::json summary_json(const Scenario& scenario, const RunMetrics& metrics,
@@ -25,7 +27,8 @@ nlohmann::json summary_json(const Scenario& scenario, const RunMetrics& metrics,
     if (v.spec.below_rad_s) spec["below_rad_s"] = *v.spec.below_rad_s;
     specs.push_back(spec);
   }
-  return {{"scenario", scenario.name},
+  return {{"cosim_version", kVersion},
+          {"scenario", scenario.name},
           {"metrics", metric_map},
           {"specs", specs},
           {"controller", controller},

@@ -19,5 +19,7 @@ add_subdirectory(engine)
 add_subdirectory(models)
 add_subdirectory(controllers)
 add_subdirectory(assembly)
-add_subdirectory(app)
 add_subdirectory(scenarios)
+if(COSIM_BUILD_APP)  # these run the cosim command and link cosim_app
+  add_subdirectory(app)
+endif()

@@ -5,6 +5,9 @@ cosim_add_test_runner(cosim_tests_scenarios
   LIBS cosim_analysis)
 # ... and through the command's own functions (compare, analyze, run), whose outputs
 # these tests read.
+if(NOT COSIM_BUILD_APP)
+  return()
+endif()
 cosim_add_test_runner(cosim_tests_scenario_commands
   SOURCES antenna_design_test.cpp dc_motor_test.cpp discrete_test.cpp ../app/temp_dir.cpp
   LIBS cosim_app)
