@@ -11,6 +11,7 @@
 #include "app/lti_json.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/engine/signal_samples.hpp"
 #include "cosim/lti/difference_equation.hpp"
 #include "cosim/lti/discrete_response.hpp"
 #include "cosim/lti/realization.hpp"

@@ -113,8 +113,7 @@ DiscreteScenario::DiscreteScenario(const Scenario& s)
         "a loop around it: y(k) would depend on u(k), which depends on y(k)");
   }
   loop_ = located(s.file + ": setpoint", [&] {
-    return std::make_unique<DiscreteLoop>(*plant_, controller_.get(), s.setpoint, period_s_,
-                                          samples_);
+    return discrete_plant_loop(*plant_, controller_.get(), s.setpoint, period_s_, samples_);
   });
 }
 

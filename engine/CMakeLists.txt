@@ -5,11 +5,13 @@ cosim_add_library(engine
   band_metrics.cpp
   csv_trace_writer.cpp
   cvode_integrator.cpp
-  discrete_loop.cpp
   discrete_plant.cpp
+  discrete_plant_loop.cpp
+  discrete_plant_task.cpp
   memory_log.cpp
   plant.cpp
   signal.cpp
+  signal_samples.cpp
   sim_time.cpp
   simulator.cpp
   step_metrics.cpp

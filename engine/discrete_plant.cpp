@@ -40,8 +40,7 @@ double DifferenceEquationPlant::output(double u) const {
   return sum / a_[0];
 }
 
-void DifferenceEquationPlant::advance(double u) {
-  const double y = output(u);
+void DifferenceEquationPlant::advance(double u, double y) {
   push_front(past_y_, y);
   push_front(past_u_, u);
   ++k_;
@@ -56,7 +55,7 @@ StateSpacePlant::StateSpacePlant(Eigen::MatrixXd A, Eigen::VectorXd B, Eigen::Ro
       x_(std::move(x0)),
       next_(x_.size()) {}
 
-void StateSpacePlant::advance(double u) {
+void StateSpacePlant::advance(double u, double /*y*/) {
   next_.noalias() = A_ * x_;
   next_ += B_ * u;
   x_.swap(next_);

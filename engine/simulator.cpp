@@ -57,21 +57,35 @@ std::vector<StateJump> state_jumps(const Plant& plant, std::size_t plant_input,
 }  // namespace
 
 Simulator::Simulator(Plant& plant, std::vector<double> initial_state, SimulationOptions options)
-    : plant_(plant),
+    : plant_(&plant),
       initial_state_(std::move(initial_state)),
       options_(options),
       reference_(constant_signal(0.0)),
       held_inputs_(plant.input_count(), 0.0),
       inputs_(plant.input_count(), 0.0) {
-  if (initial_state_.size() != plant_.state_count()) {
+  if (initial_state_.size() != plant.state_count()) {
     throw InputError("initial state has " + std::to_string(initial_state_.size()) +
-                     " values, the plant has " + std::to_string(plant_.state_count()) + " states");
+                     " values, the plant has " + std::to_string(plant.state_count()) + " states");
   }
   if (options_.duration <= 0) throw InputError("duration must be > 0");
   if (options_.log_period <= 0) throw InputError("log_period must be > 0");
 }
 
-void Simulator::set_reference(SignalPtr reference) { reference_ = std::move(reference); }
+Simulator::Simulator(DiscretePlant& plant, double period_s, std::int64_t samples)
+    : discrete_(std::in_place, plant, period_s, samples),
+      reference_(constant_signal(0.0)),
+      reference_impulses_(discrete_->impulses(*reference_)),
+      held_inputs_(1, 0.0),
+      inputs_(1, 0.0) {
+  // The run ends at the last sample, and every sample is a log point.
+  options_.duration = discrete_->last_tick();
+  options_.log_period = discrete_->period();
+}
+
+void Simulator::set_reference(SignalPtr reference) {
+  reference_ = std::move(reference);
+  if (discrete_) reference_impulses_ = discrete_->impulses(*reference_);
+}
 
 void Simulator::set_output(std::size_t plant_output, Measurement* sensor) {
   output_ = plant_output;
@@ -90,7 +104,9 @@ void Simulator::set_command_output(std::size_t plant_output) {
 }
 
 void Simulator::add_input_signal(std::size_t plant_input, SignalPtr signal) {
-  input_signals_.push_back({plant_input, std::move(signal)});
+  std::vector<double> sample_impulses;
+  if (discrete_) sample_impulses = discrete_->impulses(*signal);
+  input_signals_.push_back({plant_input, std::move(signal), std::move(sample_impulses)});
 }
 
 void Simulator::add_control_task(ControlTask task) {
@@ -101,6 +117,12 @@ void Simulator::add_control_task(ControlTask task) {
     throw InputError("controller expects " + std::to_string(task.controller->measurement_count()) +
                      " measurements, " + std::to_string(task.samplers.size()) + " are wired");
   }
+  // The plant's output at a tick is read before the controllers run there.
+  if (discrete_ && discrete_->has_direct_feedthrough()) {
+    throw InputError(
+        "a feedback loop around a discrete plant with direct feedthrough (b_0 or D not 0): "
+        "y(k) would depend on u(k), which depends on y(k)");
+  }
   HeldInput hold(task.command_input);
   const std::size_t n = task.samplers.size();
   tasks_.push_back({std::move(task), hold, 0, std::vector<double>(n, 0.0), std::nullopt});
@@ -108,10 +130,14 @@ void Simulator::add_control_task(ControlTask task) {
 
 void Simulator::add_observer(Observer& observer) { observers_.push_back(&observer); }
 
-void Simulator::update_inputs(double t_s) {
+void Simulator::update_inputs(double t_s, std::optional<std::int64_t> sample) {
   std::fill(held_inputs_.begin(), held_inputs_.end(), 0.0);
   for (const TaskState& ts : tasks_) held_inputs_[ts.hold.plant_input()] += ts.hold.value();
   add_input_signals(t_s);
+  if (!sample) return;
+  for (const InputSignal& s : input_signals_) {
+    inputs_[s.plant_input] += s.sample_impulses[static_cast<std::size_t>(*sample)];
+  }
 }
 
 void Simulator::add_input_signals(double t_s) {
@@ -122,7 +148,7 @@ void Simulator::add_input_signals(double t_s) {
 // The holds do not change between events, so the right-hand side only adds the signals.
 void Simulator::rhs(double t_s, std::span<const double> x, std::span<double> dxdt) {
   add_input_signals(t_s);
-  plant_.derivatives(t_s, x, inputs_, dxdt);
+  plant_->derivatives(t_s, x, inputs_, dxdt);
 }
 
 RunStats Simulator::run() {
@@ -131,16 +157,18 @@ RunStats Simulator::run() {
   const SimTime end = options_.duration;
   const double end_s = simtime_to_seconds(end);
 
+  // Where CVODE must stop: the signals' breakpoints and the state jumps of their impulses
+  // (a discrete plant reads the impulses at its samples instead, and integrates nothing).
   std::vector<EventBreakpoint> breakpoints;
   std::vector<StateJump> jumps;
-  {
+  if (plant_) {
     std::vector<Breakpoint> raw;
     for (const InputSignal& s : input_signals_) s.signal->append_breakpoints(end_s, raw);
     for (const InputSignal& s : input_signals_) {
       std::vector<Impulse> impulses;
       s.signal->append_impulses(end_s, impulses);
       if (impulses.empty()) continue;
-      for (StateJump& j : state_jumps(plant_, s.plant_input, impulses))
+      for (StateJump& j : state_jumps(*plant_, s.plant_input, impulses))
         jumps.push_back(std::move(j));
     }
     std::stable_sort(jumps.begin(), jumps.end(),
@@ -156,7 +184,9 @@ RunStats Simulator::run() {
   std::int64_t next_log = 0;
   for (TaskState& ts : tasks_) ts.next_tick = ts.task.schedule.first_tick_at_or_after(0);
 
-  for (Observer* o : observers_) o->begin(plant_.state_names());
+  const std::vector<std::string> column_names =
+      plant_ ? plant_->state_names() : discrete_->column_names();
+  for (Observer* o : observers_) o->begin(column_names);
 
   std::unique_ptr<CvodeIntegrator> integrator;
   std::vector<double> x = initial_state_;
@@ -186,24 +216,34 @@ RunStats Simulator::run() {
       state_jumped = true;
       ++next_jump;
     }
+    // A discrete plant's tick: its state moves to sample k, which the sample and log see.
+    const std::optional<std::int64_t> sample = discrete_ ? discrete_->tick(t) : std::nullopt;
 
     // 2. Sample the plant with the holds as they were just before t.
-    update_inputs(t_s);
-    plant_.evaluate(t_s, x, inputs_);
+    update_inputs(t_s, sample);
+    if (plant_) {
+      plant_->evaluate(t_s, x, inputs_);
+    } else if (sample) {
+      discrete_->evaluate(inputs_[0]);  // between its ticks y(k) is held
+    }
+    const std::span<const double> outputs = plant_ ? plant_->outputs() : discrete_->outputs();
+    const std::span<const double> states = plant_ ? std::span<const double>(x) : discrete_->state();
     const bool log_due = log_task.tick(next_log) == t;
     bool any_task_due = false;
     for (const TaskState& ts : tasks_) any_task_due |= ts.task.schedule.tick(ts.next_tick) == t;
-    const double y_true = plant_.outputs()[measured_output_];
+    const double y_true = outputs[measured_output_];
     if (any_task_due || (tasks_.empty() && log_due)) {
       y_meas = sensor_ != nullptr ? sensor_->measure(t_s, y_true) : y_true;
     }
 
     // 3-4. Run the controllers that are due and write the holds.
-    const double r = reference_->value(t_s);
+    double r = reference_->value(t_s);
+    if (sample) r += reference_impulses_[static_cast<std::size_t>(*sample)];
+    bool held_changed = false;
     for (TaskState& ts : tasks_) {
       if (ts.task.schedule.tick(ts.next_tick) != t) continue;
       for (std::size_t i = 0; i < ts.task.samplers.size(); ++i) {
-        ts.measurements[i] = ts.task.samplers[i].sample(x, plant_.outputs(), y_meas);
+        ts.measurements[i] = ts.task.samplers[i].sample(states, outputs, y_meas);
       }
       const double command = ts.task.controller->update(r, ts.measurements);
       if (!std::isfinite(command)) {
@@ -211,31 +251,36 @@ RunStats Simulator::run() {
             "controller produced a non-finite command at t = " + std::to_string(t_s) + " s");
       }
       if (ts.task.computation_delay == 0) {
-        jumped |= ts.hold.hold(command);
+        held_changed |= ts.hold.hold(command);
       } else {
         ts.pending.emplace(t + ts.task.computation_delay, command);
       }
       ++ts.next_tick;
       ++stats.controller_ticks;
     }
+    jumped |= held_changed;
 
     // 5. Notify the observers, with the holds as they are from t on (the end time is
-    // always a log point, so the trace ends where the run does).
+    // always a log point, so the trace ends where the run does). A discrete plant takes
+    // its input u(k) from them; its y(k) stands, for under a controller it has no
+    // feedthrough.
+    if (held_changed) {
+      update_inputs(t_s, sample);
+      if (plant_) plant_->evaluate(t_s, x, inputs_);
+    }
+    if (sample) discrete_->take_input(inputs_[0]);
     if (log_due || any_task_due || t == end) {
-      if (jumped) {
-        update_inputs(t_s);
-        plant_.evaluate(t_s, x, inputs_);
-      }
       const double u = command_input_    ? inputs_[*command_input_]
-                       : command_output_ ? plant_.outputs()[*command_output_]
+                       : command_output_ ? outputs[*command_output_]
                                          : 0.0;
-      const TraceRow row{t_s, r, plant_.outputs()[output_], y_meas, u, x};
+      const std::span<const double> row_states = plant_ ? states : discrete_->columns();
+      const TraceRow row{t_s, r, outputs[output_], y_meas, u, row_states};
       for (Observer* o : observers_) o->record(row);
     }
     if (log_due) ++next_log;
     if (t >= end) break;
 
-    // 6. Integrate to the next event.
+    // 6. Move the plant to the next event: integrate, when it has continuous states.
     SimTime next = std::min(end, log_task.tick(next_log));
     for (const TaskState& ts : tasks_) {
       next = std::min(next, ts.task.schedule.tick(ts.next_tick));
@@ -245,20 +290,23 @@ RunStats Simulator::run() {
       next = std::min(next, breakpoints[next_breakpoint].time);
     }
     if (next_jump < jumps.size()) next = std::min(next, jumps[next_jump].time);
-    if (!integrator) {
-      OdeSystem& system = *this;
-      integrator = std::make_unique<CvodeIntegrator>(system, options_.integrator, t_s, x);
-    } else if (state_jumped) {
-      integrator->reinitialize(x);
-    } else if (jumped) {
-      integrator->reinitialize();
-    }
-    integrator->advance_to(simtime_to_seconds(next));
-    const auto state = integrator->state();
-    std::copy(state.begin(), state.end(), x.begin());
-    if (!std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); })) {
-      throw SimulationError("the plant state became non-finite at t = " +
-                            std::to_string(simtime_to_seconds(next)) + " s");
+    if (discrete_) next = std::min(next, discrete_->next_tick());
+    if (!x.empty()) {
+      if (!integrator) {
+        OdeSystem& system = *this;
+        integrator = std::make_unique<CvodeIntegrator>(system, options_.integrator, t_s, x);
+      } else if (state_jumped) {
+        integrator->reinitialize(x);
+      } else if (jumped) {
+        integrator->reinitialize();
+      }
+      integrator->advance_to(simtime_to_seconds(next));
+      const auto state = integrator->state();
+      std::copy(state.begin(), state.end(), x.begin());
+      if (!std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); })) {
+        throw SimulationError("the plant state became non-finite at t = " +
+                              std::to_string(simtime_to_seconds(next)) + " s");
+      }
     }
     t = next;
   }

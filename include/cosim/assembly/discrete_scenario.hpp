@@ -1,7 +1,7 @@
 // A scenario with a discrete plant built into its models and its sample-by-sample run:
 // the plant's transfer function P(z) (and its state-space model when given so), the
 // controller C(z) (transfer_function, or deadbeat designed from a desired closed loop W(z)),
-// the closed-loop poles, and the DiscreteLoop that `cosim run` and `compare` execute.
+// the closed-loop poles, and the Simulator loop that `cosim run` and `compare` execute.
 #pragma once
 
 #include <cstdint>
@@ -13,8 +13,8 @@
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/controllers/loop_poles.hpp"
 #include "cosim/engine/discrete_controller.hpp"
-#include "cosim/engine/discrete_loop.hpp"
 #include "cosim/engine/discrete_plant.hpp"
+#include "cosim/engine/discrete_plant_loop.hpp"
 #include "cosim/lti/state_space.hpp"
 #include "cosim/lti/transfer_function.hpp"
 
@@ -36,7 +36,10 @@ class DiscreteScenario {
   const nlohmann::json& controller_description() const { return description_; }
   const std::optional<LoopPoles>& loop_poles() const { return loop_poles_; }
 
-  RunStats run(const std::vector<Observer*>& observers) { return loop_->run(observers); }
+  RunStats run(const std::vector<Observer*>& observers) {
+    for (Observer* o : observers) loop_->add_observer(*o);
+    return loop_->run();
+  }
 
  private:
   double period_s_;
@@ -49,7 +52,7 @@ class DiscreteScenario {
   std::optional<LoopPoles> loop_poles_;
   std::unique_ptr<DiscretePlant> plant_;
   std::unique_ptr<DiscreteController> controller_;
-  std::unique_ptr<DiscreteLoop> loop_;
+  std::unique_ptr<Simulator> loop_;
 };
 
 }  // namespace cosim

@@ -20,8 +20,9 @@ class DiscretePlant {
   virtual ~DiscretePlant() = default;
   // y(k) for the input u(k) (u only matters with direct feedthrough).
   virtual double output(double u) const = 0;
-  // Takes u(k) and moves to sample k + 1.
-  virtual void advance(double u) = 0;
+  // Takes u(k) and y(k) = output(u(k)), which the caller has computed already (a
+  // difference equation keeps it as its memory), and moves to sample k + 1.
+  virtual void advance(double u, double y) = 0;
   virtual bool has_direct_feedthrough() const = 0;
   // The state shown in the trace (state space: x(k); difference equations: none).
   virtual std::span<const double> state() const = 0;
@@ -36,7 +37,7 @@ class DifferenceEquationPlant final : public DiscretePlant {
                           std::vector<double> past_u, std::vector<double> first_outputs);
 
   double output(double u) const override;
-  void advance(double u) override;
+  void advance(double u, double y) override;
   bool has_direct_feedthrough() const override { return b_[0] != 0.0; }
   std::span<const double> state() const override { return {}; }
   std::vector<std::string> state_names() const override { return {}; }
@@ -54,7 +55,7 @@ class StateSpacePlant final : public DiscretePlant {
                   Eigen::VectorXd x0);
 
   double output(double u) const override { return C_.dot(x_) + D_ * u; }
-  void advance(double u) override;
+  void advance(double u, double y) override;
   bool has_direct_feedthrough() const override { return D_ != 0.0; }
   std::span<const double> state() const override {
     return {x_.data(), static_cast<std::size_t>(x_.size())};

@@ -1,11 +1,18 @@
-// The hybrid simulation loop (docs/timing.md): a continuous plant integrated by CVODE,
-// discrete controllers at their own ticks, zero-order holds in between. At each event
-// time t, in this order: apply scenario events (delayed hold writes, signal jumps, the
-// state jumps x += area * B(:, input) of impulse inputs); sample the plant (the value
+// The hybrid simulation loop (docs/timing.md): a plant, discrete controllers at their own
+// ticks, zero-order holds in between. At each event time t, in this order: apply scenario
+// events (delayed hold writes, signal jumps, the state jumps x += area * B(:, input) of
+// impulse inputs, a discrete plant's move to its sample at t); sample the plant (the value
 // just before t; the state is continuous but for impulses); run the controllers that are
 // due; write their commands to the holds (at t, or at t + delay); notify the observers;
-// integrate to the next event with the stop time set there, re-initialising CVODE only
-// when a held value, an input signal or the state jumped.
+// move the plant on to the next event. The plant is of one of two kinds:
+//  - continuous (Plant): CVODE integrates it to the next event with the stop time set
+//    there, re-initialised only when a held value, an input signal or the state jumped;
+//  - discrete (DiscretePlant, run as a DiscretePlantTask): it has no continuous states, so
+//    no CVODE is created. At each of its ticks k T, each a log point, it moves to sample k
+//    with the input it took at the tick before, gives y(k) for its input at t, and takes
+//    u(k) once the holds at t are written; in between it holds its output. A controller
+//    closing the loop thus sees y(k) from the plant's past, and a plant with direct
+//    feedthrough is refused under one. Signal impulses are Kronecker deltas at its samples.
 #pragma once
 
 #include <memory>
@@ -14,6 +21,8 @@
 
 #include "cosim/engine/cvode_integrator.hpp"
 #include "cosim/engine/discrete_controller.hpp"
+#include "cosim/engine/discrete_plant.hpp"
+#include "cosim/engine/discrete_plant_task.hpp"
 #include "cosim/engine/observer.hpp"
 #include "cosim/engine/plant.hpp"
 #include "cosim/engine/ports.hpp"
@@ -43,9 +52,16 @@ struct RunStats {
 
 class Simulator final : private OdeSystem {
  public:
-  // plant must be finalized; initial_state has one value per plant state.
+  // A continuous plant. plant must be finalized; initial_state has one value per plant state.
   Simulator(Plant& plant, std::vector<double> initial_state, SimulationOptions options);
+  // A discrete plant, run for the samples k = 0 .. samples - 1 at t = k T (T = period_s,
+  // the nominal period that impulses must fall on; the ticks count it in nanoseconds). Its
+  // input and output are plant input 0 and plant output 0; the trace's state columns are
+  // k and the plant's states. Throws InputError for samples < 1.
+  Simulator(DiscretePlant& plant, double period_s, std::int64_t samples);
 
+  // r. With a discrete plant, this and add_input_signal throw InputError for an impulse
+  // between two samples.
   void set_reference(SignalPtr reference);
   // y: the plant output that the trace, the metrics and the sensor read.
   void set_output(std::size_t plant_output, Measurement* sensor);
@@ -57,10 +73,13 @@ class Simulator final : private OdeSystem {
   void set_command_output(std::size_t plant_output);
   // Adds signal(t) to a plant input (a load torque, or the set-point in open loop).
   void add_input_signal(std::size_t plant_input, SignalPtr signal);
+  // Throws InputError for a bad delay or wiring, and for a controller around a discrete
+  // plant with direct feedthrough (y(k) would need u(k), which is computed from it).
   void add_control_task(ControlTask task);
   void add_observer(Observer& observer);
 
-  // Runs once; throws SimulationError when the integration fails.
+  // Runs once; throws SimulationError when the integration fails or a command, a state or
+  // a discrete plant's y or u is not finite.
   RunStats run();
 
  private:
@@ -74,20 +93,23 @@ class Simulator final : private OdeSystem {
   struct InputSignal {
     std::size_t plant_input;
     SignalPtr signal;
+    std::vector<double> sample_impulses;  // per sample of a discrete plant, else empty
   };
 
-  std::size_t size() const override { return plant_.state_count(); }
+  std::size_t size() const override { return initial_state_.size(); }
   void rhs(double t_s, std::span<const double> x, std::span<double> dxdt) override;
-  // At an event: collects the holds' values, then adds the signals at t.
-  void update_inputs(double t_s);
+  // At an event: collects the holds' values, then adds the signals at t, with their
+  // Kronecker deltas when t is a discrete plant's sample.
+  void update_inputs(double t_s, std::optional<std::int64_t> sample);
   // Between events: the collected holds plus the signals at t.
   void add_input_signals(double t_s);
-  void validate() const;
 
-  Plant& plant_;
-  std::vector<double> initial_state_;
+  Plant* plant_ = nullptr;                     // a continuous plant, or
+  std::optional<DiscretePlantTask> discrete_;  // a discrete one
+  std::vector<double> initial_state_;          // the continuous states (none if discrete)
   SimulationOptions options_;
   SignalPtr reference_;
+  std::vector<double> reference_impulses_;  // per sample of a discrete plant, else empty
   std::size_t output_ = 0;
   std::size_t measured_output_ = 0;
   Measurement* sensor_ = nullptr;
