@@ -62,6 +62,13 @@ DiscreteScenario::DiscreteScenario(const Scenario& s, const ControllerRegistry& 
   plant_tf_ = built.tf;
   plant_ss_ = built.ss;
   plant_ = std::move(built.plant);
+  // The loop: y(k) of the plant's only output fed back to its only input (engine/simulator.hpp,
+  // "Discrete plants"); no sensor model, so y_meas = y.
+  constexpr std::size_t kInput = 0, kOutput = 0;
+  loop_ = std::make_unique<Simulator>(*plant_, period_s_, samples_);
+  loop_->set_output(kOutput, nullptr);
+  loop_->set_command_input(kInput);
+  std::unique_ptr<DiscreteController> controller;
   if (s.controller) {
     const StateSpace model =
         plant_ss_ ? *plant_ss_
@@ -82,24 +89,29 @@ DiscreteScenario::DiscreteScenario(const Scenario& s, const ControllerRegistry& 
                          "' samples more than the plant's output; a discrete plant's loop "
                          "feeds back y(k) only");
     }
-    controller_ = std::move(b.controller);
-    if (const std::optional<ControlLaw> law = controller_->control_law()) {
+    controller = std::move(b.controller);
+    if (const std::optional<ControlLaw> law = controller->control_law()) {
       controller_tf_ = law->error_feedback;
     }
-    description_ = controller_->describe();
+    description_ = controller->describe();
     description_["period"] = period_s_;
     if (!b.design.is_null()) description_["design"] = b.design;
   }
-  if (controller_ && plant_->has_direct_feedthrough()) {
-    throw InputError(
-        s.discrete_plant->location +
-        ": the plant has direct feedthrough (b_0 or D not 0) and the controller closes "
-        "a loop around it: y(k) would depend on u(k), which depends on y(k)");
-  }
-  loop_ = located(s.file + ": setpoint", [&] {
-    return std::make_unique<DiscreteLoop>(*plant_, controller_.get(), s.setpoint, period_s_,
-                                          samples_);
+  // Impulses of the set-point must fall on samples; a loop cannot be closed around a plant
+  // with direct feedthrough (the engine refuses both; these say where in the scenario).
+  located(s.file + ": setpoint", [&] {
+    loop_->set_reference(s.setpoint);
+    if (!controller) loop_->add_input_signal(kInput, s.setpoint);
+    return 0;
   });
+  if (controller) {
+    located(s.discrete_plant->location, [&] {
+      loop_->add_control_task({PeriodicTask(seconds_to_simtime(period_s_), 0), 0,
+                               std::move(controller),
+                               {Sampler(Sampler::Source::output, kOutput)}, kInput});
+      return 0;
+    });
+  }
 }
 
 }  // namespace cosim

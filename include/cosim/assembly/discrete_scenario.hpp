@@ -1,6 +1,6 @@
 // A scenario with a discrete plant built into its models and its sample-by-sample run: the
 // plant's transfer function P(z) (and its state-space model when given so), the controller
-// from the registry of controller types (designed on P(z)), and the loop that `cosim run`
+// from the registry of controller types (designed on P(z)), and the Simulator that `cosim run`
 // and `compare` execute.
 #pragma once
 
@@ -13,8 +13,8 @@
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/controllers/controller_registry.hpp"
 #include "cosim/engine/discrete_controller.hpp"
-#include "cosim/engine/discrete_loop.hpp"
 #include "cosim/engine/discrete_plant.hpp"
+#include "cosim/engine/simulator.hpp"
 #include "cosim/lti/state_space.hpp"
 #include "cosim/lti/transfer_function.hpp"
 
@@ -34,7 +34,10 @@ class DiscreteScenario {
   const std::optional<TransferFunction>& controller() const { return controller_tf_; }
   const nlohmann::json& controller_description() const { return description_; }
 
-  RunStats run(const std::vector<Observer*>& observers) { return loop_->run(observers); }
+  RunStats run(const std::vector<Observer*>& observers) {
+    for (Observer* o : observers) loop_->add_observer(*o);
+    return loop_->run();
+  }
 
  private:
   double period_s_;
@@ -44,8 +47,7 @@ class DiscreteScenario {
   std::optional<TransferFunction> controller_tf_;
   nlohmann::json description_;
   std::unique_ptr<DiscretePlant> plant_;
-  std::unique_ptr<DiscreteController> controller_;
-  std::unique_ptr<DiscreteLoop> loop_;
+  std::unique_ptr<Simulator> loop_;
 };
 
 }  // namespace cosim
