@@ -106,9 +106,11 @@ DiscreteScenario::DiscreteScenario(const Scenario& s, const ControllerRegistry& 
   });
   if (controller) {
     located(s.discrete_plant->location, [&] {
-      loop_->add_control_task({PeriodicTask(seconds_to_simtime(period_s_), 0), 0,
+      loop_->add_control_task({PeriodicTask(seconds_to_simtime(period_s_), 0),
+                               0,
                                std::move(controller),
-                               {Sampler(Sampler::Source::output, kOutput)}, kInput});
+                               {Sampler(Sampler::Source::output, kOutput)},
+                               kInput});
       return 0;
     });
   }
