@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(cosim VERSION 0.1.0 LANGUAGES CXX)
 
-# One project; each top-level folder is one library target (see docs/architecture.md).
+# One project; each top-level folder is one library target (see docs/library.md).
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -39,7 +39,7 @@ endif()
 
 # cosim_add_library(NAME SOURCES...): the library cosim_NAME (alias cosim::NAME) of one
 # layer folder. Its public headers are include/cosim/NAME/; a folder includes only headers
-# of the layers below it (docs/architecture.md).
+# of the layers below it (docs/library.md).
 function(cosim_add_library name)
   add_library(cosim_${name} ${ARGN})
   add_library(cosim::${name} ALIAS cosim_${name})
