@@ -37,10 +37,10 @@ ControllerBuild make_continuous_controller(ControllerContext& context) {
   ParameterMap& p = context.parameters;
   const TransferFunction c_of_s = parse_c_of_s(p);
   const DiscretizeKey d = parse_discretize_key(p, true);
-  ControllerBuild b;
   if (!d.method) {
-    b.analog_c_of_s = c_of_s;
-    return b;
+    ControllerBuild analog;
+    analog.analog_c_of_s = c_of_s;
+    return analog;
   }
   TransferFunction c_of_z;
   try {
@@ -48,12 +48,8 @@ ControllerBuild make_continuous_controller(ControllerContext& context) {
   } catch (const InputError& e) {
     p.fail("discretize", e.what());
   }
-  try {
-    b.controller = std::make_unique<TransferFunctionController>(c_of_z);
-  } catch (const InputError& e) {
-    p.fail_here(e.what());
-  }
-  b.samplers.emplace_back(Sampler::Source::measured_output, 0);
+  ControllerBuild b =
+      output_feedback(p, [&] { return std::make_unique<TransferFunctionController>(c_of_z); });
   b.design = {{"method", std::string(to_string(*d.method))},
               {"c_of_s", {{"num", to_vector(c_of_s.num)}, {"den", to_vector(c_of_s.den)}}}};
   if (d.prewarp_rad_s > 0.0) b.design["prewarp"] = d.prewarp_rad_s;

@@ -25,13 +25,8 @@ ControllerBuild make_deadbeat_controller(ControllerContext& context) {
   } catch (const InputError& e) {
     p.fail("closed_loop", e.what());
   }
-  ControllerBuild b;
-  try {
-    b.controller = std::make_unique<TransferFunctionController>(c_of_z);
-  } catch (const InputError& e) {
-    p.fail_here(e.what());
-  }
-  b.samplers.emplace_back(Sampler::Source::measured_output, 0);
+  ControllerBuild b =
+      output_feedback(p, [&] { return std::make_unique<TransferFunctionController>(c_of_z); });
   b.design = {{"method", "deadbeat"},
               {"closed_loop", {{"num", to_vector(desired.num)}, {"den", to_vector(desired.den)}}}};
   return b;

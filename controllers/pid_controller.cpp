@@ -138,13 +138,7 @@ ControllerBuild make_pid_controller(ControllerContext& context) {
   pid.method = *d.method;
   pid.prewarp_rad_s = d.prewarp_rad_s;
   pid.period_s = context.period_s;
-  ControllerBuild b;
-  try {
-    b.controller = std::make_unique<PidController>(pid);
-  } catch (const InputError& e) {
-    p.fail_here(e.what());
-  }
-  b.samplers.emplace_back(Sampler::Source::measured_output, 0);
+  ControllerBuild b = output_feedback(p, [&] { return std::make_unique<PidController>(pid); });
   b.design = {{"method", std::string(to_string(pid.method))}};
   return b;
 }

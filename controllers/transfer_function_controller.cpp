@@ -40,16 +40,10 @@ nlohmann::json TransferFunctionController::describe() const {
 
 ControllerBuild make_transfer_function_controller(ControllerContext& context) {
   ParameterMap& p = context.parameters;
-  ControllerBuild b;
-  try {
-    b.controller = std::make_unique<TransferFunctionController>(make_transfer_function(
+  return output_feedback(p, [&] {
+    return std::make_unique<TransferFunctionController>(make_transfer_function(
         to_eigen(p.numbers("num")), to_eigen(p.numbers("den")), context.period_s));
-  } catch (const InputError& e) {
-    if (std::string(e.what()).rfind(p.file(), 0) == 0) throw;
-    p.fail_here(e.what());
-  }
-  b.samplers.emplace_back(Sampler::Source::measured_output, 0);
-  return b;
+  });
 }
 
 }  // namespace cosim

@@ -7,43 +7,22 @@
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/models/lti_component.hpp"
 #include "tests/app/temp_dir.hpp"
 
 using namespace cosim;
 
 namespace {
 
-// tau dx/dt = gain u - x, y = x: a component the project does not have.
-class Lag final : public Component {
- public:
-  Lag(std::string name, double tau_s, double gain)
-      : Component(std::move(name)), tau_s_(tau_s), gain_(gain) {}
-  std::vector<std::string> state_names() const override { return {"x"}; }
-  std::vector<std::string> input_names() const override { return {"u"}; }
-  std::vector<std::string> output_names() const override { return {"y"}; }
-  bool has_direct_feedthrough() const override { return false; }
-  void outputs(double, std::span<const double> x, std::span<const double>,
-               std::span<double> y) const override {
-    y[0] = x[0];
-  }
-  void derivatives(double, std::span<const double> x, std::span<const double> u,
-                   std::span<double> dxdt) const override {
-    dxdt[0] = (gain_ * u[0] - x[0]) / tau_s_;
-  }
-  LinearBlock linearization() const override {
-    return {Eigen::MatrixXd::Constant(1, 1, -1.0 / tau_s_),
-            Eigen::MatrixXd::Constant(1, 1, gain_ / tau_s_), Eigen::MatrixXd::Ones(1, 1),
-            Eigen::MatrixXd::Zero(1, 1)};
-  }
-  nlohmann::json parameters() const override { return {{"tau", tau_s_}, {"gain", gain_}}; }
-
- private:
-  double tau_s_, gain_;
-};
-
+// tau dx/dt = gain u - x, y = x1: a component type the project does not have, built from
+// the public linear block (input u, output y, state x1).
 std::unique_ptr<Component> make_lag(ComponentContext& c) {
-  return std::make_unique<Lag>(c.name, c.parameters.positive_number("tau"),
-                               c.parameters.number_or("gain", 1.0));
+  const double tau_s = c.parameters.positive_number("tau");
+  const double gain = c.parameters.number_or("gain", 1.0);
+  return std::make_unique<LtiComponent>(
+      c.name, LinearBlock{Eigen::MatrixXd::Constant(1, 1, -1.0 / tau_s),
+                          Eigen::MatrixXd::Constant(1, 1, gain / tau_s),
+                          Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Zero(1, 1)});
 }
 
 const std::string kLagScenario = R"(name: lag

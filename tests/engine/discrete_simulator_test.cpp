@@ -50,6 +50,18 @@ ControlTask task_at(double period_s, std::unique_ptr<DiscreteController> c, doub
           std::move(samplers), 0};
 }
 
+// Six samples of `plant` at period T under one control task driving its input.
+MemoryLog run_six_ticks(DiscretePlant& plant, double T, ControlTask task) {
+  Simulator sim(plant, T, 6);
+  sim.set_output(0, nullptr);
+  sim.set_command_input(0);
+  sim.add_control_task(std::move(task));
+  MemoryLog log;
+  sim.add_observer(log);
+  sim.run();
+  return log;
+}
+
 }  // namespace
 
 TEST_CASE("a discrete plant under u = kp (r - y): y(k+1) = (a - b kp) y(k) + b kp r",
@@ -119,13 +131,7 @@ TEST_CASE("a discrete plant takes its input at its ticks: a delayed command at t
   // x(k) = 0 + 1 + ... + (k-1) = k (k - 1) / 2.
   StateSpacePlant plant = first_order(1.0, 1.0, 0.0);
   const double T = 1.0;
-  Simulator sim(plant, T, 6);
-  sim.set_output(0, nullptr);
-  sim.set_command_input(0);
-  sim.add_control_task(task_at(T, std::make_unique<Counter>(), T / 2));
-  MemoryLog log;
-  sim.add_observer(log);
-  sim.run();
+  const MemoryLog log = run_six_ticks(plant, T, task_at(T, std::make_unique<Counter>(), T / 2));
   REQUIRE(log.t_s.size() == 6);  // the delayed writes are events, not log points
   for (std::size_t k = 0; k < 6; ++k) {
     INFO("k = " << k);
@@ -142,13 +148,7 @@ TEST_CASE("a discrete plant holds its output and state between its ticks",
   // kT + T/2 (a controller tick between samples) show the held y(k) and sample index k.
   StateSpacePlant plant = first_order(1.0, 1.0, 0.0);
   const double T = 1.0;
-  Simulator sim(plant, T, 6);
-  sim.set_output(0, nullptr);
-  sim.set_command_input(0);
-  sim.add_control_task(task_at(T / 2, std::make_unique<Counter>()));
-  MemoryLog log;
-  sim.add_observer(log);
-  sim.run();
+  const MemoryLog log = run_six_ticks(plant, T, task_at(T / 2, std::make_unique<Counter>()));
   REQUIRE(log.t_s.size() == 11);  // t = 0, T/2, ..., 5 T
   for (std::size_t i = 0; i < 11; ++i) {
     INFO("t = " << log.t_s[i]);

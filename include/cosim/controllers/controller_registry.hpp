@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cosim/core/error.hpp"
 #include "cosim/core/parameter_map.hpp"
 #include "cosim/core/registry.hpp"
 #include "cosim/engine/discrete_controller.hpp"
@@ -49,6 +50,22 @@ struct ControllerBuild {
   // controller (the analog baseline).
   std::optional<TransferFunction> analog_c_of_s;
 };
+
+// The build of a controller that feeds back the measured output (y through the sensor),
+// made by `make`: an InputError its constructor throws (a relation between parameters) is
+// reported at the controller's mapping, with the file and line.
+template <typename Make>
+ControllerBuild output_feedback(ParameterMap& parameters, Make make) {
+  ControllerBuild b;
+  try {
+    b.controller = make();
+  } catch (const InputError& e) {
+    if (std::string(e.what()).rfind(parameters.file(), 0) == 0) throw;  // located already
+    parameters.fail_here(e.what());
+  }
+  b.samplers.emplace_back(Sampler::Source::measured_output, 0);
+  return b;
+}
 
 using ControllerFactory = std::function<ControllerBuild(ControllerContext&)>;
 using ControllerRegistry = Registry<ControllerFactory>;
