@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs a configured and built cosim build folder into a temporary prefix and builds
-# and runs tests/install_consumer against it, a program that sees the package through
-# CMAKE_PREFIX_PATH only (find_package(cosim), cosim::cosim). Used by CI (.ci/run).
+# and runs against it tests/install_consumer and then examples/custom_controller, programs
+# that see the package through CMAKE_PREFIX_PATH only (find_package(cosim), cosim::cosim).
+# Used by CI (.ci/run).
 #
 #   scripts/check_install.sh [BUILD_DIR]     default: build
 #   environment: COSIM_KEEP_INSTALL=1 keeps the temporary folder (its path is printed)
@@ -47,20 +48,31 @@ fi
 files=$(grep -c -E '^-- (Installing|Up-to-date):' "$work/install.log")
 echo "check_install: installed $files files into $prefix"
 
-# Nothing but the prefix: no package registry, the consumer's own build folder.
-if ! cmake -S "$root/tests/install_consumer" -B "$work/consumer" -G Ninja \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_PREFIX_PATH="$prefix" \
-    -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF >"$work/configure.log" 2>&1; then
-  cat "$work/configure.log" >&2
-  echo "check_install: the consumer does not configure against the package" >&2
-  exit 1
-fi
-found=$(sed -n 's/^cosim_DIR:PATH=//p' "$work/consumer/CMakeCache.txt")
-if [ "$found" != "$prefix/$libdir/cmake/cosim" ]; then
-  echo "check_install: the consumer found cosim in '$found', not in the prefix" >&2
-  exit 1
-fi
-grep -- '-- cosim ' "$work/configure.log" || true
-cmake --build "$work/consumer"
-"$work/consumer/install_consumer"
+# Configures, builds and runs one consumer project against nothing but the prefix: no
+# package registry, its own build folder. $1: its source folder; $2: its build folder name
+# under $work; $3: the program to run.
+consume() {
+  local source=$1 build="$work/$2" program=$3
+  if ! cmake -S "$source" -B "$build" -G Ninja \
+      -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_PREFIX_PATH="$prefix" \
+      -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF >"$work/$2-configure.log" 2>&1; then
+    cat "$work/$2-configure.log" >&2
+    echo "check_install: $2 does not configure against the package" >&2
+    exit 1
+  fi
+  local found
+  found=$(sed -n 's/^cosim_DIR:PATH=//p' "$build/CMakeCache.txt")
+  if [ "$found" != "$prefix/$libdir/cmake/cosim" ]; then
+    echo "check_install: $2 found cosim in '$found', not in the prefix" >&2
+    exit 1
+  fi
+  grep -- '-- cosim ' "$work/$2-configure.log" || true
+  cmake --build "$build"
+  "$build/$program"
+}
+
+consume "$root/tests/install_consumer" consumer install_consumer
 echo "check_install: the consumer built against the package and ran"
+# A program with its own controller and component types, checked against built-in ones.
+consume "$root/examples/custom_controller" custom_controller custom_controller
+echo "check_install: examples/custom_controller built against the package and ran"
