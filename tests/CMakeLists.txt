@@ -1,5 +1,5 @@
 # One Catch2 runner per source folder; the scenario tests run the files under scenarios/.
-add_library(cosim_test_main STATIC test_main.cpp)
+add_library(cosim_test_main STATIC test_main.cpp temp_dir.cpp)
 target_include_directories(cosim_test_main PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cosim_test_main PUBLIC Catch2::Catch2 cosim_options)
 target_compile_definitions(cosim_test_main PUBLIC

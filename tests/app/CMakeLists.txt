@@ -1,6 +1,6 @@
 cosim_add_test_runner(cosim_tests_app
   SOURCES
-    temp_dir.cpp scenario_text.cpp
+    ../cosim_command.cpp scenario_text.cpp
     bad_input_test.cpp overrides_test.cpp run_command_test.cpp executable_test.cpp
     analyze_test.cpp pid_scenario_test.cpp plot_test.cpp progress_test.cpp
     figure_checks.cpp analyze_plot_test.cpp report_test.cpp

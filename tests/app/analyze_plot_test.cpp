@@ -12,7 +12,7 @@
 #include "app/plot_command.hpp"
 #include "app/plot_data.hpp"
 #include "tests/app/figure_checks.hpp"
-#include "tests/app/temp_dir.hpp"
+#include "tests/temp_dir.hpp"
 
 using namespace cosim;
 using namespace cosim::test;

@@ -14,8 +14,8 @@
 #include <numbers>
 #include <sstream>
 
-#include "tests/app/temp_dir.hpp"
 #include "tests/seed_references.hpp"
+#include "tests/temp_dir.hpp"
 
 using namespace cosim;
 using cosim::test::json_matrix;

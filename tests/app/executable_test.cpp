@@ -10,7 +10,8 @@
 
 #include "cosim/version.hpp"
 #include "tests/app/scenario_text.hpp"
-#include "tests/app/temp_dir.hpp"
+#include "tests/cosim_command.hpp"
+#include "tests/temp_dir.hpp"
 
 using cosim::test::TempDir;
 
@@ -18,29 +19,9 @@ namespace {
 
 const std::string kStateFeedback = COSIM_SOURCE_DIR "/scenarios/antenna/state_feedback.yaml";
 
-struct Outcome {
-  int exit_status;
-  std::string stderr_text;
-  std::string stdout_text;
-};
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// Runs `cosim ARGS` through the shell, stdout and stderr kept (each to a file).
-Outcome run_cosim(const TempDir& dir, const std::string& args) {
-  const auto out = dir.path() / "stdout.txt";
-  const auto err = dir.path() / "stderr.txt";
-  const std::string command = std::string("'") + COSIM_EXE + "' " + args + " > '" + out.string() +
-                              "' 2> '" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  REQUIRE(WIFEXITED(status));
-  return {WEXITSTATUS(status), read_text(err), read_text(out)};
-}
+using Outcome = cosim::test::CommandOutcome;
+using cosim::test::read_text;
+using cosim::test::run_cosim;
 
 // One line: text, then exactly one newline at the end.
 bool is_one_line(const std::string& text) {

@@ -7,7 +7,7 @@
 #include <iterator>
 
 #include "app/plot_command.hpp"
-#include "tests/app/temp_dir.hpp"
+#include "tests/temp_dir.hpp"
 
 namespace cosim::test {
 
@@ -23,11 +23,6 @@ std::uintmax_t blank_png_bytes(const std::filesystem::path& dir, FigureSize size
 }
 
 }  // namespace
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 std::size_t data_rows(const std::filesystem::path& csv) {
   const std::string text = read_text(csv);

@@ -8,10 +8,9 @@
 #include <string>
 
 #include "app/plot_scripts.hpp"
+#include "tests/temp_dir.hpp"  // read_text
 
 namespace cosim::test {
-
-std::string read_text(const std::filesystem::path& file);
 
 // Lines after the header.
 std::size_t data_rows(const std::filesystem::path& csv);

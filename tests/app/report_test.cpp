@@ -12,7 +12,7 @@
 #include "app/commands.hpp"
 #include "app/compare_command.hpp"
 #include "tests/app/figure_checks.hpp"
-#include "tests/app/temp_dir.hpp"
+#include "tests/temp_dir.hpp"
 
 using namespace cosim;
 using namespace cosim::test;

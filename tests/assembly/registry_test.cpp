@@ -8,7 +8,7 @@
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/models/lti_component.hpp"
-#include "tests/app/temp_dir.hpp"
+#include "tests/temp_dir.hpp"
 
 using namespace cosim;
 

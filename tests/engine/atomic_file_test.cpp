@@ -12,36 +12,12 @@
 #include <system_error>
 
 #include "cosim/core/error.hpp"
+#include "tests/temp_dir.hpp"
 
 using namespace cosim;
 namespace fs = std::filesystem;
 
 namespace {
-
-// A fresh directory per test case, removed with everything in it afterwards.
-class ScratchDir {
- public:
-  ScratchDir()
-      : path_(fs::temp_directory_path() / ("cosim-atomic-file-test-" + std::to_string(::getpid()) +
-                                           "-" + std::to_string(counter_++))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  static inline int counter_ = 0;
-  fs::path path_;
-};
-
-std::string read_all(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 std::ptrdiff_t entry_count(const fs::path& dir) {
   return std::distance(fs::directory_iterator(dir), fs::directory_iterator());
@@ -51,7 +27,7 @@ std::ptrdiff_t entry_count(const fs::path& dir) {
 
 TEST_CASE("a committed AtomicFile is the file with all its content, and no temporary",
           "[atomic_file]") {
-  const ScratchDir dir;
+  const test::TempDir dir;
   const fs::path target = dir.path() / "out.csv";
   {
     AtomicFile file(target);
@@ -59,21 +35,21 @@ TEST_CASE("a committed AtomicFile is the file with all its content, and no tempo
     CHECK_FALSE(fs::exists(target));  // nothing visible before commit
     file.commit();
   }
-  CHECK(read_all(target) == "t,y\n0,1\n");
+  CHECK(test::read_text(target) == "t,y\n0,1\n");
   CHECK(entry_count(dir.path()) == 1);
 }
 
 TEST_CASE("commit replaces an existing file", "[atomic_file]") {
-  const ScratchDir dir;
+  const test::TempDir dir;
   const fs::path target = dir.path() / "out.txt";
   write_file_atomically(target, "old content that is longer");
   write_file_atomically(target, std::string("new\0bytes", 9));
-  CHECK(read_all(target) == std::string("new\0bytes", 9));
+  CHECK(test::read_text(target) == std::string("new\0bytes", 9));
 }
 
 TEST_CASE("an AtomicFile that is not committed leaves neither file nor temporary",
           "[atomic_file]") {
-  const ScratchDir dir;
+  const test::TempDir dir;
   {
     AtomicFile file(dir.path() / "out.csv");
     file.stream() << "half a file";
@@ -82,18 +58,18 @@ TEST_CASE("an AtomicFile that is not committed leaves neither file nor temporary
 }
 
 TEST_CASE("an uncommitted AtomicFile leaves an existing file untouched", "[atomic_file]") {
-  const ScratchDir dir;
+  const test::TempDir dir;
   const fs::path target = dir.path() / "out.csv";
   write_file_atomically(target, "previous run");
   {
     AtomicFile file(target);
     file.stream() << "aborted run";
   }
-  CHECK(read_all(target) == "previous run");
+  CHECK(test::read_text(target) == "previous run");
 }
 
 TEST_CASE("writing into a missing directory throws with the path and the cause", "[atomic_file]") {
-  const ScratchDir dir;
+  const test::TempDir dir;
   const fs::path target = dir.path() / "missing" / "out.csv";
   using Catch::Matchers::Contains;
   CHECK_THROWS_WITH(write_file_atomically(target, "x"), Contains(target.string()));
@@ -103,7 +79,7 @@ TEST_CASE("writing into a missing directory throws with the path and the cause",
 }
 
 TEST_CASE("a failed rename throws with the path and removes the temporary", "[atomic_file]") {
-  const ScratchDir dir;
+  const test::TempDir dir;
   const fs::path target = dir.path() / "taken";
   fs::create_directories(target / "not empty");  // a file cannot replace a non-empty directory
   {

@@ -9,7 +9,8 @@ if(NOT COSIM_BUILD_APP)
   return()
 endif()
 cosim_add_test_runner(cosim_tests_scenario_commands
-  SOURCES antenna_design_test.cpp dc_motor_test.cpp discrete_test.cpp ../app/temp_dir.cpp
+  SOURCES antenna_design_test.cpp dc_motor_test.cpp discrete_test.cpp
+    ../cosim_command.cpp
   LIBS cosim_app)
 target_compile_definitions(cosim_tests_scenario_commands PRIVATE COSIM_EXE="$<TARGET_FILE:cosim>")
 add_dependencies(cosim_tests_scenario_commands cosim)

@@ -20,9 +20,9 @@
 #include "cosim/analysis/run_metrics.hpp"
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/assembly/scenario_run.hpp"
-#include "tests/app/temp_dir.hpp"
 #include "tests/scenarios/finished_run.hpp"
 #include "tests/seed_references.hpp"
+#include "tests/temp_dir.hpp"
 
 using namespace cosim;
 

@@ -19,8 +19,9 @@
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
-#include "tests/app/temp_dir.hpp"
+#include "tests/cosim_command.hpp"
 #include "tests/seed_references.hpp"
+#include "tests/temp_dir.hpp"
 
 using namespace cosim;
 using nlohmann::json;
@@ -284,21 +285,15 @@ TEST_CASE("deadbeat_second_order: y(k) = r(k-2) by C = (z^2 - z + 0.09)/(z^2 - 1
 TEST_CASE("deadbeat_second_order: y(k) = r(k-1) is refused, exit 2 and the reason",
           "[discrete][exe]") {
   const test::TempDir dir;
-  const auto err = dir.path() / "stderr.txt";
-  const std::string command = std::string("'") + COSIM_EXE + "' run '" + kScenarios +
-                              "deadbeat_second_order.yaml' --set controller.closed_loop.num.0=1 "
-                              "--set controller.closed_loop.num.1=0 "
-                              "--out '" +
-                              dir.path().string() + "/out' > /dev/null 2> '" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 2);
-  std::ifstream in(err);
-  std::ostringstream text;
-  text << in.rdbuf();
-  CHECK_THAT(text.str(), Catch::Contains("deadbeat_second_order.yaml:"));
-  CHECK_THAT(text.str(), Catch::Contains("controller.closed_loop"));
-  CHECK_THAT(text.str(), Catch::Contains("future errors"));
+  const test::CommandOutcome o =
+      test::run_cosim(dir, "run '" + kScenarios +
+                               "deadbeat_second_order.yaml' --set controller.closed_loop.num.0=1 "
+                               "--set controller.closed_loop.num.1=0 --out '" +
+                               dir.path().string() + "/out'");
+  CHECK(o.exit_status == 2);
+  CHECK_THAT(o.stderr_text, Catch::Contains("deadbeat_second_order.yaml:"));
+  CHECK_THAT(o.stderr_text, Catch::Contains("controller.closed_loop"));
+  CHECK_THAT(o.stderr_text, Catch::Contains("future errors"));
 }
 
 TEST_CASE("discrete plant errors name the file, line, key and reason", "[discrete][errors]") {

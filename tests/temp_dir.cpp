@@ -1,4 +1,7 @@
-#include "tests/app/temp_dir.hpp"
+#include "tests/temp_dir.hpp"
+
+#include <fstream>
+#include <iterator>
 
 #include <fstream>
 #include <random>
@@ -32,6 +35,11 @@ std::filesystem::path TempDir::write(const std::string& name, const std::string&
   out << text;
   if (!out) throw std::runtime_error("cannot write " + file.string());
   return file;
+}
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 }  // namespace cosim::test

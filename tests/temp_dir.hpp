@@ -23,4 +23,7 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+// The whole content of a file, byte for byte ("" when it cannot be read).
+std::string read_text(const std::filesystem::path& file);
+
 }  // namespace cosim::test
