@@ -5,6 +5,10 @@ cosim_add_library(assembly
   discrete_plant_spec.cpp
   discrete_scenario.cpp
   plant_model.cpp
+  plugin_component.cpp
+  plugin_controller.cpp
+  plugin_entry.cpp
+  plugin_parameters.cpp
   registries.cpp
   scenario.cpp
   scenario_overrides.cpp
@@ -16,3 +20,5 @@ target_link_libraries(cosim_assembly PUBLIC cosim_models cosim_controllers)
 # yaml-cpp is read in one place (assembly/yaml_document.cpp), behind an internal header.
 target_include_directories(cosim_assembly PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(cosim_assembly PRIVATE yaml-cpp)
+# Plugins are opened with dlopen (assembly/plugin_entry.cpp).
+target_link_libraries(cosim_assembly PRIVATE ${CMAKE_DL_LIBS})

@@ -1,5 +1,7 @@
 #include "cosim/assembly/registries.hpp"
 
+#include "cosim/assembly/plugin_component.hpp"
+#include "cosim/assembly/plugin_controller.hpp"
 #include "cosim/controllers/builtin_controllers.hpp"
 #include "cosim/models/builtin_components.hpp"
 
@@ -9,6 +11,8 @@ Registries builtin_registries() {
   Registries r;
   add_builtin_components(r.components);
   add_builtin_controllers(r.controllers);
+  r.components.add("plugin", make_plugin_component);
+  r.controllers.add("plugin", make_plugin_controller);
   return r;
 }
 

@@ -16,7 +16,8 @@ namespace {
 // tau dx/dt = gain u - x, y = x: a component the project does not have.
 class Lag final : public Component {
  public:
-  Lag(std::string name, double tau_s, double gain) : Component(std::move(name)), tau_s_(tau_s), gain_(gain) {}
+  Lag(std::string name, double tau_s, double gain)
+      : Component(std::move(name)), tau_s_(tau_s), gain_(gain) {}
   std::vector<std::string> state_names() const override { return {"x"}; }
   std::vector<std::string> input_names() const override { return {"u"}; }
   std::vector<std::string> output_names() const override { return {"y"}; }
@@ -78,14 +79,14 @@ TEST_CASE("an unregistered type names the types there are", "[registry]") {
   const Scenario s = load_scenario(dir.write("lag.yaml", kLagScenario));
   CHECK_THROWS_WITH(ScenarioRun(s, builtin_registries()),
                     Catch::Contains("lag.yaml:6: plant.components.lag.type: unknown component "
-                                    "type 'lag' (known: converter, dc_motor, rotor)"));
+                                    "type 'lag' (known: converter, dc_motor, plugin, rotor)"));
   Registries registries = builtin_registries();
   registries.components.add("lag", make_lag);
   CHECK_THROWS_AS(registries.components.add("lag", make_lag), Error);
   // A key the factory does not read is refused like any unknown key.
   const Scenario extra = load_scenario(dir.write(
-      "extra.yaml", std::string(kLagScenario).replace(kLagScenario.find("gain: 2"), 7,
-                                                      "gain: 2, colour: red")));
+      "extra.yaml",
+      std::string(kLagScenario).replace(kLagScenario.find("gain: 2"), 7, "gain: 2, colour: red")));
   CHECK_THROWS_WITH(ScenarioRun(extra, registries),
                     Catch::Contains("plant.components.lag.colour: unknown key"));
 }
