@@ -162,8 +162,9 @@ std::unique_ptr<Component> make_plugin_component(ComponentContext& context) {
   cosim_plugin_component plugin{};
   std::array<char, 1024> error{};
   const auto create = reinterpret_cast<cosim_plugin_create_component>(entry.address);
-  const std::int32_t status = create(COSIM_PLUGIN_ABI_VERSION, parameters.dump().c_str(), &plugin,
-                                     error.data(), static_cast<std::uint32_t>(error.size()));
+  const std::int32_t status =
+      create(COSIM_PLUGIN_ABI_VERSION, json_text(parameters).c_str(), &plugin, error.data(),
+             static_cast<std::uint32_t>(error.size()));
   check_plugin_created(p, entry, plugin.abi_version, status, error);
   if (plugin.destroy == nullptr) p.fail("symbol", entry.label() + " gave no destroy function");
   try {

@@ -40,4 +40,8 @@ nlohmann::json plugin_parameters(ParameterMap& p,
   return parameters;
 }
 
+std::string json_text(const nlohmann::json& parameters) {
+  return parameters.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 }  // namespace cosim

@@ -4,6 +4,7 @@
 
 #include <initializer_list>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <string_view>
 
 #include "cosim/core/parameter_map.hpp"
@@ -16,5 +17,9 @@ namespace cosim {
 // its keys, so it refuses the ones it does not know.
 nlohmann::json plugin_parameters(ParameterMap& p,
                                  std::initializer_list<std::string_view> host_keys);
+
+// The parameters as the text the entry point gets; bytes that are not UTF-8 (which YAML
+// should not hold) become U+FFFD rather than an exception.
+std::string json_text(const nlohmann::json& parameters);
 
 }  // namespace cosim
