@@ -57,7 +57,7 @@ typedef struct cosim_plugin_controller {
   void* instance;
   /* One tick: `reference` the set-point r, `measurements` the `count` values sampled at
    * this tick (host-owned, valid during the call; count == measurement_count). Writes
-   * the command into *command. Required. */
+   * the command, in the units of the plant input it drives, into *command. Required. */
   int32_t (*update)(void* instance, double reference, const double* measurements, uint32_t count,
                     double* command, char* error, uint32_t error_size);
   /* Frees the instance. Required. */
