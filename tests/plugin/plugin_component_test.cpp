@@ -1,0 +1,63 @@
+// A component plugin runs in the plant like the built-in type it mirrors.
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "cosim/assembly/plugin_component.hpp"
+#include "cosim/assembly/scenario.hpp"
+#include "cosim/assembly/scenario_run.hpp"
+#include "cosim/core/error.hpp"
+#include "tests/app/temp_dir.hpp"
+#include "tests/plugin/plugin_scenario.hpp"
+
+using namespace cosim;
+using namespace cosim::test;
+
+TEST_CASE("a lag plugin gives the trace of the built-in converter", "[plugin]") {
+  const TempDir dir;
+  ScenarioRun builtin(
+      load_scenario(dir.write("builtin.yaml", speed_loop(builtin_converter(), builtin_pi()))));
+  builtin.run();
+  ScenarioRun plugin(load_scenario(
+      dir.write("plugin.yaml", speed_loop(plugin_converter(test_plugin()), builtin_pi()))));
+  plugin.run();
+  require_same_trace(plugin.trace(), builtin.trace());
+  // Its linear model is the plugin's, exact: the loop analysis sees the same plant.
+  CHECK(plugin.linear_loop().plant.A == builtin.linear_loop().plant.A);
+  CHECK(plugin.plant().linearization_notes().empty());
+  CHECK(plugin.plant().components()[0]->parameters() ==
+        nlohmann::json{{"tau", 0.2},
+                       {"library", std::filesystem::canonical(test_plugin()).string()},
+                       {"symbol", "lag"}});
+}
+
+TEST_CASE("a component plugin without a linear model is differentiated numerically", "[plugin]") {
+  const TempDir dir;
+  const ScenarioRun builtin(
+      load_scenario(dir.write("builtin.yaml", speed_loop(builtin_converter(), builtin_pi()))));
+  const ScenarioRun plugin(load_scenario(
+      dir.write("plugin.yaml",
+                speed_loop(plugin_converter(test_plugin(), "lag_without_model"), builtin_pi()))));
+  const LinearBlock expected = builtin.plant().linear_model();
+  const LinearBlock numeric = plugin.plant().linear_model();
+  // The lag is linear: central differences are exact up to rounding (eps / h).
+  CHECK(numeric.A.isApprox(expected.A, 1e-8));
+  CHECK(numeric.B.isApprox(expected.B, 1e-8));
+  CHECK(numeric.C.isApprox(expected.C, 1e-8));
+  CHECK(numeric.D.isZero(1e-8));
+  REQUIRE(plugin.plant().linearization_notes().size() == 1);
+  CHECK_THAT(plugin.plant().linearization_notes()[0],
+             Catch::Contains("component 'converter': its plugin gives no linear model"));
+}
+
+TEST_CASE("a component plugin that fails in its derivatives stops the run", "[plugin]") {
+  const TempDir dir;
+  ScenarioRun run(load_scenario(dir.write(
+      "failing.yaml", speed_loop(plugin_converter(test_plugin(), "failing_lag"), builtin_pi()))));
+  CHECK_THROWS_AS(run.run(), SimulationError);
+  // The trace stops before the failure: NaN never reaches it.
+  REQUIRE(!run.trace().t_s.empty());
+  CHECK(run.trace().t_s.back() <= 0.5);
+  const auto* lag = dynamic_cast<const PluginComponent*>(run.plant().components()[0].get());
+  REQUIRE(lag != nullptr);
+  CHECK(lag->failure() == "the lag's lookup table ends at 0.5 s");
+}

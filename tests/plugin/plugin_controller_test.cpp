@@ -1,0 +1,74 @@
+// A controller plugin runs in the loop like the built-in type it mirrors.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <future>
+#include <vector>
+
+#include "cosim/assembly/scenario.hpp"
+#include "cosim/assembly/scenario_run.hpp"
+#include "tests/app/temp_dir.hpp"
+#include "tests/plugin/plugin_scenario.hpp"
+
+using namespace cosim;
+using namespace cosim::test;
+
+namespace {
+
+MemoryLog run_trace(const TempDir& dir, const std::string& name, const std::string& text) {
+  ScenarioRun run(load_scenario(dir.write(name, text)));
+  run.run();
+  return run.trace();
+}
+
+}  // namespace
+
+TEST_CASE("a PI plugin gives the trace of the same PI as a transfer_function", "[plugin]") {
+  const TempDir dir;
+  const MemoryLog builtin =
+      run_trace(dir, "builtin.yaml", speed_loop(builtin_converter(), builtin_pi()));
+  SECTION("reading the measured output") {
+    require_same_trace(
+        run_trace(dir, "plugin.yaml", speed_loop(builtin_converter(), plugin_pi(test_plugin()))),
+        builtin);
+  }
+  SECTION("sampling the plant state it lists in states (no sensor: the same values)") {
+    const std::string controller =
+        plugin_pi(test_plugin(), "pi_controller", "  states: [rotor.w]\n");
+    require_same_trace(run_trace(dir, "plugin.yaml", speed_loop(builtin_converter(), controller)),
+                       builtin);
+  }
+}
+
+TEST_CASE("a plugin's library path is read from the scenario's folder", "[plugin]") {
+  const TempDir dir;
+  const std::string relative = std::filesystem::relative(test_plugin(), dir.path()).string();
+  REQUIRE(relative.front() != '/');
+  const Scenario s = load_scenario(
+      dir.write("relative.yaml", speed_loop(builtin_converter(), plugin_pi(relative))));
+  const ScenarioRun run(s);
+  const nlohmann::json& described = run.controller_description();
+  CHECK(described["type"] == "plugin");
+  CHECK(described["library"] == std::filesystem::canonical(test_plugin()).string());
+  CHECK(described["symbol"] == "pi_controller");
+  // The plugin got its own keys, not the ones cosim reads.
+  CHECK(described["parameters"] == nlohmann::json{{"Kp", 2.0}, {"Ki", 1.0}});
+  CHECK(described["period"] == 0.1);
+}
+
+TEST_CASE("plugin scenarios build and run on several threads at once", "[plugin]") {
+  // As `cosim compare` runs its variants: each thread loads the library (once for all of
+  // them) and creates its own instances.
+  const TempDir dir;
+  const Scenario s = load_scenario(dir.write(
+      "plugin.yaml", speed_loop(plugin_converter(test_plugin()), plugin_pi(test_plugin()))));
+  std::vector<std::future<MemoryLog>> runs;
+  for (int i = 0; i < 4; ++i) {
+    runs.push_back(std::async(std::launch::async, [&s] {
+      ScenarioRun run(s);
+      run.run();
+      return run.trace();
+    }));
+  }
+  const MemoryLog first = runs[0].get();
+  for (std::size_t i = 1; i < runs.size(); ++i) require_same_trace(runs[i].get(), first);
+}
