@@ -294,7 +294,18 @@ RunStats ScenarioRun::run(std::vector<Observer*> observers) {
   }
   simulator_->add_observer(trace_);
   for (Observer* o : observers) simulator_->add_observer(*o);
-  return simulator_->run();
+  try {
+    return simulator_->run();
+  } catch (const SimulationError& e) {
+    // A component that failed inside the integrator says why (the run saw only NaN).
+    for (const auto& c : plant_->components()) {
+      if (const std::string why = c->failure(); !why.empty()) {
+        throw SimulationError(std::string(e.what()) + " (component '" + c->name() + "': " + why +
+                              ")");
+      }
+    }
+    throw;
+  }
 }
 
 }  // namespace cosim

@@ -20,6 +20,7 @@ add_subdirectory(models)
 add_subdirectory(controllers)
 add_subdirectory(assembly)
 add_subdirectory(scenarios)
-if(COSIM_BUILD_APP)  # these run the cosim command and link cosim_app
+if(COSIM_BUILD_APP)  # these run the cosim command (and the app ones link cosim_app)
   add_subdirectory(app)
+  add_subdirectory(plugin)
 endif()

@@ -44,6 +44,9 @@ class Component {
   virtual std::string linearization_note() const { return {}; }
   // The parameters as given, for reports.
   virtual nlohmann::json parameters() const = 0;
+  // Why outputs() or derivatives() failed, for a component that can fail there (it cannot
+  // throw: it writes NaN and keeps its reason); empty when it has not failed.
+  virtual std::string failure() const { return {}; }
 
  private:
   std::string name_;
