@@ -6,8 +6,8 @@
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
-#include "tests/temp_dir.hpp"
 #include "tests/plugin/plugin_scenario.hpp"
+#include "tests/temp_dir.hpp"
 
 using namespace cosim;
 using namespace cosim::test;

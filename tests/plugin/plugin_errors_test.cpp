@@ -8,8 +8,8 @@
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
 #include "tests/app/scenario_text.hpp"
-#include "tests/temp_dir.hpp"
 #include "tests/plugin/plugin_scenario.hpp"
+#include "tests/temp_dir.hpp"
 
 using namespace cosim;
 using namespace cosim::test;
