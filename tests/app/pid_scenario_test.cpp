@@ -100,27 +100,23 @@ TEST_CASE("pid_limited meets its specs; without the PID's limits the integral wi
   CHECK(without_limits.step.settling_time_5 > with_limits.step.settling_time_5 + 1.0);
 }
 
-TEST_CASE("an unknown PID key names the file, the line and the key", "[pid_scenario]") {
-  const TempDir dir;
-  const std::string text = replace_line(kAntennaPid, "  Tf: 0.01", "  Tf: 0.01\n  Td: 0.01");
-  const auto file = dir.write("bad.yaml", text);
-  const std::string message = rejection(file);
-  INFO(message);
-  CHECK(message.find(file.string() + ":" + std::to_string(line_of(text, "Td: 0.01")) + ":") !=
-        std::string::npos);
-  CHECK(message.find("controller.Td") != std::string::npos);
-  CHECK(message.find("unknown key") != std::string::npos);
-}
-
-TEST_CASE("a bad PID value names the file, the line and the key", "[pid_scenario]") {
-  const TempDir dir;
-  const std::string text = replace_line(kAntennaPid, "  Tf: 0.01", "  Tf: -0.01");
-  const auto file = dir.write("bad.yaml", text);
-  const std::string message = rejection(file);
-  INFO(message);
-  CHECK(message.find(file.string() + ":" + std::to_string(line_of(text, "Tf: -0.01")) + ":") !=
-        std::string::npos);
-  CHECK(message.find("controller.Tf") != std::string::npos);
+TEST_CASE("an unknown or bad PID key names the file, the line and the key", "[pid_scenario]") {
+  struct Case {
+    const char* replacement;  // of the line "  Tf: 0.01"
+    const char* line;         // the text of the line the message names
+    const char* key_and_reason;
+  };
+  const Case cases[] = {{"  Tf: 0.01\n  Td: 0.01", "Td: 0.01", "controller.Td: unknown key"},
+                        {"  Tf: -0.01", "Tf: -0.01", "controller.Tf: must be > 0"}};
+  for (const Case& c : cases) {
+    const TempDir dir;
+    const std::string text = replace_line(kAntennaPid, "  Tf: 0.01", c.replacement);
+    const auto file = dir.write("bad.yaml", text);
+    const std::string message = rejection(file);
+    INFO(message);
+    CHECK(message.find(file.string() + ":" + std::to_string(line_of(text, c.line)) + ": " +
+                       c.key_and_reason) != std::string::npos);
+  }
 }
 
 TEST_CASE("impulse invariance on a PID with Kd is refused at the controller mapping",

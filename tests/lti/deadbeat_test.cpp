@@ -11,11 +11,8 @@
 #include "tests/seed_references.hpp"
 
 using Catch::Contains;
-using cosim::DiscreteInput;
-using cosim::TransferFunction;
-using cosim::test::json_vector;
-using cosim::test::tf;
-using cosim::test::vec;
+using namespace cosim;
+using namespace cosim::test;
 
 namespace {
 

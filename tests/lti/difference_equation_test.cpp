@@ -8,10 +8,8 @@
 #include "tests/lti/lti_test_support.hpp"
 #include "tests/seed_references.hpp"
 
-using cosim::DelayDifferenceEquation;
-using cosim::ForwardDifferenceEquation;
-using cosim::TransferFunction;
-using cosim::test::vec;
+using namespace cosim;
+using namespace cosim::test;
 
 namespace {
 

@@ -15,11 +15,8 @@
 #include "tests/seed_references.hpp"
 
 using Catch::Contains;
-using cosim::DiscreteInput;
-using cosim::ModalResponse;
-using cosim::ModeOrigin;
-using cosim::TransferFunction;
-using cosim::test::vec;
+using namespace cosim;
+using namespace cosim::test;
 
 namespace {
 

@@ -8,11 +8,8 @@
 #include "cosim/lti/discretize.hpp"
 #include "tests/lti/lti_test_support.hpp"
 
-using cosim::DiscretizationMethod;
-using cosim::TransferFunction;
-using cosim::test::coefficient_error;
-using cosim::test::tf;
-using cosim::test::vec;
+using namespace cosim;
+using namespace cosim::test;
 
 namespace {
 

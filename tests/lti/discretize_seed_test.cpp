@@ -7,13 +7,8 @@
 #include "tests/lti/lti_test_support.hpp"
 #include "tests/seed_references.hpp"
 
-using cosim::DiscretizationMethod;
-using cosim::StateSpace;
-using cosim::TransferFunction;
-using cosim::test::coefficient_error;
-using cosim::test::json_matrix;
-using cosim::test::json_vector;
-using cosim::test::seed_references;
+using namespace cosim;
+using namespace cosim::test;
 
 namespace {
 

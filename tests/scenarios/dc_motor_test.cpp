@@ -315,18 +315,18 @@ TEST_CASE("dc motor spec parameters: each metric takes its own, with file, line 
   };
   using Catch::Matchers::Contains;
   const std::string line = ":38: specs.0";  // the spec's line in analog_baseline.yaml
-  CHECK_THAT(error_of(with_spec("{metric: time_in_band, max: 0.01}")),
-             Contains(line + ".metric: time_in_band needs band"));
-  CHECK_THAT(error_of(with_spec("{metric: time_in_band, band: -1, max: 0.01}")),
-             Contains(line + ".band: must be > 0"));
-  CHECK_THAT(error_of(with_spec("{metric: peak, band: 0.5, max: 12}")),
-             Contains(line + ".band: band goes with metric time_in_band only"));
-  CHECK_THAT(error_of(with_spec("{metric: noise_peak, max: 1}")),
-             Contains(line + ".metric: noise_peak needs after"));
-  CHECK_THAT(error_of(with_spec("{metric: disturbance_peak, after: 0.05, max: 1}")),
-             Contains(line + ".after: must be below the duration"));
-  CHECK_THAT(error_of(with_spec("{metric: peak, after: 0.01, max: 12}")),
-             Contains(line + ".after: after goes with metrics disturbance_peak and noise_peak"));
+  const std::pair<const char*, const char*> cases[] = {
+      {"{metric: time_in_band, max: 0.01}", ".metric: time_in_band needs band"},
+      {"{metric: time_in_band, band: -1, max: 0.01}", ".band: must be > 0"},
+      {"{metric: peak, band: 0.5, max: 12}", ".band: band goes with metric time_in_band only"},
+      {"{metric: noise_peak, max: 1}", ".metric: noise_peak needs after"},
+      {"{metric: disturbance_peak, after: 0.05, max: 1}", ".after: must be below the duration"},
+      {"{metric: peak, after: 0.01, max: 12}",
+       ".after: after goes with metrics disturbance_peak and noise_peak"},
+  };
+  for (const auto& [spec_text, reason] : cases) {
+    CHECK_THAT(error_of(with_spec(spec_text)), Contains(line + reason));
+  }
 }
 
 namespace {
