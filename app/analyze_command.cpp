@@ -19,6 +19,7 @@
 #include "cosim/analysis/operating_point.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/core/text.hpp"
 #include "cosim/engine/atomic_file.hpp"
 #include "cosim/lti/frequency_response.hpp"
 #include "cosim/lti/stability_margins.hpp"
@@ -182,16 +183,10 @@ void print_state_space(std::ostream& out, const json& ss, const std::string& suf
   print_matrix(out, "D" + suffix, ss.at("D"));
 }
 
-std::string joined(const json& names) {
-  std::string text;
-  for (const auto& n : names) text += (text.empty() ? "" : ", ") + n.get<std::string>();
-  return text;
-}
-
 void print_plant(std::ostream& out, const json& p) {
   out << "plant        continuous linear model from input " << p.at("input").get<std::string>()
       << " to output " << p.at("output").get<std::string>() << "\n";
-  print_line(out, "states", joined(p.at("states")));
+  print_line(out, "states", joined(p.at("states").get<std::vector<std::string>>()));
   print_state_space(out, p, "");
   print_transfer_function(out, "P(s)", p.at("transfer_function"));
   print_line(out, "DC gain", value_text(p.at("dc_gain")));
@@ -218,8 +213,8 @@ void print_operating_point(std::ostream& out, const json& op) {
                    " per s (no rest value)");
   }
   for (const auto& note : op.at("notes")) print_line(out, "note", note.get<std::string>());
-  print_line(out, "states", joined(op.at("states")));
-  print_line(out, "inputs", joined(json(names)));
+  print_line(out, "states", joined(op.at("states").get<std::vector<std::string>>()));
+  print_line(out, "inputs", joined(names));
   print_state_space(out, op, "");
   for (const auto& c : op.at("channels")) {
     const std::string input = c.at("input").get<std::string>();
