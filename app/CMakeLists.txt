@@ -1,7 +1,7 @@
 add_library(cosim_app
+  analysis_json.cpp
   analysis_text.cpp
   analyze_command.cpp
-  analyze_discrete.cpp
   analyze_figures.cpp
   analyze_scripts.cpp
   commands.cpp

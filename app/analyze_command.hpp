@@ -4,15 +4,12 @@
 #pragma once
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
 
 namespace cosim {
-
-class ScenarioRun;
 
 struct AnalyzeRequest {
   std::filesystem::path scenario_file;
@@ -23,11 +20,9 @@ struct AnalyzeRequest {
   bool plot = false;  // also bode.csv and the figures there (analyze_figures.hpp)
 };
 
-// The analysis as one JSON object (keys in docs/analyze.md).
-nlohmann::json analyze(const ScenarioRun& run);
-
-// Prints the analysis (text or JSON) and returns 0; throws InputError for bad input, and
-// for --bode when the loop has no loop gain.
+// Prints the analysis (analysis/loop_analysis.hpp or, for a discrete plant,
+// analysis/discrete_analysis.hpp) as text or JSON and returns 0; throws InputError for bad
+// input, and for --bode when the loop has no loop gain or the plant is discrete.
 int analyze_command(const AnalyzeRequest& request, std::ostream& out);
 
 }  // namespace cosim

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "app/analysis_json.hpp"
 #include "app/plot_command.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/engine/atomic_file.hpp"
@@ -15,44 +16,34 @@ namespace cosim {
 
 namespace {
 
-using nlohmann::json;
-
-Eigen::VectorXd coefficients(const json& values) {
-  const std::vector<double> v = values.get<std::vector<double>>();
-  return Eigen::VectorXd::Map(v.data(), static_cast<Eigen::Index>(v.size()));
-}
-
-void roots_rows(std::ostream& csv, const char* kind, const json& roots) {
-  for (std::size_t i = 0; i < roots.at("re").size(); ++i) {
-    csv << kind << "," << roots["re"][i].get<double>() << "," << roots["im"][i].get<double>()
-        << "\n";
-  }
+void roots_rows(std::ostream& csv, const char* kind, const Roots& roots) {
+  for (const auto& r : roots) csv << kind << "," << r.real() << "," << r.imag() << "\n";
 }
 
 // kind,re,im: the loop gain's poles and zeros (the open loop), the closed loop's poles and,
 // for a pole-placement design, the poles it asked for.
-std::string pole_zero_csv(const json& analysis) {
-  const json& L = analysis.at("loop_gain").at("transfer_function");
+std::string pole_zero_csv(const LoopAnalysis& analysis, const nlohmann::json& analysis_json) {
+  const ZeroPoleGain L = to_zero_pole_gain(analysis.loop_gain->gain.L);
   std::ostringstream csv;
   csv << std::setprecision(17) << "kind,re,im\n";
-  roots_rows(csv, "open_loop_pole", L.at("poles"));
-  roots_rows(csv, "open_loop_zero", L.at("zeros"));
-  if (!analysis.at("closed_loop").is_null()) {
-    roots_rows(csv, "closed_loop_pole", analysis["closed_loop"]);
-  }
-  const json& controller = analysis.at("controller");
+  roots_rows(csv, "open_loop_pole", L.poles);
+  roots_rows(csv, "open_loop_zero", L.zeros);
+  if (analysis.closed_loop) roots_rows(csv, "closed_loop_pole", analysis.closed_loop->poles);
+  // The design's requested poles are in its report only, as the scenario gave them.
+  const nlohmann::json& controller = analysis_json.at("controller");
   if (controller.is_object() && controller.contains("design") &&
       controller["design"].contains("requested_poles")) {
-    roots_rows(csv, "requested_pole", controller["design"]["requested_poles"]);
+    const nlohmann::json& requested = controller["design"]["requested_poles"];
+    for (std::size_t i = 0; i < requested.at("re").size(); ++i) {
+      csv << "requested_pole," << requested["re"][i].get<double>() << ","
+          << requested["im"][i].get<double>() << "\n";
+    }
   }
   return csv.str();
 }
 
 // k,re,im: every closed-loop pole of 1 + k L = 0 at every gain factor.
-std::string root_locus_csv(const json& analysis) {
-  const json& L = analysis.at("loop_gain").at("transfer_function");
-  const TransferFunction loop = make_transfer_function(
-      coefficients(L.at("num")), coefficients(L.at("den")), L.at("period").get<double>());
+std::string root_locus_csv(const TransferFunction& loop) {
   const std::vector<double> gains = root_locus_gains();
   const std::vector<Roots> locus = root_locus(loop, gains);
   std::ostringstream csv;
@@ -72,16 +63,17 @@ std::vector<double> root_locus_gains() {
   return gains;
 }
 
-void write_analyze_data(const json& analysis, const std::filesystem::path& dir) {
-  if (analysis.at("loop_gain").is_null()) {
+void write_analyze_data(const LoopAnalysis& analysis, const std::filesystem::path& dir) {
+  if (!analysis.loop_gain) {
     throw InputError("analyze figures: the scenario's loop has no loop gain");
   }
-  write_file_atomically(dir / "analysis.json", analysis.dump(2) + "\n");
-  write_file_atomically(dir / "pole_zero.csv", pole_zero_csv(analysis));
-  write_file_atomically(dir / "root_locus.csv", root_locus_csv(analysis));
+  const nlohmann::json json = analysis_json(analysis);
+  write_file_atomically(dir / "analysis.json", json.dump(2) + "\n");
+  write_file_atomically(dir / "pole_zero.csv", pole_zero_csv(analysis, json));
+  write_file_atomically(dir / "root_locus.csv", root_locus_csv(analysis.loop_gain->gain.L));
 }
 
-void write_analyze_figures(const json& analysis, const std::filesystem::path& dir,
+void write_analyze_figures(const LoopAnalysis& analysis, const std::filesystem::path& dir,
                            std::ostream& out) {
   write_analyze_data(analysis, dir);
   plot_analyze(dir, out);

@@ -5,8 +5,10 @@
 #pragma once
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <ostream>
+#include <vector>
+
+#include "cosim/analysis/loop_analysis.hpp"
 
 namespace cosim {
 
@@ -14,12 +16,12 @@ namespace cosim {
 // gain, and the design point k = 1 exactly.
 std::vector<double> root_locus_gains();
 
-// Writes DIR/analysis.json, DIR/pole_zero.csv and DIR/root_locus.csv from analyze()'s
-// JSON, which must have a loop gain.
-void write_analyze_data(const nlohmann::json& analysis, const std::filesystem::path& dir);
+// Writes DIR/analysis.json (analyze's JSON), DIR/pole_zero.csv and DIR/root_locus.csv;
+// the analysis must have a loop gain.
+void write_analyze_data(const LoopAnalysis& analysis, const std::filesystem::path& dir);
 
 // write_analyze_data, then the figures (plot_analyze) from them and DIR/bode.csv.
-void write_analyze_figures(const nlohmann::json& analysis, const std::filesystem::path& dir,
+void write_analyze_figures(const LoopAnalysis& analysis, const std::filesystem::path& dir,
                            std::ostream& out);
 
 }  // namespace cosim

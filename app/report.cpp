@@ -11,6 +11,7 @@
 #include "app/plot_command.hpp"
 #include "app/plot_data.hpp"
 #include "app/plot_scripts.hpp"
+#include "cosim/analysis/loop_gain.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/engine/atomic_file.hpp"
@@ -224,7 +225,7 @@ void report_run(const RunRequest& request, const ScenarioRun& run, const std::fi
                 std::ostream& out) {
   plot_response(dir, out);
   // A discrete plant's analysis (residues, closed forms) has no figures of its own.
-  if (!run.discrete() && !analyze(run).at("loop_gain").is_null()) {
+  if (!run.discrete() && loop_gain(run)) {
     AnalyzeRequest figures{request.scenario_file, request.overrides, false, false, dir};
     figures.plot = true;
     // Of analyze's report only the line naming the figures belongs on a run's terminal.

@@ -309,3 +309,21 @@ TEST_CASE("analyze --bode writes the loop gain's bode.csv up to Nyquist", "[anal
   CHECK(std::remainder(phase - std::arg(L) * 180.0 / std::numbers::pi, 360.0) ==
         Approx(0.0).margin(1e-7));
 }
+
+TEST_CASE("analyze --bode writes the specs' bounds as columns, nan where they do not reach",
+          "[analyze]") {
+  const cosim::test::TempDir dir;
+  AnalyzeRequest request;
+  request.scenario_file = COSIM_SOURCE_DIR "/scenarios/dc_motor/analog_baseline.yaml";
+  request.bode = true;
+  request.out_dir = dir.path();
+  std::ostringstream out;
+  REQUIRE(analyze_command(request, out) == 0);
+  std::ifstream csv(dir.path() / "bode.csv");
+  std::string line;
+  std::getline(csv, line);
+  CHECK(line == "frequency_rad_s,magnitude_db,phase_deg,min_bound_db,max_bound_db");
+  // The first row lies below 2 pi rad/s, inside e2's range (30 dB) and outside e3's.
+  std::getline(csv, line);
+  CHECK_THAT(line, Catch::Matchers::EndsWith(",30,nan"));
+}

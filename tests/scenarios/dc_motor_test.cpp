@@ -19,13 +19,16 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
-#include "app/analyze_command.hpp"
+#include "cosim/analysis/loop_analysis.hpp"
+#include "cosim/analysis/loop_bode.hpp"
 #include "cosim/analysis/loop_gain.hpp"
 #include "cosim/analysis/loop_poles.hpp"
+#include "cosim/analysis/operating_point.hpp"
 #include "cosim/analysis/run_metrics.hpp"
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/core/text.hpp"
 #include "tests/scenarios/finished_run.hpp"
 #include "tests/seed_references.hpp"
 #include "tests/temp_dir.hpp"
@@ -334,20 +337,18 @@ namespace {
 // The seed's parameters, as the scenarios give them.
 constexpr double kR_ohm = 10.0, kL_H = 8.0e-3, kK = 0.05, kJ = 3.5e-7, kB = 1.0e-4;
 
-std::size_t index_of(const nlohmann::json& names, const std::string& name) {
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (names[i] == name) return i;
-  }
-  FAIL("no '" << name << "' in " << names.dump());
-  return 0;
+Eigen::Index index_of(const std::vector<std::string>& names, const std::string& name) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) FAIL("no '" << name << "' in " << joined(names));
+  return it - names.begin();
 }
 
-const nlohmann::json& channel(const nlohmann::json& op, const std::string& input) {
-  for (const auto& c : op.at("channels")) {
-    if (c.at("input") == input) return c;
+const InputChannel& channel(const OperatingPoint& op, const std::string& input) {
+  for (const InputChannel& c : op.channels) {
+    if (c.input == input) return c;
   }
   FAIL("no channel from '" << input << "'");
-  return op;
+  return op.channels.front();
 }
 
 // |L(jw)| in dB from the seed's polynomials: C(s) = num_C / den_C and Gv = num / den_monic.
@@ -385,73 +386,70 @@ TEST_CASE("dc motor analyze: equilibrium, both inputs' models, Gv and Gtau again
   const double tau_N_m = 2.0e-3;
   const ScenarioRun run(load_scenario(kScenarios + "load_disturbance.yaml",
                                       {"disturbances.inputs.tau_load.offset=0.002"}));
-  const nlohmann::json op = analyze(run).at("operating_point");
+  const OperatingPoint op = operating_point(run);
   // The controller holds w at the set-point: the seed's equilibrium
   // w = (k v - R tau) / (k^2 + b R) solved for v, then c = (b v + k tau) / (k^2 + b R).
   const double den = kK * kK + kB * kR_ohm;
   const double v = (kStep_rad_s * den + kR_ohm * tau_N_m) / kK;
   const double c = (kB * v + kK * tau_N_m) / den;
-  REQUIRE(op.at("inputs").size() == 2);
-  CHECK(op["inputs"][0].at("name") == "v");
-  CHECK(op["inputs"][0].at("value").get<double>() == Approx(v).epsilon(1e-12));
-  CHECK(op["inputs"][1].at("name") == "tau_load");
-  CHECK(op["inputs"][1].at("value").get<double>() == Approx(tau_N_m).epsilon(1e-9));
-  const nlohmann::json& states = op.at("states");
-  REQUIRE(states.size() == 2);  // the rotor angle has no rest value: it drifts at w
-  const std::size_t ic = index_of(states, "motor.i"), iw = index_of(states, "rotor.w");
-  CHECK(op.at("equilibrium")[ic].get<double>() == Approx(c).epsilon(1e-12));
-  CHECK(op.at("equilibrium")[iw].get<double>() == Approx(kStep_rad_s).epsilon(1e-12));
-  REQUIRE(op.at("drifting").size() == 1);
-  CHECK(op["drifting"][0].at("state") == "rotor.theta");
-  CHECK(op["drifting"][0].at("rate_per_s").get<double>() == Approx(kStep_rad_s).epsilon(1e-12));
+  REQUIRE(op.inputs.size() == 2);
+  CHECK(op.inputs[0].name == "v");
+  CHECK(op.inputs[0].value == Approx(v).epsilon(1e-12));
+  CHECK(op.inputs[1].name == "tau_load");
+  CHECK(op.inputs[1].value == Approx(tau_N_m).epsilon(1e-9));
+  REQUIRE(op.state_names.size() == 2);  // the rotor angle has no rest value: it drifts at w
+  const Eigen::Index ic = index_of(op.state_names, "motor.i"),
+                     iw = index_of(op.state_names, "rotor.w");
+  REQUIRE(op.state);
+  CHECK((*op.state)[ic] == Approx(c).epsilon(1e-12));
+  CHECK((*op.state)[iw] == Approx(kStep_rad_s).epsilon(1e-12));
+  REQUIRE(op.drifting.size() == 1);
+  CHECK(op.drifting[0].name == "rotor.theta");
+  CHECK(op.drifting[0].rate_per_s == Approx(kStep_rad_s).epsilon(1e-12));
 
   // The model over [c, w] and both inputs: A, B and the load column E from the reference.
   const auto& p = reference().at("plant");
-  const std::array<std::size_t, 2> at{ic, iw};
+  const std::array<Eigen::Index, 2> at{ic, iw};
   for (std::size_t i = 0; i < 2; ++i) {
     for (std::size_t j = 0; j < 2; ++j) {
-      CHECK(op.at("A")[at[i]][at[j]].get<double>() ==
-            Approx(p.at("A")[i][j].get<double>()).epsilon(1e-12));
+      CHECK(op.model.A(at[i], at[j]) == Approx(p.at("A")[i][j].get<double>()).epsilon(1e-12));
     }
-    CHECK(op.at("B")[at[i]][0].get<double>() == Approx(p.at("B")[i].get<double>()).margin(1e-9));
-    CHECK(op.at("B")[at[i]][1].get<double>() ==
-          Approx(p.at("E_load")[i].get<double>()).margin(1e-6));
+    CHECK(op.model.B(at[i], 0) == Approx(p.at("B")[i].get<double>()).margin(1e-9));
+    CHECK(op.model.B(at[i], 1) == Approx(p.at("E_load")[i].get<double>()).margin(1e-6));
   }
 
   // Gv = 1.786e7 / (s^2 + 1536 s + 1.25e6) as the reference's monic form; Gtau =
   // -(L s + R) / (L J) over the same denominator, worked from the parameters.
-  const nlohmann::json& gv = channel(op, "v");
-  const nlohmann::json& gt = channel(op, "tau_load");
-  for (const nlohmann::json* g : {&gv, &gt}) {
-    const auto& tf_den = g->at("transfer_function").at("den");
+  const InputChannel& gv = channel(op, "v");
+  const InputChannel& gt = channel(op, "tau_load");
+  for (const InputChannel* g : {&gv, &gt}) {
+    const Eigen::VectorXd& tf_den = g->G.den;
     REQUIRE(tf_den.size() == 3);
-    for (std::size_t i = 0; i < 3; ++i) {
-      CHECK(tf_den[i].get<double>() == Approx(p.at("Gv_den_monic")[i].get<double>()).epsilon(1e-9));
+    for (Eigen::Index i = 0; i < 3; ++i) {
+      CHECK(tf_den[i] == Approx(p.at("Gv_den_monic")[i].get<double>()).epsilon(1e-9));
     }
     // The poles -767.86 +- 812.65j: omega_n = |p| (the reference's abs_max, the seed's
     // 1.12e3 rad/s) and the damping -Re(p)/|p| = 0.6868 (the seed prints 0.67).
     const double re = p.at("poles").at("re")[0], wn = p.at("poles").at("abs_max");
-    REQUIRE(g->at("modes").size() == 2);
-    for (const auto& m : g->at("modes")) {
-      CHECK(m.at("re").get<double>() == Approx(re).epsilon(1e-9));
-      CHECK(std::abs(m.at("im").get<double>()) ==
+    REQUIRE(g->poles.size() == 2);
+    for (const PoleDamping& m : g->poles) {
+      CHECK(m.pole.real() == Approx(re).epsilon(1e-9));
+      CHECK(std::abs(m.pole.imag()) ==
             Approx(std::abs(p.at("poles").at("im")[0].get<double>())).epsilon(1e-9));
-      CHECK(m.at("natural_frequency_rad_s").get<double>() == Approx(wn).epsilon(1e-9));
-      CHECK(m.at("damping").get<double>() == Approx(-re / wn).epsilon(1e-9));
+      CHECK(m.natural_frequency_rad_s == Approx(wn).epsilon(1e-9));
+      CHECK(m.damping == Approx(-re / wn).epsilon(1e-9));
     }
   }
-  const auto& gv_num = gv.at("transfer_function").at("num");
-  REQUIRE(gv_num.size() == 1);
-  CHECK(gv_num[0].get<double>() == Approx(p.at("Gv_num_monic")[0].get<double>()).epsilon(1e-9));
-  const auto& gt_num = gt.at("transfer_function").at("num");
-  REQUIRE(gt_num.size() == 2);
-  CHECK(gt_num[0].get<double>() == Approx(-1.0 / kJ).epsilon(1e-9));
-  CHECK(gt_num[1].get<double>() == Approx(-kR_ohm / (kL_H * kJ)).epsilon(1e-9));
+  REQUIRE(gv.G.num.size() == 1);
+  CHECK(gv.G.num[0] == Approx(p.at("Gv_num_monic")[0].get<double>()).epsilon(1e-9));
+  REQUIRE(gt.G.num.size() == 2);
+  CHECK(gt.G.num[0] == Approx(-1.0 / kJ).epsilon(1e-9));
+  CHECK(gt.G.num[1] == Approx(-kR_ohm / (kL_H * kJ)).epsilon(1e-9));
   // Static gains k / (k^2 + b R) and -R / (k^2 + b R): the seed's 2857.1 (69.1 dB).
-  CHECK(gv.at("static_gain").get<double>() == Approx(kK / den).epsilon(1e-9));
-  CHECK(gt.at("static_gain").get<double>() == Approx(-kR_ohm / den).epsilon(1e-9));
-  CHECK(gt.at("static_gain").get<double>() == Approx(-2857.1).margin(0.05));
-  CHECK(gt.at("static_gain_db").get<double>() == Approx(69.12).margin(0.005));
+  CHECK(gv.static_gain == Approx(kK / den).epsilon(1e-9));
+  CHECK(gt.static_gain == Approx(-kR_ohm / den).epsilon(1e-9));
+  CHECK(gt.static_gain == Approx(-2857.1).margin(0.05));
+  CHECK(20.0 * std::log10(std::abs(gt.static_gain)) == Approx(69.12).margin(0.005));
 }
 
 TEST_CASE("dc motor analyze: an open-loop plant with an integrator has no equilibrium",
@@ -461,17 +459,17 @@ TEST_CASE("dc motor analyze: an open-loop plant with an integrator has no equili
   // theta at r there is one: w = 0, c = 0, v = 0.)
   const ScenarioRun open(
       load_scenario(kScenarios + "impulse_response.yaml", {"plant.output=rotor.theta"}));
-  const nlohmann::json op = analyze(open).at("operating_point");
-  CHECK(op.at("equilibrium").is_null());
-  REQUIRE(op.at("notes").size() == 1);
-  CHECK_THAT(op["notes"][0].get<std::string>(), Catch::Matchers::Contains("singular"));
+  const OperatingPoint op = operating_point(open);
+  CHECK(!op.state);
+  REQUIRE(op.notes.size() == 1);
+  CHECK_THAT(op.notes[0], Catch::Matchers::Contains("singular"));
   const ScenarioRun held(
       load_scenario(kScenarios + "analog_baseline.yaml", {"plant.output=rotor.theta"}));
-  const nlohmann::json hp = analyze(held).at("operating_point");
-  REQUIRE(hp.at("states").size() == 3);
-  const std::size_t theta = index_of(hp["states"], "rotor.theta");
-  CHECK(hp.at("equilibrium")[theta].get<double>() == Approx(kStep_rad_s).epsilon(1e-12));
-  CHECK(hp.at("inputs")[0].at("value").get<double>() == Approx(0.0).margin(1e-12));
+  const OperatingPoint hp = operating_point(held);
+  REQUIRE(hp.state_names.size() == 3);
+  REQUIRE(hp.state);
+  CHECK((*hp.state)[index_of(hp.state_names, "rotor.theta")] == Approx(kStep_rad_s).epsilon(1e-12));
+  CHECK(hp.inputs[0].value == Approx(0.0).margin(1e-12));
 }
 
 TEST_CASE("dc motor frequency specs: |L| bounds and the phase margin, analog and digital",
@@ -480,31 +478,32 @@ TEST_CASE("dc motor frequency specs: |L| bounds and the phase margin, analog and
   // below 2 pi rad/s and the greatest above 2e4 rad/s sit at the range's ends (|L| falls
   // monotonically there), the phase margin is the reference's.
   const ScenarioRun analog(load_scenario(kScenarios + "analog_baseline.yaml"));
-  const nlohmann::json specs = analyze(analog).at("specs");
+  const std::vector<FrequencySpecResult> specs = analyze_loop(analog).specs;
   REQUIRE(specs.size() == 3);
-  CHECK(specs[0].at("label") == "loop_gain_min(below=6.283185307179586)");
-  CHECK(specs[0].at("value").get<double>() ==
-        Approx(loop_gain_db_by_hand(2.0 * std::numbers::pi)).margin(1e-9));
-  CHECK(specs[0].at("at_rad_s").get<double>() == Approx(2.0 * std::numbers::pi).epsilon(1e-12));
-  CHECK(specs[1].at("value").get<double>() == Approx(loop_gain_db_by_hand(2.0e4)).margin(1e-9));
-  CHECK(specs[1].at("at_rad_s").get<double>() == Approx(2.0e4).epsilon(1e-12));
+  CHECK(metric_label(specs[0].spec) == "loop_gain_min(below=6.283185307179586)");
+  CHECK(specs[0].value.value == Approx(loop_gain_db_by_hand(2.0 * std::numbers::pi)).margin(1e-9));
+  REQUIRE(specs[0].value.at_rad_s);
+  CHECK(*specs[0].value.at_rad_s == Approx(2.0 * std::numbers::pi).epsilon(1e-12));
+  CHECK(specs[1].value.value == Approx(loop_gain_db_by_hand(2.0e4)).margin(1e-9));
+  REQUIRE(specs[1].value.at_rad_s);
+  CHECK(*specs[1].value.at_rad_s == Approx(2.0e4).epsilon(1e-12));
   const auto& margins = reference().at("closed_loop_continuous").at("margins");
-  CHECK(specs[2].at("value").get<double>() ==
-        Approx(margins.at("phase_margin_deg").get<double>()).margin(1e-6));
-  CHECK(specs[2].at("at_rad_s").get<double>() ==
+  CHECK(specs[2].value.value == Approx(margins.at("phase_margin_deg").get<double>()).margin(1e-6));
+  REQUIRE(specs[2].value.at_rad_s);
+  CHECK(*specs[2].value.at_rad_s ==
         Approx(margins.at("gain_crossover_w").get<double>()).epsilon(1e-6));
-  for (const auto& s : specs) CHECK(s.at("pass").get<bool>());
+  for (const FrequencySpecResult& s : specs) CHECK(s.pass);
   // A finer scan by hand finds nothing worse inside the ranges.
   for (double w = 1e-3; w <= 2.0 * std::numbers::pi; w *= 1.001)
-    CHECK(loop_gain_db_by_hand(w) >= specs[0]["value"].get<double>() - 1e-9);
+    CHECK(loop_gain_db_by_hand(w) >= specs[0].value.value - 1e-9);
   for (double w = 2.0e4; w <= 1e9; w *= 1.001)
-    CHECK(loop_gain_db_by_hand(w) <= specs[1]["value"].get<double>() + 1e-9);
+    CHECK(loop_gain_db_by_hand(w) <= specs[1].value.value + 1e-9);
 
   // The same verdicts in the run's summary, as the time-domain ones are.
   const FinishedRun r = run_scenario("analog_baseline.yaml");
   REQUIRE(r.verdicts.size() == 7);
   for (std::size_t i = 0; i < 3; ++i) {
-    CHECK(r.verdicts[4 + i].value == Approx(specs[i].at("value").get<double>()).epsilon(1e-12));
+    CHECK(r.verdicts[4 + i].value == Approx(specs[i].value.value).epsilon(1e-12));
   }
   CHECK(all_pass(r.verdicts));
 
@@ -515,26 +514,27 @@ TEST_CASE("dc motor frequency specs: |L| bounds and the phase margin, analog and
   const Controller2 C = reference_tustin_1e4();
   const auto L_by_hand = [&](double w) { return digital_loop_gain(d, C, T, w); };
   const ScenarioRun digital(load_scenario(kScenarios + "digital_tustin.yaml"));
-  const nlohmann::json dspecs = analyze(digital).at("specs");
+  const std::vector<FrequencySpecResult> dspecs = analyze_loop(digital).specs;
   REQUIRE(dspecs.size() == 3);
   const double nyquist = std::numbers::pi / T;
-  CHECK(dspecs[0].at("value").get<double>() ==
+  CHECK(dspecs[0].value.value ==
         Approx(20.0 * std::log10(std::abs(L_by_hand(2.0 * std::numbers::pi)))).margin(1e-6));
-  CHECK(dspecs[0].at("pass").get<bool>());
-  CHECK_THAT(dspecs[1].at("note").get<std::string>(),
+  CHECK(dspecs[0].pass);
+  CHECK_THAT(dspecs[1].value.note,
              Catch::Matchers::Contains("up to the Nyquist frequency 31415.9"));
   double worst_db = -1e300;
   for (double w = 2.0e4; w <= nyquist; w *= 1.0001)
     worst_db = std::max(worst_db, 20.0 * std::log10(std::abs(L_by_hand(w))));
   worst_db = std::max(worst_db, 20.0 * std::log10(std::abs(L_by_hand(nyquist))));
-  CHECK(dspecs[1].at("value").get<double>() == Approx(worst_db).margin(1e-3));
-  CHECK(dspecs[1].at("pass").get<bool>() == (worst_db <= -20.0));
+  CHECK(dspecs[1].value.value == Approx(worst_db).margin(1e-3));
+  CHECK(dspecs[1].pass == (worst_db <= -20.0));
   // The phase margin where |L| = 1, worked from L by hand at the reported crossover.
-  const double wc = dspecs[2].at("at_rad_s").get<double>();
+  REQUIRE(dspecs[2].value.at_rad_s);
+  const double wc = *dspecs[2].value.at_rad_s;
   CHECK(std::abs(L_by_hand(wc)) == Approx(1.0).epsilon(1e-8));
   const double pm = 180.0 + std::arg(L_by_hand(wc)) * 180.0 / std::numbers::pi;
-  CHECK(dspecs[2].at("value").get<double>() == Approx(std::remainder(pm, 360.0)).margin(1e-6));
-  CHECK(dspecs[2].at("pass").get<bool>() == (dspecs[2]["value"].get<double>() >= 45.0));
+  CHECK(dspecs[2].value.value == Approx(std::remainder(pm, 360.0)).margin(1e-6));
+  CHECK(dspecs[2].pass == (dspecs[2].value.value >= 45.0));
 }
 
 namespace {
@@ -724,40 +724,35 @@ TEST_CASE("dc motor sensor noise per frequency: each sine reaches the speed by |
   }
 }
 
-TEST_CASE("dc motor analyze --bode: the spec bounds as columns min_bound_db, max_bound_db",
+TEST_CASE("dc motor Bode data: the loop gain with the specs' bounds on |L| beside it",
           "[scenarios][dc_motor][analyze]") {
-  const test::TempDir dir;
-  AnalyzeRequest request;
-  request.scenario_file = kScenarios + "analog_baseline.yaml";
-  request.bode = true;
-  request.out_dir = dir.path();
-  std::ostringstream out;
-  REQUIRE(analyze_command(request, out) == 0);
-  std::ifstream csv(dir.path() / "bode.csv");
-  std::string line;
-  std::getline(csv, line);
-  CHECK(line == "frequency_rad_s,magnitude_db,phase_deg,min_bound_db,max_bound_db");
-  int below = 0, above = 0, rows = 0;
-  double first_w = 0.0;
-  while (std::getline(csv, line)) {
-    std::istringstream row(line);
-    std::vector<std::string> cells;
-    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
-    REQUIRE(cells.size() == 5);
-    const double w = std::stod(cells[0]);
-    if (rows == 0) first_w = w;
-    // e2: 30 dB up to 2 pi rad/s; e3: -20 dB from 2e4 rad/s on; `nan` outside.
-    CHECK(cells[3] == (w <= 2.0 * std::numbers::pi ? "30" : "nan"));
-    CHECK(cells[4] == (w >= 2.0e4 ? "-20" : "nan"));
-    CHECK(std::stod(cells[1]) == Approx(loop_gain_db_by_hand(w)).margin(1e-6));
+  const ScenarioRun run(load_scenario(kScenarios + "analog_baseline.yaml"));
+  const LoopBode bode = loop_bode(loop_gain(run)->L, run.scenario().specs);
+  const std::size_t rows = bode.frequency_rad_s.size();
+  REQUIRE(bode.min_bound_db.size() == rows);
+  REQUIRE(bode.max_bound_db.size() == rows);
+  int below = 0, above = 0;
+  for (std::size_t i = 0; i < rows; ++i) {
+    const double w = bode.frequency_rad_s[i];
+    // e2: 30 dB up to 2 pi rad/s; e3: -20 dB from 2e4 rad/s on; NaN outside.
+    if (w <= 2.0 * std::numbers::pi) {
+      CHECK(bode.min_bound_db[i] == 30.0);
+    } else {
+      CHECK(std::isnan(bode.min_bound_db[i]));
+    }
+    if (w >= 2.0e4) {
+      CHECK(bode.max_bound_db[i] == -20.0);
+    } else {
+      CHECK(std::isnan(bode.max_bound_db[i]));
+    }
+    CHECK(bode.magnitude_db[i] == Approx(loop_gain_db_by_hand(w)).margin(1e-6));
     below += w <= 2.0 * std::numbers::pi;
     above += w >= 2.0e4;
-    ++rows;
   }
   CHECK(below > 10);
   CHECK(above > 10);
-  CHECK(rows > below + above);
+  CHECK(rows > static_cast<std::size_t>(below + above));
   // The grid reaches a decade below the bound's end at 2 pi rad/s: 0.1 rad/s, so the
   // bound shows over its range and not only near the crossover.
-  CHECK(first_w <= 0.1 * (1.0 + 1e-9));
+  CHECK(bode.frequency_rad_s.front() <= 0.1 * (1.0 + 1e-9));
 }

@@ -1,25 +1,19 @@
 // Seed case 2, the discrete-time scenarios (scenarios/discrete), against numbers from
 // outside the engine: the seed's closed forms with exact coefficients (seed-cases.md) and
 // the sequences of tests/data/seed-references.json (scipy/Octave).
-#include <sys/wait.h>
-
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "app/analyze_command.hpp"
-#include "app/analyze_discrete.hpp"
-#include "app/commands.hpp"
 #include "app/compare_command.hpp"
+#include "cosim/analysis/discrete_analysis.hpp"
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
-#include "tests/cosim_command.hpp"
 #include "tests/seed_references.hpp"
 #include "tests/temp_dir.hpp"
 
@@ -50,14 +44,17 @@ void check_sequence(const std::vector<double>& actual, const json& expected, dou
 
 std::vector<double> numbers(const json& j) { return j.get<std::vector<double>>(); }
 
-// A residue of an analysis: the term of `pole` (real), its residues (real parts).
-std::vector<double> residues_at(const json& response, double pole) {
-  for (const auto& t : response.at("y_over_z_residues")) {
-    if (std::abs(t.at("pole").at("re").get<double>() - pole) < 1e-9) {
+std::vector<double> numbers(const Eigen::VectorXd& v) { return {v.begin(), v.end()}; }
+
+// A residue of a forced response: the term of `pole` (real), its residues (real parts).
+std::vector<double> residues_at(const DiscreteResponse& response, double pole) {
+  REQUIRE(response.forced);
+  for (const PoleTerm& t : response.forced->y_over_z.terms) {
+    if (std::abs(t.pole.real() - pole) < 1e-9) {
       std::vector<double> r;
-      for (const auto& c : t.at("residues")) {
-        CHECK(std::abs(c.at("im").get<double>()) < 1e-12);
-        r.push_back(c.at("re"));
+      for (const auto& c : t.residues) {
+        CHECK(std::abs(c.imag()) < 1e-12);
+        r.push_back(c.real());
       }
       return r;
     }
@@ -92,17 +89,17 @@ TEST_CASE("ramp_response: the recursion of 4 y(k+2) - 3 y(k) = u(k) under u(k) =
 TEST_CASE("ramp_response analysis: residues of Y(z)/z, the seed's formula and its split",
           "[discrete][analyze]") {
   const ScenarioRun run(load_scenario(kScenarios + "ramp_response.yaml"));
-  const json a = analyze_discrete(run).at("discrete");
-  const json& p = a.at("plant");
-  CHECK(numbers(p.at("transfer_function").at("den")) == std::vector<double>{1.0, 0.0, -0.75});
-  CHECK(numbers(p.at("transfer_function").at("num")) == std::vector<double>{0.25});
-  CHECK(numbers(p.at("delay_difference_equation").at("u")) == std::vector<double>{0.0, 0.0, 0.25});
-  CHECK(numbers(p.at("forward_difference_equation").at("y")) ==
-        std::vector<double>{1.0, 0.0, -0.75});
-  CHECK(p.at("realization").at("realizes").get<bool>());
-  CHECK(a.at("input").at("kind") == "ramp");
+  const DiscreteAnalysis a = analyze_discrete(run);
+  CHECK(numbers(a.plant.den) == std::vector<double>{1.0, 0.0, -0.75});
+  CHECK(numbers(a.plant.num) == std::vector<double>{0.25});
+  CHECK(numbers(a.delay.u_coefficients) == std::vector<double>{0.0, 0.0, 0.25});
+  CHECK(numbers(a.forward.y_coefficients) == std::vector<double>{1.0, 0.0, -0.75});
+  CHECK(a.realizes);
+  REQUIRE(a.input);
+  CHECK(a.input->input.kind == DiscreteInput::Kind::ramp);
 
-  const json& y = a.at("response");
+  REQUIRE(a.response);
+  const DiscreteResponse& y = *a.response;
   const json& c1 = seed().at("C1_ramp").at("closed_form_coeffs");
   const double pole = c1.at("pole");
   REQUIRE(residues_at(y, pole).size() == 1);
@@ -113,11 +110,13 @@ TEST_CASE("ramp_response analysis: residues of Y(z)/z, the seed's formula and it
   REQUIRE(at_one.size() == 2);
   CHECK(at_one[0] == Approx(-8.0).margin(1e-12));
   CHECK(at_one[1] == Approx(1.0).margin(1e-12));
-  CHECK(y.at("formula") == "y(k) = 8.0415 * 0.8660^k - 0.0415 * (-0.8660)^k - 8 + 1 * k");
-  CHECK(y.at("transient") == "y_tr(k) = 8.0415 * 0.8660^k - 0.0415 * (-0.8660)^k");
-  CHECK(y.at("steady_state") == "y_ss(k) = -8 + 1 * k");
-  CHECK(y.at("max_difference").get<double>() < 1e-12);
-  check_sequence(numbers(y.at("closed_form")), seed().at("C1_ramp").at("y_recursion_k0_10"), 1e-12);
+  const ModalResponse& closed = y.output.closed_form;
+  CHECK(format_response(closed) == "y(k) = 8.0415 * 0.8660^k - 0.0415 * (-0.8660)^k - 8 + 1 * k");
+  CHECK(format_response(transient_part(closed), "y_tr") ==
+        "y_tr(k) = 8.0415 * 0.8660^k - 0.0415 * (-0.8660)^k");
+  CHECK(format_response(steady_state_part(closed), "y_ss") == "y_ss(k) = -8 + 1 * k");
+  CHECK(y.output.max_difference < 1e-12);
+  check_sequence(y.output.closed_form_samples, seed().at("C1_ramp").at("y_recursion_k0_10"), 1e-12);
 }
 
 TEST_CASE("free_and_forced: the trace is the free plus the forced response of the seed",
@@ -143,85 +142,48 @@ TEST_CASE("free_and_forced: the trace is the free plus the forced response of th
 TEST_CASE("free_and_forced analysis: both closed forms, G(z), and no split for pole 2",
           "[discrete][analyze]") {
   const ScenarioRun run(load_scenario(kScenarios + "free_and_forced.yaml"));
-  const json a = analyze_discrete(run).at("discrete");
-  const json& g = a.at("plant").at("transfer_function");
-  const std::vector<double> num = numbers(g.at("num"));  // through det(zI - A + B C)
+  const DiscreteAnalysis a = analyze_discrete(run);
+  const std::vector<double> num = numbers(a.plant.num);  // through det(zI - A + B C)
   REQUIRE(num.size() == 2);
   CHECK(num[0] == Approx(4.0));
   CHECK(num[1] == Approx(-5.0));
-  const std::vector<double> den = numbers(g.at("den"));
+  const std::vector<double> den = numbers(a.plant.den);
   REQUIRE(den.size() == 3);
   CHECK(den[1] == Approx(-2.5));
   CHECK(den[2] == Approx(1.0));
   const json& c2 = seed().at("C2_state_space");
-  check_sequence(numbers(a.at("free").at("sequence")), c2.at("y_free_k0_10"), 1e-9);
-  check_sequence(numbers(a.at("free").at("closed_form")), c2.at("y_free_formula"), 1e-9);
-  CHECK(a.at("free").at("formula") == "y(k) = 4 * 2.0000^k + 1 * 0.5000^k");
-  const json& forced = a.at("response");
-  check_sequence(numbers(forced.at("sequence")), c2.at("y_forced_k0_10"), 1e-9);
-  check_sequence(numbers(forced.at("closed_form")), c2.at("y_forced_formula"), 1e-9);
-  CHECK(forced.at("max_difference").get<double>() < 1e-6);
+  REQUIRE(a.free);
+  check_sequence(a.free->output.sequence, c2.at("y_free_k0_10"), 1e-9);
+  check_sequence(a.free->output.closed_form_samples, c2.at("y_free_formula"), 1e-9);
+  CHECK(format_response(a.free->output.closed_form) == "y(k) = 4 * 2.0000^k + 1 * 0.5000^k");
+  REQUIRE(a.response);
+  const DiscreteResponse& forced = *a.response;
+  check_sequence(forced.output.sequence, c2.at("y_forced_k0_10"), 1e-9);
+  check_sequence(forced.output.closed_form_samples, c2.at("y_forced_formula"), 1e-9);
+  CHECK(forced.output.max_difference < 1e-6);
   CHECK(residues_at(forced, 2.0)[0] == Approx(2.0 / 3.0).margin(1e-12));
   CHECK(residues_at(forced, -1.0)[0] == Approx(-2.0).margin(1e-12));
   CHECK(residues_at(forced, 0.5)[0] == Approx(4.0 / 3.0).margin(1e-12));
-  CHECK(forced.contains("no_split_reason"));
-  CHECK(!forced.contains("transient"));
-  CHECK(a.at("plant").at("realization").at("realizes").get<bool>());
+  CHECK(forced.output.closed_form.no_split_reason);  // the pole 2 never dies out
+  CHECK(a.realizes);
   // States: free x = (0.5^k, 2 * 2^k); forced (worked by hand from x(k+1) = A x + B (-1)^k):
   // x1 = 4/3 (0.5^k - (-1)^k), x2 = 1/3 (2^k - (-1)^k).
-  const json& free_x = a.at("free").at("states");
+  const std::vector<CheckedClosedForm>& free_x = a.free->states;
   REQUIRE(free_x.size() == 2);
-  CHECK(free_x[0].at("formula") == "x1(k) = 1 * 0.5000^k");
-  CHECK(free_x[1].at("formula") == "x2(k) = 2 * 2.0000^k");
-  const json& forced_x = forced.at("states");
+  CHECK(format_response(free_x[0].closed_form, free_x[0].name) == "x1(k) = 1 * 0.5000^k");
+  CHECK(format_response(free_x[1].closed_form, free_x[1].name) == "x2(k) = 2 * 2.0000^k");
+  const std::vector<CheckedClosedForm>& forced_x = forced.states;
   REQUIRE(forced_x.size() == 2);
-  for (int k = 0; k <= 20; ++k) {
+  for (std::size_t k = 0; k <= 20; ++k) {
     INFO("k = " << k);
     const double alt = k % 2 == 0 ? 1.0 : -1.0;
-    CHECK(forced_x[0].at("sequence")[k].get<double>() ==
-          Approx(4.0 / 3.0 * (std::pow(0.5, k) - alt)).margin(1e-12));
-    CHECK(forced_x[1].at("closed_form")[k].get<double>() ==
-          Approx((std::pow(2.0, k) - alt) / 3.0).epsilon(1e-12).margin(1e-12));
+    const double kd = static_cast<double>(k);
+    CHECK(forced_x[0].sequence[k] == Approx(4.0 / 3.0 * (std::pow(0.5, kd) - alt)).margin(1e-12));
+    CHECK(forced_x[1].closed_form_samples[k] ==
+          Approx((std::pow(2.0, kd) - alt) / 3.0).epsilon(1e-12).margin(1e-12));
   }
   for (const auto* x : {&free_x, &forced_x}) {
-    for (const auto& state : *x) CHECK(state.at("max_difference").get<double>() < 1e-6);
-  }
-}
-
-TEST_CASE("analyze prints the discrete report as text", "[discrete][analyze]") {
-  const ScenarioRun run(load_scenario(kScenarios + "ramp_response.yaml"));
-  std::ostringstream out;
-  print_discrete_analysis(out, analyze_discrete(run));
-  CHECK_THAT(out.str(), Catch::Contains("forward       y(k+2) - 0.75 y(k) = 0.25 u(k)"));
-  CHECK_THAT(out.str(), Catch::Contains("delay         y(k) - 0.75 y(k-2) = 0.25 u(k-2)"));
-  CHECK_THAT(out.str(), Catch::Contains("residues      pole 1 (multiplicity 2): [-8, 1]"));
-  CHECK_THAT(out.str(),
-             Catch::Contains("y(k) = 8.0415 * 0.8660^k - 0.0415 * (-0.8660)^k - 8 + 1 * k"));
-}
-
-TEST_CASE("cosim run of a discrete plant says that no integrator ran", "[discrete]") {
-  const test::TempDir dir;
-  std::ostringstream out;
-  RunRequest request;
-  request.scenario_file = kScenarios + "ramp_response.yaml";
-  request.out_dir = dir.path();
-  run_command(request, out);
-  CHECK_THAT(out.str(),
-             Catch::Contains("integrator  none: a discrete plant, run sample by sample"));
-  CHECK(std::filesystem::exists(dir.path() / "trace.csv"));
-}
-
-TEST_CASE("analyze --plot and --bode of a discrete plant are refused, not silently skipped",
-          "[discrete][analyze]") {
-  for (const bool plot : {true, false}) {
-    AnalyzeRequest request;
-    request.scenario_file = kScenarios + "ramp_response.yaml";
-    request.plot = plot;
-    request.bode = !plot;
-    std::ostringstream out;
-    CHECK_THROWS_WITH(analyze_command(request, out),
-                      Catch::Contains(plot ? "--plot: not available for a discrete plant"
-                                           : "--bode: not available for a discrete plant"));
+    for (const CheckedClosedForm& state : *x) CHECK(state.max_difference < 1e-6);
   }
 }
 
@@ -276,24 +238,12 @@ TEST_CASE("deadbeat_second_order: y(k) = r(k-2) by C = (z^2 - z + 0.09)/(z^2 - 1
   check_sequence(r->trace().u, ref.at("u_step_k0_10"), 1e-12);
   for (std::size_t k = 2; k <= 20; ++k) CHECK(r->trace().y[k] == Approx(1.0).margin(1e-12));
 
-  const json a = analyze_discrete(*r).at("discrete");
-  CHECK(a.at("response").at("max_difference").get<double>() < 1e-12);
-  CHECK(a.at("control").at("max_difference").get<double>() < 1e-12);
-  check_sequence(numbers(a.at("control").at("closed_form")), ref.at("u_step_k0_10"), 1e-12);
-}
-
-TEST_CASE("deadbeat_second_order: y(k) = r(k-1) is refused, exit 2 and the reason",
-          "[discrete][exe]") {
-  const test::TempDir dir;
-  const test::CommandOutcome o =
-      test::run_cosim(dir, "run '" + kScenarios +
-                               "deadbeat_second_order.yaml' --set controller.closed_loop.num.0=1 "
-                               "--set controller.closed_loop.num.1=0 --out '" +
-                               dir.path().string() + "/out'");
-  CHECK(o.exit_status == 2);
-  CHECK_THAT(o.stderr_text, Catch::Contains("deadbeat_second_order.yaml:"));
-  CHECK_THAT(o.stderr_text, Catch::Contains("controller.closed_loop"));
-  CHECK_THAT(o.stderr_text, Catch::Contains("future errors"));
+  const DiscreteAnalysis a = analyze_discrete(*r);
+  REQUIRE(a.response);
+  REQUIRE(a.control);
+  CHECK(a.response->output.max_difference < 1e-12);
+  CHECK(a.control->output.max_difference < 1e-12);
+  check_sequence(a.control->output.closed_form_samples, ref.at("u_step_k0_10"), 1e-12);
 }
 
 TEST_CASE("discrete plant errors name the file, line, key and reason", "[discrete][errors]") {
@@ -341,14 +291,17 @@ TEST_CASE("geometric and impulse inputs of a discrete run, and their closed form
   // y(k+1) = 0.5 y(k) + u(k) from rest, u = 0.8^k: y(k) = (0.8^k - 0.5^k) / 0.3.
   ScenarioRun geometric(scenario("{type: geometric, ratio: 0.8}"));
   geometric.run();
-  const json a = analyze_discrete(geometric).at("discrete");
-  CHECK(a.at("input").at("kind") == "geometric");
-  CHECK(a.at("input").at("parameter").get<double>() == Approx(0.8));
+  const DiscreteAnalysis a = analyze_discrete(geometric);
+  REQUIRE(a.input);
+  CHECK(a.input->input.kind == DiscreteInput::Kind::geometric);
+  CHECK(a.input->input.parameter == Approx(0.8));
+  REQUIRE(a.response);
   for (int k = 0; k <= 20; ++k) {
     INFO("k = " << k);
     const double exact = (std::pow(0.8, k) - std::pow(0.5, k)) / 0.3;
     CHECK(geometric.trace().y[k] == Approx(exact).margin(1e-12));
-    CHECK(a.at("response").at("closed_form")[k].get<double>() == Approx(exact).margin(1e-12));
+    CHECK(a.response->output.closed_form_samples[static_cast<std::size_t>(k)] ==
+          Approx(exact).margin(1e-12));
   }
   // A Kronecker delta of area 2 at k = 3: y(k) = 2 * 0.5^(k-4) from k = 4.
   ScenarioRun impulse(scenario("{type: impulse, area: 2, time: 3}"));

@@ -1,0 +1,63 @@
+#include "cosim/analysis/loop_analysis.hpp"
+
+#include <cmath>
+
+#include "cosim/assembly/scenario_run.hpp"
+#include "cosim/core/error.hpp"
+
+namespace cosim {
+
+namespace {
+
+PlantModel plant_model(const ScenarioRun& run) {
+  const LinearLoop& loop = run.linear_loop();
+  PlantModel p{loop.plant,
+               loop.state_names,
+               loop.command,
+               run.scenario().plant.output.value,
+               std::nullopt,
+               run.plant().linearization_notes()};
+  try {
+    p.dc_gain = dc_gain(loop.plant)(0, 0);
+  } catch (const InputError&) {
+    // An integrating plant: no finite DC gain.
+  }
+  return p;
+}
+
+std::vector<FrequencySpecResult> frequency_specs(const std::vector<SpecCheck>& specs,
+                                                 const std::optional<LoopGain>& gain) {
+  std::vector<FrequencySpecResult> results;
+  for (const SpecCheck& spec : specs) {
+    if (!is_frequency_spec(spec)) continue;
+    const FrequencySpecValue v =
+        gain ? evaluate_frequency_spec(spec, gain->L)
+             : FrequencySpecValue{std::nan(""), std::nullopt, "the loop has no loop gain"};
+    // NaN compares false either way: a value that does not exist fails.
+    const bool pass = spec.is_upper_bound ? v.value <= spec.bound : v.value >= spec.bound;
+    results.push_back({spec, v, pass});
+  }
+  return results;
+}
+
+}  // namespace
+
+LoopAnalysis analyze_loop(const ScenarioRun& run) {
+  const LinearLoop& loop = run.linear_loop();
+  LoopAnalysis a;
+  a.scenario = run.scenario().name;
+  a.plant = plant_model(run);
+  if (!loop.output_names.empty()) a.operating_point = operating_point(run);
+  a.zoh = zoh_model(run);
+  if (run.scenario().controller) {
+    a.controller = ControllerModel{run.controller_description(), loop.controller,
+                                   loop.feedback_gain};
+  }
+  a.closed_loop = loop_poles(run);
+  const std::optional<LoopGain> gain = loop_gain(run);
+  if (gain) a.loop_gain = LoopGainAnalysis{*gain, stability_margins(gain->L)};
+  a.specs = frequency_specs(run.scenario().specs, gain);
+  return a;
+}
+
+}  // namespace cosim

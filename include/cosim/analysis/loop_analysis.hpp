@@ -1,0 +1,70 @@
+// What `cosim analyze` reports for a scenario with a continuous plant, built but not run
+// (docs/analyze.md): the plant's linear model, its operating point, its ZOH model at the
+// controller period, the controller's linear law, the closed-loop poles, the loop gain
+// with its margins, and the frequency-domain specs checked on that loop gain.
+#pragma once
+
+#include <Eigen/Dense>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cosim/analysis/frequency_specs.hpp"
+#include "cosim/analysis/loop_gain.hpp"
+#include "cosim/analysis/loop_poles.hpp"
+#include "cosim/analysis/operating_point.hpp"
+#include "cosim/assembly/scenario.hpp"
+#include "cosim/lti/stability_margins.hpp"
+#include "cosim/lti/state_space.hpp"
+#include "cosim/lti/transfer_function.hpp"
+
+namespace cosim {
+
+class ScenarioRun;
+
+// The continuous model from the loop's command input to the scenario's output.
+struct PlantModel {
+  StateSpace model;
+  std::vector<std::string> states;  // the model's states, in its order
+  std::string input, output;
+  // From the state-space model, because the transfer function's denominator carries the
+  // rounding noise of det(sI - A): an integrator's pole comes out near, not at, s = 0.
+  // Empty for an integrating plant (infinite gain).
+  std::optional<double> dc_gain;
+  std::vector<std::string> notes;  // what the linearization leaves out (a converter's limits)
+};
+
+// The controller as summary.json describes it, with its linear law.
+struct ControllerModel {
+  nlohmann::json description;                       // ScenarioRun::controller_description
+  std::optional<TransferFunction> error_feedback;   // C(z), or C(s) for the analog baseline
+  std::optional<Eigen::RowVectorXd> feedback_gain;  // K over PlantModel::states
+};
+
+struct FrequencySpecResult {
+  SpecCheck spec;
+  FrequencySpecValue value;  // NaN without a loop gain (then it fails)
+  bool pass;
+};
+
+struct LoopGainAnalysis {
+  LoopGain gain;
+  StabilityMargins margins;
+};
+
+struct LoopAnalysis {
+  std::string scenario;
+  PlantModel plant;
+  std::optional<OperatingPoint> operating_point;
+  std::optional<StateSpace> zoh;  // with a digital controller
+  std::optional<ControllerModel> controller;
+  std::optional<LoopPoles> closed_loop;
+  std::optional<LoopGainAnalysis> loop_gain;
+  std::vector<FrequencySpecResult> specs;  // the scenario's frequency-domain ones, in order
+};
+
+// run must have a continuous plant (run.discrete() null).
+LoopAnalysis analyze_loop(const ScenarioRun& run);
+
+}  // namespace cosim
