@@ -228,6 +228,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
                                      loop_transfer_function(zoh)};
     controller = make_controller(*s.controller, controlled, registries.controllers);
     if (!controller->analog_c_of_s) linear_loop_.zoh = zoh;
+    has_analog_baseline_ = controller->has_analog_baseline;
   }
   const std::optional<TransferFunction> analog =
       controller ? controller->analog_c_of_s : std::nullopt;

@@ -40,6 +40,7 @@ ControllerBuild make_continuous_controller(ControllerContext& context) {
   if (!d.method) {
     ControllerBuild analog;
     analog.analog_c_of_s = c_of_s;
+    analog.has_analog_baseline = true;
     return analog;
   }
   TransferFunction c_of_z;
@@ -53,6 +54,7 @@ ControllerBuild make_continuous_controller(ControllerContext& context) {
   b.design = {{"method", std::string(to_string(*d.method))},
               {"c_of_s", {{"num", to_vector(c_of_s.num)}, {"den", to_vector(c_of_s.den)}}}};
   if (d.prewarp_rad_s > 0.0) b.design["prewarp"] = d.prewarp_rad_s;
+  b.has_analog_baseline = true;
   return b;
 }
 

@@ -45,6 +45,10 @@ class ScenarioRun {
   // The discrete plant's models and run; null for a continuous plant (then plant(),
   // linear_loop() are not built and must not be used).
   const DiscreteScenario* discrete() const { return discrete_.get(); }
+  // The controller can also run as the analog baseline: its C(s) in continuous time
+  // (ControllerBuild::has_analog_baseline). Never for a discrete plant, which has no
+  // continuous time to run it in.
+  bool has_analog_baseline() const { return has_analog_baseline_; }
 
   // Runs once; the observers see every log point (the trace also goes to trace()).
   RunStats run(std::vector<Observer*> observers = {});
@@ -57,6 +61,7 @@ class ScenarioRun {
   std::unique_ptr<Simulator> simulator_;
   nlohmann::json controller_description_;
   LinearLoop linear_loop_;
+  bool has_analog_baseline_ = false;
   MemoryLog trace_;
   std::unique_ptr<DiscreteScenario> discrete_;
 };

@@ -49,6 +49,10 @@ struct ControllerBuild {
   // C(s) on e = r - y run in continuous time inside the plant instead of a discrete
   // controller (the analog baseline).
   std::optional<TransferFunction> analog_c_of_s;
+  // The controller is a C(s) that `discretize: none` runs in continuous time: a digital
+  // one was discretized from it, an analog one is it. `cosim compare` then adds that
+  // analog run as the baseline its digital variants are judged against.
+  bool has_analog_baseline = false;
 };
 
 // The build of a controller that feeds back the measured output (y through the sensor),
