@@ -63,6 +63,12 @@ std::vector<std::string> reported_metric_names(const Scenario& scenario) {
   return names;
 }
 
+std::vector<std::string> reported_metric_names(const RunMetrics& m) {
+  std::vector<std::string> names = spec_metric_names();
+  for (const LabelledMetric& l : m.parameterized) names.push_back(l.label);
+  return names;
+}
+
 RunMetrics compute_run_metrics(const Scenario& scenario, std::span<const double> t_s,
                                std::span<const double> r, std::span<const double> y,
                                std::span<const double> u,
@@ -80,7 +86,7 @@ RunMetrics compute_run_metrics(const Scenario& scenario, std::span<const double>
   return m;
 }
 
-double metric_value(const RunMetrics& metrics, const std::string& name) {
+std::optional<double> find_metric(const RunMetrics& metrics, const std::string& name) {
   const StepMetrics& m = metrics.step;
   if (name == "rise_time") return m.rise_time;
   if (name == "settling_time_5") return m.settling_time_5;
@@ -96,7 +102,13 @@ double metric_value(const RunMetrics& metrics, const std::string& name) {
   for (const LabelledMetric& l : metrics.parameterized) {
     if (l.label == name) return l.value;
   }
-  throw Error("unknown metric '" + name + "'");
+  return std::nullopt;
+}
+
+double metric_value(const RunMetrics& metrics, const std::string& name) {
+  const std::optional<double> value = find_metric(metrics, name);
+  if (!value) throw Error("unknown metric '" + name + "'");
+  return *value;
 }
 
 std::vector<SpecVerdict> check_specs(const std::vector<SpecCheck>& specs, const RunMetrics& m) {

@@ -7,14 +7,16 @@
 
 namespace cosim {
 
-nlohmann::json summary_json(const Scenario& scenario, const RunMetrics& metrics,
-                            const std::vector<SpecVerdict>& verdicts,
-                            const nlohmann::json& controller, const RunStats& stats) {
+nlohmann::json metrics_json(const RunMetrics& metrics) {
   nlohmann::json metric_map = nlohmann::json::object();
-  for (const std::string& name : reported_metric_names(scenario)) {
+  for (const std::string& name : reported_metric_names(metrics)) {
     const double v = metric_value(metrics, name);
     metric_map[name] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
   }
+  return metric_map;
+}
+
+nlohmann::json specs_json(const std::vector<SpecVerdict>& verdicts) {
   nlohmann::json specs = nlohmann::json::array();
   for (const SpecVerdict& v : verdicts) {
     nlohmann::json spec{{"metric", v.spec.metric},
@@ -27,15 +29,21 @@ nlohmann::json summary_json(const Scenario& scenario, const RunMetrics& metrics,
     if (v.spec.below_rad_s) spec["below_rad_s"] = *v.spec.below_rad_s;
     specs.push_back(spec);
   }
-  return {{"cosim_version", kVersion},
-          {"scenario", scenario.name},
-          {"metrics", metric_map},
-          {"specs", specs},
-          {"controller", controller},
-          {"integrator",
-           {{"steps", stats.integrator.steps},
-            {"rhs_evals", stats.integrator.rhs_evals},
-            {"reinits", stats.integrator.reinits}}}};
+  return specs;
+}
+
+nlohmann::json integrator_json(const RunStats& stats) {
+  return {{"steps", stats.integrator.steps},
+          {"rhs_evals", stats.integrator.rhs_evals},
+          {"reinits", stats.integrator.reinits}};
+}
+
+nlohmann::json summary_json(const Scenario& scenario, const RunMetrics& metrics,
+                            const std::vector<SpecVerdict>& verdicts,
+                            const nlohmann::json& controller, const RunStats& stats) {
+  return {{"cosim_version", kVersion},        {"scenario", scenario.name},
+          {"metrics", metrics_json(metrics)}, {"specs", specs_json(verdicts)},
+          {"controller", controller},         {"integrator", integrator_json(stats)}};
 }
 
 void print_summary(std::ostream& out, const Scenario& scenario, const RunMetrics& metrics,

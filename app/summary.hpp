@@ -12,6 +12,12 @@
 
 namespace cosim {
 
+// The parts of summary.json that compare.json reports for each variant too.
+// Every metric the run reports, by name; null when it does not exist for this run.
+nlohmann::json metrics_json(const RunMetrics& metrics);
+nlohmann::json specs_json(const std::vector<SpecVerdict>& verdicts);
+nlohmann::json integrator_json(const RunStats& stats);
+
 nlohmann::json summary_json(const Scenario& scenario, const RunMetrics& metrics,
                             const std::vector<SpecVerdict>& verdicts,
                             const nlohmann::json& controller, const RunStats& stats);

@@ -48,7 +48,12 @@ struct SpecVerdict {
 
 // name: one of reported_metric_names(); throws Error for any other.
 double metric_value(const RunMetrics& m, const std::string& name);
+// The same, empty for a name the run does not report (another scenario's label).
+std::optional<double> find_metric(const RunMetrics& m, const std::string& name);
 std::vector<SpecVerdict> check_specs(const std::vector<SpecCheck>& specs, const RunMetrics& m);
+
+// The same names, read from the metrics a run of the scenario reports.
+std::vector<std::string> reported_metric_names(const RunMetrics& m);
 
 // The metrics and verdicts of a run that has run.
 struct RunEvaluation {
