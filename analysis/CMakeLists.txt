@@ -1,9 +1,12 @@
-# The loop's linear analysis: loop gain, operating point, frequency-domain specs.
+# The loop's linear analysis: loop gain, operating point, frequency-domain specs; the run's
+# metrics and verdicts, and the comparison of a scenario's variants.
 cosim_add_library(analysis
+  comparison.cpp
   frequency_specs.cpp
   loop_gain.cpp
   loop_poles.cpp
   operating_point.cpp
   run_metrics.cpp
 )
-target_link_libraries(cosim_analysis PUBLIC cosim_assembly)
+find_package(Threads REQUIRED)  # the comparison runs its variants on threads
+target_link_libraries(cosim_analysis PUBLIC cosim_assembly PRIVATE Threads::Threads)

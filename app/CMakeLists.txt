@@ -6,7 +6,6 @@ add_library(cosim_app
   analyze_scripts.cpp
   commands.cpp
   compare_command.cpp
-  compare_variants.cpp
   lti_json.cpp
   gnuplot_script.cpp
   mat_results.cpp

@@ -1,19 +1,16 @@
 #include "app/compare_command.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <iomanip>
 #include <sstream>
-#include <thread>
 
-#include "app/compare_variants.hpp"
 #include "app/plot_command.hpp"
 #include "app/progress.hpp"
 #include "app/report.hpp"
 #include "app/run_output.hpp"
-#include "cosim/analysis/loop_poles.hpp"
+#include "app/summary.hpp"
+#include "cosim/analysis/comparison.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/engine/atomic_file.hpp"
 
@@ -21,95 +18,19 @@ namespace cosim {
 
 namespace {
 
-struct VariantResult {
-  std::optional<RunOutcome> outcome;  // empty when the simulation failed
-  std::optional<LoopPoles> loop;
-  nlohmann::json controller;
-  bool diverging = false;  // the trace's error grows
-  std::string failure;     // the simulation's error, when it failed
-
-  bool stable() const { return outcome && !diverging && (!loop || loop->stable()); }
-};
-
-// The trace says "unstable" when the tracking error over the last quarter of the run
-// peaks above twice its peak over the first quarter: a stable loop's error has decayed
-// by then, an unstable one's has grown.
-bool error_grows(const MemoryLog& log) {
-  if (log.t_s.size() < 8) return false;
-  const double t0 = log.t_s.front();
-  const double span = log.t_s.back() - t0;
-  double first = 0.0, last = 0.0;
-  for (std::size_t i = 0; i < log.t_s.size(); ++i) {
-    const double e = std::abs(log.r[i] - log.y[i]);
-    if (log.t_s[i] <= t0 + 0.25 * span) first = std::max(first, e);
-    if (log.t_s[i] >= t0 + 0.75 * span) last = std::max(last, e);
-  }
-  return !(last <= 2.0 * first);
-}
-
-VariantResult run_variant(const RunRequest& request, const CompareVariant& variant,
-                          const std::filesystem::path& dir) {
-  std::vector<std::string> overrides = request.overrides;
-  overrides.insert(overrides.end(), variant.assignments.begin(), variant.assignments.end());
-  ScenarioRun run(load_scenario(request.scenario_file, overrides));
-  VariantResult result;
-  result.loop = loop_poles(run);
-  result.controller = controller_report(run);
-  create_output_folder(dir);
-  try {
-    result.outcome = run_and_write(run, dir, request.mat);
-    result.diverging = error_grows(run.trace());
-  } catch (const SimulationError& e) {
-    result.failure = e.what();
-  }
-  return result;
-}
-
-// Runs variant i on whichever worker takes it; results land at their index, so the
-// output is the same for any number of threads. An input error stops the comparison.
-std::vector<VariantResult> run_all(const RunRequest& request,
-                                   const std::vector<CompareVariant>& variants,
-                                   const std::filesystem::path& dir, unsigned threads,
-                                   std::ostream* progress_terminal) {
-  Progress progress("compare variants", variants.size(), progress_terminal);
-  std::vector<VariantResult> results(variants.size());
-  std::vector<std::exception_ptr> errors(variants.size());
-  std::atomic<std::size_t> next{0};
-  const auto work = [&] {
-    for (std::size_t i = next++; i < variants.size(); i = next++) {
-      try {
-        results[i] = run_variant(request, variants[i], dir / "variants" / variants[i].folder);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-      progress.item_done();
-    }
+// Each variant's trace.csv and summary.json (and results.mat) in its folder under variants/.
+VariantRunner writing_to(const std::filesystem::path& dir, bool mat) {
+  return [dir, mat](ScenarioRun& run, const CompareVariant& variant, std::size_t) {
+    const std::filesystem::path folder = dir / "variants" / variant.folder;
+    create_output_folder(folder);
+    const RunOutcome outcome = run_and_write(run, folder, mat);
+    return VariantRun{outcome.stats, static_cast<const RunEvaluation&>(outcome)};
   };
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = std::min<unsigned>(threads, static_cast<unsigned>(variants.size()));
-  std::vector<std::thread> pool;
-  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
-  return results;
-}
-
-// From the variant's summary: a variant whose overrides change a spec's parameter
-// reports that metric under another label, and shows NaN in this column.
-double metric_or_nan(const VariantResult& r, const std::string& name) {
-  if (!r.outcome) return std::numeric_limits<double>::quiet_NaN();
-  const nlohmann::json& metrics = r.outcome->summary.at("metrics");
-  const auto it = metrics.find(name);
-  return it == metrics.end() || it->is_null() ? std::numeric_limits<double>::quiet_NaN()
-                                              : it->get<double>();
 }
 
 std::string specs_passed(const VariantResult& r) {
-  if (!r.outcome) return "-";
-  const auto& v = r.outcome->verdicts;
+  if (!r.run) return "-";
+  const auto& v = r.run->evaluation.verdicts;
   const auto passed = std::count_if(v.begin(), v.end(), [](const auto& x) { return x.pass; });
   return std::to_string(passed) + "/" + std::to_string(v.size());
 }
@@ -172,10 +93,10 @@ nlohmann::json variant_json(const CompareVariant& v, const VariantResult& r) {
                    {"diverging_trace", r.diverging},
                    {"closed_loop_poles", r.loop ? r.loop->to_json() : nullptr},
                    {"controller", r.controller}};
-  if (r.outcome) {
-    j["metrics"] = r.outcome->summary["metrics"];
-    j["specs"] = r.outcome->summary["specs"];
-    j["integrator"] = r.outcome->summary["integrator"];
+  if (r.run) {
+    j["metrics"] = metrics_json(r.run->evaluation.metrics);
+    j["specs"] = specs_json(r.run->evaluation.verdicts);
+    j["integrator"] = integrator_json(r.run->stats);
   } else {
     j["metrics"] = nullptr;
     j["error"] = r.failure;
@@ -222,12 +143,15 @@ int compare_command(const RunRequest& request, std::ostream& out, unsigned threa
   if (base.compare.empty()) {
     throw InputError(base.file + ": compare: the scenario has no compare section to run");
   }
-  const std::vector<CompareVariant> variants = compare_variants(base);
+  const std::vector<CompareVariant> variants =
+      compare_variants(base, ScenarioRun(base).has_analog_baseline());
   const std::filesystem::path dir =
       request.out_dir.value_or(std::filesystem::path("results") / base.name);
   create_output_folder(dir);
+  Progress progress("compare variants", variants.size(), progress_terminal);
   const std::vector<VariantResult> results =
-      run_all(request, variants, dir, threads, progress_terminal);
+      run_variants(request.scenario_file, request.overrides, variants,
+                   {threads, writing_to(dir, request.mat), [&] { progress.item_done(); }});
 
   nlohmann::json json{{"scenario", base.name}, {"variants", nlohmann::json::array()}};
   for (std::size_t i = 0; i < variants.size(); ++i) {
@@ -243,7 +167,7 @@ int compare_command(const RunRequest& request, std::ostream& out, unsigned threa
   out << "scenario    " << base.name << ": " << variants.size() << " variants\n";
   print_table(out, base, variants, results);
   for (std::size_t i = 0; i < variants.size(); ++i) {
-    if (!results[i].outcome) {
+    if (!results[i].run) {
       out << "failed      " << variants[i].label << ": " << results[i].failure << "\n";
     }
   }

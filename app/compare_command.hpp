@@ -4,7 +4,8 @@
 // models, whether the loop is stable (from the poles and from the trace), the step
 // metrics and the specs. Writes compare.csv, compare.json and each variant's trace.csv
 // and summary.json under variants/. A variant whose simulation fails is reported as
-// unstable, never as a crash.
+// unstable, never as a crash. The comparison itself is the library's
+// (cosim/analysis/comparison.hpp); this renders it.
 #pragma once
 
 #include <ostream>

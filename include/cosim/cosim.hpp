@@ -65,7 +65,8 @@
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/assembly/signal_parser.hpp"
 
-// analysis: the loop's linear analysis, run metrics and spec verdicts
+// analysis: the loop's linear analysis, run metrics and spec verdicts, the comparison
+#include "cosim/analysis/comparison.hpp"
 #include "cosim/analysis/frequency_specs.hpp"
 #include "cosim/analysis/loop_gain.hpp"
 #include "cosim/analysis/loop_poles.hpp"

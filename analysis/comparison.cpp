@@ -1,0 +1,142 @@
+#include "cosim/analysis/comparison.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <thread>
+
+#include "cosim/core/error.hpp"
+
+namespace cosim {
+
+namespace {
+
+std::string last_key(const std::string& path) { return path.substr(path.rfind('.') + 1); }
+
+std::string folder_name(std::size_t index, const std::string& label) {
+  std::string safe;
+  for (const char c : label) {
+    const bool keep = std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '.' || c == '-';
+    safe += keep ? c : '_';
+  }
+  // The index keeps folders unique and in variant order.
+  std::string number = std::to_string(index + 1);
+  if (number.size() < 2) number.insert(0, "0");
+  return number + "_" + safe;
+}
+
+bool runs_analog(const std::vector<std::string>& assignments) {
+  return std::any_of(assignments.begin(), assignments.end(), [](const std::string& a) {
+    return a == "controller.discretize=none" || a == "controller.discretize.method=none";
+  });
+}
+
+// The variant built from the file, its linear loop's poles and report, and its run.
+VariantResult build_and_run(const std::filesystem::path& scenario_file,
+                            const std::vector<std::string>& overrides,
+                            const CompareVariant& variant, std::size_t index,
+                            const VariantRunner& runner) {
+  std::vector<std::string> assignments = overrides;
+  assignments.insert(assignments.end(), variant.assignments.begin(), variant.assignments.end());
+  ScenarioRun run(load_scenario(scenario_file, assignments));
+  VariantResult result;
+  result.loop = loop_poles(run);
+  result.controller = controller_report(run);
+  try {
+    result.run = runner(run, variant, index);
+    result.diverging = error_grows(run.trace());
+  } catch (const SimulationError& e) {
+    result.failure = e.what();
+  }
+  return result;
+}
+
+}  // namespace
+
+std::vector<CompareVariant> compare_variants(const Scenario& scenario, bool has_analog_baseline) {
+  std::vector<CompareVariant> variants{{"", "", {}}};
+  for (const auto& [key, values] : scenario.compare) {
+    std::vector<CompareVariant> next;
+    for (const CompareVariant& v : variants) {
+      for (const std::string& value : values) {
+        CompareVariant w = v;
+        w.label += (w.label.empty() ? "" : " ") + last_key(key) + "=" + value;
+        w.assignments.push_back(key + "=" + value);
+        next.push_back(std::move(w));
+      }
+    }
+    variants = std::move(next);
+  }
+  const bool listed = std::any_of(variants.begin(), variants.end(),
+                                  [](const auto& v) { return runs_analog(v.assignments); });
+  if (has_analog_baseline && !listed) {
+    variants.push_back({"analog baseline", "", {"controller.discretize=none"}});
+  }
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    if (runs_analog(variants[i].assignments)) variants[i].label = "analog baseline";
+    variants[i].folder = folder_name(i, variants[i].label);
+  }
+  return variants;
+}
+
+double metric_or_nan(const VariantResult& result, const std::string& name) {
+  const std::optional<double> v =
+      result.run ? find_metric(result.run->evaluation.metrics, name) : std::nullopt;
+  return v && std::isfinite(*v) ? *v : std::numeric_limits<double>::quiet_NaN();
+}
+
+bool error_grows(const MemoryLog& log) {
+  if (log.t_s.size() < 8) return false;
+  const double t0 = log.t_s.front();
+  const double span = log.t_s.back() - t0;
+  double first = 0.0, last = 0.0;
+  for (std::size_t i = 0; i < log.t_s.size(); ++i) {
+    const double e = std::abs(log.r[i] - log.y[i]);
+    if (log.t_s[i] <= t0 + 0.25 * span) first = std::max(first, e);
+    if (log.t_s[i] >= t0 + 0.75 * span) last = std::max(last, e);
+  }
+  return !(last <= 2.0 * first);
+}
+
+VariantRun run_in_memory(ScenarioRun& run, const CompareVariant&, std::size_t) {
+  VariantRun r;
+  r.stats = run.run({});
+  r.evaluation = evaluate_run(run);
+  return r;
+}
+
+std::vector<VariantResult> run_variants(const std::filesystem::path& scenario_file,
+                                        const std::vector<std::string>& overrides,
+                                        const std::vector<CompareVariant>& variants,
+                                        const ComparisonOptions& options) {
+  std::vector<VariantResult> results(variants.size());
+  std::vector<std::exception_ptr> errors(variants.size());
+  std::atomic<std::size_t> next{0};
+  // Variant i runs on whichever worker takes it and its result lands at i.
+  const auto work = [&] {
+    for (std::size_t i = next++; i < variants.size(); i = next++) {
+      try {
+        results[i] = build_and_run(scenario_file, overrides, variants[i], i, options.run_variant);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+      if (options.item_done) options.item_done();
+    }
+  };
+  unsigned threads = options.threads;
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = std::min<unsigned>(threads, static_cast<unsigned>(variants.size()));
+  std::vector<std::thread> pool;
+  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  return results;
+}
+
+}  // namespace cosim
