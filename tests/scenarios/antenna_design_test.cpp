@@ -3,10 +3,11 @@
 // substitution formulas of the discretization methods worked by hand, the exact
 // matrix-exponential recursion of the sampled loop, and the hold's phase lag omega T / 2.
 #include <algorithm>
+#include <bit>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
-#include <filesystem>
+#include <cstdint>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -15,7 +16,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
-#include "app/compare_command.hpp"
+#include "cosim/analysis/comparison.hpp"
 #include "cosim/analysis/loop_poles.hpp"
 #include "cosim/analysis/run_metrics.hpp"
 #include "cosim/assembly/scenario.hpp"
@@ -38,19 +39,38 @@ FinishedRun run_scenario(const std::string& file, const std::vector<std::string>
   return test::run_to_end(kScenarios + file, overrides);
 }
 
-nlohmann::json compare(const std::string& file, const test::TempDir& dir) {
-  std::ostringstream out;
-  REQUIRE(compare_command({kScenarios + file, dir.path(), {}}, out) == 0);
-  std::ifstream in(dir.path() / "compare.json");
-  return nlohmann::json::parse(in);
+// The comparison of the file's variants, as `cosim compare` runs it, in memory.
+struct Comparison {
+  std::vector<CompareVariant> variants;
+  std::vector<VariantResult> results;  // at the variants' index
+};
+
+Comparison compare(const std::string& file, unsigned threads = 0) {
+  const Scenario base = load_scenario(kScenarios + file);
+  Comparison c{compare_variants(base, ScenarioRun(base).has_analog_baseline()), {}};
+  ComparisonOptions options;
+  options.threads = threads;
+  c.results = run_variants(kScenarios + file, {}, c.variants, options);
+  return c;
 }
 
-const nlohmann::json& variant(const nlohmann::json& comparison, const std::string& label) {
-  for (const auto& v : comparison.at("variants")) {
-    if (v.at("variant") == label) return v;
+const VariantResult& variant(const Comparison& comparison, const std::string& label) {
+  for (std::size_t i = 0; i < comparison.variants.size(); ++i) {
+    if (comparison.variants[i].label == label) return comparison.results[i];
   }
   FAIL("no variant '" << label << "'");
-  return comparison;
+  return comparison.results.front();
+}
+
+// The metrics of a variant that ran.
+const RunMetrics& metrics(const VariantResult& result) {
+  REQUIRE(result.run);
+  return result.run->evaluation.metrics;
+}
+
+// Equal to the bit, NaN included.
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
 
 }  // namespace
@@ -108,8 +128,7 @@ TEST_CASE("pole placement with a complex pair: the loop's eigenvalues are the po
 
 TEST_CASE("lead controller: forward Euler unstable, backward Euler and Tustin stable and close",
           "[scenarios][design][compare]") {
-  const test::TempDir dir;
-  const nlohmann::json cmp = compare("lead_discretization.yaml", dir);
+  const Comparison cmp = compare("lead_discretization.yaml");
   // Coefficients by substitution into C(s) = Kc (s + 10)/(s + 80), Kc = 2000, T = 0.1:
   const double Kc = 2000.0, T = 0.1;
   struct Expected {
@@ -129,58 +148,74 @@ TEST_CASE("lead controller: forward Euler unstable, backward Euler and Tustin st
        {1.0, -(2 / T - 80) / (2 / T + 80)}},
   };
   for (const Expected& e : expected) {
-    const auto& c = variant(cmp, e.label).at("controller");
+    const nlohmann::json& c = variant(cmp, e.label).controller;
     for (std::size_t i = 0; i < 2; ++i) {
       // 1e-12 relative: the same rational arithmetic, rounded differently.
       CHECK(c.at("num").at(i).get<double>() == Approx(e.num[i]).epsilon(1e-12));
       CHECK(c.at("den").at(i).get<double>() == Approx(e.den[i]).epsilon(1e-12));
     }
   }
-  CHECK_FALSE(variant(cmp, "method=forward_euler").at("stable").get<bool>());
-  CHECK(variant(cmp, "method=forward_euler").at("diverging_trace").get<bool>());
-  const auto& be = variant(cmp, "method=backward_euler");
-  const auto& tu = variant(cmp, "method=tustin");
-  CHECK(be.at("stable").get<bool>());
-  CHECK(tu.at("stable").get<bool>());
-  CHECK(variant(cmp, "analog baseline").at("stable").get<bool>());
+  CHECK_FALSE(variant(cmp, "method=forward_euler").stable());
+  CHECK(variant(cmp, "method=forward_euler").diverging);
+  const VariantResult& be = variant(cmp, "method=backward_euler");
+  const VariantResult& tu = variant(cmp, "method=tustin");
+  CHECK(be.stable());
+  CHECK(tu.stable());
+  CHECK(variant(cmp, "analog baseline").stable());
   // "Close to each other": 5% settling times within 10% (0.767 s and 0.790 s here).
-  const double be_settle = be.at("metrics").at("settling_time_5").get<double>();
-  const double tu_settle = tu.at("metrics").at("settling_time_5").get<double>();
+  const double be_settle = metrics(be).step.settling_time_5;
+  const double tu_settle = metrics(tu).step.settling_time_5;
   CHECK(std::abs(be_settle - tu_settle) < 0.1 * tu_settle);
-  // Output files of the comparison and of each variant.
-  CHECK(std::filesystem::exists(dir.path() / "compare.csv"));
-  for (const auto& v : cmp.at("variants")) {
-    CHECK(std::filesystem::exists(dir.path() / v.at("folder").get<std::string>() / "trace.csv"));
-  }
 }
 
-TEST_CASE("compare output does not depend on the number of threads", "[compare]") {
-  const test::TempDir one, two;
-  std::ostringstream out1, out2;
-  REQUIRE(compare_command({kScenarios + "lead_discretization.yaml", one.path(), {}}, out1, 1) == 0);
-  REQUIRE(compare_command({kScenarios + "lead_discretization.yaml", two.path(), {}}, out2, 2) == 0);
-  const auto read = [](const std::filesystem::path& p) {
-    std::ifstream in(p);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  CHECK(read(one.path() / "compare.json") == read(two.path() / "compare.json"));
-  CHECK(read(one.path() / "compare.csv") == read(two.path() / "compare.csv"));
+TEST_CASE("compare results do not depend on the number of threads", "[compare]") {
+  const Comparison one = compare("lead_discretization.yaml", 1);
+  const Comparison two = compare("lead_discretization.yaml", 2);
+  REQUIRE(one.results.size() == two.results.size());
+  for (std::size_t i = 0; i < one.results.size(); ++i) {
+    const VariantResult& a = one.results[i];
+    const VariantResult& b = two.results[i];
+    INFO(one.variants[i].label);
+    CHECK(one.variants[i].label == two.variants[i].label);
+    REQUIRE(a.run.has_value() == b.run.has_value());
+    CHECK(a.failure == b.failure);
+    CHECK(a.diverging == b.diverging);
+    CHECK(a.controller == b.controller);
+    CHECK((a.loop ? a.loop->to_json() : nlohmann::json(nullptr)) ==
+          (b.loop ? b.loop->to_json() : nlohmann::json(nullptr)));
+    if (!a.run) continue;
+    for (const std::string& name : reported_metric_names(a.run->evaluation.metrics)) {
+      INFO(name);
+      CHECK(same_bits(metric_value(a.run->evaluation.metrics, name),
+                      metric_value(b.run->evaluation.metrics, name)));
+    }
+    const auto& va = a.run->evaluation.verdicts;
+    const auto& vb = b.run->evaluation.verdicts;
+    REQUIRE(va.size() == vb.size());
+    for (std::size_t k = 0; k < va.size(); ++k) {
+      CHECK(same_bits(va[k].value, vb[k].value));
+      CHECK(va[k].pass == vb[k].pass);
+    }
+    CHECK(a.run->stats.integrator.steps == b.run->stats.integrator.steps);
+    CHECK(a.run->stats.integrator.rhs_evals == b.run->stats.integrator.rhs_evals);
+    CHECK(a.run->stats.integrator.reinits == b.run->stats.integrator.reinits);
+    CHECK(a.run->stats.controller_ticks == b.run->stats.controller_ticks);
+  }
 }
 
 TEST_CASE("sine tracking: the lag shrinks with T as the hold's omega T / 2 predicts",
           "[scenarios][design][compare]") {
-  const test::TempDir dir;
-  const nlohmann::json cmp = compare("sine_tracking.yaml", dir);
+  const Comparison cmp = compare("sine_tracking.yaml");
   const double omega = 1.0;  // rad/s, the scenario's set-point
   const std::vector<double> periods{0.1, 0.05, 0.01};
   std::vector<double> lag_deg;
   for (const double T : periods) {
     std::ostringstream label;
     label << "period=" << T;
-    const auto& v = variant(cmp, label.str());
-    lag_deg.push_back(v.at("metrics").at("phase_lag_deg").get<double>());
+    const RunMetrics& m = metrics(variant(cmp, label.str()));
+    lag_deg.push_back(m.tracking.phase_lag_deg);
     // The same s-plane poles at every period: the loop keeps its amplitude.
-    CHECK(v.at("metrics").at("amplitude_ratio").get<double>() == Approx(0.962).margin(0.005));
+    CHECK(m.tracking.amplitude_ratio == Approx(0.962).margin(0.005));
   }
   CHECK(lag_deg[0] > lag_deg[1]);
   CHECK(lag_deg[1] > lag_deg[2]);
