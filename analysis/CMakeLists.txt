@@ -1,6 +1,8 @@
 # The loop's linear analysis (loop gain, operating point, frequency-domain specs, the
-# discrete plant's closed forms) and a finished run's metrics and verdicts.
+# discrete plant's closed forms), a finished run's metrics and verdicts, and the comparison
+# of a scenario's variants.
 cosim_add_library(analysis
+  comparison.cpp
   discrete_analysis.cpp
   frequency_specs.cpp
   loop_analysis.cpp
@@ -10,4 +12,5 @@ cosim_add_library(analysis
   operating_point.cpp
   run_metrics.cpp
 )
-target_link_libraries(cosim_analysis PUBLIC cosim_assembly)
+find_package(Threads REQUIRED)  # the comparison runs its variants on threads
+target_link_libraries(cosim_analysis PUBLIC cosim_assembly PRIVATE Threads::Threads)

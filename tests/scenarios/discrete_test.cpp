@@ -3,13 +3,11 @@
 // the sequences of tests/data/seed-references.json (scipy/Octave).
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#include "app/compare_command.hpp"
+#include "cosim/analysis/comparison.hpp"
 #include "cosim/analysis/discrete_analysis.hpp"
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/assembly/scenario_run.hpp"
@@ -210,17 +208,16 @@ TEST_CASE("deadbeat_first_order: W = 0.9/z gives C = 0.9 and y(k) = 0.9 r(k-1)",
 
 TEST_CASE("deadbeat_first_order compare: both controllers, stable, one meets the specs",
           "[discrete][compare]") {
-  const test::TempDir dir;
-  std::ostringstream out;
-  REQUIRE(compare_command({kScenarios + "deadbeat_first_order.yaml", dir.path(), {}}, out) == 0);
-  std::ifstream in(dir.path() / "compare.json");
-  const json j = json::parse(in);
-  REQUIRE(j.at("variants").size() == 2);
-  for (const auto& v : j.at("variants")) CHECK(v.at("stable").get<bool>());
-  CHECK(j["variants"][0].at("metrics").at("steady_state_error").get<double>() ==
-        Approx(0.1).margin(1e-12));
-  CHECK(j["variants"][1].at("metrics").at("steady_state_error").get<double>() ==
-        Approx(0.0).margin(1e-12));
+  const std::string file = kScenarios + "deadbeat_first_order.yaml";
+  const Scenario base = load_scenario(file);
+  const std::vector<CompareVariant> variants =
+      compare_variants(base, ScenarioRun(base).has_analog_baseline());
+  REQUIRE(variants.size() == 2);  // a discrete plant has no analog baseline
+  const std::vector<VariantResult> results = run_variants(file, {}, variants);
+  for (const VariantResult& v : results) CHECK(v.stable());
+  // W = 0.9/z leaves 10% of the step; W = 1/z none (seed case 3).
+  CHECK(metric_or_nan(results[0], "steady_state_error") == Approx(0.1).margin(1e-12));
+  CHECK(metric_or_nan(results[1], "steady_state_error") == Approx(0.0).margin(1e-12));
 }
 
 TEST_CASE("deadbeat_second_order: y(k) = r(k-2) by C = (z^2 - z + 0.09)/(z^2 - 1)", "[discrete]") {
