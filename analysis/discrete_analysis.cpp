@@ -41,47 +41,40 @@ std::optional<ScaledInput> recognize_input(const std::vector<double>& u) {
   return std::nullopt;
 }
 
-std::string input_kind_name(DiscreteInput::Kind kind) {
-  switch (kind) {
+namespace {
+
+struct InputText {
+  std::string kind;     // its name
+  std::string formula;  // what multiplies c in u(k) = c ...
+};
+
+InputText input_text(const DiscreteInput& in) {
+  std::ostringstream parameter;
+  parameter << std::setprecision(6) << in.parameter;
+  switch (in.kind) {
     case DiscreteInput::Kind::impulse:
-      return "impulse";
+      return {"impulse", " * delta(k)"};
     case DiscreteInput::Kind::step:
-      return "step";
+      return {"step", " (step)"};
     case DiscreteInput::Kind::ramp:
-      return "ramp";
+      return {"ramp", " * k"};
     case DiscreteInput::Kind::alternating:
-      return "alternating";
+      return {"alternating", " * (-1)^k"};
     case DiscreteInput::Kind::geometric:
-      return "geometric";
+      return {"geometric", " * (" + parameter.str() + ")^k"};
     case DiscreteInput::Kind::sine:
-      return "sine";
+      return {"sine", " * sin(" + parameter.str() + " k)"};
   }
-  return "";
+  return {};
 }
+
+}  // namespace
+
+std::string input_kind_name(const DiscreteInput& input) { return input_text(input).kind; }
 
 std::string input_formula(const ScaledInput& in, const std::string& name) {
   std::ostringstream s;
-  s << std::setprecision(6) << name << "(k) = " << in.scale;
-  switch (in.input.kind) {
-    case DiscreteInput::Kind::impulse:
-      s << " * delta(k)";
-      break;
-    case DiscreteInput::Kind::step:
-      s << " (step)";
-      break;
-    case DiscreteInput::Kind::ramp:
-      s << " * k";
-      break;
-    case DiscreteInput::Kind::alternating:
-      s << " * (-1)^k";
-      break;
-    case DiscreteInput::Kind::geometric:
-      s << " * (" << in.input.parameter << ")^k";
-      break;
-    case DiscreteInput::Kind::sine:
-      s << " * sin(" << in.input.parameter << " k)";
-      break;
-  }
+  s << std::setprecision(6) << name << "(k) = " << in.scale << input_text(in.input).formula;
   return s.str();
 }
 
@@ -213,9 +206,9 @@ DiscreteAnalysis analyze_discrete(const ScenarioRun& run) {
       a.control = forced("u = C / (1 + C P) r", feedback(C, P), *a.input, count, "u");
     }
   } else if (a.input) {
-    a.response = forced(a.state_space ? "forced: y = C (zI - A)^-1 B u + D u from x = 0"
-                                      : "y = P u from rest",
-                        P, *a.input, count, "y");
+    a.response = forced(
+        a.state_space ? "forced: y = C (zI - A)^-1 B u + D u from x = 0" : "y = P u from rest", P,
+        *a.input, count, "y");
   }
   if (a.state_space) {
     a.free = free_from(*a.state_space, a.x0, count);

@@ -11,12 +11,9 @@ namespace {
 
 PlantModel plant_model(const ScenarioRun& run) {
   const LinearLoop& loop = run.linear_loop();
-  PlantModel p{loop.plant,
-               loop.state_names,
-               loop.command,
-               run.scenario().plant.output.value,
-               std::nullopt,
-               run.plant().linearization_notes()};
+  PlantModel p{loop.plant,   loop.state_names,
+               loop.command, run.scenario().plant.output.value,
+               std::nullopt, run.plant().linearization_notes()};
   try {
     p.dc_gain = dc_gain(loop.plant)(0, 0);
   } catch (const InputError&) {
@@ -50,8 +47,8 @@ LoopAnalysis analyze_loop(const ScenarioRun& run) {
   if (!loop.output_names.empty()) a.operating_point = operating_point(run);
   a.zoh = zoh_model(run);
   if (run.scenario().controller) {
-    a.controller = ControllerModel{run.controller_description(), loop.controller,
-                                   loop.feedback_gain};
+    a.controller =
+        ControllerModel{run.controller_description(), loop.controller, loop.feedback_gain};
   }
   a.closed_loop = loop_poles(run);
   const std::optional<LoopGain> gain = loop_gain(run);

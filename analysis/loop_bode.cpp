@@ -45,8 +45,8 @@ std::vector<double> bode_grid(const TransferFunction& L, const std::vector<SpecC
 
 LoopBode loop_bode(const TransferFunction& L, const std::vector<SpecCheck>& specs) {
   FrequencyResponse r = frequency_response(L, bode_grid(L, specs));
-  LoopBode bode{std::move(r.frequency_rad_s), std::move(r.magnitude_db), std::move(r.phase_deg),
-                {}, {}};
+  LoopBode bode{
+      std::move(r.frequency_rad_s), std::move(r.magnitude_db), std::move(r.phase_deg), {}, {}};
   const auto has = [&](const char* metric) {
     return std::any_of(specs.begin(), specs.end(),
                        [&](const SpecCheck& s) { return s.metric == metric; });

@@ -176,16 +176,16 @@ json discrete_plant_json(const DiscreteAnalysis& a) {
 }  // namespace
 
 json analysis_json(const LoopAnalysis& a) {
-  return {{"scenario", a.scenario},
-          {"plant", plant_json(a.plant)},
-          {"operating_point",
-           a.operating_point ? operating_point_json(*a.operating_point) : json(nullptr)},
-          {"zoh", a.zoh ? zoh_json(*a.zoh) : json(nullptr)},
-          {"controller",
-           a.controller ? controller_json(*a.controller, a.plant.states) : json(nullptr)},
-          {"closed_loop", a.closed_loop ? a.closed_loop->to_json() : json(nullptr)},
-          {"loop_gain", a.loop_gain ? loop_gain_json(*a.loop_gain) : json(nullptr)},
-          {"specs", frequency_specs_json(a.specs)}};
+  return {
+      {"scenario", a.scenario},
+      {"plant", plant_json(a.plant)},
+      {"operating_point",
+       a.operating_point ? operating_point_json(*a.operating_point) : json(nullptr)},
+      {"zoh", a.zoh ? zoh_json(*a.zoh) : json(nullptr)},
+      {"controller", a.controller ? controller_json(*a.controller, a.plant.states) : json(nullptr)},
+      {"closed_loop", a.closed_loop ? a.closed_loop->to_json() : json(nullptr)},
+      {"loop_gain", a.loop_gain ? loop_gain_json(*a.loop_gain) : json(nullptr)},
+      {"specs", frequency_specs_json(a.specs)}};
 }
 
 json analysis_json(const DiscreteAnalysis& a) {
@@ -194,7 +194,7 @@ json analysis_json(const DiscreteAnalysis& a) {
          {"samples", a.samples},
          {"plant", discrete_plant_json(a)}};
   if (a.input) {
-    d["input"] = {{"kind", input_kind_name(a.input->input.kind)},
+    d["input"] = {{"kind", input_kind_name(a.input->input)},
                   {"scale", a.input->scale},
                   {"parameter", a.input->input.parameter},
                   {"text", input_formula(*a.input, a.input_name)}};
@@ -207,8 +207,7 @@ json analysis_json(const DiscreteAnalysis& a) {
                        {"closed_loop", transfer_function_json(a.loop->closed_loop)},
                        {"loop_poles", a.loop->poles.to_json()}};
     if (a.loop->desired_closed_loop) {
-      d["controller"]["desired_closed_loop"] =
-          transfer_function_json(*a.loop->desired_closed_loop);
+      d["controller"]["desired_closed_loop"] = transfer_function_json(*a.loop->desired_closed_loop);
     }
   }
   if (a.response) d["response"] = response_json(*a.response);

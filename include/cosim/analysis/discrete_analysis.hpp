@@ -33,7 +33,7 @@ struct ScaledInput {
 std::optional<ScaledInput> recognize_input(const std::vector<double>& u);
 
 // "impulse", "step", "ramp", "alternating", "geometric", "sine".
-std::string input_kind_name(DiscreteInput::Kind kind);
+std::string input_kind_name(const DiscreteInput& input);
 // "u(k) = 2 * k", "r(k) = 1 (step)": the input as a formula in the signal `name`.
 std::string input_formula(const ScaledInput& input, const std::string& name);
 
@@ -48,8 +48,8 @@ struct CheckedClosedForm {
 
 // y = G u from rest for the recognized input, scaled by its c.
 struct ForcedTerms {
-  TransferFunction system;      // G
-  PartialFractions y_over_z;    // Y(z)/z: the residues of the closed form
+  TransferFunction system;    // G
+  PartialFractions y_over_z;  // Y(z)/z: the residues of the closed form
 };
 
 struct DiscreteResponse {
@@ -60,9 +60,9 @@ struct DiscreteResponse {
 };
 
 struct DiscreteLoopModel {
-  TransferFunction controller;                        // C(z) on e = r - y
-  TransferFunction closed_loop;                       // unity_feedback(series(C, P))
-  LoopPoles poles;                                    // without cancellations
+  TransferFunction controller;                          // C(z) on e = r - y
+  TransferFunction closed_loop;                         // unity_feedback(series(C, P))
+  LoopPoles poles;                                      // without cancellations
   std::optional<TransferFunction> desired_closed_loop;  // a deadbeat design's W(z)
 };
 
