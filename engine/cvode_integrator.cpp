@@ -52,6 +52,8 @@ struct CvodeIntegrator::Sundials {
   std::string last_error;  // CVODE's own message for the last failure
   std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> context;
   std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> state;
+  std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> interpolated;  // dense output
+  long max_steps_per_advance = 0;
   std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> matrix;
   std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter> linear_solver;
   std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinearSolverDeleter> fixed_point;
@@ -105,7 +107,9 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorOptions& opt
   s.context.reset(ctx);
   const auto n = static_cast<sunindextype>(s.size);
   s.state.reset(N_VNew_Serial(n, ctx));
-  if (!s.state) throw SimulationError("N_VNew_Serial failed");
+  s.interpolated.reset(N_VNew_Serial(n, ctx));
+  if (!s.state || !s.interpolated) throw SimulationError("N_VNew_Serial failed");
+  s.max_steps_per_advance = options.max_steps_per_advance;
   std::copy(x0.begin(), x0.end(), N_VGetArrayPointer(s.state.get()));
 
   const int lmm = options.method == IntegratorOptions::Method::bdf ? CV_BDF : CV_ADAMS;
@@ -116,7 +120,6 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorOptions& opt
   s.check(CVodeInit(mem, &Sundials::rhs, t0_s, s.state.get()), "CVodeInit", t0_s);
   s.check(CVodeSetUserData(mem, &s), "CVodeSetUserData", t0_s);
   s.check(CVodeSStolerances(mem, options.rtol, options.atol), "CVodeSStolerances", t0_s);
-  s.check(CVodeSetMaxNumSteps(mem, options.max_steps_per_advance), "CVodeSetMaxNumSteps", t0_s);
   if (options.max_step_s > 0.0) {
     s.check(CVodeSetMaxStep(mem, options.max_step_s), "CVodeSetMaxStep", t0_s);
   }
@@ -135,7 +138,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorOptions& opt
 
 CvodeIntegrator::~CvodeIntegrator() = default;
 
-void CvodeIntegrator::advance_to(double t_stop_s) {
+void CvodeIntegrator::advance_to(double t_stop_s, DenseOutput* output) {
   if (!(t_stop_s > t_s_)) {
     throw Error("integrator: advance_to(" + std::to_string(t_stop_s) +
                 ") is not after the current time " + std::to_string(t_s_));
@@ -144,8 +147,25 @@ void CvodeIntegrator::advance_to(double t_stop_s) {
   s.last_error.clear();
   void* mem = s.cvode.get();
   s.check(CVodeSetStopTime(mem, t_stop_s), "CVodeSetStopTime", t_s_);
+  // One step per call, tout = t_stop_s: CVODE's first step size after a (re)start is
+  // estimated from tout, so it is the event's, whatever the log points in between.
   sunrealtype t_reached = t_s_;
-  s.check(CVode(mem, t_stop_s, s.state.get(), &t_reached, CV_NORMAL), "CVode", t_s_);
+  // The step limit counts from the last time reached that anyone asked for (an event or
+  // a log point), as CVODE's own does from tout to tout.
+  for (long steps = 0; t_reached < t_stop_s; ++steps) {
+    if (steps == s.max_steps_per_advance) {
+      throw SimulationError("CVode failed at t = " + std::to_string(t_reached) + " s: more than " +
+                            std::to_string(s.max_steps_per_advance) +
+                            " steps without reaching the next log point or event");
+    }
+    s.check(CVode(mem, t_stop_s, s.state.get(), &t_reached, CV_ONE_STEP), "CVode", t_reached);
+    while (output != nullptr && output->next_output_s() <= t_reached) {
+      const double t_out_s = output->next_output_s();
+      s.check(CVodeGetDky(mem, t_out_s, 0, s.interpolated.get()), "CVodeGetDky", t_out_s);
+      output->output(t_out_s, {N_VGetArrayPointer(s.interpolated.get()), s.size});
+      steps = 0;
+    }
+  }
   t_s_ = t_stop_s;  // CV_TSTOP_RETURN: the solver stopped on t_stop_s
 }
 

@@ -180,8 +180,10 @@ RunStats Simulator::run() {
   std::size_t next_breakpoint = 0;
   std::size_t next_jump = 0;
 
-  const PeriodicTask log_task(options_.log_period, 0);
-  std::int64_t next_log = 0;
+  log_task_ = PeriodicTask(options_.log_period, 0);
+  next_log_ = 0;
+  // With continuous states, log points are not events: CVODE interpolates them.
+  const bool integrates = plant_ != nullptr && !initial_state_.empty();
   for (TaskState& ts : tasks_) ts.next_tick = ts.task.schedule.first_tick_at_or_after(0);
 
   const std::vector<std::string> column_names =
@@ -190,7 +192,7 @@ RunStats Simulator::run() {
 
   std::unique_ptr<CvodeIntegrator> integrator;
   std::vector<double> x = initial_state_;
-  double y_meas = std::numeric_limits<double>::quiet_NaN();
+  y_meas_ = std::numeric_limits<double>::quiet_NaN();
   RunStats stats;
   SimTime t = 0;
   while (true) {
@@ -228,12 +230,12 @@ RunStats Simulator::run() {
     }
     const std::span<const double> outputs = plant_ ? plant_->outputs() : discrete_->outputs();
     const std::span<const double> states = plant_ ? std::span<const double>(x) : discrete_->state();
-    const bool log_due = log_task.tick(next_log) == t;
+    const bool log_due = log_task_.tick(next_log_) == t;
     bool any_task_due = false;
     for (const TaskState& ts : tasks_) any_task_due |= ts.task.schedule.tick(ts.next_tick) == t;
     const double y_true = outputs[measured_output_];
     if (any_task_due || (tasks_.empty() && log_due)) {
-      y_meas = sensor_ != nullptr ? sensor_->measure(t_s, y_true) : y_true;
+      y_meas_ = sensor_ != nullptr ? sensor_->measure(t_s, y_true) : y_true;
     }
 
     // 3-4. Run the controllers that are due and write the holds.
@@ -243,7 +245,7 @@ RunStats Simulator::run() {
     for (TaskState& ts : tasks_) {
       if (ts.task.schedule.tick(ts.next_tick) != t) continue;
       for (std::size_t i = 0; i < ts.task.samplers.size(); ++i) {
-        ts.measurements[i] = ts.task.samplers[i].sample(states, outputs, y_meas);
+        ts.measurements[i] = ts.task.samplers[i].sample(states, outputs, y_meas_);
       }
       const double command = ts.task.controller->update(r, ts.measurements);
       if (!std::isfinite(command)) {
@@ -270,18 +272,13 @@ RunStats Simulator::run() {
     }
     if (sample) discrete_->take_input(inputs_[0]);
     if (log_due || any_task_due || t == end) {
-      const double u = command_input_    ? inputs_[*command_input_]
-                       : command_output_ ? outputs[*command_output_]
-                                         : 0.0;
-      const std::span<const double> row_states = plant_ ? states : discrete_->columns();
-      const TraceRow row{t_s, r, outputs[output_], y_meas, u, row_states};
-      for (Observer* o : observers_) o->record(row);
+      record(t_s, r, outputs, plant_ ? states : discrete_->columns());
     }
-    if (log_due) ++next_log;
+    if (log_due) ++next_log_;
     if (t >= end) break;
 
     // 6. Move the plant to the next event: integrate, when it has continuous states.
-    SimTime next = std::min(end, log_task.tick(next_log));
+    SimTime next = integrates ? end : std::min(end, log_task_.tick(next_log_));
     for (const TaskState& ts : tasks_) {
       next = std::min(next, ts.task.schedule.tick(ts.next_tick));
       if (ts.pending) next = std::min(next, ts.pending->first);
@@ -300,7 +297,8 @@ RunStats Simulator::run() {
       } else if (jumped) {
         integrator->reinitialize();
       }
-      integrator->advance_to(simtime_to_seconds(next));
+      advance_end_ = next;
+      integrator->advance_to(simtime_to_seconds(next), this);
       const auto state = integrator->state();
       std::copy(state.begin(), state.end(), x.begin());
       if (!std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); })) {
@@ -312,6 +310,34 @@ RunStats Simulator::run() {
   }
   if (integrator) stats.integrator = integrator->stats();
   return stats;
+}
+
+double Simulator::next_output_s() const {
+  const SimTime next = log_task_.tick(next_log_);
+  return next < advance_end_ ? simtime_to_seconds(next) : std::numeric_limits<double>::infinity();
+}
+
+// Nothing here feeds back: the holds stand between events, and the sensor is read for the
+// trace only in open loop, where no controller samples it.
+void Simulator::output(double t_s, std::span<const double> x) {
+  add_input_signals(t_s);
+  plant_->evaluate(t_s, x, inputs_);
+  const std::span<const double> outputs = plant_->outputs();
+  if (tasks_.empty()) {
+    const double y_true = outputs[measured_output_];
+    y_meas_ = sensor_ != nullptr ? sensor_->measure(t_s, y_true) : y_true;
+  }
+  record(t_s, reference_->value(t_s), outputs, x);
+  ++next_log_;
+}
+
+void Simulator::record(double t_s, double r, std::span<const double> outputs,
+                       std::span<const double> states) {
+  const double u = command_input_    ? inputs_[*command_input_]
+                   : command_output_ ? outputs[*command_output_]
+                                     : 0.0;
+  const TraceRow row{t_s, r, outputs[output_], y_meas_, u, states};
+  for (Observer* o : observers_) o->record(row);
 }
 
 }  // namespace cosim

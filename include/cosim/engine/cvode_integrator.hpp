@@ -1,7 +1,9 @@
 // CVODE (SUNDIALS 6) behind an RAII wrapper: BDF with the dense direct solver, or
 // Adams-Moulton with functional iteration for non-stiff plants. The stop time is set
 // before every advance, so the solver never steps past an event; reinitialize() is
-// called by the simulator only when an input jumped. Every SUNDIALS call is checked and
+// called by the simulator only when an input jumped. Times in between (log points) are
+// served from CVODE's own interpolating polynomial (CVodeGetDky) and never stop it, so
+// the path from event to event does not depend on them. Every SUNDIALS call is checked and
 // a failure throws SimulationError naming the call, the time and CVODE's flag.
 #pragma once
 
@@ -17,8 +19,8 @@ struct IntegratorOptions {
   Method method = Method::bdf;
   double rtol = 1e-8;
   double atol = 1e-10;
-  double max_step_s = 0.0;  // 0: no limit
-  long max_steps_per_advance = 100000;
+  double max_step_s = 0.0;              // 0: no limit
+  long max_steps_per_advance = 100000;  // between two log points or events
 };
 
 struct IntegratorStats {
@@ -36,8 +38,11 @@ class CvodeIntegrator {
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
-  // Integrates to exactly t_stop_s (> time()).
-  void advance_to(double t_stop_s);
+  // Integrates to exactly t_stop_s (> time()), one internal step at a time; after each
+  // step, every time output asks for that the step covered gets the state there. output's
+  // times must lie before t_stop_s. More than max_steps_per_advance steps without reaching
+  // one of those times or t_stop_s is a failure.
+  void advance_to(double t_stop_s, DenseOutput* output = nullptr);
   // Restarts the solver's history at the current time and state: the right-hand side
   // jumped there (a held input changed), so the old step history is no longer valid.
   void reinitialize();

@@ -14,4 +14,15 @@ class OdeSystem {
   virtual void rhs(double t_s, std::span<const double> x, std::span<double> dxdt) = 0;
 };
 
+// What wants the state at times inside an advance (log points) without stopping the
+// integrator there: it is handed the interpolated state at each time it asks for.
+class DenseOutput {
+ public:
+  virtual ~DenseOutput() = default;
+  // The next time [s] it wants a state at; +infinity for none.
+  virtual double next_output_s() const = 0;
+  // x at t_s = next_output_s(); then it moves on to its next time.
+  virtual void output(double t_s, std::span<const double> x) = 0;
+};
+
 }  // namespace cosim

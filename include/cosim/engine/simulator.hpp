@@ -7,6 +7,8 @@
 // move the plant on to the next event. The plant is of one of two kinds:
 //  - continuous (Plant): CVODE integrates it to the next event with the stop time set
 //    there, re-initialised only when a held value, an input signal or the state jumped;
+//    log points in between are not events: their rows come from CVODE's interpolating
+//    polynomial, so the log period never changes the path or what the controllers see;
 //  - discrete (DiscretePlant, run as a DiscretePlantTask): it has no continuous states, so
 //    no CVODE is created. At each of its ticks k T, each a log point, it moves to sample k
 //    with the input it took at the tick before, gives y(k) for its input at t, and takes
@@ -50,7 +52,7 @@ struct RunStats {
   long controller_ticks = 0;
 };
 
-class Simulator final : private OdeSystem {
+class Simulator final : private OdeSystem, private DenseOutput {
  public:
   // A continuous plant. plant must be finalized; initial_state has one value per plant state.
   Simulator(Plant& plant, std::vector<double> initial_state, SimulationOptions options);
@@ -103,6 +105,12 @@ class Simulator final : private OdeSystem {
   void update_inputs(double t_s, std::optional<std::int64_t> sample);
   // Between events: the collected holds plus the signals at t.
   void add_input_signals(double t_s);
+  // A log point between two events, while CVODE advances (DenseOutput).
+  double next_output_s() const override;
+  void output(double t_s, std::span<const double> x) override;
+  // Hands the observers the row at t_s.
+  void record(double t_s, double r, std::span<const double> outputs,
+              std::span<const double> states);
 
   Plant* plant_ = nullptr;                     // a continuous plant, or
   std::optional<DiscretePlantTask> discrete_;  // a discrete one
@@ -120,6 +128,10 @@ class Simulator final : private OdeSystem {
   std::vector<Observer*> observers_;
   std::vector<double> held_inputs_;  // the holds' part of the plant inputs, per event
   std::vector<double> inputs_;       // plant input values, rebuilt at every evaluation
+  PeriodicTask log_task_{1, 0};      // the log points, from the options' period
+  std::int64_t next_log_ = 0;        // the next log point's index
+  SimTime advance_end_ = 0;          // the event the integrator is advancing to
+  double y_meas_ = 0.0;              // the sensor's last reading (NaN before the first)
   bool ran_ = false;
 };
 
