@@ -1,43 +1,13 @@
 #include "cosim/assembly/discrete_plant_spec.hpp"
 
-#include <cmath>
-
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/core/eigen_conversions.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/core/parameter_matrix.hpp"
 
 namespace cosim {
 
 namespace {
-
-Eigen::VectorXd coefficients(ParameterMap& m, std::string_view key) {
-  const std::vector<double> c = m.numbers(key);
-  if (c.empty()) m.fail(key, "needs at least one coefficient");
-  return to_eigen(c);
-}
-
-// A matrix as a list of rows; a plain list of numbers is one row (or one column for B).
-Eigen::MatrixXd matrix(ParameterMap& m, std::string_view key, bool list_is_column) {
-  const ParameterNode& n = m.node(key);
-  if (n.is_scalar()) return Eigen::MatrixXd::Constant(1, 1, m.number(key));
-  if (!n.is_list() || n.size() == 0) m.fail(key, "expected a number, a list or a list of rows");
-  if (!n[0].is_list()) {
-    const Eigen::VectorXd v = to_eigen(m.numbers(key));
-    return list_is_column ? Eigen::MatrixXd(v) : Eigen::MatrixXd(v.transpose());
-  }
-  Eigen::MatrixXd out(static_cast<Eigen::Index>(n.size()), static_cast<Eigen::Index>(n[0].size()));
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    if (!n[i].is_list() || n[i].size() != n[0].size()) {
-      m.fail(key, "rows must be lists of the same length");
-    }
-    for (std::size_t j = 0; j < n[i].size(); ++j) {
-      const std::optional<double> v = n[i][j].number();
-      if (!v || !std::isfinite(*v)) m.fail(key, "expected finite numbers");
-      out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = *v;
-    }
-  }
-  return out;
-}
 
 // "file:line: plant.discrete.<kind>.<key>", where the model's own errors are reported.
 std::string located_key(ParameterMap& m, std::string_view key) {
@@ -58,8 +28,8 @@ void parse_difference_equation(ParameterMap m, DiscretePlantSpec& p) {
       m.fail(key, std::string("goes with form ") + (forward ? "delay" : "forward"));
     }
   }
-  p.first = coefficients(m, "y");
-  p.second = coefficients(m, "u");
+  p.first = parameter_coefficients(m, "y");
+  p.second = parameter_coefficients(m, "u");
   p.location = located_key(m, "u");
   const auto delays = [](const Eigen::VectorXd& c) {
     return static_cast<std::size_t>(c.size() - 1);
@@ -92,10 +62,10 @@ void parse_difference_equation(ParameterMap m, DiscretePlantSpec& p) {
 
 void parse_state_space(ParameterMap m, DiscretePlantSpec& p) {
   p.kind = DiscretePlantSpec::Kind::state_space;
-  p.A = matrix(m, "A", false);
-  p.B = matrix(m, "B", true);
-  p.C = matrix(m, "C", false);
-  p.D = m.has("D") ? matrix(m, "D", false) : Eigen::MatrixXd::Zero(1, 1);
+  p.A = parameter_matrix(m, "A", PlainList::row);
+  p.B = parameter_matrix(m, "B", PlainList::column);
+  p.C = parameter_matrix(m, "C", PlainList::row);
+  p.D = m.has("D") ? parameter_matrix(m, "D", PlainList::row) : Eigen::MatrixXd::Zero(1, 1);
   m.allow("D");
   const Eigen::Index n = p.A.rows();
   if (p.A.cols() != n) m.fail("A", "must be square");
@@ -134,8 +104,8 @@ DiscretePlantSpec parse_discrete_plant(ParameterMap plant) {
     parse_difference_equation(m.map("difference_equation"), p);
   } else if (m.has("transfer_function")) {
     ParameterMap tf = m.map("transfer_function");
-    p.first = coefficients(tf, "num");
-    p.second = coefficients(tf, "den");
+    p.first = parameter_coefficients(tf, "num");
+    p.second = parameter_coefficients(tf, "den");
     p.location = located_key(tf, "num");
     tf.reject_unknown_keys();
   } else {

@@ -3,6 +3,7 @@
 cosim_add_library(core
   complex_text.cpp
   parameter_map.cpp
+  parameter_matrix.cpp
   parameter_node.cpp
   text.cpp
 )
