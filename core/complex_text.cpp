@@ -19,6 +19,13 @@ std::optional<double> parse_real(std::string_view text) {
   return value;
 }
 
+// The shortest decimal text that reads back as v.
+std::string shortest_text(double v) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return {buffer, result.ptr};
+}
+
 }  // namespace
 
 std::optional<std::complex<double>> parse_complex(std::string_view text) {
@@ -50,6 +57,13 @@ std::optional<std::complex<double>> parse_complex(std::string_view text) {
   const auto imag = parse_real(imag_text);
   if (!real || !imag) return std::nullopt;
   return std::complex<double>(*real, *imag);
+}
+
+std::string complex_text(std::complex<double> value) {
+  if (value.imag() == 0.0) return shortest_text(value.real());
+  const std::string imag = shortest_text(value.imag()) + "j";
+  if (value.real() == 0.0) return imag;
+  return shortest_text(value.real()) + (value.imag() > 0.0 ? "+" : "") + imag;
 }
 
 }  // namespace cosim

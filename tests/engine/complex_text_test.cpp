@@ -26,3 +26,14 @@ TEST_CASE("text that is not one complex number is refused", "[complex_text]") {
     CHECK_FALSE(parse_complex(bad).has_value());
   }
 }
+
+TEST_CASE("complex numbers print as the shortest text that reads back", "[complex_text]") {
+  using C = std::complex<double>;
+  CHECK(complex_text(C(0.5, 0.0)) == "0.5");
+  CHECK(complex_text(C(-1.0, 2.0)) == "-1+2j");
+  CHECK(complex_text(C(-1.0, -2.0)) == "-1-2j");
+  CHECK(complex_text(C(0.0, -3.0)) == "-3j");
+  for (const C value : {C(0.1, 0.2), C(-767.857142857143, 812.4), C(1e-300, -1e300)}) {
+    CHECK(parse_complex(complex_text(value)) == value);
+  }
+}

@@ -4,6 +4,7 @@
 
 #include <complex>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace cosim {
@@ -11,5 +12,8 @@ namespace cosim {
 // The number `text` spells, or nullopt when it is not exactly one real or complex number
 // (both parts finite).
 std::optional<std::complex<double>> parse_complex(std::string_view text);
+
+// The shortest text that parse_complex reads back as `value`: "0.5", "-1+2j", "-3j".
+std::string complex_text(std::complex<double> value);
 
 }  // namespace cosim
