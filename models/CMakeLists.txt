@@ -1,8 +1,10 @@
-# Plant components: converter, DC motor, rotor, sensor, linear block.
+# Plant components: converter, DC motor, rotor, sensor, linear blocks (transfer function,
+# zpk, state space).
 cosim_add_library(models
   builtin_components.cpp
   converter.cpp
   dc_motor.cpp
+  linear_components.cpp
   lti_component.cpp
   rotor.cpp
   sensor.cpp

@@ -8,6 +8,7 @@
 // core: errors, scenario parameters, registries by name, version
 #include "cosim/core/error.hpp"
 #include "cosim/core/parameter_map.hpp"
+#include "cosim/core/parameter_matrix.hpp"
 #include "cosim/core/parameter_node.hpp"
 #include "cosim/core/registry.hpp"
 #include "cosim/version.hpp"
@@ -39,6 +40,7 @@
 #include "cosim/models/builtin_components.hpp"
 #include "cosim/models/converter.hpp"
 #include "cosim/models/dc_motor.hpp"
+#include "cosim/models/linear_components.hpp"
 #include "cosim/models/lti_component.hpp"
 #include "cosim/models/rotor.hpp"
 #include "cosim/models/sensor.hpp"

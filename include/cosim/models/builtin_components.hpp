@@ -1,4 +1,5 @@
-// The component types cosim ships: converter, dc_motor, rotor.
+// The component types cosim ships: converter, dc_motor, rotor, and the linear models
+// state_space, transfer_function, zpk.
 #pragma once
 
 #include "cosim/engine/component_registry.hpp"

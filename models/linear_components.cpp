@@ -1,0 +1,134 @@
+#include "cosim/models/linear_components.hpp"
+
+#include <set>
+
+#include "cosim/core/complex_text.hpp"
+#include "cosim/core/eigen_conversions.hpp"
+#include "cosim/core/parameter_matrix.hpp"
+#include "cosim/lti/state_space.hpp"
+#include "cosim/models/lti_component.hpp"
+
+namespace cosim {
+
+namespace {
+
+nlohmann::json rows_of(const Eigen::MatrixXd& M) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < M.rows(); ++i) rows.push_back(to_vector(M.row(i).transpose()));
+  return rows;
+}
+
+nlohmann::json texts_of(const Roots& roots) {
+  nlohmann::json texts = nlohmann::json::array();
+  for (const auto r : roots) texts.push_back(complex_text(r));
+  return texts;
+}
+
+// The component of a transfer function checked for properness by its caller: the
+// controllable canonical form (linear_components.hpp says why).
+std::unique_ptr<Component> realized(const ComponentContext& context, const TransferFunction& tf,
+                                    nlohmann::json given) {
+  const StateSpace ss = to_state_space(tf);
+  return std::make_unique<LtiComponent>(context.name, LinearBlock{ss.A, ss.B, ss.C, ss.D},
+                                        LinearPortNames{}, std::move(given));
+}
+
+// Roots under `key`; a complex one needs its conjugate (with the same multiplicity), or
+// no real plant has them.
+Roots conjugate_closed_roots(ParameterMap& p, std::string_view key) {
+  const Roots roots = p.complex_numbers(key);
+  if (const auto lone = pair_conjugates(roots).unpaired) {
+    p.fail(key, complex_text(*lone) + " has no conjugate " + complex_text(std::conj(*lone)) +
+                    " in the list: complex values come in conjugate pairs");
+  }
+  return roots;
+}
+
+// The names under `key` (count of them, distinct), or none (the defaults) when absent.
+std::vector<std::string> port_names(ParameterMap& p, std::string_view key, Eigen::Index count,
+                                    const std::string& what) {
+  p.allow(key);
+  if (!p.has(key)) return {};
+  const std::vector<std::string> names = p.strings(key);
+  if (static_cast<Eigen::Index>(names.size()) != count) {
+    p.fail(key, "needs " + std::to_string(count) + " names (one per " + what + "), got " +
+                    std::to_string(names.size()));
+  }
+  std::set<std::string, std::less<>> seen;
+  for (const std::string& name : names) {
+    if (name.empty()) p.fail(key, "a name is empty");
+    if (!seen.insert(name).second) p.fail(key, "'" + name + "' is named twice");
+  }
+  return names;
+}
+
+std::string shape_text(const Eigen::MatrixXd& M) {
+  return std::to_string(M.rows()) + " x " + std::to_string(M.cols());
+}
+
+}  // namespace
+
+std::unique_ptr<Component> make_transfer_function_component(ComponentContext& context) {
+  ParameterMap& p = context.parameters;
+  const Eigen::VectorXd num = parameter_coefficients(p, "num");
+  const Eigen::VectorXd den = parameter_coefficients(p, "den");
+  if (den.isZero(0.0)) p.fail("den", "is the zero polynomial");
+  const Eigen::Index num_degree = poly_degree(num);
+  const Eigen::Index den_degree = poly_degree(den);
+  if (num_degree > den_degree) {
+    p.fail("num", "improper: degree " + std::to_string(num_degree) + " above the denominator's " +
+                      std::to_string(den_degree) + " (a plant must be proper)");
+  }
+  return realized(context, make_transfer_function(num, den),
+                  {{"num", to_vector(num)}, {"den", to_vector(den)}});
+}
+
+std::unique_ptr<Component> make_zpk_component(ComponentContext& context) {
+  ParameterMap& p = context.parameters;
+  const Roots zeros = p.has("zeros") ? conjugate_closed_roots(p, "zeros") : Roots{};
+  p.allow("zeros");
+  const Roots poles = conjugate_closed_roots(p, "poles");
+  const double gain = p.number("gain");
+  if (zeros.size() > poles.size()) {
+    p.fail("zeros", "improper: " + std::to_string(zeros.size()) + " zeros and " +
+                        std::to_string(poles.size()) + " poles (a plant must be proper)");
+  }
+  return realized(context, to_transfer_function(ZeroPoleGain{zeros, poles, gain, 0.0}),
+                  {{"zeros", texts_of(zeros)}, {"poles", texts_of(poles)}, {"gain", gain}});
+}
+
+std::unique_ptr<Component> make_state_space_component(ComponentContext& context) {
+  ParameterMap& p = context.parameters;
+  const Eigen::MatrixXd A = parameter_matrix(p, "A", PlainList::row);
+  const Eigen::Index n = A.rows();
+  if (A.cols() != n) p.fail("A", "must be square (states x states), got " + shape_text(A));
+  const Eigen::MatrixXd B = parameter_matrix(p, "B", PlainList::column);
+  if (B.rows() != n) {
+    p.fail("B", "needs " + std::to_string(n) + " rows (one per state), got " + shape_text(B));
+  }
+  const Eigen::MatrixXd C = parameter_matrix(p, "C", PlainList::row);
+  if (C.cols() != n) {
+    p.fail("C", "needs " + std::to_string(n) + " columns (one per state), got " + shape_text(C));
+  }
+  const Eigen::MatrixXd D = p.has("D") ? parameter_matrix(p, "D", PlainList::row)
+                                       : Eigen::MatrixXd::Zero(C.rows(), B.cols());
+  p.allow("D");
+  if (D.rows() != C.rows() || D.cols() != B.cols()) {
+    p.fail("D", "must be " + std::to_string(C.rows()) + " x " + std::to_string(B.cols()) +
+                    " (outputs x inputs), got " + shape_text(D));
+  }
+  LinearPortNames names{port_names(p, "states", n, "state"),
+                        port_names(p, "inputs", B.cols(), "input"),
+                        port_names(p, "outputs", C.rows(), "output")};
+  nlohmann::json given = {
+      {"A", rows_of(A)}, {"B", rows_of(B)}, {"C", rows_of(C)}, {"D", rows_of(D)}};
+  for (const auto& [key, list] :
+       {std::pair{"states", &names.states}, std::pair{"inputs", &names.inputs},
+        std::pair{"outputs", &names.outputs}}) {
+    if (!list->empty()) given[key] = *list;
+  }
+  return std::make_unique<LtiComponent>(context.name, LinearBlock{A, B, C, D}, std::move(names),
+                                        std::move(given));
+}
+
+}  // namespace cosim
