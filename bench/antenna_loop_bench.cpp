@@ -1,16 +1,21 @@
 // What the engine's hybrid loop costs over CVODE itself. Seed case 1's antenna
 // state-feedback loop (T = 0.1 s, K = [171.6021, 15.1769, 0.1630], kr = 171.6021) runs
-// for 10^5 controller ticks (10^4 with --quick) through three routes in one process:
+// for 10^5 controller ticks (10^4 with --quick) through these routes in one process:
 //   (a) the exact discrete recursion x(k+1) = Ad x(k) + Bd u(k), Ad and Bd from expm:
 //       the floor, the loop without any integrator;
 //   (b) a minimal loop calling CVODE directly on a plain right-hand side A x + B v, with
 //       the engine's solver settings and its pattern (stop time before every CVode call,
 //       CVodeReInit exactly when the held value changed): what CVODE alone costs;
 //   (c) the engine's Simulator on the assembled plant with the StateFeedback controller,
-//       without observers, then again with a MemoryLog to show what logging costs.
-// It prints microseconds per sample (best of N runs), the ratio engine / direct CVODE
-// (target: at most 1.3) and CVODE's step and rhs counts for (b) and (c), which must do
-// the same work. It exits with 1 when the routes disagree on the final theta, so that
+//       without observers, then again with a MemoryLog to show what logging costs;
+//   (b100), (c100): (b) and (c) logging 100 points per tick (every 1 ms, the log period
+//       state_feedback.yaml ships with): direct CVODE the usual way, CVode to each log
+//       point in CV_NORMAL mode with the tick as stop time; the engine from its dense
+//       output.
+// It prints microseconds per sample (medians of wall and CPU time over the repetitions),
+// each ratio on its own line as `ratio NAME VALUE` (engine / direct CVODE: target at most
+// 1.3 at any log period), and CVODE's step and rhs counts. It exits with 1 when the routes
+// disagree on the final theta, or when logging changed the engine's integration, so that
 // nobody benchmarks a broken loop.
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -23,6 +28,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -169,10 +175,13 @@ class DirectCvode {
 
   double* state() { return N_VGetArrayPointer(state_.get()); }
 
-  void advance_to(double t_stop_s) {
+  void advance_to(double t_stop_s) { advance_to(t_stop_s, t_stop_s); }
+
+  // The state at t_out_s <= t_stop_s, by CVODE's interpolation when it stepped past it.
+  void advance_to(double t_out_s, double t_stop_s) {
     check(CVodeSetStopTime(cvode_.get(), t_stop_s), "CVodeSetStopTime");
     sunrealtype t_reached_s = 0.0;
-    check(CVode(cvode_.get(), t_stop_s, state_.get(), &t_reached_s, CV_NORMAL), "CVode");
+    check(CVode(cvode_.get(), t_out_s, state_.get(), &t_reached_s, CV_NORMAL), "CVode");
   }
 
   // CVodeReInit zeroes CVODE's counters: keep what was done so far.
@@ -201,19 +210,40 @@ class DirectCvode {
   SolverWork before_reinit_;
 };
 
-RouteResult run_direct_cvode(const cosim::Signal& set_point, long samples) {
+// Log rows as a program would keep them: time and the three states.
+struct DirectLog {
+  std::vector<double> t_s, theta_rad, w_rad_s, u_V;
+  void record(double t, const double* x) {
+    t_s.push_back(t);
+    theta_rad.push_back(x[0]);
+    w_rad_s.push_back(x[1]);
+    u_V.push_back(x[2]);
+  }
+};
+
+// log_points_per_tick 0: no log; n: a row at every tick and n - 1 in between.
+RouteResult run_direct_cvode(const cosim::Signal& set_point, long samples,
+                             int log_points_per_tick) {
   double held_V = 0.0;
   DirectCvode cvode(held_V);
   const double* x = cvode.state();
+  DirectLog log;
   RouteResult result;
   for (long k = 0;; ++k) {
     const double t_s = tick_s(k);
     const double u_V = command_V(x, set_point.value(t_s));
     ++result.ticks;
+    if (log_points_per_tick > 0) log.record(t_s, x);
     if (k + 1 == samples) break;
     if (u_V != held_V) {
       held_V = u_V;
       if (k > 0) cvode.reinitialize(t_s);  // a solver that has not stepped has no history
+    }
+    for (int j = 1; j < log_points_per_tick; ++j) {
+      const double t_log_s =
+          cosim::simtime_to_seconds(k * kPeriod + j * (kPeriod / log_points_per_tick));
+      cvode.advance_to(t_log_s, tick_s(k + 1));
+      log.record(t_log_s, x);
     }
     cvode.advance_to(tick_s(k + 1));
   }
@@ -224,7 +254,9 @@ RouteResult run_direct_cvode(const cosim::Signal& set_point, long samples) {
 
 // (c) The engine. With a log, the final theta is its last row; without one the run
 // reports only its work, which must equal the logged run's (the same trajectory).
-RouteResult run_engine(const cosim::SignalPtr& set_point, long samples, bool with_log) {
+// log_points_per_tick as for run_direct_cvode.
+RouteResult run_engine(const cosim::SignalPtr& set_point, long samples, int log_points_per_tick) {
+  const bool with_log = log_points_per_tick > 0;
   cosim::Plant plant;
   cosim::assemble_antenna_plant(plant);
   const std::vector<std::size_t> seed_order = {*plant.find_state("rotor.theta"),
@@ -232,7 +264,7 @@ RouteResult run_engine(const cosim::SignalPtr& set_point, long samples, bool wit
                                                *plant.find_state("converter.u")};
   cosim::SimulationOptions options;
   options.duration = (samples - 1) * kPeriod;
-  options.log_period = kPeriod;  // log points on the ticks: no extra stops
+  options.log_period = kPeriod / std::max(1, log_points_per_tick);
   options.integrator.rtol = kRtol;
   options.integrator.atol = kAtol;
   cosim::Simulator sim(plant, std::vector<double>(plant.state_count(), 0.0), options);
@@ -267,20 +299,36 @@ struct Route {
 };
 
 struct Timing {
-  double best_s = std::numeric_limits<double>::infinity();
+  std::vector<double> wall_s, cpu_s;  // one per repetition
   RouteResult result;
+
+  static double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  }
+  double wall() const { return median(wall_s); }
+  double cpu() const { return median(cpu_s); }
 };
 
-// Runs every route `repetitions` times, interleaved so that a slow spell of the
-// machine hits them alike, and keeps each one's best wall time.
+double process_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Runs every route `repetitions` times, interleaved so that a slow spell of the machine
+// hits them alike, and keeps each one's wall and CPU time per repetition.
 std::vector<Timing> time_routes(const std::vector<Route>& routes, int repetitions) {
   std::vector<Timing> timings(routes.size());
   for (int rep = 0; rep < repetitions; ++rep) {
     for (std::size_t i = 0; i < routes.size(); ++i) {
+      const double cpu_start = process_cpu_s();
       const auto start = std::chrono::steady_clock::now();
       timings[i].result = routes[i].run();
       const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
-      timings[i].best_s = std::min(timings[i].best_s, elapsed.count());
+      timings[i].wall_s.push_back(elapsed.count());
+      timings[i].cpu_s.push_back(process_cpu_s() - cpu_start);
     }
   }
   return timings;
@@ -304,53 +352,64 @@ int main(int argc, char** argv) {
   }
   const long samples = quick ? 10'000 : 100'000;
   const int repetitions = quick ? 3 : 5;
+  constexpr int kFineLog = 100;  // log points per tick: every 1 ms, as state_feedback.yaml
 
   try {
     const cosim::SignalPtr set_point = make_set_point();
     const ExactModel model = discretize();
-    std::vector<Route> routes;
-    routes.push_back(
-        {"(a) exact recursion", [&] { return run_exact(model, *set_point, samples); }});
-    routes.push_back({"(b) direct CVODE", [&] { return run_direct_cvode(*set_point, samples); }});
-    routes.push_back(
-        {"(c) engine", [&] { return run_engine(set_point, samples, /*with_log=*/false); }});
-    routes.push_back({"(c) engine + MemoryLog",
-                      [&] { return run_engine(set_point, samples, /*with_log=*/true); }});
+    const std::vector<Route> routes{
+        {"(a) exact recursion", [&] { return run_exact(model, *set_point, samples); }},
+        {"(b) direct CVODE", [&] { return run_direct_cvode(*set_point, samples, 0); }},
+        {"(c) engine", [&] { return run_engine(set_point, samples, 0); }},
+        {"(c) engine + MemoryLog", [&] { return run_engine(set_point, samples, 1); }},
+        {"(b100) direct CVODE, log",
+         [&] { return run_direct_cvode(*set_point, samples, kFineLog); }},
+        {"(c100) engine, log", [&] { return run_engine(set_point, samples, kFineLog); }},
+    };
     const std::vector<Timing> timings = time_routes(routes, repetitions);
     const Timing& exact = timings[0];
     const Timing& direct = timings[1];
     const Timing& engine = timings[2];
     const Timing& logged = timings[3];
+    const Timing& direct_fine = timings[4];
+    const Timing& engine_fine = timings[5];
     const auto us_per_sample = [&](double s) { return s * 1e6 / static_cast<double>(samples); };
 
-    std::printf("antenna state-feedback loop: %ld ticks of T = %.1f s, best of %d runs\n", samples,
-                cosim::simtime_to_seconds(kPeriod), repetitions);
-    std::printf("%-24s %10s %12s %12s %10s\n", "route", "us/sample", "CVODE steps", "rhs evals",
-                "reinits");
-    std::printf("%-24s %10.3f\n", routes[0].name, us_per_sample(exact.best_s));
-    for (std::size_t i = 1; i < routes.size(); ++i) {
+    std::printf("antenna state-feedback loop: %ld ticks of T = %.1f s, medians of %d runs\n",
+                samples, cosim::simtime_to_seconds(kPeriod), repetitions);
+    std::printf("%-26s %10s %10s %12s %12s %10s\n", "route", "us/sample", "cpu us", "CVODE steps",
+                "rhs evals", "reinits");
+    for (std::size_t i = 0; i < routes.size(); ++i) {
       const SolverWork& work = timings[i].result.work;
-      std::printf("%-24s %10.3f %12ld %12ld %10ld\n", routes[i].name,
-                  us_per_sample(timings[i].best_s), work.steps, work.rhs_evals, work.reinits);
+      std::printf("%-26s %10.3f %10.3f %12ld %12ld %10ld\n", routes[i].name,
+                  us_per_sample(timings[i].wall()), us_per_sample(timings[i].cpu()), work.steps,
+                  work.rhs_evals, work.reinits);
     }
-    const double ratio = engine.best_s / direct.best_s;
-    std::printf("engine / direct CVODE: %.3f (target <= 1.3: %s)\n", ratio,
-                ratio <= 1.3 ? "met" : "NOT met");
-    std::printf("logging costs %.3f us/sample\n", us_per_sample(logged.best_s - engine.best_s));
+    const auto ratio = [](const char* name, const Timing& a, const Timing& b) {
+      std::printf("ratio %s %.3f (cpu %.3f)\n", name, a.wall() / b.wall(), a.cpu() / b.cpu());
+    };
+    ratio("engine/direct_cvode", engine, direct);                          // target <= 1.3
+    ratio("engine_log100/direct_cvode_log100", engine_fine, direct_fine);  // target <= 1.3
+    ratio("engine_log100/engine_log_per_tick", engine_fine, logged);
+    ratio("direct_cvode/exact_recursion", direct, exact);
 
     const double theta_exact = exact.result.final_theta_rad;
     const double theta_direct = direct.result.final_theta_rad;
     const double theta_engine = logged.result.final_theta_rad;
     const bool ticks_ok = std::all_of(timings.begin(), timings.end(),
                                       [&](const Timing& t) { return t.result.ticks == samples; });
-    const bool same_engine_work = engine.result.work == logged.result.work;
+    // Log points are not integrator stops: the engine does the same work at any log period.
+    const bool same_engine_work =
+        engine.result.work == logged.result.work && engine.result.work == engine_fine.result.work;
     const bool ok = ticks_ok && same_engine_work && agrees(theta_direct, theta_exact) &&
-                    agrees(theta_engine, theta_exact);
+                    agrees(theta_engine, theta_exact) &&
+                    agrees(engine_fine.result.final_theta_rad, theta_exact);
     std::printf("sanity: final theta (rad) exact %.10f, direct CVODE %.10f, engine %.10f\n",
                 theta_exact, theta_direct, theta_engine);
     std::printf(
-        "sanity: every route ran %ld ticks: %s; engine with and without log did the same "
-        "work: %s; final theta agrees to %.0e relative: %s\n",
+        "sanity: every route ran %ld ticks: %s; the engine did the same work without a log, "
+        "with a row per tick and with 100 per tick: %s; final theta agrees to %.0e relative: "
+        "%s\n",
         samples, ticks_ok ? "yes" : "NO", same_engine_work ? "yes" : "NO", kAgreement,
         ok ? "PASS" : "FAIL");
     return ok ? 0 : 1;
