@@ -28,7 +28,8 @@ std::vector<std::size_t> rows_at(const MemoryLog& fine, const MemoryLog& ticks) 
 
 void check_same_ticks(const std::string& file, const std::string& fine_log,
                       const std::string& tick_log) {
-  ScenarioRun fine(load_scenario(COSIM_SOURCE_DIR "/scenarios/" + file, {"log_period=" + fine_log}));
+  ScenarioRun fine(
+      load_scenario(COSIM_SOURCE_DIR "/scenarios/" + file, {"log_period=" + fine_log}));
   ScenarioRun coarse(
       load_scenario(COSIM_SOURCE_DIR "/scenarios/" + file, {"log_period=" + tick_log}));
   fine.run();
