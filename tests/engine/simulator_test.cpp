@@ -12,17 +12,11 @@
 #include "cosim/engine/step_metrics.hpp"
 #include "cosim/models/antenna_plant.hpp"
 #include "cosim/models/converter.hpp"
+#include "tests/engine/run_options.hpp"
 
 using namespace cosim;
 
 namespace {
-
-SimulationOptions options(double duration_s, double log_period_s) {
-  SimulationOptions o;
-  o.duration = seconds_to_simtime(duration_s);
-  o.log_period = seconds_to_simtime(log_period_s);
-  return o;
-}
 
 // Converts the plant's state order to the seed's [theta, w, u].
 std::vector<std::size_t> seed_state_order(const Plant& plant) {
@@ -37,7 +31,7 @@ TEST_CASE("converter step follows 1 - exp(-t/tau)", "[simulator]") {
   plant.add(std::make_unique<Converter>("converter", ConverterParameters{0.1, {}, {}}));
   const auto v = plant.connect_input("v", "converter.v");
   plant.finalize();
-  Simulator sim(plant, {0.0}, options(1.0, 0.01));
+  Simulator sim(plant, {0.0}, test::run_options(1.0, 0.01));
   sim.add_input_signal(v, step_signal(1.0, 0.0));
   sim.set_output(*plant.find_output("converter.u"), nullptr);
   MemoryLog log;
@@ -55,7 +49,7 @@ TEST_CASE("antenna open loop follows the closed form of 2 / (s^2 (s+10) (s+12.24
           "[simulator][antenna]") {
   Plant plant;
   assemble_antenna_plant(plant);
-  Simulator sim(plant, {0.0, 0.0, 0.0}, options(3.0, 0.01));
+  Simulator sim(plant, {0.0, 0.0, 0.0}, test::run_options(3.0, 0.01));
   sim.add_input_signal(*plant.find_input("v"), step_signal(1.0, 0.0));
   sim.set_output(*plant.find_output("rotor.theta"), nullptr);
   MemoryLog log;
@@ -83,7 +77,7 @@ TEST_CASE("the antenna hybrid loop equals the exact discrete recursion at every 
   const Eigen::RowVector3d K(171.6021, 15.1769, 0.1630);
   const double kr = 171.6021;
 
-  Simulator sim(plant, {0.0, 0.0, 0.0}, options(5.0, 0.01));
+  Simulator sim(plant, {0.0, 0.0, 0.0}, test::run_options(5.0, 0.01));
   sim.set_reference(step_signal(1.0, 0.0));
   sim.set_output(*plant.find_output("rotor.theta"), nullptr);
   sim.set_command_input(*plant.find_input("v"));

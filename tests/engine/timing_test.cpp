@@ -7,6 +7,7 @@
 #include "cosim/core/error.hpp"
 #include "cosim/engine/memory_log.hpp"
 #include "cosim/engine/simulator.hpp"
+#include "tests/engine/run_options.hpp"
 
 using namespace cosim;
 
@@ -101,10 +102,7 @@ TEST_CASE("10^6 ticks at 1e-4 s: each at k * period, none missed or doubled, non
 
 TEST_CASE("ticks with an offset start at the offset; log points include every tick", "[timing]") {
   Loop loop;
-  SimulationOptions o;
-  o.duration = seconds_to_simtime(1.0);
-  o.log_period = seconds_to_simtime(0.25);
-  Simulator sim(loop.plant, {0.0}, o);
+  Simulator sim(loop.plant, {0.0}, test::run_options(1.0, 0.25));
   sim.set_reference(ramp_signal(1.0));
   auto checker = std::make_unique<TickChecker>(0.3, *loop.probe, std::vector<double>{});
   sim.add_control_task({PeriodicTask(seconds_to_simtime(0.3), seconds_to_simtime(0.1)),
@@ -123,10 +121,7 @@ TEST_CASE("ticks with an offset start at the offset; log points include every ti
 
 TEST_CASE("CVODE is re-initialised once per change of a held value after t = 0", "[timing]") {
   Loop loop;
-  SimulationOptions o;
-  o.duration = seconds_to_simtime(2.0);
-  o.log_period = seconds_to_simtime(0.5);
-  Simulator sim(loop.plant, {0.0}, o);
+  Simulator sim(loop.plant, {0.0}, test::run_options(2.0, 0.5));
   // Commands repeat with period 8 ticks: 1,1,1,2,2,0,0,0 -> at ticks 0..20 the value
   // changes at k = 0 (0 -> 1, before the first step: no reinit), 3, 5, 8, 11, 13, 16, 19.
   const std::vector<double> commands{1, 1, 1, 2, 2, 0, 0, 0};
@@ -144,10 +139,7 @@ TEST_CASE("CVODE is re-initialised once per change of a held value after t = 0",
 
 TEST_CASE("a jump of an input signal re-initialises; a kink only stops there", "[timing]") {
   Loop loop;
-  SimulationOptions o;
-  o.duration = seconds_to_simtime(3.0);
-  o.log_period = seconds_to_simtime(1.0);
-  Simulator sim(loop.plant, {0.0}, o);
+  Simulator sim(loop.plant, {0.0}, test::run_options(3.0, 1.0));
   sim.add_input_signal(0, step_signal(1.0, 0.75));
   sim.add_input_signal(0, ramp_signal(1.0, 1.5));
   sim.set_output(0, nullptr);
@@ -169,10 +161,7 @@ TEST_CASE("a jump of an input signal re-initialises; a kink only stops there", "
 
 TEST_CASE("a computation delay writes the hold at t + delay", "[timing]") {
   Loop loop;
-  SimulationOptions o;
-  o.duration = seconds_to_simtime(0.5);
-  o.log_period = seconds_to_simtime(0.05);
-  Simulator sim(loop.plant, {0.0}, o);
+  Simulator sim(loop.plant, {0.0}, test::run_options(0.5, 0.05));
   auto checker = std::make_unique<TickChecker>(0.2, *loop.probe, std::vector<double>{1.0});
   sim.add_control_task({PeriodicTask(seconds_to_simtime(0.2), 0),
                         seconds_to_simtime(0.05),
