@@ -5,6 +5,8 @@
 #include "cosim/core/complex_text.hpp"
 #include "cosim/core/eigen_conversions.hpp"
 #include "cosim/core/parameter_matrix.hpp"
+#include "cosim/core/text.hpp"
+#include "cosim/lti/cancel_common_roots.hpp"
 #include "cosim/lti/state_space.hpp"
 #include "cosim/models/lti_component.hpp"
 
@@ -62,6 +64,20 @@ std::vector<std::string> port_names(ParameterMap& p, std::string_view key, Eigen
   return names;
 }
 
+// A zero that is also a pole (to lti/cancel_common_roots.hpp's tolerance) is a mode the
+// output does not see or the input does not move: the realization would carry a state the
+// model does not show, uncontrollable or unobservable, so it is refused, not simulated.
+void require_minimal(ParameterMap& p, std::string_view key, const Roots& zeros,
+                     const Roots& poles) {
+  const Roots shared = common_roots(zeros, poles);
+  if (shared.empty()) return;
+  std::vector<std::string> texts;
+  for (const auto r : shared) texts.push_back(complex_text(r));
+  p.fail(key, "not minimal: " + joined(texts) + (shared.size() == 1 ? " is" : " are") +
+                  " both a zero and a pole; cancel the common factor (the mode it hides "
+                  "would not show in the output)");
+}
+
 std::string shape_text(const Eigen::MatrixXd& M) {
   return std::to_string(M.rows()) + " x " + std::to_string(M.cols());
 }
@@ -79,8 +95,9 @@ std::unique_ptr<Component> make_transfer_function_component(ComponentContext& co
     p.fail("num", "improper: degree " + std::to_string(num_degree) + " above the denominator's " +
                       std::to_string(den_degree) + " (a plant must be proper)");
   }
-  return realized(context, make_transfer_function(num, den),
-                  {{"num", to_vector(num)}, {"den", to_vector(den)}});
+  const TransferFunction tf = make_transfer_function(num, den);
+  require_minimal(p, "num", cosim::zeros(tf), cosim::poles(tf));
+  return realized(context, tf, {{"num", to_vector(num)}, {"den", to_vector(den)}});
 }
 
 std::unique_ptr<Component> make_zpk_component(ComponentContext& context) {
@@ -93,6 +110,7 @@ std::unique_ptr<Component> make_zpk_component(ComponentContext& context) {
     p.fail("zeros", "improper: " + std::to_string(zeros.size()) + " zeros and " +
                         std::to_string(poles.size()) + " poles (a plant must be proper)");
   }
+  require_minimal(p, "zeros", zeros, poles);
   return realized(context, to_transfer_function(ZeroPoleGain{zeros, poles, gain, 0.0}),
                   {{"zeros", texts_of(zeros)}, {"poles", texts_of(poles)}, {"gain", gain}});
 }

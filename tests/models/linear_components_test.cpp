@@ -260,6 +260,12 @@ TEST_CASE("a linear model that is not one is refused at its key", "[models][line
        "-1+2j has no conjugate -1-2j"},
       {"    g: {type: zpk,\n        zeros: [-1, -2],\n        poles: [-3],\n        gain: 1}\n",
        "zeros", "improper: 2 zeros and 1 poles"},
+      // (s + 1) / ((s + 1)(s + 2)) = (s + 1) / (s^2 + 3 s + 2): the root -1 is shared.
+      {"    g: {type: transfer_function,\n        num: [1, 1],\n        den: [1, 3, 2]}\n", "num",
+       "not minimal: -1 is both a zero and a pole"},
+      {"    g: {type: zpk,\n        zeros: [\"-1+2j\", \"-1-2j\"],\n        poles: [\"-1-2j\", "
+       "\"-1+2j\", -5],\n        gain: 1}\n",
+       "zeros", "not minimal: -1+2j, -1-2j are both a zero and a pole"},
       {"    g: {type: state_space,\n        A: [[1, 2]],\n        B: [1], C: [1]}\n", "A",
        "must be square (states x states), got 1 x 2"},
       {"    g: {type: state_space, A: [[1, 0], [0, 1]],\n        B: [1, 2, 3],\n        C: [1, "
