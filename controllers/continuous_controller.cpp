@@ -5,12 +5,11 @@
 #include "cosim/core/eigen_conversions.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/lti/discretize.hpp"
+#include "cosim/lti/parameter_roots.hpp"
 
 namespace cosim {
 
 namespace {
-
-Roots real_roots(const std::vector<double>& values) { return {values.begin(), values.end()}; }
 
 TransferFunction parse_c_of_s(ParameterMap& p) {
   const bool by_coefficients = p.has("num") || p.has("den");
@@ -21,10 +20,10 @@ TransferFunction parse_c_of_s(ParameterMap& p) {
   try {
     if (by_coefficients)
       return make_transfer_function(to_eigen(p.numbers("num")), to_eigen(p.numbers("den")));
-    const std::vector<double> zeros = p.has("zeros") ? p.numbers("zeros") : std::vector<double>{};
+    const Roots zeros = p.has("zeros") ? conjugate_closed_roots(p, "zeros") : Roots{};
     p.allow("zeros");
     return to_transfer_function(
-        ZeroPoleGain{real_roots(zeros), real_roots(p.numbers("poles")), p.number("gain"), 0.0});
+        ZeroPoleGain{zeros, conjugate_closed_roots(p, "poles"), p.number("gain"), 0.0});
   } catch (const InputError& e) {
     if (std::string(e.what()).rfind(p.file(), 0) == 0) throw;
     p.fail_here(e.what());

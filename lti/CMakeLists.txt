@@ -12,6 +12,7 @@ cosim_add_library(lti
   frequency_response.cpp
   modal_response.cpp
   modal_response_format.cpp
+  parameter_roots.cpp
   pole_placement.cpp
   polynomial.cpp
   polynomial_division.cpp

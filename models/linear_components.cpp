@@ -7,6 +7,7 @@
 #include "cosim/core/parameter_matrix.hpp"
 #include "cosim/core/text.hpp"
 #include "cosim/lti/cancel_common_roots.hpp"
+#include "cosim/lti/parameter_roots.hpp"
 #include "cosim/lti/state_space.hpp"
 #include "cosim/models/lti_component.hpp"
 
@@ -33,17 +34,6 @@ std::unique_ptr<Component> realized(const ComponentContext& context, const Trans
   const StateSpace ss = to_state_space(tf);
   return std::make_unique<LtiComponent>(context.name, LinearBlock{ss.A, ss.B, ss.C, ss.D},
                                         LinearPortNames{}, std::move(given));
-}
-
-// Roots under `key`; a complex one needs its conjugate (with the same multiplicity), or
-// no real plant has them.
-Roots conjugate_closed_roots(ParameterMap& p, std::string_view key) {
-  const Roots roots = p.complex_numbers(key);
-  if (const auto lone = pair_conjugates(roots).unpaired) {
-    p.fail(key, complex_text(*lone) + " has no conjugate " + complex_text(std::conj(*lone)) +
-                    " in the list: complex values come in conjugate pairs");
-  }
-  return roots;
 }
 
 // The names under `key` (count of them, distinct), or none (the defaults) when absent.

@@ -280,3 +280,37 @@ TEST_CASE("a constant disturbance before the plant is scaled by 1/C(0)", "[scena
     CHECK(r.metrics.step.steady_state_error == Approx(-d / (Kc / 8.0)).epsilon(1e-3));
   }
 }
+
+TEST_CASE("a continuous controller takes complex zeros and poles as conjugate pairs",
+          "[scenarios][design]") {
+  // C(s) = 2000 (s + 1 - 2j)(s + 1 + 2j) / ((s + 10 - 10j)(s + 10 + 10j))
+  //      = 2000 (s^2 + 2 s + 5) / (s^2 + 20 s + 200), expanded by hand.
+  const test::TempDir dir;
+  const std::string text = test::read_text(kScenarios + "lead_discretization.yaml");
+  const auto with_controller = [&](const std::string& name, const std::string& c_of_s) {
+    std::string changed = text;
+    const std::string given =
+        "  zeros: [-10.0]         # rad/s\n  poles: [-80.0]         # rad/s\n  gain: 2000.0";
+    REQUIRE(changed.find(given) != std::string::npos);
+    changed.replace(changed.find(given), given.size(), c_of_s);
+    return dir.write(name, changed);
+  };
+  const ScenarioRun by_roots(load_scenario(with_controller(
+      "roots.yaml",
+      "  zeros: [\"-1+2j\", \"-1-2j\"]\n  poles: [\"-10-10j\", \"-10+10j\"]\n  gain: 2000.0")));
+  const ScenarioRun by_polynomials(load_scenario(with_controller(
+      "polynomials.yaml", "  num: [2000.0, 4000.0, 10000.0]\n  den: [1.0, 20.0, 200.0]")));
+  const TransferFunction& a = *by_roots.linear_loop().controller;
+  const TransferFunction& b = *by_polynomials.linear_loop().controller;
+  REQUIRE(a.num.size() == b.num.size());
+  REQUIRE(a.den.size() == b.den.size());
+  for (Eigen::Index i = 0; i < a.num.size(); ++i)
+    CHECK(a.num[i] == Approx(b.num[i]).epsilon(1e-12));
+  for (Eigen::Index i = 0; i < a.den.size(); ++i)
+    CHECK(a.den[i] == Approx(b.den[i]).epsilon(1e-12));
+  // A complex pole without its conjugate has no real C(s): refused when the controller is
+  // built.
+  CHECK_THROWS_WITH(ScenarioRun(load_scenario(with_controller(
+                        "lone.yaml", "  poles: [\"-10+10j\", -80]\n  gain: 2000.0"))),
+                    Catch::Contains("controller.poles: -10+10j has no conjugate -10-10j"));
+}
