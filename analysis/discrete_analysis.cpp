@@ -115,17 +115,11 @@ DiscreteResponse forced(const std::string& of, const TransferFunction& g, const 
           {}};
 }
 
-// Each state x_i(k) as a closed form (the output row e_i') and as the recursion's sequence:
-// free from x0 when input is null, else forced from x0 = 0 by c times the input.
+// Each state x_i(k) as a closed form (the output row e_i') and as the recursion's
+// trajectory: free from x0 when input is null, else forced from x0 = 0 by c times the input.
 std::vector<CheckedClosedForm> state_evolution(const StateSpace& ss, const Eigen::VectorXd& x0,
-                                               const ScaledInput* input, int count) {
-  std::vector<double> u(static_cast<std::size_t>(count), 0.0);
-  if (input) {
-    for (int k = 0; k < count; ++k) {
-      u[static_cast<std::size_t>(k)] = input->scale * input_sample(input->input, k);
-    }
-  }
-  const StateTrajectory trajectory = simulate(ss, x0, u);
+                                               const ScaledInput* input,
+                                               const StateTrajectory& trajectory, int count) {
   std::vector<CheckedClosedForm> states;
   for (Eigen::Index i = 0; i < ss.states(); ++i) {
     StateSpace row = ss;
@@ -143,11 +137,22 @@ std::vector<CheckedClosedForm> state_evolution(const StateSpace& ss, const Eigen
 }
 
 DiscreteResponse free_from(const StateSpace& ss, const Eigen::VectorXd& x0, int count) {
-  std::vector<double> output =
-      simulate(ss, x0, std::vector<double>(static_cast<std::size_t>(count), 0.0)).outputs;
+  const StateTrajectory trajectory =
+      simulate(ss, x0, std::vector<double>(static_cast<std::size_t>(count), 0.0));
   return {"free: y = C A^k x0", std::nullopt,
-          checked("y", free_response(ss, x0), std::move(output)),
-          state_evolution(ss, x0, nullptr, count)};
+          checked("y", free_response(ss, x0), trajectory.outputs),
+          state_evolution(ss, x0, nullptr, trajectory, count)};
+}
+
+// The states forced from x0 = 0 by c times the input, by the recursion and in closed form.
+std::vector<CheckedClosedForm> forced_states(const StateSpace& ss, const ScaledInput& input,
+                                             int count) {
+  std::vector<double> u(static_cast<std::size_t>(count));
+  for (int k = 0; k < count; ++k) {
+    u[static_cast<std::size_t>(k)] = input.scale * input_sample(input.input, k);
+  }
+  const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(ss.states());
+  return state_evolution(ss, x0, &input, simulate(ss, x0, u), count);
 }
 
 bool any_nonzero(const std::vector<double>& v) {
@@ -213,8 +218,7 @@ DiscreteAnalysis analyze_discrete(const ScenarioRun& run) {
   if (a.state_space) {
     a.free = free_from(*a.state_space, a.x0, count);
     if (a.input && !a.loop) {
-      a.response->states =
-          state_evolution(*a.state_space, Eigen::VectorXd::Zero(a.x0.size()), &*a.input, count);
+      a.response->states = forced_states(*a.state_space, *a.input, count);
     }
   }
   return a;

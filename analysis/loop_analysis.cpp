@@ -30,9 +30,7 @@ std::vector<FrequencySpecResult> frequency_specs(const std::vector<SpecCheck>& s
     const FrequencySpecValue v =
         gain ? evaluate_frequency_spec(spec, gain->L)
              : FrequencySpecValue{std::nan(""), std::nullopt, "the loop has no loop gain"};
-    // NaN compares false either way: a value that does not exist fails.
-    const bool pass = spec.is_upper_bound ? v.value <= spec.bound : v.value >= spec.bound;
-    results.push_back({spec, v, pass});
+    results.push_back({spec, v, spec.passes(v.value)});
   }
   return results;
 }

@@ -115,9 +115,7 @@ std::vector<SpecVerdict> check_specs(const std::vector<SpecCheck>& specs, const 
   std::vector<SpecVerdict> verdicts;
   for (const SpecCheck& spec : specs) {
     const double value = metric_value(m, metric_label(spec));
-    // A metric that does not exist (never settled) fails any bound on it.
-    const bool pass = spec.is_upper_bound ? value <= spec.bound : value >= spec.bound;
-    verdicts.push_back({spec, value, pass});
+    verdicts.push_back({spec, value, spec.passes(value)});
   }
   return verdicts;
 }

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "cosim/analysis/run_metrics.hpp"
+#include "cosim/core/eigen_conversions.hpp"
 #include "cosim/core/text.hpp"
 
 namespace cosim {
@@ -163,13 +164,10 @@ void print_controller(std::ostream& out, const ControllerModel& c,
   title(out, "controller", text);
   const json& c_of_s = d.contains("design") ? d["design"].value("c_of_s", json()) : json();
   if (!c_of_s.is_null()) {
-    const auto coefficients = [](const json& v) {
-      const std::vector<double> values = v.get<std::vector<double>>();
-      return Eigen::VectorXd::Map(values.data(), static_cast<Eigen::Index>(values.size())).eval();
+    const auto polynomial = [&](const char* key) {
+      return polynomial_text(to_eigen(c_of_s.at(key).get<std::vector<double>>()), "s");
     };
-    line(out, "C(s)",
-         "(" + polynomial_text(coefficients(c_of_s.at("num")), "s") + ") / (" +
-             polynomial_text(coefficients(c_of_s.at("den")), "s") + ")");
+    line(out, "C(s)", "(" + polynomial("num") + ") / (" + polynomial("den") + ")");
   }
   if (c.error_feedback) {
     print_transfer_function(out, c.error_feedback->is_discrete() ? "C(z)" : "C(s)",
