@@ -11,6 +11,7 @@ cosim_add_library(analysis
   loop_poles.cpp
   operating_point.cpp
   run_metrics.cpp
+  stability.cpp
 )
 find_package(Threads REQUIRED)  # the comparison runs its variants on threads
 target_link_libraries(cosim_analysis PUBLIC cosim_assembly PRIVATE Threads::Threads)

@@ -43,11 +43,11 @@ VariantResult build_and_run(const std::filesystem::path& scenario_file,
   assignments.insert(assignments.end(), variant.assignments.begin(), variant.assignments.end());
   ScenarioRun run(load_scenario(scenario_file, assignments));
   VariantResult result;
-  result.loop = loop_poles(run);
+  result.stability = loop_stability(run);
   result.controller = controller_report(run);
   try {
     result.run = runner(run, variant, index);
-    result.diverging = error_grows(run.trace());
+    result.stability = result.run->evaluation.stability;
   } catch (const SimulationError& e) {
     result.failure = e.what();
   }
@@ -86,19 +86,6 @@ double metric_or_nan(const VariantResult& result, const std::string& name) {
   const std::optional<double> v =
       result.run ? find_metric(result.run->evaluation.metrics, name) : std::nullopt;
   return v && std::isfinite(*v) ? *v : std::numeric_limits<double>::quiet_NaN();
-}
-
-bool error_grows(const MemoryLog& log) {
-  if (log.t_s.size() < 8) return false;
-  const double t0 = log.t_s.front();
-  const double span = log.t_s.back() - t0;
-  double first = 0.0, last = 0.0;
-  for (std::size_t i = 0; i < log.t_s.size(); ++i) {
-    const double e = std::abs(log.r[i] - log.y[i]);
-    if (log.t_s[i] <= t0 + 0.25 * span) first = std::max(first, e);
-    if (log.t_s[i] >= t0 + 0.75 * span) last = std::max(last, e);
-  }
-  return !(last <= 2.0 * first);
 }
 
 VariantRun run_in_memory(ScenarioRun& run, const CompareVariant&, std::size_t) {

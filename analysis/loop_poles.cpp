@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "cosim/assembly/scenario_run.hpp"
+#include "cosim/core/text.hpp"
 #include "cosim/lti/cancel_common_roots.hpp"
 
 namespace cosim {
@@ -16,6 +17,18 @@ double LoopPoles::largest_magnitude() const {
 bool LoopPoles::stable() const {
   if (discrete) return largest_magnitude() < 1.0;
   return std::all_of(poles.begin(), poles.end(), [](const auto& p) { return p.real() < 0.0; });
+}
+
+std::string LoopPoles::verdict() const {
+  const auto rank = [&](const std::complex<double>& p) {
+    return discrete ? std::abs(p) : p.real();
+  };
+  const std::complex<double> p = *std::max_element(
+      poles.begin(), poles.end(), [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
+  const std::string measure =
+      discrete ? "|z| = " + number_text(std::abs(p)) : "Re s = " + number_text(p.real());
+  if (stable()) return "closed loop stable (largest " + measure + ")";
+  return "closed loop UNSTABLE (pole " + number_text(p) + ", " + measure + ")";
 }
 
 nlohmann::json LoopPoles::to_json() const {

@@ -10,6 +10,7 @@
 #include "cosim/analysis/loop_gain.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/core/text.hpp"
 #include "cosim/engine/band_metrics.hpp"
 
 namespace cosim {
@@ -17,7 +18,7 @@ namespace cosim {
 namespace {
 
 bool is_parameterized(const SpecCheck& spec) {
-  return spec.band || spec.after_s || is_frequency_spec(spec);
+  return spec.band || spec.after_s || spec.from_s || spec.to_s || is_frequency_spec(spec);
 }
 
 // The shortest text that reads back as v.
@@ -27,30 +28,72 @@ std::string shortest(double v) {
   return {text.data(), end};
 }
 
-double parameterized_value(const SpecCheck& spec, std::span<const double> t_s,
-                           std::span<const double> r, std::span<const double> y,
+// The log points of a run, or of a time window of it.
+struct LogSpans {
+  std::span<const double> t_s, r, y, u;
+
+  // The points with from_s <= t <= to_s.
+  LogSpans window(double from_s, double to_s) const {
+    const auto first =
+        static_cast<std::size_t>(std::lower_bound(t_s.begin(), t_s.end(), from_s) - t_s.begin());
+    const auto end =
+        static_cast<std::size_t>(std::upper_bound(t_s.begin(), t_s.end(), to_s) - t_s.begin());
+    const std::size_t n = end > first ? end - first : 0;
+    return {t_s.subspan(first, n), r.subspan(first, n), y.subspan(first, n), u.subspan(first, n)};
+  }
+};
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The step and tracking metrics of the log points, from from_s to to_s of the run; the
+// step metrics NaN when the set-point is not a step there.
+RunMetrics trace_metrics(const Scenario& scenario, const LogSpans& log, double from_s,
+                         double to_s) {
+  RunMetrics m{compute_step_metrics(log.t_s, log.r, log.y, log.u),
+               compute_tracking_metrics(log.t_s, log.r, log.y,
+                                        scenario.setpoint->sinusoid_omega_rad_per_s()),
+               {}};
+  // A ramp, a sinusoid or a staircase has no one step to rise to or settle at.
+  if (!is_step(*scenario.setpoint, from_s, to_s)) {
+    m.step.rise_time = m.step.settling_time_5 = m.step.settling_time_2 = kNaN;
+    m.step.overshoot_pct = m.step.peak = m.step.peak_time = kNaN;
+  }
+  return m;
+}
+
+double parameterized_value(const Scenario& scenario, const SpecCheck& spec, const LogSpans& run,
                            const std::optional<TransferFunction>& loop_gain) {
   if (is_frequency_spec(spec)) {
-    return loop_gain ? evaluate_frequency_spec(spec, *loop_gain).value
-                     : std::numeric_limits<double>::quiet_NaN();
+    return loop_gain ? evaluate_frequency_spec(spec, *loop_gain).value : kNaN;
   }
-  if (spec.band) return time_in_band(t_s, r, y, *spec.band);
-  return peak_deviation_after(t_s, r, y, *spec.after_s);  // disturbance_peak, noise_peak
+  const double from_s = spec.from_s.value_or(0.0), to_s = spec.to_s.value_or(scenario.duration_s);
+  const LogSpans log = run.window(from_s, to_s);
+  if (log.t_s.size() < 2) return kNaN;  // a window between two log points
+  if (spec.band) return time_in_band(log.t_s, log.r, log.y, *spec.band);
+  if (spec.after_s) return peak_deviation_after(log.t_s, log.r, log.y, *spec.after_s);
+  return *find_metric(trace_metrics(scenario, log, from_s, to_s), spec.metric);
+}
+
+// The same metrics, each NaN.
+RunMetrics undefined_metrics(RunMetrics m) {
+  m.step = {kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN};
+  m.tracking = {kNaN, kNaN};
+  for (LabelledMetric& l : m.parameterized) l.value = kNaN;
+  return m;
 }
 
 }  // namespace
 
 std::string metric_label(const SpecCheck& spec) {
-  if (spec.band) return spec.metric + "(band=" + shortest(*spec.band) + ")";
-  if (spec.after_s) return spec.metric + "(after=" + shortest(*spec.after_s) + ")";
-  if (spec.above_rad_s || spec.below_rad_s) {
-    std::string range;
-    if (spec.above_rad_s) range = "above=" + shortest(*spec.above_rad_s);
-    if (spec.below_rad_s)
-      range += (range.empty() ? "" : ",") + ("below=" + shortest(*spec.below_rad_s));
-    return spec.metric + "(" + range + ")";
-  }
-  return spec.metric;
+  std::vector<std::string> parameters;
+  if (spec.band) parameters.push_back("band=" + shortest(*spec.band));
+  if (spec.after_s) parameters.push_back("after=" + shortest(*spec.after_s));
+  if (spec.above_rad_s) parameters.push_back("above=" + shortest(*spec.above_rad_s));
+  if (spec.below_rad_s) parameters.push_back("below=" + shortest(*spec.below_rad_s));
+  if (spec.from_s) parameters.push_back("from=" + shortest(*spec.from_s));
+  if (spec.to_s) parameters.push_back("to=" + shortest(*spec.to_s));
+  if (parameters.empty()) return spec.metric;
+  return spec.metric + "(" + joined(parameters, ",") + ")";
 }
 
 std::vector<std::string> reported_metric_names(const Scenario& scenario) {
@@ -73,15 +116,14 @@ RunMetrics compute_run_metrics(const Scenario& scenario, std::span<const double>
                                std::span<const double> r, std::span<const double> y,
                                std::span<const double> u,
                                const std::optional<TransferFunction>& loop_gain) {
-  RunMetrics m{compute_step_metrics(t_s, r, y, u),
-               compute_tracking_metrics(t_s, r, y, scenario.setpoint->sinusoid_omega_rad_per_s()),
-               {}};
+  const LogSpans log{t_s, r, y, u};
+  RunMetrics m = trace_metrics(scenario, log, 0.0, scenario.duration_s);
   for (const SpecCheck& spec : scenario.specs) {
     const std::string label = metric_label(spec);
     const bool known = std::any_of(m.parameterized.begin(), m.parameterized.end(),
                                    [&](const LabelledMetric& l) { return l.label == label; });
     if (is_parameterized(spec) && !known)
-      m.parameterized.push_back({label, parameterized_value(spec, t_s, r, y, loop_gain)});
+      m.parameterized.push_back({label, parameterized_value(scenario, spec, log, loop_gain)});
   }
   return m;
 }
@@ -120,16 +162,39 @@ std::vector<SpecVerdict> check_specs(const std::vector<SpecCheck>& specs, const 
   return verdicts;
 }
 
+const char* status_name(RunStatus status) {
+  switch (status) {
+    case RunStatus::failed:
+      return "failed";
+    case RunStatus::unstable:
+      return "unstable";
+    case RunStatus::spec_failed:
+      return "spec_failed";
+    case RunStatus::ok:
+      return "ok";
+  }
+  return "ok";
+}
+
 bool RunEvaluation::all_specs_pass() const {
   return std::all_of(verdicts.begin(), verdicts.end(), [](const SpecVerdict& v) { return v.pass; });
+}
+
+RunStatus RunEvaluation::status() const {
+  if (!stability.stable()) return RunStatus::unstable;
+  return all_specs_pass() ? RunStatus::ok : RunStatus::spec_failed;
 }
 
 RunEvaluation evaluate_run(const ScenarioRun& run) {
   const MemoryLog& log = run.trace();
   const std::optional<LoopGain> gain = loop_gain(run);
   RunEvaluation e;
+  e.stability = run_stability(run);
   e.metrics = compute_run_metrics(run.scenario(), log.t_s, log.r, log.y, log.u,
                                   gain ? std::optional(gain->L) : std::nullopt);
+  // An unstable loop's overshoot, settling time or margins describe nothing that will
+  // happen: reported as undefined, so that every spec on them fails.
+  if (!e.stability.stable()) e.metrics = undefined_metrics(e.metrics);
   e.verdicts = check_specs(run.scenario().specs, e.metrics);
   return e;
 }

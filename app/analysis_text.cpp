@@ -45,17 +45,11 @@ std::string polynomial_text(const Eigen::VectorXd& coefficients, const std::stri
   return text.empty() ? "0" : text;
 }
 
-std::string complex_text(std::complex<double> c) {
-  if (c.imag() == 0.0) return number_text(c.real());
-  return number_text(c.real()) + (c.imag() < 0.0 ? "-" : "+") + number_text(std::abs(c.imag())) +
-         "j";
-}
-
 // "-1, 0.5+0.2j, 0.5-0.2j"; "none" when empty.
 std::string roots_text(const Roots& roots) {
   if (roots.empty()) return "none";
   std::string text;
-  for (const auto& r : roots) text += (text.empty() ? "" : ", ") + complex_text(r);
+  for (const auto& r : roots) text += (text.empty() ? "" : ", ") + number_text(r);
   return text;
 }
 
@@ -67,7 +61,7 @@ std::string list_text(const Values& values) {
     if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) {
       text += (text.empty() ? "" : ", ") + number_text(v);
     } else {
-      text += (text.empty() ? "" : ", ") + complex_text(v);
+      text += (text.empty() ? "" : ", ") + number_text(v);
     }
   }
   return "[" + text + "]";
@@ -143,7 +137,7 @@ void print_operating_point(std::ostream& out, const OperatingPoint& op) {
       if (m.pole.imag() < 0.0) continue;  // a pair is printed once
       line(out, "wn, zeta",
            number_text(m.natural_frequency_rad_s) + " rad/s, " + number_text(m.damping) +
-               " (pole " + complex_text(m.pole) + ")");
+               " (pole " + number_text(m.pole) + ")");
     }
     const double g = c.static_gain;
     line(out, "static gain",
@@ -191,6 +185,7 @@ void print_closed_loop(std::ostream& out, const LoopPoles& l) {
         std::string(l.discrete ? "z" : "s") + "-plane poles " + roots_text(l.poles));
   line(out, "largest |p|", number_text(l.largest_magnitude()));
   line(out, "stable", l.stable() ? "yes" : "no");
+  line(out, "verdict", l.verdict());
 }
 
 void print_loop_gain(std::ostream& out, const LoopGainAnalysis& g) {
@@ -255,7 +250,7 @@ void print_response(std::ostream& out, const std::string& name, const DiscreteRe
     print_transfer_function(out, "system", r.forced->system);
     for (const PoleTerm& t : r.forced->y_over_z.terms) {
       line(out, "residues",
-           "pole " + complex_text(t.pole) + " (multiplicity " + std::to_string(t.multiplicity()) +
+           "pole " + number_text(t.pole) + " (multiplicity " + std::to_string(t.multiplicity()) +
                "): " + list_text(t.residues));
     }
   }

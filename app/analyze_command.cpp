@@ -8,6 +8,7 @@
 #include "app/analysis_json.hpp"
 #include "app/analysis_text.hpp"
 #include "app/analyze_figures.hpp"
+#include "app/commands.hpp"
 #include "app/run_output.hpp"
 #include "cosim/analysis/discrete_analysis.hpp"
 #include "cosim/analysis/loop_analysis.hpp"
@@ -71,7 +72,7 @@ int analyze_discrete_plant(const AnalyzeRequest& request, const ScenarioRun& run
   } else {
     print_analysis(out, analysis);
   }
-  return 0;
+  return analysis.loop && !analysis.loop->poles.stable() ? kExitSpecFailed : 0;
 }
 
 }  // namespace
@@ -96,7 +97,8 @@ int analyze_command(const AnalyzeRequest& request, std::ostream& out) {
     std::ostringstream quiet;
     write_analyze_figures(analysis, bode->parent_path(), request.json ? quiet : out);
   }
-  return 0;
+  // As `cosim run` does: an unstable closed loop fails.
+  return analysis.closed_loop && !analysis.closed_loop->stable() ? kExitSpecFailed : 0;
 }
 
 }  // namespace cosim

@@ -21,7 +21,8 @@ struct AnalyzeRequest {
 };
 
 // Prints the analysis (analysis/loop_analysis.hpp or, for a discrete plant,
-// analysis/discrete_analysis.hpp) as text or JSON and returns 0; throws InputError for bad
+// analysis/discrete_analysis.hpp) as text or JSON and returns 0, or 1 (kExitSpecFailed)
+// when the closed loop is unstable; throws InputError for bad
 // input, and for --bode when the loop has no loop gain or the plant is discrete.
 int analyze_command(const AnalyzeRequest& request, std::ostream& out);
 

@@ -5,6 +5,7 @@
 #include "app/run_output.hpp"
 #include "cosim/analysis/loop_poles.hpp"
 #include "cosim/assembly/scenario_run.hpp"
+#include "cosim/core/error.hpp"
 
 namespace cosim {
 
@@ -14,8 +15,15 @@ int run_command(const RunRequest& request, std::ostream& out) {
   const std::filesystem::path dir =
       request.out_dir.value_or(std::filesystem::path("results") / s.name);
   create_output_folder(dir);
-  const RunOutcome outcome = run_and_write(run, dir, request.mat);
-  print_summary(out, s, outcome.metrics, outcome.verdicts, controller_report(run), outcome.stats);
+  RunOutcome outcome;
+  try {
+    outcome = run_and_write(run, dir, request.mat);
+  } catch (const SimulationError& e) {
+    out << "wrote       " << (dir / "trace.csv").string() << " (up to the failure), "
+        << (dir / "summary.json").string() << " (status failed)\n";
+    throw;
+  }
+  print_summary(out, s, outcome, controller_report(run), outcome.stats);
   out << "wrote       " << (dir / "trace.csv").string() << ", " << (dir / "summary.json").string()
       << (request.mat ? ", " + (dir / "results.mat").string() : "") << "\n";
   if (request.report) {
@@ -23,7 +31,7 @@ int run_command(const RunRequest& request, std::ostream& out) {
   } else if (request.plot) {
     plot_response(dir, out);
   }
-  return outcome.all_specs_pass() ? 0 : kExitSpecFailed;
+  return outcome.status() == RunStatus::ok ? 0 : kExitSpecFailed;
 }
 
 int validate_command(const RunRequest& request, std::ostream& out) {

@@ -71,10 +71,11 @@ void print_table(std::ostream& out, const Scenario& scenario,
     const VariantResult& r = results[i];
     out << std::left << std::setw(static_cast<int>(width) + 2) << variants[i].label << std::right
         << std::setw(10);
-    if (!r.loop) {
+    const std::optional<LoopPoles>& loop = r.stability.loop;
+    if (!loop) {
       out << "-";
-    } else if (r.loop->discrete) {
-      out << std::setprecision(4) << r.loop->largest_magnitude();
+    } else if (loop->discrete) {
+      out << std::setprecision(4) << loop->largest_magnitude();
     } else {
       out << "(s-plane)";  // an analog loop: stability is Re < 0, not |z| < 1
     }
@@ -90,8 +91,10 @@ nlohmann::json variant_json(const CompareVariant& v, const VariantResult& r) {
                    {"overrides", v.assignments},
                    {"folder", "variants/" + v.folder},
                    {"stable", r.stable()},
-                   {"diverging_trace", r.diverging},
-                   {"closed_loop_poles", r.loop ? r.loop->to_json() : nullptr},
+                   {"status", status_name(r.run ? r.run->evaluation.status() : RunStatus::failed)},
+                   {"diverging_trace", r.stability.diverging_trace()},
+                   {"stability", r.stability.to_json()},
+                   {"closed_loop_poles", r.stability.loop ? r.stability.loop->to_json() : nullptr},
                    {"controller", r.controller}};
   if (r.run) {
     j["metrics"] = metrics_json(r.run->evaluation.metrics);
@@ -123,8 +126,10 @@ std::string compare_csv(const Scenario& scenario, const std::vector<CompareVaria
     std::string overrides;
     for (const auto& a : variants[i].assignments) overrides += (overrides.empty() ? "" : " ") + a;
     csv << csv_field(variants[i].label) << "," << csv_field(overrides) << ",";
-    if (r.loop && r.loop->discrete) csv << r.loop->largest_magnitude();
-    csv << "," << (r.stable() ? "true" : "false") << "," << (r.diverging ? "true" : "false");
+    if (r.stability.loop && r.stability.loop->discrete)
+      csv << r.stability.loop->largest_magnitude();
+    csv << "," << (r.stable() ? "true" : "false") << ","
+        << (r.stability.diverging_trace() ? "true" : "false");
     for (const auto& m : metrics) {
       csv << ",";
       const double v = metric_or_nan(r, m);

@@ -14,15 +14,39 @@ void create_output_folder(const std::filesystem::path& dir) {
   if (ec) throw InputError(dir.string() + ": cannot create the output folder: " + ec.message());
 }
 
+namespace {
+
+// What a failed run leaves: its trace up to the failure, a summary that says so, and the
+// failure again with the linear loop's verdict when the loop is unstable (which explains
+// a blow-up).
+[[noreturn]] void write_failure(const ScenarioRun& run, const SimulationError& failure,
+                                AtomicFile& trace_file, const std::filesystem::path& dir) {
+  const Stability loop = loop_stability(run);
+  AtomicFile summary_file(dir / "summary.json");
+  summary_file.stream()
+      << failed_summary_json(run.scenario(), failure, loop, controller_report(run)).dump(2) << "\n";
+  trace_file.commit();
+  summary_file.commit();
+  if (!loop.unstable_poles()) throw;
+  throw SimulationError(
+      std::string(failure.what()) + "; the linear loop explains it: " + loop.verdict(),
+      failure.time_s());
+}
+
+}  // namespace
+
 RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir, bool mat) {
   const Scenario& s = run.scenario();
   AtomicFile trace_file(dir / "trace.csv");
   CsvTraceWriter csv(trace_file.stream());
   RunOutcome outcome;
-  outcome.stats = run.run({&csv});
+  try {
+    outcome.stats = run.run({&csv});
+  } catch (const SimulationError& e) {
+    write_failure(run, e, trace_file, dir);
+  }
   static_cast<RunEvaluation&>(outcome) = evaluate_run(run);
-  outcome.summary =
-      summary_json(s, outcome.metrics, outcome.verdicts, controller_report(run), outcome.stats);
+  outcome.summary = summary_json(s, outcome, controller_report(run), outcome.stats);
   AtomicFile summary_file(dir / "summary.json");
   summary_file.stream() << outcome.summary.dump(2) << "\n";
   if (mat) write_results_mat(dir / "results.mat", s.name, run.trace(), outcome.summary["metrics"]);

@@ -1,5 +1,6 @@
 // One scenario run with its outputs: runs it, computes the metrics and spec verdicts, and
-// writes trace.csv and summary.json to a folder, each complete or not at all. Shared by
+// writes trace.csv and summary.json to a folder, each complete or not at all (a failed
+// simulation's trace is complete up to the failure, as its summary says). Shared by
 // `cosim run` and each variant of `cosim compare`.
 #pragma once
 
@@ -20,8 +21,9 @@ struct RunOutcome : RunEvaluation {
 // Creates the folder (and its parents); throws InputError naming it when that fails.
 void create_output_folder(const std::filesystem::path& dir);
 
-// Throws SimulationError when the run fails; then no file is left behind. With `mat`,
-// results.mat too (docs/output-files.md).
+// With `mat`, results.mat too (docs/output-files.md). When the simulation fails, the
+// trace up to the failure and a summary.json with status "failed" are written, and the
+// SimulationError is rethrown (with the linear loop's verdict when it is unstable).
 RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir, bool mat = false);
 
 }  // namespace cosim

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <sstream>
 
 #include "cosim/version.hpp"
 
@@ -27,6 +28,8 @@ nlohmann::json specs_json(const std::vector<SpecVerdict>& verdicts) {
     if (v.spec.after_s) spec["after"] = *v.spec.after_s;
     if (v.spec.above_rad_s) spec["above_rad_s"] = *v.spec.above_rad_s;
     if (v.spec.below_rad_s) spec["below_rad_s"] = *v.spec.below_rad_s;
+    if (v.spec.from_s) spec["from"] = *v.spec.from_s;
+    if (v.spec.to_s) spec["to"] = *v.spec.to_s;
     specs.push_back(spec);
   }
   return specs;
@@ -38,17 +41,45 @@ nlohmann::json integrator_json(const RunStats& stats) {
           {"reinits", stats.integrator.reinits}};
 }
 
-nlohmann::json summary_json(const Scenario& scenario, const RunMetrics& metrics,
-                            const std::vector<SpecVerdict>& verdicts,
+nlohmann::json summary_json(const Scenario& scenario, const RunEvaluation& evaluation,
                             const nlohmann::json& controller, const RunStats& stats) {
-  return {{"cosim_version", kVersion},        {"scenario", scenario.name},
-          {"metrics", metrics_json(metrics)}, {"specs", specs_json(verdicts)},
-          {"controller", controller},         {"integrator", integrator_json(stats)}};
+  return {{"cosim_version", kVersion},
+          {"scenario", scenario.name},
+          {"status", status_name(evaluation.status())},
+          {"stability", evaluation.stability.to_json()},
+          {"metrics", metrics_json(evaluation.metrics)},
+          {"specs", specs_json(evaluation.verdicts)},
+          {"controller", controller},
+          {"integrator", integrator_json(stats)}};
 }
 
-void print_summary(std::ostream& out, const Scenario& scenario, const RunMetrics& metrics,
-                   const std::vector<SpecVerdict>& verdicts, const nlohmann::json& controller,
-                   const RunStats& stats) {
+nlohmann::json failed_summary_json(const Scenario& scenario, const SimulationError& failure,
+                                   const Stability& loop, const nlohmann::json& controller) {
+  return {{"cosim_version", kVersion},
+          {"scenario", scenario.name},
+          {"status", status_name(RunStatus::failed)},
+          {"failure",
+           {{"time_s", failure.time_s() ? nlohmann::json(*failure.time_s()) : nullptr},
+            {"reason", failure.what()}}},
+          {"stability", loop.to_json()},
+          {"metrics", nullptr},
+          {"controller", controller}};
+}
+
+namespace {
+
+// A metric that does not exist for the run (NaN) prints as "undefined", as JSON says null.
+std::string metric_text(double value) {
+  if (std::isnan(value)) return "undefined";
+  std::ostringstream text;
+  text << std::setprecision(6) << value;
+  return text.str();
+}
+
+}  // namespace
+
+void print_summary(std::ostream& out, const Scenario& scenario, const RunEvaluation& evaluation,
+                   const nlohmann::json& controller, const RunStats& stats) {
   out << "scenario    " << scenario.name;
   if (!scenario.description.empty()) out << ": " << scenario.description;
   out << "\n";
@@ -61,15 +92,18 @@ void print_summary(std::ostream& out, const Scenario& scenario, const RunMetrics
         << " rhs evaluations, " << stats.integrator.reinits << " reinits, "
         << stats.controller_ticks << " controller ticks\n";
   }
+  if (const std::string verdict = evaluation.stability.verdict(); !verdict.empty()) {
+    out << "stability   " << verdict << "\n";
+  }
   out << "metrics    ";
   for (const std::string& name : reported_metric_names(scenario)) {
-    out << " " << name << "=" << std::setprecision(6) << metric_value(metrics, name);
+    out << " " << name << "=" << metric_text(metric_value(evaluation.metrics, name));
   }
   out << "\n";
-  for (const SpecVerdict& v : verdicts) {
+  for (const SpecVerdict& v : evaluation.verdicts) {
     out << "spec        " << metric_label(v.spec) << (v.spec.is_upper_bound ? " <= " : " >= ")
-        << v.spec.bound << ": " << std::setprecision(6) << v.value << "  "
-        << (v.pass ? "PASS" : "FAIL") << "\n";
+        << v.spec.bound << ": " << metric_text(v.value) << "  " << (v.pass ? "PASS" : "FAIL")
+        << "\n";
   }
 }
 

@@ -8,6 +8,7 @@
 
 #include "cosim/analysis/run_metrics.hpp"
 #include "cosim/assembly/scenario.hpp"
+#include "cosim/core/error.hpp"
 #include "cosim/engine/simulator.hpp"
 
 namespace cosim {
@@ -18,12 +19,14 @@ nlohmann::json metrics_json(const RunMetrics& metrics);
 nlohmann::json specs_json(const std::vector<SpecVerdict>& verdicts);
 nlohmann::json integrator_json(const RunStats& stats);
 
-nlohmann::json summary_json(const Scenario& scenario, const RunMetrics& metrics,
-                            const std::vector<SpecVerdict>& verdicts,
+nlohmann::json summary_json(const Scenario& scenario, const RunEvaluation& evaluation,
                             const nlohmann::json& controller, const RunStats& stats);
+// A run whose simulation failed: status "failed", where and why, and what the linear loop
+// says (an unstable loop explains a blow-up).
+nlohmann::json failed_summary_json(const Scenario& scenario, const SimulationError& failure,
+                                   const Stability& loop, const nlohmann::json& controller);
 
-void print_summary(std::ostream& out, const Scenario& scenario, const RunMetrics& metrics,
-                   const std::vector<SpecVerdict>& verdicts, const nlohmann::json& controller,
-                   const RunStats& stats);
+void print_summary(std::ostream& out, const Scenario& scenario, const RunEvaluation& evaluation,
+                   const nlohmann::json& controller, const RunStats& stats);
 
 }  // namespace cosim

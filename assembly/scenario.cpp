@@ -167,6 +167,23 @@ void parse_metric_parameters(ParameterMap& m, SpecCheck& spec, double duration_s
     spec.after_s = m.non_negative_number("after");
     if (*spec.after_s >= duration_s) m.fail("after", "must be below the duration");
   }
+  if (is_one_of(frequency_metric_names(), spec.metric)) {
+    for (const char* key : {"from", "to"}) {
+      if (m.has(key))
+        m.fail(key, std::string(key) + " (a time window) goes with the trace's metrics, not with " +
+                        spec.metric);
+    }
+    return;
+  }
+  if (m.has("from")) {
+    spec.from_s = m.non_negative_number("from");
+    if (*spec.from_s >= duration_s) m.fail("from", "must be below the duration");
+  }
+  if (m.has("to")) {
+    spec.to_s = m.positive_number("to");
+    if (*spec.to_s > duration_s) m.fail("to", "must not exceed the duration");
+    if (spec.from_s && *spec.to_s <= *spec.from_s) m.fail("to", "must be above from");
+  }
 }
 
 std::vector<SpecCheck> parse_specs(ParameterMap& root, double duration_s) {

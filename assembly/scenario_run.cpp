@@ -301,8 +301,8 @@ RunStats ScenarioRun::run(std::vector<Observer*> observers) {
     // A component that failed inside the integrator says why (the run saw only NaN).
     for (const auto& c : plant_->components()) {
       if (const std::string why = c->failure(); !why.empty()) {
-        throw SimulationError(std::string(e.what()) + " (component '" + c->name() + "': " + why +
-                              ")");
+        throw SimulationError(
+            std::string(e.what()) + " (component '" + c->name() + "': " + why + ")", e.time_s());
       }
     }
     throw;

@@ -20,4 +20,16 @@ std::string number_text(double v) {
   return s.str();
 }
 
+std::string time_text(double t_s) {
+  std::ostringstream s;
+  s << std::setprecision(9) << t_s + 0.0;
+  return s.str();
+}
+
+std::string number_text(std::complex<double> c) {
+  if (c.imag() == 0.0) return number_text(c.real());
+  return number_text(c.real()) + (c.imag() < 0.0 ? "-" : "+") + number_text(std::abs(c.imag())) +
+         "j";
+}
+
 }  // namespace cosim

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "cosim/core/error.hpp"
+#include "cosim/core/text.hpp"
 
 namespace cosim {
 
@@ -62,9 +63,9 @@ struct CvodeIntegrator::Sundials {
   void check(int flag, const char* call, double t_s) const {
     if (flag >= 0) return;
     std::string message =
-        std::string(call) + " failed at t = " + std::to_string(t_s) + " s: " + flag_name(flag);
+        std::string(call) + " failed at t = " + time_text(t_s) + " s: " + flag_name(flag);
     if (!last_error.empty()) message += " (" + last_error + ")";
-    throw SimulationError(message);
+    throw SimulationError(message, t_s);
   }
 
   // Exceptions must not cross into C: report a failure as CVODE documents it.
@@ -140,8 +141,8 @@ CvodeIntegrator::~CvodeIntegrator() = default;
 
 void CvodeIntegrator::advance_to(double t_stop_s, DenseOutput* output) {
   if (!(t_stop_s > t_s_)) {
-    throw Error("integrator: advance_to(" + std::to_string(t_stop_s) +
-                ") is not after the current time " + std::to_string(t_s_));
+    throw Error("integrator: advance_to(" + time_text(t_stop_s) +
+                ") is not after the current time " + time_text(t_s_));
   }
   Sundials& s = *s_;
   s.last_error.clear();
@@ -154,9 +155,10 @@ void CvodeIntegrator::advance_to(double t_stop_s, DenseOutput* output) {
   // a log point), as CVODE's own does from tout to tout.
   for (long steps = 0; t_reached < t_stop_s; ++steps) {
     if (steps == s.max_steps_per_advance) {
-      throw SimulationError("CVode failed at t = " + std::to_string(t_reached) + " s: more than " +
-                            std::to_string(s.max_steps_per_advance) +
-                            " steps without reaching the next log point or event");
+      throw SimulationError("CVode failed at t = " + time_text(t_reached) + " s: more than " +
+                                std::to_string(s.max_steps_per_advance) +
+                                " steps without reaching the next log point or event",
+                            t_reached);
     }
     s.check(CVode(mem, t_stop_s, s.state.get(), &t_reached, CV_ONE_STEP), "CVode", t_reached);
     while (output != nullptr && output->next_output_s() <= t_reached) {

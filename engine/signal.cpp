@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "cosim/core/error.hpp"
+#include "cosim/core/text.hpp"
 
 namespace cosim {
 
@@ -19,7 +20,7 @@ bool within_horizon(double t_s, double horizon_s) { return t_s >= 0.0 && t_s <= 
 
 void require_finite(double x, const char* what) {
   if (!std::isfinite(x)) {
-    throw InputError(std::string("signal: ") + what + " must be finite, got " + std::to_string(x));
+    throw InputError(std::string("signal: ") + what + " must be finite, got " + number_text(x));
   }
 }
 
@@ -27,6 +28,7 @@ class ConstantSignal final : public Signal {
  public:
   explicit ConstantSignal(double value) : value_(value) {}
   double value(double /*t_s*/) const override { return value_; }
+  bool is_piecewise_constant() const override { return true; }
 
  private:
   double value_;
@@ -41,6 +43,7 @@ class StepSignal final : public Signal {
     // A step to the value it already has is a constant: nothing for the integrator to stop at.
     if (initial_ != final_ && within_horizon(time_s_, horizon_s)) out.push_back({time_s_, true});
   }
+  bool is_piecewise_constant() const override { return true; }
 
  private:
   double final_;
@@ -60,6 +63,7 @@ class RampSignal final : public Signal {
       out.push_back({start_s_, false});
     }
   }
+  bool is_piecewise_constant() const override { return slope_per_s_ == 0.0; }
 
  private:
   double slope_per_s_;
@@ -81,6 +85,9 @@ class SineSignal final : public Signal {
     if (amplitude_ == 0.0 || omega_rad_per_s_ == 0.0) return std::nullopt;
     return std::abs(omega_rad_per_s_);
   }
+  bool is_piecewise_constant() const override {
+    return amplitude_ == 0.0 || omega_rad_per_s_ == 0.0;
+  }
 
  private:
   double amplitude_;
@@ -93,6 +100,7 @@ class ImpulseSignal final : public Signal {
  public:
   ImpulseSignal(double area, double time_s) : area_(area), time_s_(time_s) {}
   double value(double /*t_s*/) const override { return 0.0; }
+  bool is_piecewise_constant() const override { return true; }
   void append_impulses(double horizon_s, std::vector<Impulse>& out) const override {
     if (area_ != 0.0 && within_horizon(time_s_, horizon_s)) out.push_back({time_s_, area_});
   }
@@ -115,6 +123,10 @@ class SumSignal final : public Signal {
   }
   void append_impulses(double horizon_s, std::vector<Impulse>& out) const override {
     for (const SignalPtr& term : terms_) term->append_impulses(horizon_s, out);
+  }
+  bool is_piecewise_constant() const override {
+    return std::all_of(terms_.begin(), terms_.end(),
+                       [](const SignalPtr& term) { return term->is_piecewise_constant(); });
   }
 
  private:
@@ -154,6 +166,12 @@ class TableSignal final : public Signal {
       first = last + 1;
     }
   }
+  bool is_piecewise_constant() const override {
+    for (std::size_t i = 0; i + 1 < times_s_.size(); ++i) {
+      if (times_s_[i + 1] != times_s_[i] && values_[i + 1] != values_[i]) return false;
+    }
+    return true;
+  }
 
  private:
   // Slope of the segment from point i to point i + 1 (their times differ).
@@ -183,6 +201,7 @@ class SampledSequenceSignal : public Signal {
         out.push_back({std::min(static_cast<double>(k) * period_s_, horizon_s), true});
     }
   }
+  bool is_piecewise_constant() const final { return true; }
 
  private:
   virtual double at(long k) const = 0;  // the sequence at sample k >= 0, amplitude 1
@@ -211,7 +230,7 @@ class GeometricSignal final : public SampledSequenceSignal {
 void require_period(double period_s, const char* what) {
   if (!(period_s > 0.0) || !std::isfinite(period_s)) {
     throw InputError(std::string("signal: ") + what + " period must be > 0 and finite, got " +
-                     std::to_string(period_s));
+                     time_text(period_s));
   }
 }
 
@@ -288,16 +307,34 @@ SignalPtr table_signal(std::vector<double> times_s, std::vector<double> values) 
   for (std::size_t i = 0; i < times_s.size(); ++i) {
     const auto point = [&] { return "signal table point " + std::to_string(i); };
     if (!std::isfinite(times_s[i]) || !std::isfinite(values[i])) {
-      throw InputError(point() + " is not finite: (" + std::to_string(times_s[i]) + " s, " +
-                       std::to_string(values[i]) + ")");
+      throw InputError(point() + " is not finite: (" + time_text(times_s[i]) + " s, " +
+                       number_text(values[i]) + ")");
     }
     if (i > 0 && times_s[i] < times_s[i - 1]) {
-      throw InputError(point() + ": time " + std::to_string(times_s[i]) +
-                       " s is before the previous point's " + std::to_string(times_s[i - 1]) +
+      throw InputError(point() + ": time " + time_text(times_s[i]) +
+                       " s is before the previous point's " + time_text(times_s[i - 1]) +
                        " s (times must be non-decreasing)");
     }
   }
   return std::make_shared<TableSignal>(std::move(times_s), std::move(values));
+}
+
+bool is_step(const Signal& signal, double from_s, double to_s) {
+  if (!signal.is_piecewise_constant()) return false;
+  std::vector<Impulse> impulses;
+  signal.append_impulses(to_s, impulses);
+  if (std::any_of(impulses.begin(), impulses.end(),
+                  [&](const Impulse& i) { return i.time_s >= from_s; })) {
+    return false;
+  }
+  std::vector<Breakpoint> breakpoints;
+  signal.append_breakpoints(to_s, breakpoints);
+  std::vector<double> later_jumps;  // two terms may jump at one time
+  for (const Breakpoint& b : breakpoints) {
+    if (b.time_s > from_s) later_jumps.push_back(b.time_s);
+  }
+  std::sort(later_jumps.begin(), later_jumps.end());
+  return std::unique(later_jumps.begin(), later_jumps.end()) - later_jumps.begin() <= 1;
 }
 
 }  // namespace cosim

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cosim/core/error.hpp"
+#include "cosim/core/text.hpp"
 #include "cosim/engine/sim_time.hpp"
 
 namespace cosim {
@@ -15,9 +16,9 @@ std::vector<double> impulse_samples(const Signal& signal, double period_s, std::
   for (const Impulse& i : impulses) {
     const long k = sample_index(i.time_s, period_s);
     if (std::abs(static_cast<double>(k) * period_s - i.time_s) > 1e-9 * period_s) {
-      throw InputError("impulse at t = " + std::to_string(i.time_s) +
+      throw InputError("impulse at t = " + time_text(i.time_s) +
                        " s: not a sample time of the discrete plant (period " +
-                       std::to_string(period_s) + " s)");
+                       time_text(period_s) + " s)");
     }
     if (k < samples) per_sample[static_cast<std::size_t>(k)] += i.area;
   }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cosim/core/error.hpp"
+#include "cosim/core/text.hpp"
 
 namespace cosim {
 
@@ -13,7 +14,7 @@ SimTime seconds_to_simtime(double seconds) {
   // 2^63 is exactly representable; anything at or beyond it does not fit.
   constexpr double limit = 9.223372036854775808e18;
   if (!std::isfinite(ns) || ns >= limit || ns < -limit) {
-    throw InputError("time " + std::to_string(seconds) + " s is not representable in nanoseconds");
+    throw InputError("time " + time_text(seconds) + " s is not representable in nanoseconds");
   }
   return static_cast<SimTime>(ns);
 }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cosim/core/error.hpp"
+#include "cosim/core/text.hpp"
 
 namespace cosim {
 
@@ -250,7 +251,7 @@ RunStats Simulator::run() {
       const double command = ts.task.controller->update(r, ts.measurements);
       if (!std::isfinite(command)) {
         throw SimulationError(
-            "controller produced a non-finite command at t = " + std::to_string(t_s) + " s");
+            "controller produced a non-finite command at t = " + time_text(t_s) + " s", t_s);
       }
       if (ts.task.computation_delay == 0) {
         held_changed |= ts.hold.hold(command);
@@ -303,7 +304,8 @@ RunStats Simulator::run() {
       std::copy(state.begin(), state.end(), x.begin());
       if (!std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); })) {
         throw SimulationError("the plant state became non-finite at t = " +
-                              std::to_string(simtime_to_seconds(next)) + " s");
+                                  time_text(simtime_to_seconds(next)) + " s",
+                              simtime_to_seconds(next));
       }
     }
     t = next;

@@ -2,6 +2,7 @@
 // (scipy/Octave, tests/data/seed-references.json), and the reported margins checked by
 // evaluating the loop gain by hand from the printed coefficients at the printed crossover.
 #include "app/analyze_command.hpp"
+#include "app/commands.hpp"
 
 #include <algorithm>
 #include <array>
@@ -37,15 +38,17 @@ AnalyzeRequest request_for(const std::string& file, std::vector<std::string> ove
   return request;
 }
 
-std::string analyze_text(const std::string& file, std::vector<std::string> overrides,
-                         bool as_json) {
+// exit_status: 0, or 1 for a loop the analysis finds unstable.
+std::string analyze_text(const std::string& file, std::vector<std::string> overrides, bool as_json,
+                         int exit_status = 0) {
   std::ostringstream out;
-  CHECK(analyze_command(request_for(file, std::move(overrides), as_json), out) == 0);
+  CHECK(analyze_command(request_for(file, std::move(overrides), as_json), out) == exit_status);
   return out.str();
 }
 
-json analyze_json(const std::string& file, std::vector<std::string> overrides = {}) {
-  return json::parse(analyze_text(file, std::move(overrides), true));
+json analyze_json(const std::string& file, std::vector<std::string> overrides = {},
+                  int exit_status = 0) {
+  return json::parse(analyze_text(file, std::move(overrides), true, exit_status));
 }
 
 const json& antenna_seed() { return seed_references().at("antenna"); }
@@ -209,8 +212,8 @@ TEST_CASE("analyze: the lead controller by Tustin, its C(z) and the loop's margi
 }
 
 TEST_CASE("analyze: the lead controller by forward Euler makes the loop unstable", "[analyze]") {
-  const json a =
-      analyze_json("lead_discretization.yaml", {"controller.discretize.method=forward_euler"});
+  const json a = analyze_json("lead_discretization.yaml",
+                              {"controller.discretize.method=forward_euler"}, kExitSpecFailed);
   const json& cz = a.at("controller").at("transfer_function");
   const json& seed =
       antenna_seed().at("lead_discretizations_T0.1").at("Kc_2000").at("forward_euler");
@@ -218,6 +221,9 @@ TEST_CASE("analyze: the lead controller by forward Euler makes the loop unstable
   CHECK(relative_error(json_vector(cz.at("den")), json_vector(seed.at("den"))) < 1e-12);
   CHECK(a.at("closed_loop").at("stable") == false);
   CHECK(a.at("closed_loop").at("largest_magnitude").get<double>() > 1.0);
+  CHECK_THAT(analyze_text("lead_discretization.yaml",
+                          {"controller.discretize.method=forward_euler"}, false, kExitSpecFailed),
+             Catch::Contains("closed loop UNSTABLE (pole -7.2"));
 }
 
 TEST_CASE("analyze: a pid's C(z) is its backward-Euler formula, and its loop gain is reported",

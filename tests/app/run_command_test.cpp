@@ -1,5 +1,5 @@
-// run_command: its return value by spec verdict, its output files (complete, with the
-// documented keys and columns) and that a failed run leaves no file behind.
+// run_command: its return value by spec verdict and stability, its output files (complete,
+// with the documented keys and columns) and what a failed simulation leaves behind.
 #include "app/commands.hpp"
 
 #include <matio.h>
@@ -82,9 +82,8 @@ TEST_CASE("run_command throws InputError for bad input and writes nothing", "[ru
   CHECK(is_empty_or_absent(out));
 }
 
-TEST_CASE("a run that fails half-way leaves no output file, not even a temporary", "[run]") {
-  // kr r = 1e308 * 10 overflows: the first command is not finite, which stops the run
-  // after the trace file was opened.
+TEST_CASE("a run that fails half-way keeps its trace up to the failure and says so", "[run]") {
+  // kr r = 1e308 * 10 overflows at the first tick, t = 0: the command is not finite.
   const TempDir dir;
   const auto file = dir.write(
       "overflow.yaml",
@@ -92,7 +91,67 @@ TEST_CASE("a run that fails half-way leaves no output file, not even a temporary
                    "setpoint: {type: step, value: 1.0}", "setpoint: {type: step, value: 10.0}"));
   const auto out = dir.path() / "out";
   CHECK_THROWS_AS(run(file, out), SimulationError);
-  CHECK(is_empty_or_absent(out));
+  const nlohmann::json summary = read_json(out / "summary.json");
+  CHECK(summary.at("status") == "failed");
+  CHECK(summary.at("failure").at("time_s") == 0.0);
+  CHECK_THAT(summary.at("failure").at("reason").get<std::string>(),
+             Catch::Contains("non-finite command at t = 0 s"));
+  CHECK(summary.at("metrics").is_null());
+  // The trace has its header: the failure came before the first row.
+  std::ifstream trace(out / "trace.csv");
+  std::string header;
+  CHECK(std::getline(trace, header));
+  CHECK(header.rfind("t,r,y,y_meas,u", 0) == 0);
+  std::set<std::string> files;
+  for (const auto& f : std::filesystem::directory_iterator(out)) {
+    files.insert(f.path().filename().string());
+  }
+  CHECK(files == std::set<std::string>{"summary.json", "trace.csv"});  // no temporary
+}
+
+TEST_CASE("an unstable loop fails with every metric undefined, even without specs", "[run]") {
+  // u = -K x + kr r with K = -1 on the angle: positive feedback on an integrating plant.
+  // Both witnesses must say unstable: the loop's poles and the simulated trace.
+  const TempDir dir;
+  const auto file = dir.write(
+      "unstable.yaml", replace_line(replace_line(replace_line(kTinyScenario, "  K: [1.0, 1.0, 0.1]",
+                                                              "  K: [-1.0, 1.0, 0.1]"),
+                                                 "specs:", ""),
+                                    "  - {metric: overshoot_pct, max: 100.0}", ""));
+  std::ostringstream terminal;
+  CHECK(run_command({file, dir.path(), {"duration=10"}}, terminal) == kExitSpecFailed);
+  CHECK_THAT(terminal.str(), Catch::Contains("stability   closed loop UNSTABLE (pole "));
+  CHECK_THAT(terminal.str(), Catch::Contains("overshoot_pct=undefined"));
+  const nlohmann::json summary = read_json(dir.path() / "summary.json");
+  CHECK(summary.at("status") == "unstable");
+  CHECK(summary.at("stability").at("unstable_poles") == true);
+  CHECK(summary.at("stability").at("diverging_trace") == true);
+  CHECK(summary.at("controller").at("closed_loop_poles").at("largest_magnitude").get<double>() >
+        1.0);
+  for (const auto& metric : summary.at("metrics").items()) {
+    INFO(metric.key());
+    CHECK(metric.value().is_null());
+  }
+}
+
+TEST_CASE("the forward-Euler lead loop is unstable: its overshoot spec fails, not passes",
+          "[run][seed]") {
+  // The seed's forward-Euler lead controller has its pole at z = -7 (seed references:
+  // lead_discretizations_T0.1 forward_euler, stable false); the loop blows up.
+  const TempDir dir;
+  std::ostringstream terminal;
+  CHECK(run_command({COSIM_SOURCE_DIR "/scenarios/antenna/lead_discretization.yaml",
+                     dir.path(),
+                     {"controller.discretize.method=forward_euler"}},
+                    terminal) == kExitSpecFailed);
+  const nlohmann::json summary = read_json(dir.path() / "summary.json");
+  CHECK(summary.at("status") == "unstable");
+  CHECK(summary.at("metrics").at("overshoot_pct").is_null());
+  for (const auto& spec : summary.at("specs")) {
+    CHECK(spec.at("pass") == false);
+    CHECK(spec.at("value").is_null());
+  }
+  CHECK_THAT(terminal.str(), Catch::Contains("overshoot_pct <= 25: undefined  FAIL"));
 }
 
 TEST_CASE("summary.json has exactly the documented keys", "[run][summary]") {
@@ -103,8 +162,11 @@ TEST_CASE("summary.json has exactly the documented keys", "[run][summary]") {
                                          "  - {metric: rise_time, min: 0.0}"));
   REQUIRE(run(file, dir.path()) == 0);
   const nlohmann::json summary = read_json(dir.path() / "summary.json");
-  CHECK(keys_of(summary) == std::set<std::string>{"cosim_version", "scenario", "metrics", "specs",
-                                                  "controller", "integrator"});
+  CHECK(keys_of(summary) == std::set<std::string>{"cosim_version", "scenario", "status",
+                                                  "stability", "metrics", "specs", "controller",
+                                                  "integrator"});
+  CHECK(summary.at("status") == "ok");
+  CHECK(summary.at("stability").at("stable") == true);
   CHECK(summary.at("scenario") == "tiny");
   CHECK(keys_of(summary.at("metrics")) ==
         std::set<std::string>{"rise_time", "settling_time_5", "settling_time_2", "overshoot_pct",
@@ -265,4 +327,65 @@ TEST_CASE("MATLAB names: invalid characters become one '_', a leading non-letter
   CHECK(matlab_name("rotor.w") == "rotor_w");
   CHECK(matlab_name("2nd") == "x_2nd");
   CHECK(matlab_name(std::string(80, 'a')).size() == 63);
+}
+
+TEST_CASE("a spec's time window judges the run before a load step as the run without it",
+          "[run][window]") {
+  // The independent route: the same loop run only to 0.5 s, without the load step that
+  // comes at 0.5 s. Up to 0.5 s the two runs are the same, so the windowed metrics of the
+  // long run must equal the short run's whole-run metrics.
+  const std::string settling = "  - {metric: settling_time_5, to: 0.5, max: 10}\n";
+  const std::string peak = "  - {metric: disturbance_peak, after: 0.1, to: 0.5, max: 10}";
+  const TempDir dir;
+  const auto loaded = dir.write(
+      "loaded.yaml",
+      replace_line(
+          replace_line(kTinyScenario, "  - {metric: overshoot_pct, max: 100.0}", settling + peak),
+          "    tau_load: {type: constant, value: 0.0}",
+          "    tau_load: {type: step, value: 5.0, time: 0.5}"));
+  const auto alone = dir.write(
+      "alone.yaml", replace_line(replace_line(kTinyScenario, "duration: 1.0", "duration: 0.5"),
+                                 "  - {metric: overshoot_pct, max: 100.0}",
+                                 "  - {metric: disturbance_peak, after: 0.1, max: 10}"));
+  std::ostringstream terminal;
+  run_command({loaded, dir.path() / "loaded", {}}, terminal);
+  run_command({alone, dir.path() / "alone", {}}, terminal);
+  const nlohmann::json windowed = read_json(dir.path() / "loaded" / "summary.json").at("metrics");
+  const nlohmann::json whole = read_json(dir.path() / "alone" / "summary.json").at("metrics");
+  CHECK(windowed.at("settling_time_5(to=0.5)").get<double>() ==
+        Approx(whole.at("settling_time_5").get<double>()).epsilon(1e-9));
+  CHECK(windowed.at("disturbance_peak(after=0.1,to=0.5)").get<double>() ==
+        Approx(whole.at("disturbance_peak(after=0.1)").get<double>()).epsilon(1e-9));
+  // Over the whole loaded run the load step moves the final value: another number.
+  CHECK(windowed.at("settling_time_5").get<double>() !=
+        Approx(whole.at("settling_time_5").get<double>()).epsilon(1e-3));
+}
+
+TEST_CASE("a window may not extend past the run or be empty", "[run][window]") {
+  const TempDir dir;
+  for (const auto& [spec, message] :
+       {std::pair{"  - {metric: overshoot_pct, to: 2.0, max: 100.0}", "must not exceed"},
+        std::pair{"  - {metric: overshoot_pct, from: 0.5, to: 0.5, max: 100.0}", "above from"},
+        std::pair{"  - {metric: phase_margin_min, from: 0.5, min: 30}", "a time window"}}) {
+    const auto file =
+        dir.write("window.yaml",
+                  replace_line(kTinyScenario, "  - {metric: overshoot_pct, max: 100.0}", spec));
+    INFO(spec);
+    CHECK_THROWS_WITH(run(file, dir.path() / "out"), Catch::Contains(message));
+  }
+}
+
+TEST_CASE("step metrics are undefined for a set-point that is not a step", "[run]") {
+  // A sinusoid has no step to rise to; the tracking metrics judge it instead.
+  const TempDir dir;
+  std::ostringstream terminal;
+  run_command({COSIM_SOURCE_DIR "/scenarios/antenna/sine_tracking.yaml", dir.path(), {}}, terminal);
+  const nlohmann::json metrics = read_json(dir.path() / "summary.json").at("metrics");
+  for (const char* name :
+       {"rise_time", "settling_time_5", "settling_time_2", "overshoot_pct", "peak", "peak_time"}) {
+    INFO(name);
+    CHECK(metrics.at(name).is_null());
+  }
+  CHECK(metrics.at("phase_lag_deg").is_number());
+  CHECK(metrics.at("iae").is_number());
 }

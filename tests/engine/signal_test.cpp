@@ -205,3 +205,23 @@ TEST_CASE("geometric is exactly a^k at t = k T and jumps only where the value ch
   CHECK_THROWS_AS(geometric_signal(0.5, 0.0), InputError);
   CHECK_THROWS_AS(alternating_signal(1.0, -1.0), InputError);
 }
+
+TEST_CASE("is_step: piecewise constant, no impulse, at most one jump after the window's start",
+          "[signal]") {
+  CHECK(is_step(*constant_signal(2.0), 0.0, 1.0));
+  CHECK(is_step(*step_signal(1.0, 0.0), 0.0, 1.0));
+  CHECK(is_step(*step_signal(1.0, 0.5, -1.0), 0.0, 1.0));
+  // Two steps at one time are one jump; at two times, a staircase.
+  CHECK(is_step(*sum_signal({step_signal(1.0, 0.5), step_signal(2.0, 0.5)}), 0.0, 1.0));
+  const SignalPtr stairs = table_signal({0.0, 0.5, 0.5, 1.0, 1.0}, {1.0, 1.0, 2.0, 2.0, 3.0});
+  CHECK_FALSE(is_step(*stairs, 0.0, 2.0));
+  CHECK(is_step(*stairs, 0.0, 0.9));  // its window holds the first jump only
+  CHECK(is_step(*stairs, 0.5, 2.0));  // the jump at the window's start is its step
+  CHECK_FALSE(is_step(*table_signal({0.0, 1.0}, {0.0, 1.0}), 0.0, 1.0));  // a ramp
+  CHECK_FALSE(is_step(*ramp_signal(1.0), 0.0, 1.0));
+  CHECK(is_step(*ramp_signal(0.0, 0.0, 3.0), 0.0, 1.0));
+  CHECK_FALSE(is_step(*sine_signal(1.0, 2.0), 0.0, 1.0));
+  CHECK_FALSE(is_step(*impulse_signal(1.0, 0.2), 0.0, 1.0));
+  CHECK(is_step(*impulse_signal(1.0, 0.2), 0.5, 1.0));  // before the window
+  CHECK_FALSE(is_step(*alternating_signal(1.0, 0.1), 0.0, 1.0));
+}

@@ -156,7 +156,7 @@ TEST_CASE("lead controller: forward Euler unstable, backward Euler and Tustin st
     }
   }
   CHECK_FALSE(variant(cmp, "method=forward_euler").stable());
-  CHECK(variant(cmp, "method=forward_euler").diverging);
+  CHECK(variant(cmp, "method=forward_euler").stability.diverging_trace());
   const VariantResult& be = variant(cmp, "method=backward_euler");
   const VariantResult& tu = variant(cmp, "method=tustin");
   CHECK(be.stable());
@@ -179,10 +179,13 @@ TEST_CASE("compare results do not depend on the number of threads", "[compare]")
     CHECK(one.variants[i].label == two.variants[i].label);
     REQUIRE(a.run.has_value() == b.run.has_value());
     CHECK(a.failure == b.failure);
-    CHECK(a.diverging == b.diverging);
+    CHECK(a.stability.diverging_trace() == b.stability.diverging_trace());
     CHECK(a.controller == b.controller);
-    CHECK((a.loop ? a.loop->to_json() : nlohmann::json(nullptr)) ==
-          (b.loop ? b.loop->to_json() : nlohmann::json(nullptr)));
+    CHECK(a.stability.to_json() == b.stability.to_json());
+    const auto poles = [](const VariantResult& r) {
+      return r.stability.loop ? r.stability.loop->to_json() : nlohmann::json(nullptr);
+    };
+    CHECK(poles(a) == poles(b));
     if (!a.run) continue;
     for (const std::string& name : reported_metric_names(a.run->evaluation.metrics)) {
       INFO(name);

@@ -1,7 +1,7 @@
 // The comparison `cosim compare` makes: every variant of a scenario's `compare:` section
 // built and run, each judged by its metrics and specs, by the closed loop's poles from
-// the linear models and by whether its trace's error grows. A variant whose simulation
-// fails is a result (unstable, with the failure), never a crash.
+// the linear models and by whether its trace's error grows (stability.hpp). A variant whose
+// simulation fails is a result (unstable, with the failure), never a crash.
 #pragma once
 
 #include <cstddef>
@@ -14,9 +14,9 @@
 
 #include "cosim/analysis/loop_poles.hpp"
 #include "cosim/analysis/run_metrics.hpp"
+#include "cosim/analysis/stability.hpp"
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/assembly/scenario_run.hpp"
-#include "cosim/engine/memory_log.hpp"
 #include "cosim/engine/simulator.hpp"
 
 namespace cosim {
@@ -41,23 +41,18 @@ struct VariantRun {
 
 struct VariantResult {
   std::optional<VariantRun> run;  // empty when the simulation failed
-  std::optional<LoopPoles> loop;
+  // The run's (both witnesses), or the loop's poles alone when the simulation failed.
+  Stability stability;
   nlohmann::json controller;  // controller_report() of the variant
-  bool diverging = false;     // the trace's error grows
   std::string failure;        // the simulation's error, when it failed
 
-  bool stable() const { return run && !diverging && (!loop || loop->stable()); }
+  bool stable() const { return run && stability.stable(); }
 };
 
 // The metric of the variant's run; NaN when it failed, when the metric does not exist for
 // it (never settled), and when the variant does not report it: a variant whose overrides
 // change a spec's parameter reports that metric under another label.
 double metric_or_nan(const VariantResult& result, const std::string& name);
-
-// The trace says "unstable" when the tracking error over the last quarter of the run
-// peaks above twice its peak over the first quarter: a stable loop's error has decayed
-// by then, an unstable one's has grown.
-bool error_grows(const MemoryLog& log);
 
 // Runs a variant's built run to its end and evaluates it; throws SimulationError when the
 // simulation fails. Called on the worker that took the variant, index in the variants.

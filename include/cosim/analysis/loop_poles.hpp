@@ -23,6 +23,9 @@ struct LoopPoles {
 
   double largest_magnitude() const;
   bool stable() const;
+  // "closed loop stable (largest |z| = 0.9321)" or "closed loop UNSTABLE (pole 1.02+0.3j,
+  // |z| = 1.063)": the deciding pole is the largest |z| in z, the largest Re s in s.
+  std::string verdict() const;
   nlohmann::json to_json() const;
 };
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cosim/analysis/stability.hpp"
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/engine/step_metrics.hpp"
 #include "cosim/engine/tracking_metrics.hpp"
@@ -55,12 +56,21 @@ std::vector<SpecVerdict> check_specs(const std::vector<SpecCheck>& specs, const 
 // The same names, read from the metrics a run of the scenario reports.
 std::vector<std::string> reported_metric_names(const RunMetrics& m);
 
-// The metrics and verdicts of a run that has run.
+// How a run ended, worst first as a status names it: the simulation failed, the closed
+// loop is unstable, a spec failed, or all is well.
+enum class RunStatus { failed, unstable, spec_failed, ok };
+// "failed", "unstable", "spec_failed", "ok": summary.json's status.
+const char* status_name(RunStatus status);
+
+// The metrics and verdicts of a run that has run. When its closed loop is unstable
+// (stability), every metric is undefined (NaN) and every spec fails.
 struct RunEvaluation {
   RunMetrics metrics;
   std::vector<SpecVerdict> verdicts;
+  Stability stability;
 
   bool all_specs_pass() const;
+  RunStatus status() const;  // unstable, spec_failed or ok
 };
 
 class ScenarioRun;

@@ -68,6 +68,8 @@ struct SpecCheck {
   std::optional<double> after_s;  // disturbance_peak, noise_peak: start of the window [s]
   // loop_gain_min, loop_gain_max: the frequency range [above, below]; one end may be open.
   std::optional<double> above_rad_s, below_rad_s;
+  // Any metric of the trace: computed over the log points in [from, to] only [s].
+  std::optional<double> from_s, to_s;
 
   // NaN (a metric that does not exist for the run) fails any bound.
   bool passes(double value) const { return is_upper_bound ? value <= bound : value >= bound; }

@@ -3,6 +3,7 @@
 // InputError (bad scenario or usage: exit 2), SimulationError (the run failed: exit 3).
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -22,7 +23,13 @@ class InputError : public Error {
 // The simulation itself failed: an integrator error, a non-finite state.
 class SimulationError : public Error {
  public:
-  using Error::Error;
+  // time_s: the simulated time the run had reached when it failed, when known.
+  explicit SimulationError(const std::string& what, std::optional<double> time_s = std::nullopt)
+      : Error(what), time_s_(time_s) {}
+  std::optional<double> time_s() const { return time_s_; }
+
+ private:
+  std::optional<double> time_s_;
 };
 
 }  // namespace cosim

@@ -35,9 +35,17 @@ class Signal {
   // The angular frequency [rad/s] when the signal is one sinusoid (the tracking metrics
   // need it), else nullopt.
   virtual std::optional<double> sinusoid_omega_rad_per_s() const { return std::nullopt; }
+  // True when value() is constant between the breakpoints (which then all jump): a
+  // constant, a step, a staircase, a sampled sequence, a sum of those.
+  virtual bool is_piecewise_constant() const { return false; }
 };
 
 using SignalPtr = std::shared_ptr<const Signal>;
+
+// A step over [from_s, to_s]: piecewise constant, without impulses there, with at most
+// one jump after from_s (a constant is a step of zero). The step metrics (rise and
+// settling times, overshoot, peak) are defined for a step set-point only.
+bool is_step(const Signal& signal, double from_s, double to_s);
 
 SignalPtr constant_signal(double value);
 // initial_value before time_s, final_value from time_s on.

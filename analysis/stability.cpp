@@ -1,0 +1,67 @@
+#include "cosim/analysis/stability.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cosim/assembly/scenario_run.hpp"
+#include "cosim/core/text.hpp"
+
+namespace cosim {
+
+bool ErrorGrowth::grows() const {
+  const double* q = quarter_peaks;
+  return !(q[3] <= 2.0 * q[2]) && !(q[2] <= 2.0 * q[1]);
+}
+
+std::optional<ErrorGrowth> error_growth(std::span<const double> t_s, std::span<const double> r,
+                                        std::span<const double> y) {
+  if (t_s.size() < 8) return std::nullopt;
+  const double t0 = t_s.front();
+  const double span = t_s.back() - t0;
+  ErrorGrowth g{{0.0, 0.0, 0.0, 0.0}};
+  for (std::size_t i = 0; i < t_s.size(); ++i) {
+    const auto quarter =
+        std::min<std::size_t>(3, static_cast<std::size_t>(4.0 * (t_s[i] - t0) / span));
+    const double e = std::abs(r[i] - y[i]);
+    // NaN propagates: a peak that is NaN stays NaN and counts as growth.
+    if (!(e <= g.quarter_peaks[quarter])) g.quarter_peaks[quarter] = e;
+  }
+  return g;
+}
+
+std::string Stability::verdict() const {
+  if (!closed_loop) return "";
+  if (unstable_poles()) return loop->verdict();
+  if (diverging_trace()) {
+    return "closed loop UNSTABLE (the tracking error grows: its peak is " +
+           number_text(trace->quarter_peaks[1]) + ", " + number_text(trace->quarter_peaks[2]) +
+           ", " + number_text(trace->quarter_peaks[3]) +
+           " over the second, third and last quarters of the run)";
+  }
+  if (!loop) return "closed loop stable (the tracking error does not grow; no linear model)";
+  return loop->verdict();
+}
+
+nlohmann::json Stability::to_json() const {
+  if (!closed_loop) return nullptr;
+  return {{"stable", stable()},
+          {"unstable_poles", unstable_poles()},
+          {"diverging_trace", diverging_trace()},
+          {"verdict", verdict()}};
+}
+
+Stability loop_stability(const ScenarioRun& run) {
+  Stability s;
+  s.closed_loop = run.scenario().controller.has_value();
+  s.loop = loop_poles(run);
+  return s;
+}
+
+Stability run_stability(const ScenarioRun& run) {
+  Stability s = loop_stability(run);
+  const MemoryLog& log = run.trace();
+  s.trace = error_growth(log.t_s, log.r, log.y);
+  return s;
+}
+
+}  // namespace cosim
