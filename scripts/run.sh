@@ -7,7 +7,7 @@ if [ $# -lt 1 ]; then
   echo "usage: scripts/run.sh SCENARIO.yaml [--out DIR] [--set key.path=value]..." >&2
   exit 2
 fi
-"$root/scripts/setup.sh" >/dev/null
+"$root/scripts/setup.sh" run >/dev/null
 build_dir=${COSIM_BUILD_DIR:-build}
 case "$build_dir" in /*) ;; *) build_dir="$root/$build_dir" ;; esac
 cmake --build "$build_dir" --target cosim -j "$(nproc)" >/dev/null

@@ -2,21 +2,38 @@
 # Installs what cosim needs from Debian's packages (only what is missing, so a second
 # run is fast) and configures the build. Used by run.sh, test.sh and CI.
 #
-#   scripts/setup.sh            configure build/ (RelWithDebInfo)
+#   scripts/setup.sh [test]     the build, the command and the tests: build/ with the tests
+#   scripts/setup.sh run        only what building and running the command needs (what
+#                               scripts/run.sh asks for): no catch2, no chromium; a new
+#                               build folder is configured without the tests
+#                               (-DCOSIM_BUILD_TESTS=OFF), one that has them keeps them
 #   environment: COSIM_BUILD_DIR (default build), COSIM_BUILD_TYPE, COSIM_WERROR=1,
 #                COSIM_SANITIZE=1 (AddressSanitizer + UndefinedBehaviorSanitizer),
 #                COSIM_EXTRA_PACKAGES (more Debian packages, e.g. clang-format)
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-packages=(cmake ninja-build g++ libsundials-dev libeigen3-dev catch2 libyaml-cpp-dev
-          libcli11-dev nlohmann-json3-dev libmatio-dev pkg-config gnuplot-nox
-          chromium  # the report test renders report.html headless
-          ${COSIM_EXTRA_PACKAGES:-})
+mode=${1:-test}
+case "$mode" in
+  run | test) ;;
+  *) echo "usage: scripts/setup.sh [run|test]" >&2; exit 2 ;;
+esac
 
+# What the build and the command need (README, "Dependencies").
+packages=(cmake ninja-build g++ libsundials-dev libeigen3-dev libyaml-cpp-dev
+          libcli11-dev nlohmann-json3-dev libmatio-dev pkg-config gnuplot-nox)
+# What only the tests need.
+test_packages=(catch2
+               chromium)  # the report test renders report.html headless
+if [ "$mode" = test ]; then
+  packages+=("${test_packages[@]}")
+fi
+packages+=(${COSIM_EXTRA_PACKAGES:-})
+
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 missing=()
 for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  installed "$p" || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${missing[*]}"
@@ -29,8 +46,16 @@ fi
 
 build_dir=${COSIM_BUILD_DIR:-build}
 case "$build_dir" in /*) ;; *) build_dir="$root/$build_dir" ;; esac
+tests=OFF
+if [ "$mode" = test ]; then
+  tests=ON
+elif grep -q '^COSIM_BUILD_TESTS:BOOL=ON$' "$build_dir/CMakeCache.txt" 2>/dev/null &&
+     installed catch2; then
+  tests=ON  # a build folder that test.sh configured stays as it is
+fi
 cmake -S "$root" -B "$build_dir" -G Ninja \
   -DCMAKE_BUILD_TYPE="${COSIM_BUILD_TYPE:-RelWithDebInfo}" \
+  -DCOSIM_BUILD_TESTS="$tests" \
   -DCOSIM_WERROR="$([ "${COSIM_WERROR:-0}" = 1 ] && echo ON || echo OFF)" \
   -DCOSIM_SANITIZE="$([ "${COSIM_SANITIZE:-0}" = 1 ] && echo ON || echo OFF)" >/dev/null
-echo "setup: configured $build_dir"
+echo "setup: configured $build_dir ($([ "$tests" = ON ] && echo "with" || echo "without") the tests)"

@@ -3,7 +3,7 @@
 # Same environment as scripts/setup.sh (COSIM_BUILD_DIR, COSIM_WERROR, COSIM_SANITIZE).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-"$root/scripts/setup.sh"
+"$root/scripts/setup.sh" test
 build_dir=${COSIM_BUILD_DIR:-build}
 case "$build_dir" in /*) ;; *) build_dir="$root/$build_dir" ;; esac
 cmake --build "$build_dir" -j "$(nproc)"
