@@ -1,4 +1,4 @@
-// Deadbeat design against the seed (seed-cases.md case 2, seed-references.json
+// Deadbeat design against the seed (docs/seed-cases.md case 2, seed-references.json
 // "discrete"/"C3_deadbeat") and designs worked by hand.
 #include "cosim/lti/deadbeat.hpp"
 

@@ -1,5 +1,5 @@
 // Difference equations against transfer functions worked by hand and the seed's recursion
-// (seed-cases.md case 2).
+// (docs/seed-cases.md case 2).
 #include "cosim/lti/difference_equation.hpp"
 
 #include <catch2/catch.hpp>
@@ -23,7 +23,7 @@ bool same(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 }  // namespace
 
 TEST_CASE("forward form 4 y(k+2) - 3 y(k) = u(k) is W = 1/(4 z^2 - 3)", "[lti][difference]") {
-  // The seed prints "- y(k)"; its solution and poles +-sqrt(3)/2 use -3 (seed-cases.md).
+  // The seed prints "- y(k)"; its solution and poles +-sqrt(3)/2 use -3 (docs/seed-cases.md).
   const TransferFunction w =
       cosim::to_transfer_function(ForwardDifferenceEquation{vec({4.0, 0.0, -3.0}), vec({1.0})});
   CHECK(same(w.num, vec({0.25})));

@@ -1,4 +1,4 @@
-// Closed-form discrete responses against the seed (seed-cases.md case 2, seed-references.json
+// Closed-form discrete responses against the seed (docs/seed-cases.md case 2, seed-references.json
 // "discrete"), against the recursion of the difference equation (the definition), and
 // against closed forms worked here.
 #include "cosim/lti/discrete_response.hpp"
@@ -47,7 +47,7 @@ void check_against_recursion(const ModalResponse& closed, const std::vector<doub
 }
 
 TransferFunction ramp_plant() {
-  // 4 y(k+2) - 3 y(k) = u(k) (the seed's statement prints "- y(k)"; seed-cases.md).
+  // 4 y(k+2) - 3 y(k) = u(k) (the seed's statement prints "- y(k)"; docs/seed-cases.md).
   return cosim::to_transfer_function(
       cosim::ForwardDifferenceEquation{vec({4.0, 0.0, -3.0}), vec({1.0})});
 }

@@ -1,4 +1,4 @@
-// Realization checks: the seed's hand realization of W = 1/(4 z^2 - 3) (seed-cases.md case 2),
+// Realization checks: the seed's hand realization of W = 1/(4 z^2 - 3) (docs/seed-cases.md case 2),
 // the controllable canonical form of to_state_space, and a wrong realization that must fail.
 #include "cosim/lti/realization.hpp"
 

@@ -1,5 +1,5 @@
 // Seed case 2, the discrete-time scenarios (scenarios/discrete), against numbers from
-// outside the engine: the seed's closed forms with exact coefficients (seed-cases.md) and
+// outside the engine: the seed's closed forms with exact coefficients (docs/seed-cases.md) and
 // the sequences of tests/data/seed-references.json (scipy/Octave).
 #include <catch2/catch.hpp>
 #include <cmath>
