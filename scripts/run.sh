@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Sets up, builds the cosim command and runs it: scripts/run.sh FILE [cosim run options]
+# Sets up (only the packages that building and running need: scripts/setup.sh run), builds
+# the cosim command and runs it: scripts/run.sh FILE [cosim run options]
 # e.g. scripts/run.sh scenarios/antenna/state_feedback.yaml --set controller.period=0.05
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Sets up, builds everything and runs the whole test suite (ctest).
+# Sets up (the packages of the build and of the tests: scripts/setup.sh test), builds
+# everything and runs the whole test suite (ctest).
 # Same environment as scripts/setup.sh (COSIM_BUILD_DIR, COSIM_WERROR, COSIM_SANITIZE).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
