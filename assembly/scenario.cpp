@@ -22,11 +22,11 @@ Located<Connection> parse_connection(const ParameterNode& node, const std::strin
   };
   if (arrow == std::string::npos || trim(text.substr(0, arrow)).empty() ||
       trim(text.substr(arrow + 2)).empty()) {
-    throw InputError(parameter_location(file, node.line()) +
+    throw InputError(parameter_location(file, node) +
                      ": plant.connections: expected 'component.output -> component.input'");
   }
   return {{trim(text.substr(0, arrow)), trim(text.substr(arrow + 2))},
-          parameter_location(file, node.line())};
+          parameter_location(file, node)};
 }
 
 PlantSpec parse_plant(ParameterMap m) {
@@ -244,7 +244,7 @@ Scenario load_scenario(const std::filesystem::path& path,
                        const std::vector<std::string>& overrides) {
   const std::string file = path.string();
   ParameterNode root = load_yaml_file(file);
-  for (const std::string& o : overrides) apply_override(root, o);
+  for (const std::string& o : overrides) apply_override(root, o, file);
 
   ParameterMap m(root, file, "");
   Scenario s;

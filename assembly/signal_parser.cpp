@@ -57,7 +57,7 @@ SignalPtr parse_signal(const ParameterNode& node, const std::string& file, const
   if (node.is_scalar()) {
     const std::optional<double> value = node.number();
     if (!value) {
-      throw InputError(parameter_location(file, node.line()) + ": " + path +
+      throw InputError(parameter_location(file, node) + ": " + path +
                        ": expected a number or a signal mapping with a type");
     }
     return constant_signal(*value);

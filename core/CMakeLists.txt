@@ -2,6 +2,7 @@
 # text and vector helpers.
 cosim_add_library(core
   complex_text.cpp
+  name_suggestion.cpp
   parameter_map.cpp
   parameter_matrix.cpp
   parameter_node.cpp

@@ -4,6 +4,7 @@
 
 #include "cosim/core/complex_text.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/core/name_suggestion.hpp"
 #include "cosim/core/text.hpp"
 
 namespace cosim {
@@ -28,7 +29,7 @@ ParameterMap::ParameterMap(ParameterNode node, std::string file, std::string pat
 }
 
 std::string ParameterMap::location(const ParameterNode& node) const {
-  return parameter_location(file_, node.line());
+  return parameter_location(file_, node);
 }
 
 std::string ParameterMap::key_path(std::string_view key) const {
@@ -50,8 +51,27 @@ bool ParameterMap::has(std::string_view key) const { return node_->find(key) != 
 const ParameterNode& ParameterMap::required(std::string_view key) {
   known_.emplace(key);
   const ParameterNode* n = node_->find(key);
+  if (n == nullptr) reject_misspelling_of(key);
   if (n == nullptr || n->is_null()) fail(key, "missing (required)");
   return *n;
+}
+
+// A key not asked for yet that looks like the missing `key` is most likely it mistyped:
+// "unknown key 'kp' (did you mean 'Kp'?)" names the mistake, "Kp: missing" would not.
+void ParameterMap::reject_misspelling_of(std::string_view key) const {
+  const std::vector<std::string> wanted{std::string(key)};
+  for (std::size_t i = 0; i < node_->size(); ++i) {
+    const std::string& written = node_->key(i);
+    if (known_.count(written) == 0 && likely_meant(written, wanted)) {
+      fail_unknown(i, "did you mean '" + std::string(key) + "'?");
+    }
+  }
+}
+
+void ParameterMap::fail_unknown(std::size_t index, const std::string& hint) const {
+  const std::string& key = node_->key(index);
+  throw InputError(parameter_location(file_, node_->key_line(index)) + ": " + key_path(key) +
+                   ": unknown key '" + key + "' (" + hint + ")");
 }
 
 double ParameterMap::as_number(const ParameterNode& n, std::string_view key) const {
@@ -155,12 +175,11 @@ std::vector<std::string> ParameterMap::keys() {
 }
 
 void ParameterMap::reject_unknown_keys() const {
+  const std::vector<std::string> known(known_.begin(), known_.end());
   for (std::size_t i = 0; i < node_->size(); ++i) {
-    const std::string& key = node_->key(i);
-    if (known_.count(key) != 0) continue;
-    throw InputError(parameter_location(file_, node_->key_line(i)) + ": " + key_path(key) +
-                     ": unknown key (known here: " +
-                     joined(std::vector<std::string>(known_.begin(), known_.end())) + ")");
+    if (known_.count(node_->key(i)) != 0) continue;
+    const std::optional<std::string> meant = likely_meant(node_->key(i), known);
+    fail_unknown(i, meant ? "did you mean '" + *meant + "'?" : "known here: " + joined(known));
   }
 }
 

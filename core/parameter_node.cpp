@@ -82,4 +82,10 @@ std::string parameter_location(const std::string& file, int line) {
   return file + ":" + std::to_string(line);
 }
 
+std::string parameter_location(const std::string& file, const ParameterNode& node) {
+  const std::string location = parameter_location(file, node.line());
+  return node.line() > 0 && node.changed_by_override() ? location + " (changed by --set)"
+                                                       : location;
+}
+
 }  // namespace cosim

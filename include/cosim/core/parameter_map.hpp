@@ -1,6 +1,8 @@
 // Reads one mapping of a scenario (a ParameterNode), remembering which keys were asked for,
 // so that unknown keys, wrong types and out-of-range values are reported with the file,
-// the line and the full key path: "antenna.yaml:12: controller.period: must be > 0".
+// the line and the full key path: "antenna.yaml:12: controller.period: must be > 0". A
+// required key that is missing while a key not read yet looks like it is reported as that
+// key mistyped: "unknown key 'kp' (did you mean 'Kp'?)" (core/name_suggestion.hpp).
 // Component and controller factories, built in or written outside the project, read their
 // parameters through it.
 #pragma once
@@ -46,7 +48,8 @@ class ParameterMap {
   // The whole mapping as read, for a reader that takes it as one value (a plugin).
   const ParameterNode& root() const { return *node_; }
 
-  // Throws InputError for a key that no accessor asked for.
+  // Throws InputError for a key that no accessor asked for, with the known key it likely
+  // misspells ("unknown key 'perod' (did you mean 'period'?)"), else the known keys.
   void reject_unknown_keys() const;
 
   // "file:line: path.key: reason", as an InputError.
@@ -59,6 +62,8 @@ class ParameterMap {
 
  private:
   const ParameterNode& required(std::string_view key);
+  void reject_misspelling_of(std::string_view key) const;
+  [[noreturn]] void fail_unknown(std::size_t index, const std::string& hint) const;
   double as_number(const ParameterNode& node, std::string_view key) const;
 
   std::shared_ptr<const ParameterNode> node_;  // shared: copies of a map are cheap

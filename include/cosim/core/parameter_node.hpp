@@ -30,6 +30,9 @@ class ParameterNode {
   bool is_map() const { return kind_ == Kind::map; }
   // 1-based line in the file; 0 for a value that came from --set.
   int line() const { return line_; }
+  // A mapping or list of the file that a --set changed inside (a value replaced or added).
+  bool changed_by_override() const { return changed_by_override_; }
+  void mark_changed_by_override() { changed_by_override_ = true; }
 
   // A scalar's text as written (without quotes).
   const std::string& text() const { return text_; }
@@ -62,9 +65,13 @@ class ParameterNode {
   std::vector<std::string> keys_;     // mapping keys, parallel to items_
   std::vector<int> key_lines_;
   int line_ = 0;
+  bool changed_by_override_ = false;
 };
 
 // "file:line", or "file (--set)" for a value from the command line.
 std::string parameter_location(const std::string& file, int line);
+// The node's location: as above, and "file:line (changed by --set)" for a mapping or list
+// of the file that a --set changed, so that an error a --set caused there says so.
+std::string parameter_location(const std::string& file, const ParameterNode& node);
 
 }  // namespace cosim
