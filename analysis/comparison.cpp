@@ -34,14 +34,25 @@ bool runs_analog(const std::vector<std::string>& assignments) {
   });
 }
 
+// The variant built, not run: the file with the overrides, then the variant's assignments.
+// Its errors name the variant, since the file alone is valid.
+ScenarioRun build_variant(const std::filesystem::path& scenario_file,
+                          const std::vector<std::string>& overrides,
+                          const CompareVariant& variant) {
+  try {
+    return ScenarioRun(load_scenario(scenario_file, variant_overrides(overrides, variant)));
+  } catch (const InputError& e) {
+    throw InputError(scenario_file.string() + ": compare: variant '" + variant.label +
+                     "': " + e.what());
+  }
+}
+
 // The variant built from the file, its linear loop's poles and report, and its run.
 VariantResult build_and_run(const std::filesystem::path& scenario_file,
                             const std::vector<std::string>& overrides,
                             const CompareVariant& variant, std::size_t index,
                             const VariantRunner& runner) {
-  std::vector<std::string> assignments = overrides;
-  assignments.insert(assignments.end(), variant.assignments.begin(), variant.assignments.end());
-  ScenarioRun run(load_scenario(scenario_file, assignments));
+  ScenarioRun run = build_variant(scenario_file, overrides, variant);
   VariantResult result;
   result.loop = loop_poles(run);
   result.controller = controller_report(run);
@@ -55,6 +66,13 @@ VariantResult build_and_run(const std::filesystem::path& scenario_file,
 }
 
 }  // namespace
+
+std::vector<std::string> variant_overrides(const std::vector<std::string>& overrides,
+                                           const CompareVariant& variant) {
+  std::vector<std::string> assignments = overrides;
+  assignments.insert(assignments.end(), variant.assignments.begin(), variant.assignments.end());
+  return assignments;
+}
 
 std::vector<CompareVariant> compare_variants(const Scenario& scenario, bool has_analog_baseline) {
   std::vector<CompareVariant> variants{{"", "", {}}};
@@ -106,6 +124,12 @@ VariantRun run_in_memory(ScenarioRun& run, const CompareVariant&, std::size_t) {
   r.stats = run.run({});
   r.evaluation = evaluate_run(run);
   return r;
+}
+
+void check_variants(const std::filesystem::path& scenario_file,
+                    const std::vector<std::string>& overrides,
+                    const std::vector<CompareVariant>& variants) {
+  for (const CompareVariant& variant : variants) build_variant(scenario_file, overrides, variant);
 }
 
 std::vector<VariantResult> run_variants(const std::filesystem::path& scenario_file,

@@ -13,17 +13,20 @@ add_library(cosim_app
   plot_data.cpp
   plot_scripts.cpp
   progress.cpp
+  provenance.cpp
   report.cpp
+  results_folder.cpp
   run_output.cpp
   summary.cpp
 )
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the scenario file
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
 target_include_directories(cosim_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cosim_app PUBLIC cosim_analysis cosim_options Threads::Threads
-                      PRIVATE PkgConfig::MATIO)
+                      PRIVATE PkgConfig::MATIO OpenSSL::Crypto)
 
 add_executable(cosim main.cpp)
 target_link_libraries(cosim PRIVATE cosim_app CLI11::CLI11)

@@ -8,6 +8,8 @@
 #include "app/analysis_json.hpp"
 #include "app/analysis_text.hpp"
 #include "app/analyze_figures.hpp"
+#include "app/plot_command.hpp"
+#include "app/results_folder.hpp"
 #include "app/run_output.hpp"
 #include "cosim/analysis/discrete_analysis.hpp"
 #include "cosim/analysis/loop_analysis.hpp"
@@ -54,6 +56,7 @@ std::filesystem::path bode_file(const AnalyzeRequest& request, const ScenarioRun
   const std::filesystem::path dir =
       request.out_dir.value_or(std::filesystem::path("results") / run.scenario().name);
   create_output_folder(dir);
+  remove_previous_results(dir, ResultsOf::analyze);
   return dir / "bode.csv";
 }
 
@@ -91,7 +94,7 @@ int analyze_command(const AnalyzeRequest& request, std::ostream& out) {
     print_analysis(out, analysis);
     if (bode) out << "wrote        " << bode->string() << "\n";
   }
-  if (request.plot) {
+  if (request.plot && can_draw_figures("figures")) {
     // The figures' line would break the one JSON object --json prints.
     std::ostringstream quiet;
     write_analyze_figures(analysis, bode->parent_path(), request.json ? quiet : out);

@@ -2,7 +2,9 @@
 
 #include "app/plot_command.hpp"
 #include "app/report.hpp"
+#include "app/results_folder.hpp"
 #include "app/run_output.hpp"
+#include "cosim/analysis/comparison.hpp"
 #include "cosim/analysis/loop_poles.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 
@@ -14,30 +16,39 @@ int run_command(const RunRequest& request, std::ostream& out) {
   const std::filesystem::path dir =
       request.out_dir.value_or(std::filesystem::path("results") / s.name);
   create_output_folder(dir);
-  const RunOutcome outcome = run_and_write(run, dir, request.mat);
+  remove_previous_results(dir, ResultsOf::run);
+  const RunOutcome outcome = run_and_write(run, dir, request.overrides, request.mat);
   print_summary(out, s, outcome.metrics, outcome.verdicts, controller_report(run), outcome.stats);
   out << "wrote       " << (dir / "trace.csv").string() << ", " << (dir / "summary.json").string()
       << (request.mat ? ", " + (dir / "results.mat").string() : "") << "\n";
-  if (request.report) {
-    report_run(request, run, dir, out);
-  } else if (request.plot) {
-    plot_response(dir, out);
+  const bool figures = request.report || request.plot;
+  if (figures && can_draw_figures(request.report ? "figures and report.html" : "figures")) {
+    if (request.report) {
+      report_run(request, run, dir, out);
+    } else {
+      plot_response(dir, out);
+    }
   }
   return outcome.all_specs_pass() ? 0 : kExitSpecFailed;
 }
 
 int validate_command(const RunRequest& request, std::ostream& out) {
   const ScenarioRun run(load_scenario(request.scenario_file, request.overrides));
+  const Scenario& s = run.scenario();
+  const std::vector<CompareVariant> variants = s.compare.empty()
+                                                   ? std::vector<CompareVariant>{}
+                                                   : compare_variants(s, run.has_analog_baseline());
+  check_variants(request.scenario_file, request.overrides, variants);
+  out << request.scenario_file.string() << ": valid scenario '" << s.name << "': ";
   if (const DiscreteScenario* d = run.discrete()) {
-    out << request.scenario_file.string() << ": valid scenario '" << run.scenario().name
-        << "': discrete plant of order " << d->plant().den.size() - 1 << ", " << d->samples()
-        << " samples, " << run.scenario().specs.size() << " specs\n";
-    return 0;
+    out << "discrete plant of order " << d->plant().den.size() - 1 << ", " << d->samples()
+        << " samples, ";
+  } else {
+    out << run.plant().state_count() << " states, " << run.plant().input_count() << " inputs, ";
   }
-  const Plant& plant = run.plant();
-  out << request.scenario_file.string() << ": valid scenario '" << run.scenario().name
-      << "': " << plant.state_count() << " states, " << plant.input_count() << " inputs, "
-      << run.scenario().specs.size() << " specs\n";
+  out << s.specs.size() << " specs";
+  if (!variants.empty()) out << ", " << variants.size() << " compare variants";
+  out << "\n";
   return 0;
 }
 

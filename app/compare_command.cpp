@@ -8,6 +8,7 @@
 #include "app/plot_command.hpp"
 #include "app/progress.hpp"
 #include "app/report.hpp"
+#include "app/results_folder.hpp"
 #include "app/run_output.hpp"
 #include "app/summary.hpp"
 #include "cosim/analysis/comparison.hpp"
@@ -19,11 +20,13 @@ namespace cosim {
 namespace {
 
 // Each variant's trace.csv and summary.json (and results.mat) in its folder under variants/.
-VariantRunner writing_to(const std::filesystem::path& dir, bool mat) {
-  return [dir, mat](ScenarioRun& run, const CompareVariant& variant, std::size_t) {
+VariantRunner writing_to(const std::filesystem::path& dir,
+                         const std::vector<std::string>& overrides, bool mat) {
+  return [dir, overrides, mat](ScenarioRun& run, const CompareVariant& variant, std::size_t) {
     const std::filesystem::path folder = dir / "variants" / variant.folder;
     create_output_folder(folder);
-    const RunOutcome outcome = run_and_write(run, folder, mat);
+    const RunOutcome outcome =
+        run_and_write(run, folder, variant_overrides(overrides, variant), mat);
     return VariantRun{outcome.stats, static_cast<const RunEvaluation&>(outcome)};
   };
 }
@@ -145,13 +148,16 @@ int compare_command(const RunRequest& request, std::ostream& out, unsigned threa
   }
   const std::vector<CompareVariant> variants =
       compare_variants(base, ScenarioRun(base).has_analog_baseline());
+  // Every variant is valid before anything is written: no half-written folder.
+  check_variants(request.scenario_file, request.overrides, variants);
   const std::filesystem::path dir =
       request.out_dir.value_or(std::filesystem::path("results") / base.name);
   create_output_folder(dir);
+  remove_previous_results(dir, ResultsOf::compare);
   Progress progress("compare variants", variants.size(), progress_terminal);
-  const std::vector<VariantResult> results =
-      run_variants(request.scenario_file, request.overrides, variants,
-                   {threads, writing_to(dir, request.mat), [&] { progress.item_done(); }});
+  const std::vector<VariantResult> results = run_variants(
+      request.scenario_file, request.overrides, variants,
+      {threads, writing_to(dir, request.overrides, request.mat), [&] { progress.item_done(); }});
 
   nlohmann::json json{{"scenario", base.name}, {"variants", nlohmann::json::array()}};
   for (std::size_t i = 0; i < variants.size(); ++i) {
@@ -173,10 +179,13 @@ int compare_command(const RunRequest& request, std::ostream& out, unsigned threa
   }
   out << "wrote       " << (dir / "compare.csv").string() << ", " << (dir / "compare.json").string()
       << ", " << (dir / "variants").string() << "/\n";
-  if (request.report) {
-    report_compare(dir, base.description, out);
-  } else if (request.plot) {
-    plot_compare(dir, out);
+  const bool figures = request.report || request.plot;
+  if (figures && can_draw_figures(request.report ? "figures and report.html" : "figures")) {
+    if (request.report) {
+      report_compare(dir, base.description, out);
+    } else {
+      plot_compare(dir, out);
+    }
   }
   return 0;
 }

@@ -1,6 +1,9 @@
 // cosim: run, compare, validate and analyze scenario files, and plot their results.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "app/analyze_command.hpp"
 #include "app/commands.hpp"
@@ -8,10 +11,43 @@
 #include "app/plot_command.hpp"
 #include "app/progress.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/core/name_suggestion.hpp"
+#include "cosim/core/text.hpp"
 #include "cosim/version.hpp"
 
+namespace {
+
+const CLI::App* find_command(const CLI::App& app, const std::string& name) {
+  for (const CLI::App* command : app.get_subcommands({})) {
+    if (command->get_name() == name) return command;
+  }
+  return nullptr;
+}
+
+// "unknown command 'rnu' (did you mean 'run'?)", for `cosim rnu` and `cosim help rnu`.
+std::string unknown_command(const std::string& name, const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::App* command : app.get_subcommands({})) names.push_back(command->get_name());
+  const std::optional<std::string> meant = cosim::likely_meant(name, names);
+  return "cosim: usage: unknown command '" + name + "' (" +
+         (meant ? "did you mean '" + *meant + "'?" : "commands: " + cosim::joined(names)) +
+         "; see cosim --help)\n";
+}
+
+// The command a command line names: its first argument that is not an option (cosim's own
+// options, --help and --version, take no value).
+std::optional<std::string> command_named(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (argv[i][0] != '-') return std::string(argv[i]);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  CLI::App app{"cosim: co-simulation of digital controllers on continuous plants"};
+  // Named here: the usage lines say `cosim`, not the path the binary was started by.
+  CLI::App app{"cosim: co-simulation of digital controllers on continuous plants", "cosim"};
   app.require_subcommand(1);
   // Handled while parsing, before the subcommand is required: prints on stdout, exits 0.
   app.set_version_flag("--version", std::string("cosim ") + cosim::kVersion,
@@ -68,11 +104,31 @@ int main(int argc, char** argv) {
   analyze->add_option("--out", analysis_out_dir, "bode.csv folder (default: results/<name>)");
   analyze->add_option("--set", analysis.overrides, "override a value of the file: key.path=value");
 
+  std::string help_topic;
+  CLI::App* help = app.add_subcommand("help", "print the help of cosim or of one command");
+  help->add_option("COMMAND", help_topic, "the command: run, compare, analyze, validate, plot");
+
+  // CLI11 would call an unknown command a missing one ("A subcommand is required").
+  if (const auto name = command_named(argc, argv); name && !find_command(app, *name)) {
+    std::cerr << unknown_command(*name, app);
+    return cosim::kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : cosim::kExitBadInput;
+  }
+  if (help->parsed()) {
+    const CLI::App* topic = help_topic.empty() ? &app : find_command(app, help_topic);
+    if (topic == nullptr) {
+      std::cerr << unknown_command(help_topic, app);
+      return cosim::kExitBadInput;
+    }
+    // The formatter itself: App::help() would describe `help`, the command parsed.
+    const std::string name = topic == &app ? "cosim" : "cosim " + topic->get_name();
+    std::cout << app.get_formatter()->make_help(topic, name, CLI::AppFormatMode::Normal);
+    return 0;
   }
   if (!out_dir.empty()) request.out_dir = out_dir;
   request.mat = format == "mat";

@@ -22,8 +22,14 @@ void plot_analyze(const std::filesystem::path& dir, std::ostream& out);
 // analysis.json, any of them); throws InputError when it holds none. Returns 0.
 int plot_command(const std::filesystem::path& dir, std::ostream& out);
 
-// Runs `gnuplot SCRIPT` in DIR. Throws InputError naming gnuplot when it is not on PATH
-// (the Debian package is gnuplot-nox), Error when it fails on the script.
+// Runs `gnuplot SCRIPT` in DIR, its messages kept off the terminal. Throws InputError
+// naming gnuplot when it is not on PATH (the Debian package is gnuplot-nox), Error with
+// gnuplot's messages when it fails on the script.
 void run_gnuplot(const std::filesystem::path& dir, const std::string& script);
+
+// True when gnuplot is on PATH. Else says on stderr that `what` ("figures") is skipped and
+// returns false: --plot and --report add figures to a command, they do not decide its
+// exit status (the specs' verdict), and nothing of them is written.
+bool can_draw_figures(const std::string& what);
 
 }  // namespace cosim

@@ -1,6 +1,7 @@
 #include "app/run_output.hpp"
 
 #include "app/mat_results.hpp"
+#include "app/provenance.hpp"
 #include "cosim/analysis/loop_poles.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/engine/atomic_file.hpp"
@@ -14,8 +15,10 @@ void create_output_folder(const std::filesystem::path& dir) {
   if (ec) throw InputError(dir.string() + ": cannot create the output folder: " + ec.message());
 }
 
-RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir, bool mat) {
+RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir,
+                         const std::vector<std::string>& overrides, bool mat) {
   const Scenario& s = run.scenario();
+  const RunStart start;
   AtomicFile trace_file(dir / "trace.csv");
   CsvTraceWriter csv(trace_file.stream());
   RunOutcome outcome;
@@ -23,6 +26,7 @@ RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir, boo
   static_cast<RunEvaluation&>(outcome) = evaluate_run(run);
   outcome.summary =
       summary_json(s, outcome.metrics, outcome.verdicts, controller_report(run), outcome.stats);
+  outcome.summary["provenance"] = provenance_json(s.file, overrides, start);
   AtomicFile summary_file(dir / "summary.json");
   summary_file.stream() << outcome.summary.dump(2) << "\n";
   if (mat) write_results_mat(dir / "results.mat", s.name, run.trace(), outcome.summary["metrics"]);

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "app/summary.hpp"
@@ -21,7 +22,9 @@ struct RunOutcome : RunEvaluation {
 void create_output_folder(const std::filesystem::path& dir);
 
 // Throws SimulationError when the run fails; then no file is left behind. With `mat`,
-// results.mat too (docs/output-files.md).
-RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir, bool mat = false);
+// results.mat too (docs/output-files.md). summary.json's provenance names the scenario
+// file and the `overrides` the run was built with, and times the run and its evaluation.
+RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir,
+                         const std::vector<std::string>& overrides, bool mat = false);
 
 }  // namespace cosim

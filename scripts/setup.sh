@@ -10,7 +10,7 @@ set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 packages=(cmake ninja-build g++ libsundials-dev libeigen3-dev catch2 libyaml-cpp-dev
-          libcli11-dev nlohmann-json3-dev libmatio-dev pkg-config gnuplot-nox
+          libcli11-dev nlohmann-json3-dev libmatio-dev pkg-config libssl-dev gnuplot-nox
           chromium  # the report test renders report.html headless
           ${COSIM_EXTRA_PACKAGES:-})
 

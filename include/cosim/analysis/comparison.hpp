@@ -33,6 +33,10 @@ struct CompareVariant {
 // listed variant already runs it.
 std::vector<CompareVariant> compare_variants(const Scenario& scenario, bool has_analog_baseline);
 
+// What builds a variant: the command line's overrides, then the variant's assignments.
+std::vector<std::string> variant_overrides(const std::vector<std::string>& overrides,
+                                           const CompareVariant& variant);
+
 // A variant that ran: the integrator's work, the metrics and the spec verdicts.
 struct VariantRun {
   RunStats stats;
@@ -72,6 +76,13 @@ struct ComparisonOptions {
   VariantRunner run_variant = run_in_memory;
   std::function<void()> item_done;  // after each variant, on the worker that ran it
 };
+
+// Builds every variant without running it; throws the first one's InputError, naming the
+// variant ("FILE: compare: variant 'method=tustn': ..."): what `cosim validate` checks,
+// and what `cosim compare` checks before it writes anything.
+void check_variants(const std::filesystem::path& scenario_file,
+                    const std::vector<std::string>& overrides,
+                    const std::vector<CompareVariant>& variants);
 
 // Builds each variant from the scenario file with the overrides and then its assignments,
 // and runs them on the options' threads; the results land at their variant's index, so

@@ -1,0 +1,81 @@
+#include "app/results_folder.hpp"
+
+#include <string>
+#include <vector>
+
+#include "cosim/core/error.hpp"
+
+namespace cosim {
+
+namespace {
+
+// A figure is its gnuplot script's drawing in two formats.
+void add_figures(std::vector<std::string>& names, const std::vector<std::string>& figures) {
+  for (const std::string& f : figures) {
+    names.push_back(f + ".png");
+    names.push_back(f + ".svg");
+  }
+}
+
+std::vector<std::string> analyze_files() {
+  std::vector<std::string> names{"bode.csv", "analysis.json", "pole_zero.csv", "root_locus.csv",
+                                 "analyze.gp"};
+  add_figures(names, {"pole_zero", "bode", "root_locus"});
+  return names;
+}
+
+std::vector<std::string> files_of(ResultsOf command) {
+  std::vector<std::string> names;
+  switch (command) {
+    case ResultsOf::run:
+      names = analyze_files();  // --report draws the analyze figures too
+      names.insert(names.end(),
+                   {"trace.csv", "summary.json", "results.mat", "response.gp", "report.html"});
+      add_figures(names, {"response"});
+      break;
+    case ResultsOf::compare:
+      names = {"compare.csv", "compare.json", "compare.gp", "report.html"};
+      add_figures(names, {"compare", "compare_metrics"});
+      break;
+    case ResultsOf::analyze:
+      names = analyze_files();
+      break;
+  }
+  return names;
+}
+
+void remove_file(const std::filesystem::path& file) {
+  std::error_code ec;
+  std::filesystem::remove(file, ec);
+  if (ec) {
+    throw InputError(file.string() + ": cannot remove the earlier run's file: " + ec.message());
+  }
+}
+
+// A folder left empty goes too; one holding anything else cosim did not write stays.
+void remove_if_empty(const std::filesystem::path& folder) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(folder, ec) && std::filesystem::is_empty(folder, ec)) {
+    remove_file(folder);
+  }
+}
+
+}  // namespace
+
+void remove_previous_results(const std::filesystem::path& dir, ResultsOf command) {
+  for (const std::string& name : files_of(command)) remove_file(dir / name);
+  if (command != ResultsOf::compare) return;
+  // Each variant's folder holds a run's files; only those are removed, so that a folder
+  // named variants/ that cosim did not make keeps what it holds.
+  const std::filesystem::path variants = dir / "variants";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(variants, ec)) return;
+  for (const auto& entry : std::filesystem::directory_iterator(variants)) {
+    if (!entry.is_directory()) continue;
+    for (const std::string& name : files_of(ResultsOf::run)) remove_file(entry.path() / name);
+    remove_if_empty(entry.path());
+  }
+  remove_if_empty(variants);
+}
+
+}  // namespace cosim
