@@ -127,7 +127,7 @@ TEST_CASE("a misspelled key is reported as unknown, with the key it likely means
                                     "'period'?)"));
 }
 
-TEST_CASE("--set: a quoted key holds dots, a value in brackets is a list", "[parameters]") {
+TEST_CASE("an override: a quoted key holds dots, a value in brackets is a list", "[parameters]") {
   ParameterNode root = parse_yaml_text(
       "plant:\n  initial_state: {rotor.w: 0.0}\ncontroller:\n  zeros: [-3]\n", "p.yaml");
   apply_override(root, "plant.initial_state.\"rotor.w\"=5", "p.yaml");
@@ -152,7 +152,8 @@ TEST_CASE("--set: a quoted key holds dots, a value in brackets is a list", "[par
                     Catch::Contains("a quote must enclose a whole key"));
 }
 
-TEST_CASE("--set compare.KEY: the rest of the path is one entry of compare:", "[parameters]") {
+TEST_CASE("an override compare.KEY: the rest of the path is one entry of compare:",
+          "[parameters]") {
   ParameterNode root = parse_yaml_text("compare:\n  controller.period: [0.1, 0.05]\n", "p.yaml");
   apply_override(root, "compare.controller.period=[0.2]", "p.yaml");
   apply_override(root, "compare.\"controller.discretize\"=[tustin, zoh]", "p.yaml");
