@@ -71,7 +71,8 @@ std::string command_output(const std::string& command) {
 
 }  // namespace
 
-TEST_CASE("cosim's usage names it cosim; cosim help COMMAND prints that command's help", "[cli]") {
+TEST_CASE("cosim's usage names it cosim, and cosim help COMMAND prints that command's help",
+          "[cli]") {
   const TempDir dir;
   const auto help = run_cosim(dir, "--help");
   CHECK(help.exit_status == 0);
@@ -117,7 +118,7 @@ TEST_CASE("a folder as FILE: exit 2 and one line naming it", "[cli]") {
   }
 }
 
-TEST_CASE("validate builds every compare variant; compare writes nothing when one is bad",
+TEST_CASE("validate builds every compare variant, and compare writes nothing when one is bad",
           "[cli]") {
   const TempDir dir;
   const auto good = tiny(dir, "compare:\n  controller.period: [0.1, 0.05, 0.02]\n");
