@@ -9,6 +9,8 @@
 #include "app/analysis_text.hpp"
 #include "app/analyze_figures.hpp"
 #include "app/commands.hpp"
+#include "app/plot_command.hpp"
+#include "app/results_folder.hpp"
 #include "app/run_output.hpp"
 #include "cosim/analysis/discrete_analysis.hpp"
 #include "cosim/analysis/loop_analysis.hpp"
@@ -55,6 +57,7 @@ std::filesystem::path bode_file(const AnalyzeRequest& request, const ScenarioRun
   const std::filesystem::path dir =
       request.out_dir.value_or(std::filesystem::path("results") / run.scenario().name);
   create_output_folder(dir);
+  remove_previous_results(dir, ResultsOf::analyze);
   return dir / "bode.csv";
 }
 
@@ -92,7 +95,7 @@ int analyze_command(const AnalyzeRequest& request, std::ostream& out) {
     print_analysis(out, analysis);
     if (bode) out << "wrote        " << bode->string() << "\n";
   }
-  if (request.plot) {
+  if (request.plot && can_draw_figures("figures")) {
     // The figures' line would break the one JSON object --json prints.
     std::ostringstream quiet;
     write_analyze_figures(analysis, bode->parent_path(), request.json ? quiet : out);

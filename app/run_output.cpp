@@ -1,6 +1,7 @@
 #include "app/run_output.hpp"
 
 #include "app/mat_results.hpp"
+#include "app/provenance.hpp"
 #include "cosim/analysis/loop_poles.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/engine/atomic_file.hpp"
@@ -20,11 +21,14 @@ namespace {
 // failure again with the linear loop's verdict when the loop is unstable (which explains
 // a blow-up).
 [[noreturn]] void write_failure(const ScenarioRun& run, const SimulationError& failure,
-                                AtomicFile& trace_file, const std::filesystem::path& dir) {
+                                const nlohmann::json& provenance, AtomicFile& trace_file,
+                                const std::filesystem::path& dir) {
   const Stability loop = loop_stability(run);
+  nlohmann::json summary =
+      failed_summary_json(run.scenario(), failure, loop, controller_report(run));
+  summary["provenance"] = provenance;
   AtomicFile summary_file(dir / "summary.json");
-  summary_file.stream()
-      << failed_summary_json(run.scenario(), failure, loop, controller_report(run)).dump(2) << "\n";
+  summary_file.stream() << summary.dump(2) << "\n";
   trace_file.commit();
   summary_file.commit();
   if (!loop.unstable_poles()) throw;
@@ -35,18 +39,21 @@ namespace {
 
 }  // namespace
 
-RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir, bool mat) {
+RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir,
+                         const std::vector<std::string>& overrides, bool mat) {
   const Scenario& s = run.scenario();
+  const RunStart start;
   AtomicFile trace_file(dir / "trace.csv");
   CsvTraceWriter csv(trace_file.stream());
   RunOutcome outcome;
   try {
     outcome.stats = run.run({&csv});
   } catch (const SimulationError& e) {
-    write_failure(run, e, trace_file, dir);
+    write_failure(run, e, provenance_json(s.file, overrides, start), trace_file, dir);
   }
   static_cast<RunEvaluation&>(outcome) = evaluate_run(run);
   outcome.summary = summary_json(s, outcome, controller_report(run), outcome.stats);
+  outcome.summary["provenance"] = provenance_json(s.file, overrides, start);
   AtomicFile summary_file(dir / "summary.json");
   summary_file.stream() << outcome.summary.dump(2) << "\n";
   if (mat) write_results_mat(dir / "results.mat", s.name, run.trace(), outcome.summary["metrics"]);

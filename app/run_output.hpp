@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "app/summary.hpp"
@@ -21,9 +22,12 @@ struct RunOutcome : RunEvaluation {
 // Creates the folder (and its parents); throws InputError naming it when that fails.
 void create_output_folder(const std::filesystem::path& dir);
 
-// With `mat`, results.mat too (docs/output-files.md). When the simulation fails, the
-// trace up to the failure and a summary.json with status "failed" are written, and the
-// SimulationError is rethrown (with the linear loop's verdict when it is unstable).
-RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir, bool mat = false);
+// With `mat`, results.mat too (docs/output-files.md). summary.json's provenance names
+// the scenario file and the `overrides` the run was built with, and times the run and its
+// evaluation. When the simulation fails, the trace up to the failure and a summary.json
+// with status "failed" are written, and the SimulationError is rethrown (with the linear
+// loop's verdict when it is unstable).
+RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir,
+                         const std::vector<std::string>& overrides, bool mat = false);
 
 }  // namespace cosim

@@ -164,9 +164,12 @@ TEST_CASE("summary.json has exactly the documented keys", "[run][summary]") {
   const nlohmann::json summary = read_json(dir.path() / "summary.json");
   CHECK(keys_of(summary) == std::set<std::string>{"cosim_version", "scenario", "status",
                                                   "stability", "metrics", "specs", "controller",
-                                                  "integrator"});
+                                                  "integrator", "provenance"});
   CHECK(summary.at("status") == "ok");
   CHECK(summary.at("stability").at("stable") == true);
+  CHECK(keys_of(summary.at("provenance")) == std::set<std::string>{"scenario_file",
+                                                                   "scenario_sha256", "overrides",
+                                                                   "started_utc", "wall_time_s"});
   CHECK(summary.at("scenario") == "tiny");
   CHECK(keys_of(summary.at("metrics")) ==
         std::set<std::string>{"rise_time", "settling_time_5", "settling_time_2", "overshoot_pct",
