@@ -6,14 +6,19 @@ add_library(cosim_app
   analyze_scripts.cpp
   commands.cpp
   compare_command.cpp
+  compare_script.cpp
   lti_json.cpp
+  lti_text.cpp
   gnuplot_script.cpp
   mat_results.cpp
+  metric_units.cpp
   plot_command.cpp
   plot_data.cpp
+  plant_report.cpp
   plot_scripts.cpp
   progress.cpp
   report.cpp
+  report_tables.cpp
   run_output.cpp
   summary.cpp
 )

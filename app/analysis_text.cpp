@@ -6,6 +6,7 @@
 #include <sstream>
 #include <type_traits>
 
+#include "app/lti_text.hpp"
 #include "cosim/analysis/run_metrics.hpp"
 #include "cosim/core/eigen_conversions.hpp"
 #include "cosim/core/text.hpp"
@@ -28,37 +29,6 @@ void line(std::ostream& out, const std::string& label, const std::string& text) 
       << (label.size() >= kLabelWidth ? label + " " : label) << text << "\n";
 }
 
-// "2 s^2 - 3 s + 1", zero terms skipped ("0" when every coefficient is 0).
-std::string polynomial_text(const Eigen::VectorXd& coefficients, const std::string& variable) {
-  const Eigen::Index n = coefficients.size();
-  std::string text;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double c = coefficients[i];
-    const Eigen::Index power = n - 1 - i;
-    if (c == 0.0) continue;
-    text += text.empty() ? (c < 0.0 ? "-" : "") : (c < 0.0 ? " - " : " + ");
-    const bool unit = std::abs(c) == 1.0 && power > 0;
-    if (!unit) text += number_text(std::abs(c)) + (power > 0 ? " " : "");
-    if (power > 0) text += variable;
-    if (power > 1) text += "^" + std::to_string(power);
-  }
-  return text.empty() ? "0" : text;
-}
-
-std::string complex_text(std::complex<double> c) {
-  if (c.imag() == 0.0) return number_text(c.real());
-  return number_text(c.real()) + (c.imag() < 0.0 ? "-" : "+") + number_text(std::abs(c.imag())) +
-         "j";
-}
-
-// "-1, 0.5+0.2j, 0.5-0.2j"; "none" when empty.
-std::string roots_text(const Roots& roots) {
-  if (roots.empty()) return "none";
-  std::string text;
-  for (const auto& r : roots) text += (text.empty() ? "" : ", ") + complex_text(r);
-  return text;
-}
-
 // "[1, 0.5, 0.25]"
 template <typename Values>
 std::string list_text(const Values& values) {
@@ -67,7 +37,7 @@ std::string list_text(const Values& values) {
     if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) {
       text += (text.empty() ? "" : ", ") + number_text(v);
     } else {
-      text += (text.empty() ? "" : ", ") + complex_text(v);
+      text += (text.empty() ? "" : ", ") + complex_number_text(v);
     }
   }
   return "[" + text + "]";
@@ -143,7 +113,7 @@ void print_operating_point(std::ostream& out, const OperatingPoint& op) {
       if (m.pole.imag() < 0.0) continue;  // a pair is printed once
       line(out, "wn, zeta",
            number_text(m.natural_frequency_rad_s) + " rad/s, " + number_text(m.damping) +
-               " (pole " + complex_text(m.pole) + ")");
+               " (pole " + complex_number_text(m.pole) + ")");
     }
     const double g = c.static_gain;
     line(out, "static gain",
@@ -255,8 +225,8 @@ void print_response(std::ostream& out, const std::string& name, const DiscreteRe
     print_transfer_function(out, "system", r.forced->system);
     for (const PoleTerm& t : r.forced->y_over_z.terms) {
       line(out, "residues",
-           "pole " + complex_text(t.pole) + " (multiplicity " + std::to_string(t.multiplicity()) +
-               "): " + list_text(t.residues));
+           "pole " + complex_number_text(t.pole) + " (multiplicity " +
+               std::to_string(t.multiplicity()) + "): " + list_text(t.residues));
     }
   }
   print_closed_form(out, r.output);

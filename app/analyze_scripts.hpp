@@ -10,7 +10,7 @@
 
 namespace cosim {
 
-inline constexpr FigureSize kPoleZeroFigure{900, 750};
+inline constexpr FigureSize kPoleZeroFigure{1300, 760};
 inline constexpr FigureSize kBodeFigure{1100, 800};
 inline constexpr FigureSize kRootLocusFigure{900, 750};
 

@@ -47,9 +47,13 @@ TraceExtent read_trace_extent(const std::filesystem::path& trace_csv) {
   const std::vector<std::string> header = split_commas(line);
   const std::size_t r_col = column_index(header, "r", trace_csv);
   const std::size_t y_col = column_index(header, "y", trace_csv);
+  const std::size_t u_col = column_index(header, "u", trace_csv);
   TraceExtent extent;
+  extent.sample_index = std::find(header.begin(), header.end(), "k") != header.end();
   extent.y_min = INFINITY;
   extent.y_max = -INFINITY;
+  extent.u_min = INFINITY;
+  extent.u_max = -INFINITY;
   while (std::getline(in, line)) {
     const std::vector<std::string> fields = split_commas(line);
     if (fields.size() != header.size()) {
@@ -60,12 +64,17 @@ TraceExtent read_trace_extent(const std::filesystem::path& trace_csv) {
     const double r = parse_number(fields[r_col], trace_csv);
     const double y = parse_number(fields[y_col], trace_csv);
     if (extent.rows == 0) extent.y_first = y;
+    if (extent.rows > 0 && r != extent.r_last) ++extent.r_jumps;
     extent.y_last = y;
     extent.r_last = r;
     for (const double v : {r, y}) {
       if (!std::isfinite(v)) continue;
       extent.y_min = std::min(extent.y_min, v);
       extent.y_max = std::max(extent.y_max, v);
+    }
+    if (const double u = parse_number(fields[u_col], trace_csv); std::isfinite(u)) {
+      extent.u_min = std::min(extent.u_min, u);
+      extent.u_max = std::max(extent.u_max, u);
     }
     ++extent.rows;
   }

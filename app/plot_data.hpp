@@ -18,10 +18,18 @@ struct TraceExtent {
   double r_last = 0.0;
   double y_min = 0.0;  // over the finite values of y and r
   double y_max = 0.0;
+  double u_min = 0.0;  // over the finite values of u
+  double u_max = 0.0;
+  std::size_t r_jumps = 0;    // rows where r differs from the row before
+  bool sample_index = false;  // a column k: a discrete plant's run, y exists at the samples
+
+  // r is piecewise constant with at most one jump (a step at t = 0 shows as a constant
+  // r): the step metrics' band and settling time mean something.
+  bool step_setpoint() const { return r_jumps <= 1; }
 };
 
-// Reads trace.csv's t, r and y columns; throws InputError naming the file when it cannot
-// be read or has no rows.
+// Reads trace.csv's r, y and u columns (and whether it has k); throws InputError naming the file
+// when it cannot be read or has no rows.
 TraceExtent read_trace_extent(const std::filesystem::path& trace_csv);
 
 // A CSV file of numbers with a header row (bode.csv): one vector per column, by name.

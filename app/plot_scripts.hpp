@@ -5,6 +5,7 @@
 // from the data as they were when it was written.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -16,9 +17,16 @@ struct FigureSize {
   int height;
 };
 
-inline constexpr FigureSize kResponseFigure{1100, 650};
-inline constexpr FigureSize kCompareFigure{1100, 650};
+inline constexpr FigureSize kResponseFigure{1100, 750};
 inline constexpr FigureSize kCompareMetricsFigure{1100, 500};
+
+// compare.png/.svg overlays at most this many variants in one panel; more are split into
+// groups of that many (small multiples), one below the other.
+inline constexpr std::size_t kVariantsPerPanel = 8;
+// The groups of `variants` variants, at least 1.
+std::size_t compare_groups(std::size_t variants);
+// 1200 wide; 60 px of title and 620 px per group.
+FigureSize compare_figure_size(std::size_t variants);
 
 // A spec of summary.json as `cosim run` prints it: "settling_time_5 <= 1.1",
 // "time_in_band(band=0.5) <= 0.01".
@@ -28,7 +36,7 @@ std::string spec_text(const nlohmann::json& spec);
 // Returns the script's file name.
 std::string write_response_script(const std::filesystem::path& dir);
 
-// DIR/compare.gp, drawing compare.png/.svg (every variant's output) and
+// DIR/compare.gp, drawing compare.png/.svg (every variant's output and command) and
 // compare_metrics.png/.svg from DIR/compare.csv, DIR/compare.json and the variants'
 // trace.csv. Returns the script's file name.
 std::string write_compare_script(const std::filesystem::path& dir);

@@ -8,9 +8,12 @@
 #include "app/analyze_command.hpp"
 #include "app/commands.hpp"
 #include "app/gnuplot_script.hpp"
+#include "app/metric_units.hpp"
+#include "app/plant_report.hpp"
 #include "app/plot_command.hpp"
 #include "app/plot_data.hpp"
 #include "app/plot_scripts.hpp"
+#include "app/report_tables.hpp"
 #include "cosim/analysis/loop_gain.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
@@ -23,55 +26,47 @@ namespace {
 using nlohmann::json;
 
 // Inline, so that the page needs nothing else.
+// Inline, so that the page needs nothing else. 60em (about 1000 px at the default font)
+// fits a laptop's screen; the figures scale to that width (gnuplot's SVG has a viewBox).
 const char* const kStyle =
-    R"(body{font-family:sans-serif;margin:2em auto;max-width:1150px;color:#222}
+    R"(body{font-family:sans-serif;margin:1.5em auto;max-width:60em;padding:0 1em;color:#222}
 table{border-collapse:collapse;margin:0.5em 0 1.5em}
 th,td{border:1px solid #ccc;padding:0.25em 0.6em;text-align:left;vertical-align:top}
-th{background:#f3f3f3}
+th{background:#f3f3f3;font-weight:normal}
+tr:first-child th{font-weight:bold}
 td.pass{color:#2ca02c;font-weight:bold}
 td.fail{color:#d62728;font-weight:bold}
+.wide{overflow-x:auto}
 figure{margin:1em 0}
-figure svg{max-width:100%;height:auto}
+figure svg{width:100%;height:auto}
 )";
 
-std::string value_html(const json& v) {
-  if (v.is_null()) return "none";
-  if (v.is_string()) return html_escaped(v.get<std::string>());
-  if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
-  if (v.is_number()) return brief_number(v.get<double>());
-  if (v.is_array()) {
-    std::string text = "[";
-    for (std::size_t i = 0; i < v.size(); ++i) text += (i == 0 ? "" : ", ") + value_html(v[i]);
-    return text + "]";
-  }
-  // An object (a design's C(s), the closed-loop poles): a nested table of its keys.
-  std::string rows = "<table>";
-  for (const auto& [key, value] : v.items()) {
-    rows += "<tr><th>" + html_escaped(key) + "</th><td>" + value_html(value) + "</td></tr>";
-  }
-  return rows + "</table>";
-}
+// A value of a JSON file as the report shows it, escaped.
+std::string value_html(const json& v) { return html_escaped(report_value(v)); }
 
 std::string verdict_cell(const json& spec) {
   const bool pass = spec.at("pass").get<bool>();
   return std::string("<td class=\"") + (pass ? "pass\">PASS" : "fail\">FAIL") + "</td>";
 }
 
-void verdict_table(std::ostream& html, const json& specs) {
-  html << "<table class=\"verdicts\">\n<tr><th>spec</th><th>value</th><th>verdict</th></tr>\n";
+void verdict_table(std::ostream& html, const json& specs, const std::string& y_unit,
+                   const std::string& u_unit) {
+  html << "<table class=\"verdicts\">\n<tr><th>spec</th><th>value</th><th>unit</th>"
+          "<th>verdict</th></tr>\n";
   for (const json& spec : specs) {
     html << "<tr><td>" << html_escaped(spec_text(spec)) << "</td><td>"
-         << value_html(spec.value("value", json())) << "</td>" << verdict_cell(spec) << "</tr>\n";
+         << value_html(spec.value("value", json())) << "</td><td>"
+         << html_escaped(metric_unit(spec.at("metric").get<std::string>(), y_unit, u_unit))
+         << "</td>" << verdict_cell(spec) << "</tr>\n";
   }
   html << "</table>\n";
 }
 
-void key_value_table(std::ostream& html, const char* css_class, const json& object) {
-  html << "<table class=\"" << css_class << "\">\n";
-  for (const auto& [key, value] : object.items()) {
-    html << "<tr><th>" << html_escaped(key) << "</th><td>" << value_html(value) << "</td></tr>\n";
-  }
-  html << "</table>\n";
+// "settling_time_5 [s]": a column heading of the compare tables.
+std::string heading_with_unit(const std::string& metric, const std::string& y_unit,
+                              const std::string& u_unit) {
+  const std::string unit = metric_unit(metric, y_unit, u_unit);
+  return html_escaped(unit.empty() ? metric : metric + " [" + unit + "]");
 }
 
 // The SVG element gnuplot wrote, without the XML prolog that only a standalone file has.
@@ -145,12 +140,19 @@ void write_run_report(const std::filesystem::path& dir, const std::string& descr
   std::ostringstream html;
   page_start(html, summary.at("scenario").get<std::string>(), description,
              "<code>cosim run</code>: one simulation of the scenario.");
-  html << "<h2>Specs</h2>\n";
-  verdict_table(html, summary.at("specs"));
+  const json plant = summary.value("plant", json());
+  const std::string y_unit = plant_unit(plant, "output"), u_unit = plant_unit(plant, "command");
+  if (!summary.at("specs").empty()) {
+    html << "<h2>Specs</h2>\n";
+    verdict_table(html, summary.at("specs"), y_unit, u_unit);
+  }
   html << "<h2>Metrics</h2>\n";
-  key_value_table(html, "metrics", summary.at("metrics"));
+  metrics_table(html, summary.at("metrics"), y_unit, u_unit);
   html << "<h2>Design</h2>\n";
-  key_value_table(html, "design", summary.at("controller"));
+  design_table(html, summary.at("controller"));
+  html << "<h2>Plant</h2>\n";
+  const std::filesystem::path analysis = dir / "analysis.json";
+  plant_tables(html, plant, std::filesystem::exists(analysis) ? read_json_file(analysis) : json());
   figures(html, dir,
           {{"response", "Response: set-point, output, sampled measurement, held command"},
            {"pole_zero", "Poles and zeros of the loop gain, closed-loop poles"},
@@ -167,14 +169,27 @@ void write_compare_report(const std::filesystem::path& dir, const std::string& d
   page_start(html, compare.at("scenario").get<std::string>(), description,
              "<code>cosim compare</code>: " + std::to_string(variants.size()) +
                  " variants of the scenario.");
+  // Every variant runs the same plant: its units and model are the first variant's.
+  json plant;
+  for (const json& v : variants) {
+    const std::filesystem::path summary = dir / v.at("folder").get<std::string>() / "summary.json";
+    if (!std::filesystem::exists(summary)) continue;
+    plant = read_json_file(summary).value("plant", json());
+    break;
+  }
+  const std::string y_unit = plant_unit(plant, "output"), u_unit = plant_unit(plant, "command");
   // One column per spec, in the order of the first variant that ran.
   std::vector<std::string> specs;
   for (const json& v : variants) {
     if (!v.contains("specs")) continue;
-    for (const json& spec : v["specs"]) specs.push_back(spec_text(spec));
+    for (const json& spec : v["specs"]) {
+      const std::string unit = metric_unit(spec.at("metric").get<std::string>(), y_unit, u_unit);
+      specs.push_back(spec_text(spec) + (unit.empty() ? "" : " [" + unit + "]"));
+    }
     break;
   }
-  html << "<h2>Specs</h2>\n<table class=\"verdicts\">\n<tr><th>variant</th><th>stable</th>";
+  html << "<h2>Specs</h2>\n<div class=\"wide\"><table class=\"verdicts\">\n<tr><th>variant</th>"
+          "<th>stable</th>";
   for (const std::string& s : specs) html << "<th>" << html_escaped(s) << "</th>";
   html << "</tr>\n";
   for (const json& v : variants) {
@@ -192,7 +207,8 @@ void write_compare_report(const std::filesystem::path& dir, const std::string& d
     }
     html << "</tr>\n";
   }
-  html << "</table>\n<h2>Metrics</h2>\n<table class=\"metrics\">\n<tr><th>variant</th>";
+  html << "</table></div>\n<h2>Metrics</h2>\n<div class=\"wide\"><table class=\"metrics\">\n"
+          "<tr><th>variant</th>";
   std::set<std::string> seen;
   std::vector<std::string> metrics;
   for (const json& v : variants) {
@@ -201,7 +217,8 @@ void write_compare_report(const std::filesystem::path& dir, const std::string& d
       if (seen.insert(key).second) metrics.push_back(key);
     }
   }
-  for (const std::string& m : metrics) html << "<th>" << html_escaped(m) << "</th>";
+  for (const std::string& m : metrics)
+    html << "<th>" << heading_with_unit(m, y_unit, u_unit) << "</th>";
   html << "</tr>\n";
   for (const json& v : variants) {
     html << "<tr><td>" << html_escaped(v.at("variant").get<std::string>()) << "</td>";
@@ -211,10 +228,12 @@ void write_compare_report(const std::filesystem::path& dir, const std::string& d
     }
     html << "</tr>\n";
   }
-  html << "</table>\n<h2>Design</h2>\n";
+  html << "</table></div>\n<h2>Plant</h2>\n";
+  plant_tables(html, plant, json());
+  html << "<h2>Design</h2>\n";
   for (const json& v : variants) {
     html << "<h3>" << html_escaped(v.at("variant").get<std::string>()) << "</h3>\n";
-    key_value_table(html, "design", v.at("controller"));
+    design_table(html, v.at("controller"));
   }
   figures(html, dir,
           {{"compare", "Output of each variant"}, {"compare_metrics", "Metrics per variant"}});

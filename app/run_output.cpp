@@ -1,6 +1,7 @@
 #include "app/run_output.hpp"
 
 #include "app/mat_results.hpp"
+#include "app/plant_report.hpp"
 #include "cosim/analysis/loop_poles.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/engine/atomic_file.hpp"
@@ -23,6 +24,7 @@ RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir, boo
   static_cast<RunEvaluation&>(outcome) = evaluate_run(run);
   outcome.summary =
       summary_json(s, outcome.metrics, outcome.verdicts, controller_report(run), outcome.stats);
+  outcome.summary["plant"] = plant_report(run);
   AtomicFile summary_file(dir / "summary.json");
   summary_file.stream() << outcome.summary.dump(2) << "\n";
   if (mat) write_results_mat(dir / "results.mat", s.name, run.trace(), outcome.summary["metrics"]);

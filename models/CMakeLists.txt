@@ -6,6 +6,7 @@ cosim_add_library(models
   dc_motor.cpp
   linear_components.cpp
   lti_component.cpp
+  builtin_units.cpp
   rotor.cpp
   sensor.cpp
 )

@@ -9,6 +9,7 @@
 #include "app/analyze_command.hpp"
 #include "app/analyze_figures.hpp"
 #include "app/analyze_scripts.hpp"
+#include "app/gnuplot_script.hpp"
 #include "app/plot_command.hpp"
 #include "app/plot_data.hpp"
 #include "tests/app/figure_checks.hpp"
@@ -96,12 +97,25 @@ TEST_CASE("analyze --plot draws the pole-placement loop's z-plane figures", "[pl
   check_png(dir.path() / "pole_zero.png", kPoleZeroFigure);
   check_png(dir.path() / "bode.png", kBodeFigure);
   check_png(dir.path() / "root_locus.png", kRootLocusFigure);
-  // Open-loop poles, zeros, closed-loop poles, requested poles, the unit circle.
-  CHECK(svg_plot_elements(dir.path() / "pole_zero.svg") == 5);
-  CHECK(read_text(dir.path() / "pole_zero.svg").find("z-plane (T = 0.1 s)") != std::string::npos);
-  // |L|, 0 dB, the gain crossover; the phase, its -180 deg line and the phase margin.
-  CHECK(svg_plot_elements(dir.path() / "bode.svg") == 6);
-  CHECK(read_text(dir.path() / "bode.svg").find("phase margin") != std::string::npos);
+  // Each panel: open-loop poles, zeros, closed-loop poles, requested poles, the unit
+  // circle, and the grid: 9 damping curves and their mirror images, the natural
+  // frequencies (10 over the whole plane, 4 zoomed) and their mirror images, two legend
+  // entries for the grid.
+  CHECK(svg_plot_elements(dir.path() / "pole_zero.svg") == (5 + 18 + 20 + 2) + (5 + 18 + 8 + 2));
+  const std::string pole_zero = read_text(dir.path() / "pole_zero.svg");
+  CHECK(pole_zero.find("z-plane (T = 0.1 s)") != std::string::npos);
+  CHECK(pole_zero.find("near z = 1 (zoomed)") != std::string::npos);
+  CHECK(pole_zero.find("damping zeta = 0.1 .. 0.9 (grid)") != std::string::npos);
+  // |L|, 0 dB, the gain crossover, the gain margin, the Nyquist line; the phase, its
+  // -180 deg line and the phase margin.
+  CHECK(svg_plot_elements(dir.path() / "bode.svg") == 8);
+  const std::string bode = read_text(dir.path() / "bode.svg");
+  CHECK(bode.find("phase margin") != std::string::npos);
+  // pi / T at T = 0.1 s, to four digits; the margin as analyze reports it.
+  CHECK(bode.find("Nyquist frequency pi/T = 31.42 rad/s") != std::string::npos);
+  const nlohmann::json analysis = read_json_file(dir.path() / "analysis.json");
+  const double gm_db = analysis.at("loop_gain").at("gain_margin_db").get<double>();
+  CHECK(bode.find("gain margin " + brief_number(gm_db) + " dB") != std::string::npos);
   // The locus, the design point, open-loop poles and zeros, the unit circle.
   CHECK(svg_plot_elements(dir.path() / "root_locus.svg") == 5);
 }
@@ -126,8 +140,8 @@ TEST_CASE("the Bode figure shades the forbidden side of bode.csv's spec bounds",
   std::ostringstream terminal;
   REQUIRE(plot_command(dir.path(), terminal) == 0);
   check_png(dir.path() / "bode.png", kBodeFigure);
-  // The two shaded regions and the two bound lines join the six elements.
-  CHECK(svg_plot_elements(dir.path() / "bode.svg") == 10);
+  // The two shaded regions and the two bound lines join the eight elements.
+  CHECK(svg_plot_elements(dir.path() / "bode.svg") == 12);
   const std::string svg = read_text(dir.path() / "bode.svg");
   CHECK(svg.find("forbidden: below loop_gain_min") != std::string::npos);
   CHECK(svg.find("forbidden: above loop_gain_max") != std::string::npos);

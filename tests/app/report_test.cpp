@@ -71,6 +71,16 @@ void check_screenshot(const std::filesystem::path& page) {
         10 * std::filesystem::file_size(out.path() / "blank.png"));
 }
 
+// The unit cell of a metric's row in the page's metrics table ("" when there is none).
+std::string metric_unit_cell(const std::string& dom, const std::string& metric) {
+  const std::string row = "<tr><th>" + metric + "</th><td>";
+  const auto at = dom.find(row);
+  if (at == std::string::npos) return "";
+  const auto unit = dom.find("</td><td>", at + row.size());
+  const auto end = dom.find("</td>", unit + 9);
+  return dom.substr(unit + 9, end - unit - 9);
+}
+
 // Nothing the page would fetch: no external style sheets, scripts, images or fonts.
 void check_self_contained(const std::string& html) {
   CHECK(html.find("<link") == std::string::npos);
@@ -106,8 +116,21 @@ TEST_CASE("run --report: the pole-placement design in one page Chromium renders"
   CHECK(dom.find("settling_time_5 &lt;= 1.1") != std::string::npos);
   CHECK(occurrences(dom, "<td class=\"pass\">PASS</td>") == 2);
   CHECK(occurrences(dom, "FAIL") == 0);
-  // The design: the seed's gains K = [171.6, 15.18, 0.163] (4 significant digits).
-  CHECK(dom.find("[171.6, 15.18, 0.163]") != std::string::npos);
+  // The design as a table: the seed's gains K = [171.6021, 15.1769, 0.1630] (6
+  // significant digits) beside the states of the file's `states`; no raw JSON.
+  CHECK(dom.find("<table class=\"design\">") != std::string::npos);
+  CHECK(dom.find("171.602 (rotor.theta), 15.1769 (rotor.w), 0.163") != std::string::npos);
+  CHECK(dom.find("{&quot;") == std::string::npos);
+  CHECK(dom.find("&quot;re&quot;") == std::string::npos);
+  // Metrics with units (docs/metrics.md; the antenna's y is an angle in rad, u a voltage).
+  CHECK(metric_unit_cell(dom, "settling_time_5") == "s");
+  CHECK(metric_unit_cell(dom, "overshoot_pct") == "%");
+  CHECK(metric_unit_cell(dom, "peak") == "rad");
+  CHECK(metric_unit_cell(dom, "iae") == "rad s");
+  CHECK(metric_unit_cell(dom, "max_abs_u") == "V");
+  // The plant model: the file's components with units, and P(s) from analysis.json.
+  CHECK(dom.find("J = 20 kg m^2, b = 240 N m s/rad") != std::string::npos);
+  CHECK(dom.find("P(s) from v to rotor.theta") != std::string::npos);
   // The response and the three analyze figures.
   CHECK(occurrences(dom, "<svg") == 4);
   for (const char* figure : {"response", "pole_zero", "bode", "root_locus"}) {
@@ -132,6 +155,10 @@ TEST_CASE("compare --report: the lead discretizations side by side", "[report]")
     CHECK(dom.find(variant) != std::string::npos);
   }
   CHECK(occurrences(dom, "<svg") == 2);
+  // Metric headings carry their units.
+  CHECK(dom.find("<th>settling_time_5 [s]</th>") != std::string::npos);
+  CHECK(dom.find("<th>overshoot_pct [%]</th>") != std::string::npos);
+  CHECK(dom.find("{&quot;") == std::string::npos);
   check_screenshot(dir.path() / "report.html");
 }
 
@@ -145,6 +172,9 @@ TEST_CASE("run --report of a discrete plant: the response figure alone", "[repor
   CHECK(html.find("<title>cosim report: ") != std::string::npos);
   CHECK(occurrences(html, "<svg") == 1);
   CHECK_FALSE(std::filesystem::exists(dir.path() / "pole_zero.svg"));
+  // No specs: no verdict table. The plant is the file's 4 y(k+2) - 3 y(k) = u(k).
+  CHECK(html.find("<table class=\"verdicts\">") == std::string::npos);
+  CHECK(html.find("P(z)") != std::string::npos);
 }
 
 TEST_CASE("report.html escapes the scenario's strings", "[report]") {
