@@ -85,18 +85,19 @@ void write_group(std::ostream& drawing, const std::filesystem::path& dir,
                        " notitle");
   }
   if (!setpoint.empty()) outputs.insert(outputs.begin(), setpoint);
-  // Screen fractions: y takes 55% of the group's height, u 30%, the rest is the gap and
+  // Screen fractions: y takes 50% of the group's height, u 27%, the rest is the gaps and
   // the time axis' label.
   const auto at = [](double v) { return exact_number(std::round(v * 1e4) / 1e4); };
   drawing << "  set tmargin at screen " << at(top) << "\n  set bmargin at screen "
-          << at(top - 0.55 * height) << "\n  set format x ''\n  unset xlabel\n"
+          << at(top - 0.50 * height) << "\n  set format x ''\n  unset xlabel\n"
           << "  set ylabel " << gnuplot_quoted(signal_label(plant, "output", "y")) << "\n"
-          << "  set key at screen 0.57, screen " << at(top) << " left top Left reverse samplen 2\n"
+          << "  set key at screen 0.54, screen " << at(top)
+          << " left top Left reverse samplen 2 font ',9'\n"
           << (range_command(y_range).empty() ? "  set yrange [*:*]\n" : range_command(y_range))
           << plot_line(outputs);
   if (commands.empty()) return;
-  drawing << "  set tmargin at screen " << at(top - 0.62 * height) << "\n  set bmargin at screen "
-          << at(top - 0.92 * height) << "\n  set format x '% h'\n  set xlabel 'time [s]'\n"
+  drawing << "  set tmargin at screen " << at(top - 0.57 * height) << "\n  set bmargin at screen "
+          << at(top - 0.84 * height) << "\n  set format x '% h'\n  set xlabel 'time [s]'\n"
           << "  set ylabel " << gnuplot_quoted(signal_label(plant, "command", "u")) << "\n"
           << "  unset key\n"
           << (range_command(u_range).empty() ? "  set yrange [*:*]\n" : range_command(u_range))
@@ -125,7 +126,7 @@ void write_overlay(std::ostream& gp, const std::filesystem::path& dir, const jso
                             (groups > 1
                                  ? ", " + std::to_string(kVariantsPerPanel) + " variants per panel"
                                  : ""))
-          << "\n  set lmargin at screen 0.08\n  set rmargin at screen 0.55\n";
+          << "\n  set lmargin at screen 0.08\n  set rmargin at screen 0.52\n";
   for (std::size_t g = 0; g < groups; ++g) {
     std::vector<const json*> group;
     for (std::size_t i = g * kVariantsPerPanel;
@@ -156,11 +157,6 @@ std::array<MetricPanel, 2> metric_panels(const json& compare) {
   return {{{"settling_time_5", "settling time (5% band) [s]"}, {"overshoot_pct", "overshoot [%]"}}};
 }
 
-// A bar's label, as variant_title names the variant.
-const char* const kBarLabel =
-    "strstrt(strcol(\"variant\"), \"=\") == 0 || strcol(\"overrides\") eq \"\" ? "
-    "strcol(\"variant\") : strcol(\"overrides\")";
-
 // One bar per variant from compare.csv; an unstable variant's metrics mean nothing, so it
 // has no bar but the word "unstable".
 void write_metric_bars(std::ostream& gp, const json& compare) {
@@ -170,21 +166,38 @@ void write_metric_bars(std::ostream& gp, const json& compare) {
      << "stable_value(name) = strcol(\"stable\") eq \"true\" ? column(name) : NaN\n"
      << "set style fill solid 0.75 border -1\nset boxwidth 0.6\nset grid ytics\n"
      << "set xrange [-0.6:" << exact_number(static_cast<double>(count) - 0.4) << "]\n"
-     << "set yrange [0:*]\nset offsets 0, 0, graph 0.15, 0\nset xtics rotate by -15\n";
+     << "set yrange [0:*]\nset offsets 0, 0, graph 0.15, 0\nset xlabel 'variant'\n"
+     << "set tmargin at screen 0.84\nset bmargin at screen 0.14\n";
+  // The bars are numbered; the legend beside them names each variant by its whole key
+  // paths, which are too long to stand under a bar.
+  std::vector<std::string> names;
+  std::size_t number = 1;
+  for (const json& v : compare.at("variants")) {
+    names.push_back("keyentry with boxes lc rgb '#1f77b4' title " +
+                    gnuplot_quoted(std::to_string(number++) + "  " + variant_title(v)));
+  }
   std::ostringstream drawing;
-  drawing << "  set multiplot layout 1,2 title "
+  drawing << "  set multiplot title "
           << gnuplot_quoted(compare.at("scenario").get<std::string>() + ": metrics per variant")
           << "\n";
+  bool first = true;
   for (const MetricPanel& panel : metric_panels(compare)) {
     const std::string value = "stable_value(\"" + std::string(panel.column) + "\")";
-    drawing << "  set title " << gnuplot_quoted(panel.title) << "\n"
-            << plot_line({"'compare.csv' using 0:(" + value + "):xtic(" + kBarLabel +
-                              ") with boxes lc rgb '#1f77b4' notitle",
-                          "'' using 0:(" + value + "):(sprintf(\"%.4g\", " + value +
-                              ")) with labels offset 0,0.8 notitle",
-                          "'' using 0:(0):(strcol(\"stable\") eq \"true\" ? \"\" : \"unstable\") "
-                          "with labels offset 0,1 tc rgb '" +
-                              std::string(kFailColour) + "' notitle"});
+    drawing << (first ? "  set lmargin at screen 0.05\n  set rmargin at screen 0.25\n  unset key\n"
+                      : "  set lmargin at screen 0.30\n  set rmargin at screen 0.50\n"
+                        "  set key at screen 0.52, screen 0.84 left top Left reverse samplen 1 "
+                        "font ',9'\n");
+    std::vector<std::string> elements{
+        "'compare.csv' using 0:(" + value +
+            "):xtic(sprintf(\"%d\", column(0) + 1)) with boxes lc rgb '#1f77b4' notitle",
+        "'' using 0:(" + value + "):(sprintf(\"%.4g\", " + value +
+            ")) with labels offset 0,0.8 notitle",
+        "'' using 0:(0):(strcol(\"stable\") eq \"true\" ? \"\" : \"unstable\") "
+        "with labels rotate by 90 left offset 0,0.5 tc rgb '" +
+            std::string(kFailColour) + "' notitle"};
+    if (!first) elements.insert(elements.end(), names.begin(), names.end());
+    drawing << "  set title " << gnuplot_quoted(panel.title) << "\n" << plot_line(elements);
+    first = false;
   }
   drawing << "  unset multiplot\n";
   render_as_png_and_svg(gp, "compare_metrics", kCompareMetricsFigure, drawing.str());

@@ -71,6 +71,15 @@ void spec_limit_elements(std::ostream& panel, const json& specs, const TraceExte
   }
 }
 
+// A constant command (an open-loop step) has no range to autoscale to: 10% of its value
+// (at least 0.1) on either side.
+std::string command_range(const TraceExtent& trace) {
+  if (trace.u_min != trace.u_max) return "";
+  const double half = std::max(0.1, 0.1 * std::abs(trace.u_min));
+  return "  set yrange [" + exact_number(trace.u_min - half) + ":" +
+         exact_number(trace.u_max + half) + "]\n";
+}
+
 // ", 2/3 specs pass"; nothing for a run without specs.
 std::string passed_text(const json& specs) {
   if (specs.empty()) return "";
@@ -118,7 +127,7 @@ std::string write_response_script(const std::filesystem::path& dir) {
           << "  set format x ''\n  unset xlabel\n"
           << "  set ylabel " << gnuplot_quoted(signal_label(plant, "output", "y")) << "\n"
           << "  set key at screen 0.68, screen 0.93 " << kKeyBeside << "\n"
-          << "  set offsets 0, 0, graph 0.05, graph 0.05\n";
+          << "  set offsets 0, 0, graph 0.05, graph 0.05\n  set yrange [*:*]\n";
   std::vector<std::string> output{
       "'trace.csv' using \"t\":\"r\" with " + sampled +
           " lw 1.5 dt 2 lc rgb '#444444' title 'set-point r'",
@@ -132,7 +141,7 @@ std::string write_response_script(const std::filesystem::path& dir) {
   for (const json& spec : specs) output.push_back(verdict_entry(spec));
   drawing << plot_line(output) << "  # Command panel: the lower 30%, on the same time axis.\n"
           << "  unset object\n  unset arrow\n  set offsets 0, 0, graph 0.08, graph 0.08\n"
-          << "  set tmargin at screen 0.36\n  set bmargin at screen 0.08\n"
+          << command_range(trace) << "  set tmargin at screen 0.36\n  set bmargin at screen 0.08\n"
           << "  set format x '% h'\n  set xlabel "
           << gnuplot_quoted("time [" + plant.value("time_unit", std::string("s")) + "]") << "\n"
           << "  set ylabel " << gnuplot_quoted(signal_label(plant, "command", "u")) << "\n"

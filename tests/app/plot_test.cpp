@@ -114,8 +114,11 @@ TEST_CASE("compare --plot overlays the lead discretizations and bars their metri
   CHECK(svg.find("controller.discretize.method=forward_euler (unstable)") != std::string::npos);
   CHECK(svg.find("method=tustin (unstable)") == std::string::npos);
   CHECK(svg.find("command u = v [V]") != std::string::npos);
-  // Two panels of bars, value labels and "unstable" marks.
-  CHECK(svg_plot_elements(dir.path() / "compare_metrics.svg") == 6);
+  // Two panels of bars, value labels and "unstable" marks; a legend entry per numbered
+  // bar.
+  CHECK(svg_plot_elements(dir.path() / "compare_metrics.svg") == 6 + 4);
+  CHECK(read_text(dir.path() / "compare_metrics.svg")
+            .find("1  controller.discretize.method=forward_euler") != std::string::npos);
 }
 
 TEST_CASE("compare --plot splits more than 8 variants into small multiples", "[plot]") {

@@ -104,7 +104,7 @@ TEST_CASE("summary.json has exactly the documented keys", "[run][summary]") {
   REQUIRE(run(file, dir.path()) == 0);
   const nlohmann::json summary = read_json(dir.path() / "summary.json");
   CHECK(keys_of(summary) == std::set<std::string>{"cosim_version", "scenario", "metrics", "specs",
-                                                  "controller", "integrator"});
+                                                  "controller", "integrator", "plant"});
   CHECK(summary.at("scenario") == "tiny");
   CHECK(keys_of(summary.at("metrics")) ==
         std::set<std::string>{"rise_time", "settling_time_5", "settling_time_2", "overshoot_pct",
