@@ -6,6 +6,7 @@
 #include <sstream>
 #include <type_traits>
 
+#include "app/lti_text.hpp"
 #include "cosim/analysis/run_metrics.hpp"
 #include "cosim/core/eigen_conversions.hpp"
 #include "cosim/core/text.hpp"
@@ -26,31 +27,6 @@ void line(std::ostream& out, const std::string& label, const std::string& text) 
   // A label as wide as the column keeps a gap before its text.
   out << "  " << std::left << std::setw(kLabelWidth)
       << (label.size() >= kLabelWidth ? label + " " : label) << text << "\n";
-}
-
-// "2 s^2 - 3 s + 1", zero terms skipped ("0" when every coefficient is 0).
-std::string polynomial_text(const Eigen::VectorXd& coefficients, const std::string& variable) {
-  const Eigen::Index n = coefficients.size();
-  std::string text;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double c = coefficients[i];
-    const Eigen::Index power = n - 1 - i;
-    if (c == 0.0) continue;
-    text += text.empty() ? (c < 0.0 ? "-" : "") : (c < 0.0 ? " - " : " + ");
-    const bool unit = std::abs(c) == 1.0 && power > 0;
-    if (!unit) text += number_text(std::abs(c)) + (power > 0 ? " " : "");
-    if (power > 0) text += variable;
-    if (power > 1) text += "^" + std::to_string(power);
-  }
-  return text.empty() ? "0" : text;
-}
-
-// "-1, 0.5+0.2j, 0.5-0.2j"; "none" when empty.
-std::string roots_text(const Roots& roots) {
-  if (roots.empty()) return "none";
-  std::string text;
-  for (const auto& r : roots) text += (text.empty() ? "" : ", ") + number_text(r);
-  return text;
 }
 
 // "[1, 0.5, 0.25]"

@@ -164,7 +164,7 @@ TEST_CASE("summary.json has exactly the documented keys", "[run][summary]") {
   const nlohmann::json summary = read_json(dir.path() / "summary.json");
   CHECK(keys_of(summary) == std::set<std::string>{"cosim_version", "scenario", "status",
                                                   "stability", "metrics", "specs", "controller",
-                                                  "integrator", "provenance"});
+                                                  "integrator", "provenance", "plant"});
   CHECK(summary.at("status") == "ok");
   CHECK(summary.at("stability").at("stable") == true);
   CHECK(keys_of(summary.at("provenance")) == std::set<std::string>{"scenario_file",
