@@ -11,6 +11,27 @@ namespace {
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
+// arg(x - r) [rad] for x = j w or x = exp(j theta), theta = w T, continuous in w >= 0.
+// The principal arg of x - r jumps by 2 pi where x - r crosses the negative real axis (at
+// z = -1 for a real root inside the unit circle, at w = Im r for a root in the right
+// half-plane), so each case writes x - r as a constant times a factor whose real part
+// stays >= 0 on the whole axis or circle, whose principal arg cannot jump:
+//   s, Re r <= 0:  x - r itself,     Re = -Re r;
+//   s, Re r > 0:   -r (r - x) / r,   Re(r - x) = Re r;
+//   z, |r| < 1:    x (1 - r / x),    Re >= 1 - |r|, arg x = theta;
+//   z, |r| >= 1:   -r (1 - x / r),   Re >= 1 - 1 / |r|.
+// At w = 0 a real root's term is the principal value and a conjugate pair's two terms sum
+// to their principal values' sum: only the jumps change.
+double continuous_factor_phase(std::complex<double> x, double theta, std::complex<double> r,
+                               bool discrete) {
+  if (!discrete) {
+    if (r.real() <= 0.0) return std::arg(x - r);
+    return std::arg(-r) + std::arg(r - x) - std::arg(r);
+  }
+  if (std::abs(r) < 1.0) return theta + std::arg(1.0 - r / x);
+  return std::arg(-r) + std::arg(1.0 - x / r);
+}
+
 }  // namespace
 
 std::vector<double> logspace(double first_decade, double last_decade, std::size_t count) {
@@ -41,9 +62,13 @@ std::complex<double> FrequencyEvaluator::value(double w_rad_s) const {
 
 double FrequencyEvaluator::phase_deg(double w_rad_s) const {
   const std::complex<double> x = point(w_rad_s);
+  const double theta = w_rad_s * tf_.period_s;
+  const bool discrete = tf_.is_discrete();
   double branch = zpk_.gain < 0.0 ? 180.0 : 0.0;
-  for (const auto z : zpk_.zeros) branch += std::arg(x - z) * kDegPerRad;
-  for (const auto p : zpk_.poles) branch -= std::arg(x - p) * kDegPerRad;
+  for (const auto z : zpk_.zeros)
+    branch += continuous_factor_phase(x, theta, z, discrete) * kDegPerRad;
+  for (const auto p : zpk_.poles)
+    branch -= continuous_factor_phase(x, theta, p, discrete) * kDegPerRad;
   const double exact = std::arg(value(w_rad_s)) * kDegPerRad;
   return branch + std::remainder(exact - branch, 360.0);
 }
