@@ -4,6 +4,7 @@
 
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/lti/minimal_realization.hpp"
 
 namespace cosim {
 
@@ -11,11 +12,13 @@ namespace {
 
 PlantModel plant_model(const ScenarioRun& run) {
   const LinearLoop& loop = run.linear_loop();
-  PlantModel p{loop.plant,   loop.state_names,
-               loop.command, run.scenario().plant.output.value,
-               std::nullopt, run.plant().linearization_notes()};
+  const StateSpace minimal = minimal_realization(loop.plant);
+  PlantModel p{loop.plant,       loop.state_names,
+               loop.command,     run.scenario().plant.output.value,
+               minimal.states(), to_transfer_function(minimal),
+               std::nullopt,     run.plant().linearization_notes()};
   try {
-    p.dc_gain = dc_gain(loop.plant)(0, 0);
+    p.dc_gain = dc_gain(minimal)(0, 0);
   } catch (const InputError&) {
     // An integrating plant: no finite DC gain.
   }
@@ -44,6 +47,12 @@ LoopAnalysis analyze_loop(const ScenarioRun& run) {
   a.plant = plant_model(run);
   if (!loop.output_names.empty()) a.operating_point = operating_point(run);
   a.zoh = zoh_model(run);
+  if (a.zoh) {
+    a.delay_s = run.scenario().controller->delay_s;
+    a.zoh_states = loop.state_names;
+    if (a.zoh->states() > static_cast<Eigen::Index>(a.zoh_states.size()))
+      a.zoh_states.push_back(loop.command + "(k-1)");
+  }
   if (run.scenario().controller) {
     a.controller =
         ControllerModel{run.controller_description(), loop.controller, loop.feedback_gain};

@@ -1,7 +1,7 @@
 #include "cosim/analysis/loop_gain.hpp"
 
 #include "cosim/assembly/scenario_run.hpp"
-#include "cosim/lti/cancel_common_roots.hpp"
+#include "cosim/lti/minimal_realization.hpp"
 
 namespace cosim {
 
@@ -12,20 +12,28 @@ std::optional<StateSpace> zoh_model(const ScenarioRun& run) {
   return run.linear_loop().zoh;
 }
 
+Eigen::RowVectorXd sampled_feedback_gain(const Eigen::RowVectorXd& K, const StateSpace& zoh) {
+  Eigen::RowVectorXd padded = Eigen::RowVectorXd::Zero(zoh.states());
+  padded.head(K.size()) = K;
+  return padded;
+}
+
 std::optional<LoopGain> loop_gain(const ScenarioRun& run) {
   if (run.discrete()) return std::nullopt;
   const LinearLoop& loop = run.linear_loop();
   if (loop.feedback_gain && loop.zoh) {
     // At the plant input: u = -K x, so L(z) = K (zI - Ad)^-1 Bd.
-    const StateSpace broken{loop.zoh->A, loop.zoh->B, *loop.feedback_gain,
+    const StateSpace broken{loop.zoh->A, loop.zoh->B,
+                            sampled_feedback_gain(*loop.feedback_gain, *loop.zoh),
                             Eigen::MatrixXd::Zero(1, 1), loop.zoh->period_s};
     return LoopGain{to_transfer_function(broken), "K (zI - Ad)^-1 Bd"};
   }
   if (loop.controller && loop.zoh) {
-    return LoopGain{series(*loop.controller, loop_transfer_function(*loop.zoh)), "C(z) P_zoh(z)"};
+    return LoopGain{series(*loop.controller, minimal_transfer_function(*loop.zoh)),
+                    "C(z) P_zoh(z)"};
   }
   if (loop.controller) {
-    return LoopGain{series(*loop.controller, loop_transfer_function(loop.plant)), "C(s) P(s)"};
+    return LoopGain{series(*loop.controller, minimal_transfer_function(loop.plant)), "C(s) P(s)"};
   }
   return std::nullopt;
 }

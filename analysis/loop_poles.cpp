@@ -2,8 +2,9 @@
 
 #include <algorithm>
 
+#include "cosim/analysis/loop_gain.hpp"
 #include "cosim/assembly/scenario_run.hpp"
-#include "cosim/lti/cancel_common_roots.hpp"
+#include "cosim/lti/minimal_realization.hpp"
 
 namespace cosim {
 
@@ -51,12 +52,13 @@ std::optional<LoopPoles> loop_poles(const ScenarioRun& run) {
   }
   const LinearLoop& loop = run.linear_loop();
   if (loop.feedback_gain && loop.zoh)
-    return state_feedback_loop_poles(*loop.zoh, *loop.feedback_gain);
+    return state_feedback_loop_poles(*loop.zoh,
+                                     sampled_feedback_gain(*loop.feedback_gain, *loop.zoh));
   if (loop.controller && loop.zoh) {
-    return unity_feedback_loop_poles(*loop.controller, loop_transfer_function(*loop.zoh));
+    return unity_feedback_loop_poles(*loop.controller, minimal_transfer_function(*loop.zoh));
   }
   if (loop.controller) {
-    return unity_feedback_loop_poles(*loop.controller, loop_transfer_function(loop.plant));
+    return unity_feedback_loop_poles(*loop.controller, minimal_transfer_function(loop.plant));
   }
   return std::nullopt;
 }

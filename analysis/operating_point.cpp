@@ -6,7 +6,7 @@
 
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
-#include "cosim/lti/cancel_common_roots.hpp"
+#include "cosim/lti/minimal_realization.hpp"
 
 namespace cosim {
 
@@ -107,9 +107,9 @@ std::optional<Eigen::VectorXd> equilibrium(const Scenario& s, OperatingPoint& op
   return Eigen::VectorXd(xu.head(n));
 }
 
-// The static gain from the state-space model, D - C A^-1 B: the transfer function's
-// constant terms carry the rounding noise of det(sI - A), so an integrator's pole comes
-// out near, not at, s = 0 and G(0) would be a huge finite number.
+// The static gain from the minimal state-space model, D - C A^-1 B: the transfer
+// function's constant terms carry the rounding noise of det(sI - A), so an integrator's
+// pole comes out near, not at, s = 0 and G(0) would be a huge finite number.
 double static_gain(const StateSpace& siso) {
   try {
     return dc_gain(siso)(0, 0);
@@ -119,9 +119,10 @@ double static_gain(const StateSpace& siso) {
 }
 
 InputChannel channel(const StateSpace& m, Index input, const std::string& name) {
-  const StateSpace siso{m.A, m.B.col(input), m.C, m.D.col(input), 0.0};
-  const TransferFunction G = loop_transfer_function(siso);
-  return {name, G, pole_damping(poles(G)), static_gain(siso)};
+  const StateSpace minimal =
+      minimal_realization(StateSpace{m.A, m.B.col(input), m.C, m.D.col(input), 0.0});
+  const TransferFunction G = to_transfer_function(minimal);
+  return {name, G, pole_damping(poles(G)), static_gain(minimal)};
 }
 
 }  // namespace

@@ -23,6 +23,7 @@ json complex_json(std::complex<double> c) { return {{"re", c.real()}, {"im", c.i
 json plant_json(const PlantModel& p) {
   json j = state_space_json(p.model);
   j["states"] = p.states;
+  j["minimal_states"] = p.minimal_states;
   j["input"] = p.input;
   j["output"] = p.output;
   j["dc_gain"] = p.dc_gain ? json(*p.dc_gain) : json("infinite");
@@ -68,9 +69,11 @@ json operating_point_json(const OperatingPoint& op) {
           {"notes", op.notes}};
 }
 
-json zoh_json(const StateSpace& zoh) {
-  json j = state_space_json(zoh);
-  j["period"] = zoh.period_s;
+json zoh_json(const LoopAnalysis& a) {
+  json j = state_space_json(*a.zoh);
+  j["period"] = a.zoh->period_s;
+  j["delay"] = a.delay_s;
+  j["states"] = a.zoh_states;
   return j;
 }
 
@@ -181,7 +184,7 @@ json analysis_json(const LoopAnalysis& a) {
       {"plant", plant_json(a.plant)},
       {"operating_point",
        a.operating_point ? operating_point_json(*a.operating_point) : json(nullptr)},
-      {"zoh", a.zoh ? zoh_json(*a.zoh) : json(nullptr)},
+      {"zoh", a.zoh ? zoh_json(a) : json(nullptr)},
       {"controller", a.controller ? controller_json(*a.controller, a.plant.states) : json(nullptr)},
       {"closed_loop", a.closed_loop ? a.closed_loop->to_json() : json(nullptr)},
       {"loop_gain", a.loop_gain ? loop_gain_json(*a.loop_gain) : json(nullptr)},

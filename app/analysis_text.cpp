@@ -9,6 +9,7 @@
 #include "cosim/analysis/run_metrics.hpp"
 #include "cosim/core/eigen_conversions.hpp"
 #include "cosim/core/text.hpp"
+#include "cosim/lti/minimal_realization.hpp"
 
 namespace cosim {
 
@@ -111,7 +112,10 @@ void print_plant(std::ostream& out, const PlantModel& p) {
   title(out, "plant", "continuous linear model from input " + p.input + " to output " + p.output);
   line(out, "states", joined(p.states));
   print_state_space(out, p.model, "");
-  print_transfer_function(out, "P(s)", to_transfer_function(p.model));
+  line(out, "minimal",
+       std::to_string(p.minimal_states) + " of " + std::to_string(p.model.states()) +
+           " states controllable and observable; P(s) and the DC gain are theirs");
+  print_transfer_function(out, "P(s)", p.transfer_function);
   line(out, "DC gain", p.dc_gain ? number_text(*p.dc_gain) : "infinite");
   for (const auto& note : p.notes) line(out, "note", note);
 }
@@ -273,11 +277,13 @@ void print_analysis(std::ostream& out, const LoopAnalysis& a) {
   print_plant(out, a.plant);
   if (a.operating_point) print_operating_point(out, *a.operating_point);
   if (a.zoh) {
-    title(
-        out, "zoh model",
-        "the plant sampled through a zero-order hold, T = " + number_text(a.zoh->period_s) + " s");
+    title(out, "zoh model",
+          "the plant sampled through a zero-order hold, T = " + number_text(a.zoh->period_s) +
+              " s" +
+              (a.delay_s > 0.0 ? ", computation delay " + number_text(a.delay_s) + " s" : ""));
+    line(out, "states", joined(a.zoh_states));
     print_state_space(out, *a.zoh, "d");
-    print_transfer_function(out, "P(z)", to_transfer_function(*a.zoh));
+    print_transfer_function(out, "P(z)", minimal_transfer_function(*a.zoh));
   }
   if (a.controller) print_controller(out, *a.controller, a.plant.states);
   if (a.closed_loop) print_closed_loop(out, *a.closed_loop);

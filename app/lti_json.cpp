@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "cosim/lti/minimal_realization.hpp"
+
 namespace cosim {
 
 using nlohmann::json;
@@ -37,7 +39,7 @@ json state_space_json(const StateSpace& ss) {
           {"B", matrix_json(ss.B)},
           {"C", matrix_json(ss.C)},
           {"D", matrix_json(ss.D)},
-          {"transfer_function", transfer_function_json(to_transfer_function(ss))}};
+          {"transfer_function", transfer_function_json(minimal_transfer_function(ss))}};
 }
 
 }  // namespace cosim

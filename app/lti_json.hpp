@@ -17,7 +17,7 @@ nlohmann::json matrix_json(const Eigen::MatrixXd& m);
 nlohmann::json roots_json(const Roots& roots);
 // num and den in descending powers; period 0 for s, T for z; gain of the zero-pole form.
 nlohmann::json transfer_function_json(const TransferFunction& tf);
-// A, B, C, D and the model's transfer_function.
+// A, B, C, D and the (SISO) model's transfer_function, of its minimal realization.
 nlohmann::json state_space_json(const StateSpace& ss);
 
 }  // namespace cosim

@@ -8,8 +8,9 @@
 #include "cosim/core/eigen_conversions.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/core/text.hpp"
-#include "cosim/lti/cancel_common_roots.hpp"
+#include "cosim/lti/delayed_zoh.hpp"
 #include "cosim/lti/discretize.hpp"
+#include "cosim/lti/minimal_realization.hpp"
 #include "cosim/models/lti_component.hpp"
 
 namespace cosim {
@@ -225,9 +226,12 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
     const StateSpace zoh =
         c2d(linear_loop_.plant, s.controller->period_s, DiscretizationMethod::zoh);
     const ControlledPlant controlled{bare_plant->state_names(), linear_loop_.plant, zoh,
-                                     loop_transfer_function(zoh)};
+                                     minimal_transfer_function(zoh)};
     controller = make_controller(*s.controller, controlled, registries.controllers);
-    if (!controller->analog_c_of_s) linear_loop_.zoh = zoh;
+    if (!controller->analog_c_of_s) {
+      linear_loop_.zoh =
+          delayed_zoh(linear_loop_.plant, s.controller->period_s, s.controller->delay_s);
+    }
     has_analog_baseline_ = controller->has_analog_baseline;
   }
   const std::optional<TransferFunction> analog =

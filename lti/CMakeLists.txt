@@ -3,6 +3,7 @@ cosim_add_library(lti
   cancel_common_roots.cpp
   damping.cpp
   deadbeat.cpp
+  delayed_zoh.cpp
   difference_equation.cpp
   discrete_response.cpp
   discretization_method.cpp
@@ -10,6 +11,7 @@ cosim_add_library(lti
   discretize_state_space.cpp
   discretize_transfer_function.cpp
   frequency_response.cpp
+  minimal_realization.cpp
   modal_response.cpp
   modal_response_format.cpp
   parameter_roots.cpp

@@ -38,8 +38,4 @@ Cancellation cancel_common_roots(const TransferFunction& tf) {
                       cancelled};
 }
 
-TransferFunction loop_transfer_function(const StateSpace& siso) {
-  return cancel_common_roots(to_transfer_function(siso)).reduced;
-}
-
 }  // namespace cosim

@@ -15,4 +15,6 @@ cosim_add_test_runner(cosim_tests_lti
     realization_test.cpp
     damping_test.cpp
     root_locus_test.cpp
+    delayed_zoh_test.cpp
+    minimal_realization_test.cpp
   LIBS cosim_lti nlohmann_json::nlohmann_json)

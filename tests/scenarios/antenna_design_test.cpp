@@ -126,6 +126,49 @@ TEST_CASE("pole placement with a complex pair: the loop's eigenvalues are the po
                     Catch::Contains("controller.poles") && Catch::Contains("0.5+0.3"));
 }
 
+TEST_CASE("pole placement with a computation delay: the sampled model predicts the run",
+          "[scenarios][design][delay]") {
+  // K is placed on the delay-free ZOH model; the command then reaches the hold 50 ms after
+  // the sample. The loop the analysis reports is eig(Ad - Bd K) on the sampled model with
+  // the held command v(k-1) as a fourth state (K 0 on it); run as a recursion with
+  // u = -K x + kr r, it must give the integrated trace at every tick.
+  const FinishedRun r = run_scenario("pole_placement.yaml", {"controller.delay=0.05"});
+  const LinearLoop& loop = r.run->linear_loop();
+  REQUIRE(loop.zoh);
+  REQUIRE(loop.feedback_gain);
+  const StateSpace& d = *loop.zoh;
+  REQUIRE(d.states() == 4);
+  const nlohmann::json c = controller_report(*r.run);
+  const double kr = c.at("kr").get<double>();
+  Eigen::RowVectorXd K = Eigen::RowVectorXd::Zero(4);
+  K.head(3) = *loop.feedback_gain;
+
+  const LoopPoles poles = *loop_poles(*r.run);
+  REQUIRE(poles.poles.size() == 4);
+  const Eigen::VectorXcd by_hand = Eigen::MatrixXd(d.A - d.B * K).eigenvalues();
+  for (const auto& p : by_hand) {
+    INFO("pole " << p);
+    CHECK(std::any_of(poles.poles.begin(), poles.poles.end(),
+                      [&](const auto& q) { return std::abs(q - p) < 1e-9; }));
+  }
+  // Not the poles placed without the delay (0.35, 0.45, 0.65 and the held command's 0).
+  CHECK(std::none_of(poles.poles.begin(), poles.poles.end(),
+                     [](const auto& q) { return std::abs(q - 0.65) < 1e-3; }));
+
+  const MemoryLog& log = r.run->trace();
+  const auto ticks_apart =
+      static_cast<std::size_t>(std::lround(0.1 / r.run->scenario().log_period_s));
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(4);
+  double worst = 0.0;
+  for (std::size_t k = 0; k * ticks_apart < log.y.size(); ++k) {
+    const double y = (d.C * x)(0);
+    worst = std::max(worst, std::abs(y - log.y[k * ticks_apart]));
+    x = d.A * x + d.B * (kr * 1.0 - (K * x)(0));
+  }
+  INFO("largest difference " << worst << " rad");
+  CHECK(worst <= 1e-6);  // of the 1 rad step: CVODE's tolerances
+}
+
 TEST_CASE("lead controller: forward Euler unstable, backward Euler and Tustin stable and close",
           "[scenarios][design][compare]") {
   const Comparison cmp = compare("lead_discretization.yaml");

@@ -122,16 +122,42 @@ std::vector<double> multiply(const std::vector<double>& a, const std::vector<dou
   return p;
 }
 
-// The loop's poles: the roots of den_C den_P + num_C num_P, with the ZOH plant
-// P(z) = C (zI - Ad)^-1 Bd = (b2 z + a21 b1 - a11 b2) / (z^2 - tr(Ad) z + det(Ad)) for
-// C = [0 1] (the adjugate of zI - Ad worked by hand), as the companion matrix's eigenvalues.
-Eigen::VectorXcd loop_poles(const Plant2& plant, const Controller2& C, double T_s) {
-  const Zoh d = zoh(plant, T_s);
-  const Eigen::Matrix2d& Ad = d.Phi;
-  const std::vector<double> num_p{d.Gamma(1), Ad(1, 0) * d.Gamma(0) - Ad(0, 0) * d.Gamma(1)};
-  const std::vector<double> den_p{1.0, -Ad.trace(), Ad.determinant()};
-  std::vector<double> chr = multiply(C.den, den_p);
-  const std::vector<double> feedback = multiply(C.num, num_p);
+struct Polynomials {
+  std::vector<double> num, den;  // descending powers
+};
+
+// The plant sampled at T with a computation delay tau: the command u(k) reaches the hold at
+// kT + tau, so x(k+1) = Phi x(k) + B0 u(k) + B1 u(k-1) with B0 the ZOH input over T - tau and
+// B1 = Phi(T - tau) times the ZOH input over tau. For C = [0 1], with row w of the adjugate
+// of zI - Phi worked by hand, [Phi21, z - Phi11]:
+//   P(z) = (Phi21 (B0_c z + B1_c) + (z - Phi11)(B0_w z + B1_w)) / (z det(zI - Phi)),
+// and without a delay (B1 = 0, the z cancels) the ZOH model
+//   P(z) = (B0_w z + Phi21 B0_c - Phi11 B0_w) / det(zI - Phi).
+Polynomials sampled_plant_by_hand(const Plant2& plant, double T_s, double tau_s = 0.0) {
+  const Eigen::Matrix2d Phi = zoh(plant, T_s).Phi;
+  const Zoh late = zoh(plant, T_s - tau_s);
+  const Eigen::Vector2d B0 = late.Gamma;
+  const std::vector<double> det{1.0, -Phi.trace(), Phi.determinant()};
+  if (tau_s == 0.0) return {{B0(1), Phi(1, 0) * B0(0) - Phi(0, 0) * B0(1)}, det};
+  const Eigen::Vector2d B1 = late.Phi * zoh(plant, tau_s).Gamma;
+  return {
+      {B0(1), Phi(1, 0) * B0(0) + B1(1) - Phi(0, 0) * B0(1), Phi(1, 0) * B1(0) - Phi(0, 0) * B1(1)},
+      multiply(det, {1.0, 0.0})};
+}
+
+std::complex<double> polyval(const std::vector<double>& p, std::complex<double> x) {
+  std::complex<double> v = 0.0;
+  for (const double c : p) v = v * x + c;
+  return v;
+}
+
+// The loop's poles: the roots of den_C den_P + num_C num_P with the sampled plant above, as
+// the companion matrix's eigenvalues.
+Eigen::VectorXcd loop_poles(const Plant2& plant, const Controller2& C, double T_s,
+                            double tau_s = 0.0) {
+  const Polynomials p = sampled_plant_by_hand(plant, T_s, tau_s);
+  std::vector<double> chr = multiply(C.den, p.den);
+  const std::vector<double> feedback = multiply(C.num, p.num);
   for (std::size_t i = 0; i < feedback.size(); ++i)
     chr[chr.size() - feedback.size() + i] += feedback[i];
   const Eigen::Index n = static_cast<Eigen::Index>(chr.size()) - 1;
@@ -272,6 +298,80 @@ TEST_CASE("dc motor digital Tustin: stability and specs at 1e-4 s and 1e-3 s fro
     const std::vector<SpecVerdict> time_domain(r.verdicts.begin(), r.verdicts.begin() + 4);
     CHECK(all_pass(time_domain) == (in_band && below_12 && at_setpoint));
   }
+}
+
+TEST_CASE("dc motor computation delay: the sampled model, the loop poles and the margins",
+          "[scenarios][dc_motor][delay]") {
+  // digital_tustin.yaml at T = 1e-4 s with the command reaching the hold 90 us after the
+  // sample: the loop's poles and phase margin worked by hand (sampled_plant_by_hand), and
+  // the analysis's sampled model run in closed loop against the integrated trace.
+  const double T = 1e-4, tau = 9e-5;
+  const Plant2 plant = reference_plant();
+  const Controller2 C = reference_tustin_1e4();
+  const FinishedRun r = run_scenario("digital_tustin.yaml", {"controller.delay=9e-05"});
+
+  // The poles: the rotor angle's mode is left out (not seen), the held command adds one.
+  const Eigen::VectorXcd poles = loop_poles(plant, C, T, tau);
+  const LoopPoles loop = *loop_poles(*r.run);
+  REQUIRE(loop.poles.size() == static_cast<std::size_t>(poles.size()));
+  REQUIRE(poles.size() == 5);
+  for (const std::complex<double>& p : poles) {
+    INFO("pole " << p);
+    // 1e-8: two eigenvalue computations of a quintic's roots.
+    CHECK(std::any_of(loop.poles.begin(), loop.poles.end(),
+                      [&](const auto& q) { return std::abs(q - p) < 1e-8 * std::abs(p); }));
+  }
+  CHECK(loop.largest_magnitude() == Approx(poles.cwiseAbs().maxCoeff()).epsilon(1e-8));
+  CHECK(loop.stable() == (poles.cwiseAbs().maxCoeff() < 1.0));
+  // The delay moves the loop: its largest pole is not the delay-free one.
+  const double undelayed = loop_poles(plant, C, T).cwiseAbs().maxCoeff();
+  CHECK(std::abs(loop.largest_magnitude() - undelayed) > 1e-5);  // 4e-4 here, noise 1e-8
+
+  // The phase margin where |L| = 1, worked from L = C(z) P(z) by hand at the crossover.
+  const Polynomials P = sampled_plant_by_hand(plant, T, tau);
+  const auto L_by_hand = [&](double w) {
+    const std::complex<double> z = std::polar(1.0, w * T);
+    return polyval(C.num, z) / polyval(C.den, z) * polyval(P.num, z) / polyval(P.den, z);
+  };
+  const LoopAnalysis a = analyze_loop(*r.run);
+  REQUIRE(a.loop_gain);
+  const StabilityMargins& m = a.loop_gain->margins;
+  REQUIRE(m.gain_crossover_rad_s);
+  REQUIRE(m.phase_margin_deg);
+  const double wc = *m.gain_crossover_rad_s;
+  CHECK(std::abs(L_by_hand(wc)) == Approx(1.0).epsilon(1e-8));
+  CHECK(*m.phase_margin_deg ==
+        Approx(std::remainder(180.0 + std::arg(L_by_hand(wc)) * 180.0 / std::numbers::pi, 360.0))
+            .margin(1e-6));
+  // The spec reads the same margin, and with it the run's verdict.
+  REQUIRE(a.specs.size() == 3);
+  CHECK(a.specs[2].value.value == *m.phase_margin_deg);
+  CHECK(r.verdicts.at(6).value == Approx(*m.phase_margin_deg).epsilon(1e-12));
+
+  // The analysis's sampled model (4 states: i, w, theta and the held v(k-1)) in closed loop
+  // with C's difference equation gives the trace at every tick: CVODE's rtol 1e-9.
+  REQUIRE(a.zoh);
+  const StateSpace& d = *a.zoh;
+  CHECK(a.zoh_states.back() == "v(k-1)");
+  REQUIRE(d.states() == 4);
+  const MemoryLog& log = r.run->trace();
+  const auto substeps = static_cast<std::size_t>(std::lround(T / r.run->scenario().log_period_s));
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(d.states());
+  std::vector<double> e_past(2, 0.0), u_past(2, 0.0);
+  double worst = 0.0, scale = 0.0;
+  for (std::size_t k = 0; k * substeps < log.y.size(); ++k) {
+    const double y = (d.C * x)(0);
+    worst = std::max(worst, std::abs(y - log.y[k * substeps]));
+    scale = std::max(scale, std::abs(y));
+    const double e = kStep_rad_s - y;
+    const double u = C.num[0] * e + C.num[1] * e_past[0] + C.num[2] * e_past[1] -
+                     C.den[1] * u_past[0] - C.den[2] * u_past[1];
+    e_past = {e, e_past[0]};
+    u_past = {u, u_past[0]};
+    x = d.A * x + d.B * u;
+  }
+  INFO("largest |w| " << scale << " rad/s, largest difference " << worst);
+  CHECK(worst <= 1e-6 * scale);
 }
 
 TEST_CASE("dc motor load torque: steady-state speed deviation |S Gtau| T at 1 Hz",

@@ -28,9 +28,13 @@ struct PlantModel {
   StateSpace model;
   std::vector<std::string> states;  // the model's states, in its order
   std::string input, output;
-  // From the state-space model, because the transfer function's denominator carries the
-  // rounding noise of det(sI - A): an integrator's pole comes out near, not at, s = 0.
-  // Empty for an integrating plant (infinite gain).
+  // Of the minimal realization (lti/minimal_realization.hpp): without the modes the input
+  // does not move or the output does not see (a rotor angle under a speed output).
+  Eigen::Index minimal_states;
+  TransferFunction transfer_function;  // P(s)
+  // From the minimal state-space model, because the transfer function's denominator
+  // carries the rounding noise of det(sI - A): an integrator's pole comes out near, not
+  // at, s = 0. Empty for an integrating plant (infinite gain).
   std::optional<double> dc_gain;
   std::vector<std::string> notes;  // what the linearization leaves out (a converter's limits)
 };
@@ -57,7 +61,10 @@ struct LoopAnalysis {
   std::string scenario;
   PlantModel plant;
   std::optional<OperatingPoint> operating_point;
-  std::optional<StateSpace> zoh;  // with a digital controller
+  std::optional<StateSpace> zoh;  // with a digital controller, with its computation delay
+  double delay_s = 0.0;           // the controller's computation delay, in the ZOH model
+  // The ZOH model's states: the plant's, then with a delay the held command ("v(k-1)").
+  std::vector<std::string> zoh_states;
   std::optional<ControllerModel> controller;
   std::optional<LoopPoles> closed_loop;
   std::optional<LoopGainAnalysis> loop_gain;

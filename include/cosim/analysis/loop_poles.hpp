@@ -1,9 +1,12 @@
 // The closed-loop poles of a scenario's loop, from the linear models (not from a run):
 // what `cosim compare` reports as the loop's stability next to what the trace shows.
 //  - error feedback, digital: the roots of den_C den_P + num_C num_P with P the ZOH model
-//    (or the discrete plant), so that no pole is lost to a cancellation;
+//    (or the discrete plant), so that no pole is lost to a cancellation between C and P;
 //  - the analog baseline: the same in s with P(s);
 //  - state feedback over every state: eig(Ad - Bd K).
+// P is the plant's minimal realization (lti/minimal_realization.hpp): a mode the loop can
+// neither move nor see (a rotor angle) is not a loop pole. With a computation delay the
+// ZOH model carries the held command u(k-1) as a state (lti/delayed_zoh.hpp): one more pole.
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -30,8 +30,8 @@ struct DriftingState {
   double rate_per_s;  // NaN when the equilibrium does not exist
 };
 
-// From one plant input to the output, the modes it does not move or the output does not
-// see cancelled (lti/cancel_common_roots).
+// From one plant input to the output, over the minimal realization: without the modes it
+// does not move or the output does not see (lti/minimal_realization.hpp).
 struct InputChannel {
   std::string input;
   TransferFunction G;

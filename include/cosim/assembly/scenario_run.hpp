@@ -23,8 +23,10 @@ struct LinearLoop {
   std::string command;                   // the plant input the loop drives
   StateSpace plant;                      // continuous, from the command input to the output
   std::vector<std::string> state_names;  // the plant model's states, in its order
-  // The plant at the controller period through the zero-order hold (the model every
-  // digital design and analysis uses); none without a digital controller.
+  // The plant at the controller period as the digital loop samples it: through the
+  // zero-order hold, with the computation delay (lti/delayed_zoh.hpp: the held command
+  // u(k-1) is a last state when the delay is not 0). The analysis's model; the designs see
+  // the plain ZOH model. None without a digital controller.
   std::optional<StateSpace> zoh;
   std::optional<TransferFunction> controller;       // C(z), or C(s) when analog, on e = r - y
   std::optional<Eigen::RowVectorXd> feedback_gain;  // K of u = -K x + kr r, plant state order

@@ -30,8 +30,8 @@ struct ControlledPlant {
   // The model at the controller period: the continuous one sampled through the zero-order
   // hold, or the discrete plant itself. States in state_names order.
   StateSpace discrete;
-  // Its transfer function with the modes the output does not see cancelled, as the loop
-  // sees the plant (lti/cancel_common_roots.hpp: loop_transfer_function).
+  // Its transfer function from the minimal realization (without the modes the output does
+  // not see), as the loop sees the plant (lti/minimal_realization.hpp).
   TransferFunction discrete_loop;
 };
 

@@ -6,7 +6,6 @@
 #pragma once
 
 #include "cosim/lti/polynomial.hpp"
-#include "cosim/lti/state_space.hpp"
 #include "cosim/lti/transfer_function.hpp"
 
 namespace cosim {
@@ -17,12 +16,6 @@ struct Cancellation {
 };
 
 Cancellation cancel_common_roots(const TransferFunction& tf);
-
-// The transfer function of a SISO model with the modes its output does not see (or its
-// input does not move) cancelled: the plant as a loop around it sees it, e.g. without the
-// rotor angle that integrates the speed of a speed loop. Left in, their pole and zero at
-// s = 0 / z = 1 agree only to rounding: a spurious loop pole, and |L| spoilt at low frequency.
-TransferFunction loop_transfer_function(const StateSpace& siso);
 
 // The roots of `a` that agree with a root of `b` under the same tolerance, matched one to one.
 Roots common_roots(const Roots& a, const Roots& b);
