@@ -86,7 +86,7 @@ TEST_CASE("delayed zoh without a delay and without feedthrough is the plain zoh"
   CHECK(d.D == z.D);
 }
 
-TEST_CASE("delayed zoh refuses a delay outside [0, T) and a discrete plant", "[lti][delay]") {
+TEST_CASE("delayed zoh refuses a delay outside 0 <= tau < T and a discrete plant", "[lti][delay]") {
   const StateSpace plant = cosim::to_state_space(tf({1.0}, {1.0, 1.0}));
   CHECK_THROWS_WITH(cosim::delayed_zoh(plant, 0.1, 0.1),
                     Catch::Contains("must be at least 0 and below the period 0.1 s"));
