@@ -54,12 +54,12 @@ VariantResult build_and_run(const std::filesystem::path& scenario_file,
                             const VariantRunner& runner) {
   ScenarioRun run = build_variant(scenario_file, overrides, variant);
   VariantResult result;
-  result.stability = loop_stability(run);
   result.controller = controller_report(run);
   try {
     result.run = runner(run, variant, index);
     result.stability = result.run->evaluation.stability;
   } catch (const SimulationError& e) {
+    result.stability = loop_stability(run);
     result.failure = e.what();
   }
   return result;

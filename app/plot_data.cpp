@@ -64,7 +64,6 @@ TraceExtent read_trace_extent(const std::filesystem::path& trace_csv) {
     const double r = parse_number(fields[r_col], trace_csv);
     const double y = parse_number(fields[y_col], trace_csv);
     if (extent.rows == 0) extent.y_first = y;
-    if (extent.rows > 0 && r != extent.r_last) ++extent.r_jumps;
     extent.y_last = y;
     extent.r_last = r;
     for (const double v : {r, y}) {

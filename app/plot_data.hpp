@@ -20,12 +20,7 @@ struct TraceExtent {
   double y_max = 0.0;
   double u_min = 0.0;  // over the finite values of u
   double u_max = 0.0;
-  std::size_t r_jumps = 0;    // rows where r differs from the row before
   bool sample_index = false;  // a column k: a discrete plant's run, y exists at the samples
-
-  // r is piecewise constant with at most one jump (a step at t = 0 shows as a constant
-  // r): the step metrics' band and settling time mean something.
-  bool step_setpoint() const { return r_jumps <= 1; }
 };
 
 // Reads trace.csv's r, y and u columns (and whether it has k); throws InputError naming the file

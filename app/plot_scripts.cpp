@@ -27,10 +27,11 @@ std::string verdict_entry(const json& spec) {
 }
 
 // The 5% band |y - y_final| <= 0.05 |y_final - y0| and the settling time, as
-// docs/metrics.md defines them: drawn for a step set-point only, where they mean something.
+// docs/metrics.md defines them: drawn when the run has a settling time, which it has for a
+// step set-point only (a ramp's or a sinusoid's is undefined, null in summary.json).
 void settling_elements(std::ostream& panel, const json& metrics, const TraceExtent& trace,
                        std::vector<std::string>& elements) {
-  if (!trace.step_setpoint() || !has_number(metrics, "settling_time_5")) return;
+  if (!has_number(metrics, "settling_time_5")) return;
   const double half_width = 0.05 * std::abs(trace.y_last - trace.y_first);
   const double settling = metrics.at("settling_time_5").get<double>();
   panel << "  # 5% band around the final value y_final = " << exact_number(trace.y_last) << "\n"
