@@ -4,6 +4,7 @@
 cosim_add_library(analysis
   comparison.cpp
   discrete_analysis.cpp
+  final_value.cpp
   frequency_specs.cpp
   loop_analysis.cpp
   loop_bode.cpp

@@ -46,10 +46,12 @@ struct LogSpans {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The step and tracking metrics of the log points, from from_s to to_s of the run; the
-// step metrics NaN when the set-point is not a step there.
-RunMetrics trace_metrics(const Scenario& scenario, const LogSpans& log, double from_s,
-                         double to_s) {
-  RunMetrics m{compute_step_metrics(log.t_s, log.r, log.y, log.u),
+// step metrics NaN when the set-point is not a step there. The run's exact final value
+// applies to a window that reaches the end of the run.
+RunMetrics trace_metrics(const Scenario& scenario, const LogSpans& log, double from_s, double to_s,
+                         std::optional<double> exact_final_value) {
+  if (to_s < scenario.duration_s) exact_final_value.reset();
+  RunMetrics m{compute_step_metrics(log.t_s, log.r, log.y, log.u, exact_final_value),
                compute_tracking_metrics(log.t_s, log.r, log.y,
                                         scenario.setpoint->sinusoid_omega_rad_per_s()),
                {}};
@@ -62,7 +64,8 @@ RunMetrics trace_metrics(const Scenario& scenario, const LogSpans& log, double f
 }
 
 double parameterized_value(const Scenario& scenario, const SpecCheck& spec, const LogSpans& run,
-                           const std::optional<TransferFunction>& loop_gain) {
+                           const std::optional<TransferFunction>& loop_gain,
+                           std::optional<double> exact_final_value) {
   if (is_frequency_spec(spec)) {
     return loop_gain ? evaluate_frequency_spec(spec, *loop_gain).value : kNaN;
   }
@@ -71,7 +74,7 @@ double parameterized_value(const Scenario& scenario, const SpecCheck& spec, cons
   if (log.t_s.size() < 2) return kNaN;  // a window between two log points
   if (spec.band) return time_in_band(log.t_s, log.r, log.y, *spec.band);
   if (spec.after_s) return peak_deviation_after(log.t_s, log.r, log.y, *spec.after_s);
-  return *find_metric(trace_metrics(scenario, log, from_s, to_s), spec.metric);
+  return *find_metric(trace_metrics(scenario, log, from_s, to_s, exact_final_value), spec.metric);
 }
 
 // The same metrics, each NaN.
@@ -115,15 +118,17 @@ std::vector<std::string> reported_metric_names(const RunMetrics& m) {
 RunMetrics compute_run_metrics(const Scenario& scenario, std::span<const double> t_s,
                                std::span<const double> r, std::span<const double> y,
                                std::span<const double> u,
-                               const std::optional<TransferFunction>& loop_gain) {
+                               const std::optional<TransferFunction>& loop_gain,
+                               std::optional<double> exact_final_value) {
   const LogSpans log{t_s, r, y, u};
-  RunMetrics m = trace_metrics(scenario, log, 0.0, scenario.duration_s);
+  RunMetrics m = trace_metrics(scenario, log, 0.0, scenario.duration_s, exact_final_value);
   for (const SpecCheck& spec : scenario.specs) {
     const std::string label = metric_label(spec);
     const bool known = std::any_of(m.parameterized.begin(), m.parameterized.end(),
                                    [&](const LabelledMetric& l) { return l.label == label; });
     if (is_parameterized(spec) && !known)
-      m.parameterized.push_back({label, parameterized_value(scenario, spec, log, loop_gain)});
+      m.parameterized.push_back(
+          {label, parameterized_value(scenario, spec, log, loop_gain, exact_final_value)});
   }
   return m;
 }
@@ -190,8 +195,10 @@ RunEvaluation evaluate_run(const ScenarioRun& run) {
   const std::optional<LoopGain> gain = loop_gain(run);
   RunEvaluation e;
   e.stability = run_stability(run);
+  e.final_value = final_value(run, e.stability);
   e.metrics = compute_run_metrics(run.scenario(), log.t_s, log.r, log.y, log.u,
-                                  gain ? std::optional(gain->L) : std::nullopt);
+                                  gain ? std::optional(gain->L) : std::nullopt,
+                                  e.final_value.exact_value());
   // An unstable loop's overshoot, settling time or margins describe nothing that will
   // happen: reported as undefined, so that every spec on them fails.
   if (!e.stability.stable()) e.metrics = undefined_metrics(e.metrics);

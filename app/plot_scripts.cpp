@@ -29,15 +29,21 @@ std::string verdict_entry(const json& spec) {
 // The 5% band |y - y_final| <= 0.05 |y_final - y0| and the settling time, as
 // docs/metrics.md defines them: drawn when the run has a settling time, which it has for a
 // step set-point only (a ramp's or a sinusoid's is undefined, null in summary.json).
-void settling_elements(std::ostream& panel, const json& metrics, const TraceExtent& trace,
+// y_final is summary.json's final_value (the loop's steady state, or the last logged y);
+// a folder written before cosim reported it has the last logged y.
+void settling_elements(std::ostream& panel, const json& summary, const TraceExtent& trace,
                        std::vector<std::string>& elements) {
+  const json& metrics = summary.at("metrics");
   if (!has_number(metrics, "settling_time_5")) return;
-  const double half_width = 0.05 * std::abs(trace.y_last - trace.y_first);
+  const double y_final = summary.contains("final_value")
+                             ? summary.at("final_value").at("value").get<double>()
+                             : trace.y_last;
+  const double half_width = 0.05 * std::abs(y_final - trace.y_first);
   const double settling = metrics.at("settling_time_5").get<double>();
-  panel << "  # 5% band around the final value y_final = " << exact_number(trace.y_last) << "\n"
-        << "  set object 1 rect from graph 0, first " << exact_number(trace.y_last - half_width)
-        << " to graph 1, first " << exact_number(trace.y_last + half_width) << " fc rgb '"
-        << kPassColour << "' fillstyle transparent solid 0.15 noborder behind\n"
+  panel << "  # 5% band around the final value y_final = " << exact_number(y_final) << "\n"
+        << "  set object 1 rect from graph 0, first " << exact_number(y_final - half_width)
+        << " to graph 1, first " << exact_number(y_final + half_width) << " fc rgb '" << kPassColour
+        << "' fillstyle transparent solid 0.15 noborder behind\n"
         << "  set arrow 1 from first " << exact_number(settling) << ", graph 0 to first "
         << exact_number(settling) << ", graph 1 nohead dt 2 lw 1.5 lc rgb '" << kPassColour
         << "'\n";
@@ -137,7 +143,7 @@ std::string write_response_script(const std::filesystem::path& dir) {
       "(held samples)'",
       "'' using \"t\":\"y\" with " + sampled + " lw 2 lc rgb '#1f77b4' title " +
           gnuplot_quoted(trace.sample_index ? "output y (at the samples)" : "output y")};
-  settling_elements(drawing, summary.at("metrics"), trace, output);
+  settling_elements(drawing, summary, trace, output);
   spec_limit_elements(drawing, specs, trace, output);
   for (const json& spec : specs) output.push_back(verdict_entry(spec));
   drawing << plot_line(output) << "  # Command panel: the lower 30%, on the same time axis.\n"

@@ -47,6 +47,7 @@ nlohmann::json summary_json(const Scenario& scenario, const RunEvaluation& evalu
           {"scenario", scenario.name},
           {"status", status_name(evaluation.status())},
           {"stability", evaluation.stability.to_json()},
+          {"final_value", evaluation.final_value.to_json()},
           {"metrics", metrics_json(evaluation.metrics)},
           {"specs", specs_json(evaluation.verdicts)},
           {"controller", controller},
@@ -94,6 +95,10 @@ void print_summary(std::ostream& out, const Scenario& scenario, const RunEvaluat
   }
   if (const std::string verdict = evaluation.stability.verdict(); !verdict.empty()) {
     out << "stability   " << verdict << "\n";
+  }
+  // What the rise and settling times and the overshoot were measured against.
+  if (evaluation.stability.stable() && is_step(*scenario.setpoint, 0.0, scenario.duration_s)) {
+    out << "final value " << evaluation.final_value.text() << "\n";
   }
   out << "metrics    ";
   for (const std::string& name : reported_metric_names(scenario)) {

@@ -209,15 +209,20 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
   if (command.empty()) throw InputError(s.file + ": plant.inputs: no input to drive");
   const std::size_t command_input = *bare_plant->find_input(command);
   const std::size_t measured = *bare_plant->find_output(measured_output(s));
-  linear_loop_ = {command,
-                  siso_plant_model(*bare_plant, command_input, measured),
-                  bare_plant->state_names(),
-                  std::nullopt,
-                  std::nullopt,
-                  std::nullopt,
-                  bare_plant->linear_model(),
-                  bare_plant->input_names(),
-                  bare_plant->output_names()};
+  linear_loop_.command = command;
+  linear_loop_.plant = siso_plant_model(*bare_plant, command_input, measured);
+  linear_loop_.state_names = bare_plant->state_names();
+  linear_loop_.model = bare_plant->linear_model();
+  linear_loop_.input_names = bare_plant->input_names();
+  linear_loop_.output_names = bare_plant->output_names();
+  linear_loop_.measured = measured_output(s);
+  for (const auto& [input, signal] : s.input_disturbances) {
+    linear_loop_.input_signals.push_back({*bare_plant->find_input(input), signal});
+  }
+  if (noise_in_plant(s, false)) {
+    linear_loop_.input_signals.push_back(
+        {*bare_plant->find_input(kAnalogNoise), s.sensor_noise.signal});
+  }
 
   std::optional<ControllerBuild> controller;
   if (s.controller) {
@@ -278,7 +283,9 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
       linear_loop_.controller = law->error_feedback;
       if (law->state_gain) {
         linear_loop_.feedback_gain = feedback_gain(*plant_, *law, controller->samplers);
+        linear_loop_.reference_gain = law->reference_gain;
       }
+      linear_loop_.controller_limited = law->output_limited;
     }
     simulator_->add_control_task(
         {PeriodicTask(seconds_to_simtime(c.period_s), seconds_to_simtime(c.offset_s)),

@@ -51,18 +51,21 @@ double crossing_time(std::span<const double> t_s, const std::vector<double>& p, 
   return t_s[k] + (level - p[k]) / (p[k + 1] - p[k]) * (t_s[k + 1] - t_s[k]);
 }
 
-// First time p reaches level, for 0 < level <= 1 (p[0] = 0, so some point is below it,
-// and p.back() = 1, so some point reaches it).
+// First time p reaches level, for 0 < level <= 1 (p[0] = 0, so some point is below it);
+// NaN when no point reaches it (possible only against a given final value).
 double first_reach_time(std::span<const double> t_s, const std::vector<double>& p, double level) {
   const auto reached = std::find_if(p.begin(), p.end(), [&](double pk) { return pk >= level; });
+  if (reached == p.end()) return kNaN;
   const auto k = static_cast<std::size_t>(reached - p.begin());
   return crossing_time(t_s, p, k - 1, level);
 }
 
-// Last exit from |p - 1| <= band; p[0] = 0 is outside and p.back() = 1 is inside, so the
-// last point outside has a successor inside.
+// Last exit from |p - 1| <= band; p[0] = 0 is outside, so when the last point is inside,
+// the last point outside has a successor inside. NaN when the last point is outside (the
+// run ends before y settles at a given final value).
 double settling_time(std::span<const double> t_s, const std::vector<double>& p, double band) {
   std::size_t k = p.size() - 1;
+  if (std::abs(p[k] - 1.0) > band) return kNaN;
   while (std::abs(p[k] - 1.0) <= band) --k;
   const double edge = p[k] > 1.0 ? 1.0 + band : 1.0 - band;
   return crossing_time(t_s, p, k, edge);
@@ -71,15 +74,19 @@ double settling_time(std::span<const double> t_s, const std::vector<double>& p, 
 }  // namespace
 
 StepMetrics compute_step_metrics(std::span<const double> t_s, std::span<const double> r,
-                                 std::span<const double> y, std::span<const double> u) {
+                                 std::span<const double> y, std::span<const double> u,
+                                 std::optional<double> final_value) {
   check_inputs(t_s, r, y, u);
+  if (final_value && !std::isfinite(*final_value)) {
+    throw InputError("step metrics: the final value is not finite");
+  }
   const std::size_t n = t_s.size();
   const double y0 = y.front();
-  const double y_final = y.back();
+  const double y_final = final_value.value_or(y.back());
   const double step = y_final - y0;
 
   StepMetrics m{};
-  m.steady_state_error = r.back() - y_final;
+  m.steady_state_error = r.back() - y.back();
   m.iae = 0.0;
   for (std::size_t k = 1; k < n; ++k) {
     m.iae += 0.5 * (std::abs(r[k] - y[k]) + std::abs(r[k - 1] - y[k - 1])) * (t_s[k] - t_s[k - 1]);

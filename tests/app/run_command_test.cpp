@@ -15,7 +15,9 @@
 #include <sstream>
 
 #include "app/mat_results.hpp"
+#include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/engine/step_metrics.hpp"
 #include "tests/app/scenario_text.hpp"
 #include "tests/temp_dir.hpp"
 
@@ -159,14 +161,19 @@ TEST_CASE("summary.json has exactly the documented keys", "[run][summary]") {
   const auto file =
       dir.write("min.yaml", replace_line(kTinyScenario, "  - {metric: overshoot_pct, max: 100.0}",
                                          "  - {metric: overshoot_pct, max: 100.0}\n"
-                                         "  - {metric: rise_time, min: 0.0}"));
+                                         "  - {metric: iae, min: 0.0}"));
   REQUIRE(run(file, dir.path()) == 0);
   const nlohmann::json summary = read_json(dir.path() / "summary.json");
   CHECK(keys_of(summary) == std::set<std::string>{"cosim_version", "scenario", "status",
-                                                  "stability", "metrics", "specs", "controller",
-                                                  "integrator", "provenance", "plant"});
+                                                  "stability", "final_value", "metrics", "specs",
+                                                  "controller", "integrator", "provenance",
+                                                  "plant"});
   CHECK(summary.at("status") == "ok");
   CHECK(summary.at("stability").at("stable") == true);
+  // u = -(theta + w + 0.1 u_conv) + r holds the rotor still only where theta = r = 1.
+  CHECK(keys_of(summary.at("final_value")) == std::set<std::string>{"value", "source"});
+  CHECK(summary.at("final_value").at("source") == "linear_loop");
+  CHECK(summary.at("final_value").at("value").get<double>() == Approx(1.0).epsilon(1e-12));
   CHECK(keys_of(summary.at("provenance")) == std::set<std::string>{"scenario_file",
                                                                    "scenario_sha256", "overrides",
                                                                    "started_utc", "wall_time_s"});
@@ -355,13 +362,19 @@ TEST_CASE("a spec's time window judges the run before a load step as the run wit
   run_command({alone, dir.path() / "alone", {}}, terminal);
   const nlohmann::json windowed = read_json(dir.path() / "loaded" / "summary.json").at("metrics");
   const nlohmann::json whole = read_json(dir.path() / "alone" / "summary.json").at("metrics");
+  // A window that ends before the run measures the step against its last logged y; the
+  // short run's own summary measures it against the loop's steady state (where it has not
+  // settled yet at 0.5 s), so its trace is judged the window's way here.
+  ScenarioRun short_run(load_scenario(alone));
+  short_run.run();
+  const MemoryLog& log = short_run.trace();
+  CHECK(whole.at("settling_time_5").is_null());
   CHECK(windowed.at("settling_time_5(to=0.5)").get<double>() ==
-        Approx(whole.at("settling_time_5").get<double>()).epsilon(1e-9));
+        Approx(compute_step_metrics(log.t_s, log.r, log.y, log.u).settling_time_5).epsilon(1e-9));
   CHECK(windowed.at("disturbance_peak(after=0.1,to=0.5)").get<double>() ==
         Approx(whole.at("disturbance_peak(after=0.1)").get<double>()).epsilon(1e-9));
-  // Over the whole loaded run the load step moves the final value: another number.
-  CHECK(windowed.at("settling_time_5").get<double>() !=
-        Approx(whole.at("settling_time_5").get<double>()).epsilon(1e-3));
+  // Over the whole loaded run the loop has not settled after the load step.
+  CHECK(windowed.at("settling_time_5").is_null());
 }
 
 TEST_CASE("a window may not extend past the run or be empty", "[run][window]") {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cosim/analysis/final_value.hpp"
 #include "cosim/analysis/stability.hpp"
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/engine/step_metrics.hpp"
@@ -36,10 +37,13 @@ std::string metric_label(const SpecCheck& spec);
 std::vector<std::string> reported_metric_names(const Scenario& scenario);
 
 // The frequency-domain specs read loop_gain (loop_gain(run)); without one they are NaN.
+// The step metrics measure progress against exact_final_value when given (final_value.hpp),
+// else against the last logged y.
 RunMetrics compute_run_metrics(const Scenario& scenario, std::span<const double> t_s,
                                std::span<const double> r, std::span<const double> y,
                                std::span<const double> u,
-                               const std::optional<TransferFunction>& loop_gain = std::nullopt);
+                               const std::optional<TransferFunction>& loop_gain = std::nullopt,
+                               std::optional<double> exact_final_value = std::nullopt);
 
 struct SpecVerdict {
   SpecCheck spec;
@@ -68,6 +72,7 @@ struct RunEvaluation {
   RunMetrics metrics;
   std::vector<SpecVerdict> verdicts;
   Stability stability;
+  FinalValue final_value;  // what the step metrics were measured against
 
   bool all_specs_pass() const;
   RunStatus status() const;  // unstable, spec_failed or ok

@@ -32,6 +32,11 @@ struct LinearLoop {
   std::optional<Eigen::RowVectorXd> feedback_gain;  // K of u = -K x + kr r, plant state order
   LinearBlock model;  // the plant alone over every plant input and output (operating point)
   std::vector<std::string> input_names, output_names;  // model's B columns and C rows
+  std::string measured;  // the model's output the sensor reads (y, or its filter's)
+  // Every signal the run adds to a plant input other than the command: (model input, signal).
+  std::vector<std::pair<std::size_t, SignalPtr>> input_signals;
+  double reference_gain = 0.0;      // kr, with feedback_gain
+  bool controller_limited = false;  // limits act on u (ControlLaw::output_limited)
 };
 
 class ScenarioRun {
