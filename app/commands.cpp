@@ -25,6 +25,10 @@ int run_command(const RunRequest& request, std::ostream& out) {
     out << "wrote       " << (dir / "trace.csv").string() << " (up to the failure), "
         << (dir / "summary.json").string() << " (status failed)\n";
     throw;
+  } catch (const Interrupted& e) {
+    out << "wrote       " << (dir / "trace.csv").string() << " (up to the interruption), "
+        << (dir / "summary.json").string() << " (status interrupted)\n";
+    throw;
   }
   print_summary(out, s, outcome, controller_report(run), outcome.stats);
   out << "wrote       " << (dir / "trace.csv").string() << ", " << (dir / "summary.json").string()

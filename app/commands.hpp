@@ -13,6 +13,8 @@ namespace cosim {
 inline constexpr int kExitSpecFailed = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitSimulationFailed = 3;
+// Stopped by a signal: 128 + its number, as a shell reports it (SIGINT 130, SIGTERM 143).
+inline constexpr int exit_status_of_signal(int signal_number) { return 128 + signal_number; }
 
 struct RunRequest {
   std::filesystem::path scenario_file;

@@ -1,5 +1,6 @@
 // cosim: run, compare, validate and analyze scenario files, and plot their results.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -12,6 +13,7 @@
 #include "app/progress.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/core/name_suggestion.hpp"
+#include "cosim/core/stop_request.hpp"
 #include "cosim/core/text.hpp"
 #include "cosim/version.hpp"
 
@@ -41,6 +43,21 @@ std::optional<std::string> command_named(int argc, char** argv) {
     if (argv[i][0] != '-') return std::string(argv[i]);
   }
   return std::nullopt;
+}
+
+// SIGINT, SIGTERM and SIGHUP ask the runs to stop (core/stop_request.hpp): the simulator
+// stops at its next log point and the command removes its temporary files and keeps what
+// finished. The handler is reset by its first signal, so a second Ctrl-C ends the process
+// at once for a user who does not want to wait.
+void record_stop(int signal_number) { cosim::request_stop(signal_number); }
+
+void stop_on_signals() {
+  struct sigaction action {};
+  action.sa_handler = record_stop;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND;
+  for (const int signal_number : {SIGINT, SIGTERM, SIGHUP})
+    sigaction(signal_number, &action, nullptr);
 }
 
 }  // namespace
@@ -134,14 +151,28 @@ int main(int argc, char** argv) {
   request.mat = format == "mat";
   if (!analysis_out_dir.empty()) analysis.out_dir = analysis_out_dir;
 
+  stop_on_signals();
   try {
-    if (run->parsed()) return cosim::run_command(request, std::cout);
-    if (analyze->parsed()) return cosim::analyze_command(analysis, std::cout);
-    if (compare->parsed()) {
-      return cosim::compare_command(request, std::cout, 0, cosim::stderr_if_terminal());
+    const int status = [&] {
+      if (run->parsed()) return cosim::run_command(request, std::cout);
+      if (analyze->parsed()) return cosim::analyze_command(analysis, std::cout);
+      if (compare->parsed()) {
+        return cosim::compare_command(request, std::cout, 0, cosim::stderr_if_terminal());
+      }
+      if (plot->parsed()) return cosim::plot_command(plot_dir, std::cout);
+      return cosim::validate_command(request, std::cout);
+    }();
+    // A signal after the last simulation step: the files are complete, the caller asked
+    // to stop all the same.
+    if (const int signal_number = cosim::stop_requested()) {
+      std::cerr << "cosim: interrupted by " << cosim::signal_name(signal_number)
+                << " after the work was done; its files are complete\n";
+      return cosim::exit_status_of_signal(signal_number);
     }
-    if (plot->parsed()) return cosim::plot_command(plot_dir, std::cout);
-    return cosim::validate_command(request, std::cout);
+    return status;
+  } catch (const cosim::Interrupted& e) {
+    std::cerr << "cosim: " << e.what() << "\n";
+    return cosim::exit_status_of_signal(e.signal_number());
   } catch (const cosim::InputError& e) {
     std::cerr << "cosim: error: " << e.what() << "\n";
     return cosim::kExitBadInput;

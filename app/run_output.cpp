@@ -18,20 +18,25 @@ void create_output_folder(const std::filesystem::path& dir) {
 
 namespace {
 
-// What a failed run leaves: its trace up to the failure, a summary that says so, and the
-// failure again with the linear loop's verdict when the loop is unstable (which explains
-// a blow-up).
-[[noreturn]] void write_failure(const ScenarioRun& run, const SimulationError& failure,
-                                const nlohmann::json& provenance, AtomicFile& trace_file,
-                                const std::filesystem::path& dir) {
-  const Stability loop = loop_stability(run);
-  nlohmann::json summary =
-      failed_summary_json(run.scenario(), failure, loop, controller_report(run));
+// What an unfinished run leaves: its trace up to where it stopped and the summary that
+// says why.
+void write_unfinished(nlohmann::json summary, const nlohmann::json& provenance,
+                      AtomicFile& trace_file, const std::filesystem::path& dir) {
   summary["provenance"] = provenance;
   AtomicFile summary_file(dir / "summary.json");
   summary_file.stream() << summary.dump(2) << "\n";
   trace_file.commit();
   summary_file.commit();
+}
+
+// A failed run, then the failure again with the linear loop's verdict when the loop is
+// unstable (which explains a blow-up).
+[[noreturn]] void write_failure(const ScenarioRun& run, const SimulationError& failure,
+                                const nlohmann::json& provenance, AtomicFile& trace_file,
+                                const std::filesystem::path& dir) {
+  const Stability loop = loop_stability(run);
+  write_unfinished(failed_summary_json(run.scenario(), failure, loop, controller_report(run)),
+                   provenance, trace_file, dir);
   if (!loop.unstable_poles()) throw;
   throw SimulationError(
       std::string(failure.what()) + "; the linear loop explains it: " + loop.verdict(),
@@ -51,6 +56,10 @@ RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir,
     outcome.stats = run.run({&csv});
   } catch (const SimulationError& e) {
     write_failure(run, e, provenance_json(s.file, overrides, start), trace_file, dir);
+  } catch (const Interrupted& e) {
+    write_unfinished(interrupted_summary_json(s, e, loop_stability(run), controller_report(run)),
+                     provenance_json(s.file, overrides, start), trace_file, dir);
+    throw;
   }
   static_cast<RunEvaluation&>(outcome) = evaluate_run(run);
   outcome.summary = summary_json(s, outcome, controller_report(run), outcome.stats);

@@ -54,17 +54,36 @@ nlohmann::json summary_json(const Scenario& scenario, const RunEvaluation& evalu
           {"integrator", integrator_json(stats)}};
 }
 
+namespace {
+
+nlohmann::json time_or_null(std::optional<double> time_s) {
+  return time_s ? nlohmann::json(*time_s) : nlohmann::json(nullptr);
+}
+
+// A run that did not finish: no metrics, the status and its details under their own key.
+nlohmann::json unfinished_summary_json(const Scenario& scenario, const char* status,
+                                       const char* key, nlohmann::json details,
+                                       const Stability& loop, const nlohmann::json& controller) {
+  return {{"cosim_version", kVersion}, {"scenario", scenario.name},   {"status", status},
+          {key, std::move(details)},   {"stability", loop.to_json()}, {"metrics", nullptr},
+          {"controller", controller}};
+}
+
+}  // namespace
+
 nlohmann::json failed_summary_json(const Scenario& scenario, const SimulationError& failure,
                                    const Stability& loop, const nlohmann::json& controller) {
-  return {{"cosim_version", kVersion},
-          {"scenario", scenario.name},
-          {"status", status_name(RunStatus::failed)},
-          {"failure",
-           {{"time_s", failure.time_s() ? nlohmann::json(*failure.time_s()) : nullptr},
-            {"reason", failure.what()}}},
-          {"stability", loop.to_json()},
-          {"metrics", nullptr},
-          {"controller", controller}};
+  return unfinished_summary_json(
+      scenario, status_name(RunStatus::failed), "failure",
+      {{"time_s", time_or_null(failure.time_s())}, {"reason", failure.what()}}, loop, controller);
+}
+
+nlohmann::json interrupted_summary_json(const Scenario& scenario, const Interrupted& stop,
+                                        const Stability& loop, const nlohmann::json& controller) {
+  return unfinished_summary_json(
+      scenario, "interrupted", "interrupted",
+      {{"time_s", time_or_null(stop.time_s())}, {"signal", signal_name(stop.signal_number())}},
+      loop, controller);
 }
 
 namespace {

@@ -9,6 +9,7 @@
 #include "cosim/analysis/run_metrics.hpp"
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/core/stop_request.hpp"
 #include "cosim/engine/simulator.hpp"
 
 namespace cosim {
@@ -25,6 +26,9 @@ nlohmann::json summary_json(const Scenario& scenario, const RunEvaluation& evalu
 // says (an unstable loop explains a blow-up).
 nlohmann::json failed_summary_json(const Scenario& scenario, const SimulationError& failure,
                                    const Stability& loop, const nlohmann::json& controller);
+// A run stopped by a signal: status "interrupted", which signal and where.
+nlohmann::json interrupted_summary_json(const Scenario& scenario, const Interrupted& stop,
+                                        const Stability& loop, const nlohmann::json& controller);
 
 void print_summary(std::ostream& out, const Scenario& scenario, const RunEvaluation& evaluation,
                    const nlohmann::json& controller, const RunStats& stats);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cosim/core/error.hpp"
+#include "cosim/core/stop_request.hpp"
 #include "cosim/core/text.hpp"
 
 namespace cosim {
@@ -198,6 +199,7 @@ RunStats Simulator::run() {
   SimTime t = 0;
   while (true) {
     const double t_s = simtime_to_seconds(t);
+    throw_if_stop_requested(t_s);
     bool jumped = false;
 
     // 1. Scenario events due at t.
@@ -322,6 +324,7 @@ double Simulator::next_output_s() const {
 // Nothing here feeds back: the holds stand between events, and the sensor is read for the
 // trace only in open loop, where no controller samples it.
 void Simulator::output(double t_s, std::span<const double> x) {
+  throw_if_stop_requested(t_s);  // a long advance between events has a log point per period
   add_input_signals(t_s);
   plant_->evaluate(t_s, x, inputs_);
   const std::span<const double> outputs = plant_->outputs();
