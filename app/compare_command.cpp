@@ -13,6 +13,7 @@
 #include "app/summary.hpp"
 #include "cosim/analysis/comparison.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/core/stop_request.hpp"
 #include "cosim/engine/atomic_file.hpp"
 
 namespace cosim {
@@ -160,9 +161,22 @@ int compare_command(const RunRequest& request, std::ostream& out, unsigned threa
   create_output_folder(dir);
   remove_previous_results(dir, ResultsOf::compare);
   Progress progress("compare variants", variants.size(), progress_terminal);
-  const std::vector<VariantResult> results = run_variants(
-      request.scenario_file, request.overrides, variants,
-      {threads, writing_to(dir, request.overrides, request.mat), [&] { progress.item_done(); }});
+  std::vector<VariantResult> results;
+  try {
+    results = run_variants(
+        request.scenario_file, request.overrides, variants,
+        {threads, writing_to(dir, request.overrides, request.mat), [&] { progress.item_done(); }});
+  } catch (const Interrupted&) {
+    out << "kept        " << (dir / "variants").string()
+        << "/: the variants that finished; the others' summary.json says status interrupted;"
+           " no compare.csv or compare.json\n";
+    throw;
+  } catch (...) {
+    // A compare that cannot finish leaves no half of itself behind: the variants that
+    // finished go with it (a failed simulation is a result, not this).
+    remove_previous_results(dir, ResultsOf::compare);
+    throw;
+  }
 
   nlohmann::json json{{"scenario", base.name}, {"variants", nlohmann::json::array()}};
   for (std::size_t i = 0; i < variants.size(); ++i) {

@@ -99,6 +99,12 @@ int main(int argc, char** argv) {
                     "also draw compare.png/.svg and compare_metrics.png/.svg");
   compare->add_flag("--report", request.report, "also write report.html with the figures");
   add_format(compare);
+  unsigned threads = 0;
+  compare
+      ->add_option("--threads", threads,
+                   "run the variants on N threads (default: one per core); the files do "
+                   "not depend on it")
+      ->check(CLI::Range(1u, 1024u));
 
   std::filesystem::path plot_dir;
   CLI::App* plot =
@@ -157,7 +163,7 @@ int main(int argc, char** argv) {
       if (run->parsed()) return cosim::run_command(request, std::cout);
       if (analyze->parsed()) return cosim::analyze_command(analysis, std::cout);
       if (compare->parsed()) {
-        return cosim::compare_command(request, std::cout, 0, cosim::stderr_if_terminal());
+        return cosim::compare_command(request, std::cout, threads, cosim::stderr_if_terminal());
       }
       if (plot->parsed()) return cosim::plot_command(plot_dir, std::cout);
       return cosim::validate_command(request, std::cout);
