@@ -18,6 +18,11 @@ namespace {
 // model means.
 constexpr double kRelativeZero = 1e-10;
 
+// A loop with limits or other nonlinear parts must act linearly over this last fraction of
+// the run for its linear steady state to be its end: there the tail is the linear loop,
+// which converges to it.
+constexpr double kLinearTail = 0.25;
+
 // The steady state, or why it does not apply.
 struct SteadyOutcome {
   std::optional<double> value;
@@ -69,9 +74,14 @@ class SteadyState {
   SteadyState(const LinearLoop& loop, Eigen::Index command, Eigen::Index y, Eigen::Index measured)
       : loop_(loop), u_(command), seen_(seen_plant(loop, y, measured)) {}
 
-  // The end value of y for set-point r, other inputs w (0 at the command) and measurement
-  // offset n; empty when y has no unique steady state.
-  std::optional<double> solve(double r, const Eigen::VectorXd& w, double n) const {
+  struct Rest {
+    double y;  // units of y
+    double u;  // the command, units of u
+  };
+
+  // The rest state of y and u for set-point r, other inputs w (0 at the command) and
+  // measurement offset n; empty when y has no unique steady state.
+  std::optional<Rest> solve(double r, const Eigen::VectorXd& w, double n) const {
     const StateSpace& P = seen_;
     const Eigen::Index nx = P.A.rows();
     const std::optional<StateSpace> C =
@@ -137,7 +147,7 @@ class SteadyState {
         return std::nullopt;  // y moves along a state the loop leaves free
       }
     }
-    return scaled_g.dot(z) + y_offset;
+    return Rest{scaled_g.dot(z) + y_offset, column_scale(ui) * z(ui)};
   }
 
  private:
@@ -188,12 +198,13 @@ SteadyOutcome steady_state(const ScenarioRun& run, const Stability& stability) {
   }
   if (const DiscreteScenario* d = run.discrete()) return discrete_steady_state(*d, *r);
 
-  if (const std::vector<std::string> notes = run.plant().linearization_notes(); !notes.empty()) {
-    return not_exact("the plant is not linear (" + joined(notes, "; ") + ")");
-  }
   if (s.quantization_step > 0.0) return not_exact("the sensor quantizes");
   const LinearLoop& loop = run.linear_loop();
-  if (loop.controller_limited) return not_exact("the controller's output is limited");
+  // Limits that act only in the transient leave the steady state to the linear loop.
+  std::vector<std::string> nonlinear = run.plant().linearization_notes();
+  if (std::isfinite(loop.u_min) || std::isfinite(loop.u_max)) {
+    nonlinear.push_back("the controller's output limits");
+  }
 
   Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(loop.input_names.size()));
   for (const auto& [input, signal] : loop.input_signals) {
@@ -213,8 +224,18 @@ SteadyOutcome steady_state(const ScenarioRun& run, const Stability& stability) {
   }
   const SteadyState steady(loop, index_of(loop.input_names, loop.command), y,
                            index_of(loop.output_names, loop.measured));
-  if (const std::optional<double> value = steady.solve(*r, w, n)) return {*value, {}};
-  return not_exact("the output has no unique steady state");
+  const std::optional<SteadyState::Rest> rest = steady.solve(*r, w, n);
+  if (!rest) return not_exact("the output has no unique steady state");
+  if (!nonlinear.empty()) {
+    const std::string parts = " (" + joined(nonlinear, "; ") + ")";
+    if (!(loop.u_min < rest->u && rest->u < loop.u_max)) {
+      return not_exact("the linear loop's steady state is outside the controller's limits");
+    }
+    if (!run.acts_linearly_from(s.duration_s * (1.0 - kLinearTail))) {
+      return not_exact("the loop is not linear over the last quarter of the run" + parts);
+    }
+  }
+  return {rest->y, {}};
 }
 
 }  // namespace

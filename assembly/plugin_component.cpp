@@ -114,6 +114,10 @@ LinearBlock PluginComponent::difference_quotients() const {
           of_u.bottomRows(of_u.rows() - rows)};
 }
 
+bool PluginComponent::acts_linearly(std::span<const double>, std::span<const double>) const {
+  return plugin_.linearization != nullptr;
+}
+
 std::string PluginComponent::linearization_note() const {
   if (plugin_.linearization != nullptr) return {};
   return "component '" + name() +

@@ -256,14 +256,19 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
   simulator_->set_reference(s.setpoint);
   simulator_->set_output(*plant_->find_output(s.plant.output.value), sensor_.get());
   simulator_->set_measured_output(*plant_->find_output(measured_output(s)));
+  // Every signal the simulator adds to a plant input, kept for acts_linearly_from().
+  const auto drive = [&](std::size_t input, const SignalPtr& signal) {
+    simulator_->add_input_signal(input, signal);
+    input_signals_.push_back({input, signal});
+  };
   if (noise_in_plant(s, analog.has_value())) {
-    simulator_->add_input_signal(*plant_->find_input(kAnalogNoise), s.sensor_noise.signal);
+    drive(*plant_->find_input(kAnalogNoise), s.sensor_noise.signal);
   }
   for (const auto& [input, signal] : s.input_disturbances) {
-    simulator_->add_input_signal(*plant_->find_input(input), signal);
+    drive(*plant_->find_input(input), signal);
   }
   if (analog) {
-    simulator_->add_input_signal(*plant_->find_input(kAnalogReference), s.setpoint);
+    drive(*plant_->find_input(kAnalogReference), s.setpoint);
     simulator_->set_command_output(*plant_->find_output(std::string(kAnalogController) + ".y"));
     controller_description_ = {
         {"type", s.controller->type},
@@ -285,18 +290,38 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
         linear_loop_.feedback_gain = feedback_gain(*plant_, *law, controller->samplers);
         linear_loop_.reference_gain = law->reference_gain;
       }
-      linear_loop_.controller_limited = law->output_limited;
+      linear_loop_.u_min = law->u_min;
+      linear_loop_.u_max = law->u_max;
     }
     simulator_->add_control_task(
         {PeriodicTask(seconds_to_simtime(c.period_s), seconds_to_simtime(c.offset_s)),
          seconds_to_simtime(c.delay_s), std::move(controller->controller),
          std::move(controller->samplers), command_input});
     simulator_->set_command_input(command_input);
+    held_command_input_ = command_input;
   } else {
     // Open loop: the set-point drives the first plant input directly.
-    simulator_->add_input_signal(command_input, s.setpoint);
+    drive(command_input, s.setpoint);
     simulator_->set_command_input(command_input);
   }
+}
+
+bool ScenarioRun::acts_linearly_from(double from_s) const {
+  const LinearLoop& loop = linear_loop_;
+  std::vector<double> inputs(plant_->input_count());
+  std::vector<double> x(plant_->state_count());
+  for (std::size_t k = 0; k < trace_.t_s.size(); ++k) {
+    const double t_s = trace_.t_s[k];
+    if (t_s < from_s) continue;
+    const double u = trace_.u[k];
+    if (held_command_input_ && !(loop.u_min < u && u < loop.u_max)) return false;
+    std::fill(inputs.begin(), inputs.end(), 0.0);
+    if (held_command_input_) inputs[*held_command_input_] = u;
+    for (const auto& [input, signal] : input_signals_) inputs[input] += signal->value(t_s);
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] = trace_.states[i][k];
+    if (!plant_->acts_linearly(t_s, x, inputs)) return false;
+  }
+  return true;
 }
 
 RunStats ScenarioRun::run(std::vector<Observer*> observers) {

@@ -97,10 +97,6 @@ double PidController::update(double reference, std::span<const double> measureme
   return std::clamp(proportional + integral_ + derivative_, parameters_.u_min, parameters_.u_max);
 }
 
-bool PidController::has_limits() const {
-  return std::isfinite(parameters_.u_min) || std::isfinite(parameters_.u_max);
-}
-
 nlohmann::json PidController::describe() const {
   const PidParameters& p = parameters_;
   nlohmann::json d = {{"type", "pid"},

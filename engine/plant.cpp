@@ -191,6 +191,20 @@ void Plant::derivatives(double t_s, std::span<const double> x, std::span<const d
   }
 }
 
+bool Plant::acts_linearly(double t_s, std::span<const double> x, std::span<const double> inputs) {
+  evaluate(t_s, x, inputs);
+  for (std::size_t c = 0; c < components_.size(); ++c) {
+    const Slice& s = slices_[c];
+    if (!s.feedthrough) gather_inputs(c, inputs);
+    if (!components_[c]->acts_linearly(
+            x.subspan(s.state_offset, s.state_count),
+            std::span<const double>(component_inputs_).subspan(s.input_offset, s.input_count))) {
+      return false;
+    }
+  }
+  return true;
+}
+
 LinearBlock Plant::linear_model() const {
   if (!finalized_) throw Error("plant: linear_model() needs finalize()");
   const auto n = static_cast<Eigen::Index>(state_count());

@@ -18,8 +18,6 @@ struct EventBreakpoint {
   bool jumps;
 };
 
-constexpr SimTime kNever = std::numeric_limits<SimTime>::max();
-
 // A Dirac delta of `area` on a plant input, as the state jump x += area B(:, input) it
 // causes: exact for a plant linear in its inputs, which integrates them.
 struct StateJump {

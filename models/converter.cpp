@@ -34,6 +34,10 @@ LinearBlock Converter::linearization() const {
   return block;
 }
 
+bool Converter::acts_linearly(std::span<const double>, std::span<const double> u) const {
+  return !(p_.v_min_V && u[0] < *p_.v_min_V) && !(p_.v_max_V && u[0] > *p_.v_max_V);
+}
+
 std::string Converter::linearization_note() const {
   if (p_.v_min_V || p_.v_max_V) return "converter '" + name() + "': voltage limits ignored";
   return {};

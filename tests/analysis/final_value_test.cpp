@@ -77,6 +77,21 @@ TEST_CASE("with integral action the steady state is the set-point, whatever the 
   CHECK(against_last.settling_time_2 != Approx(a.settling_time_2).epsilon(1e-3));
 }
 
+TEST_CASE("limits that act only in the transient leave the steady state to the linear loop",
+          "[final_value]") {
+  // pid_limited.yaml's command sits at the +-100 V limits in its transient (max |u| = 100);
+  // after it the run is its linear loop, whose integral action ends at the set-point.
+  const std::string file = kScenarios + "antenna/pid_limited.yaml";
+  const RunEvaluation long_run = evaluated(file, {"duration=20.0"});
+  const RunEvaluation short_run = evaluated(file, {"duration=6.0"});
+  REQUIRE(long_run.final_value.exact);
+  REQUIRE(short_run.final_value.exact);
+  CHECK(long_run.final_value.value == Approx(1.0).epsilon(1e-12));
+  CHECK(short_run.metrics.step.settling_time_5 ==
+        Approx(long_run.metrics.step.settling_time_5).epsilon(1e-12));
+  CHECK(short_run.metrics.step.max_abs_u == Approx(100.0).epsilon(1e-12));
+}
+
 TEST_CASE("without integral action the steady state is Kp G(0) / (1 + Kp G(0))", "[final_value]") {
   // G(0) = 1: with Kp = 3 alone, y ends at 3 / 4 of the step. The loop rings (|z| = 0.988
   // per 0.01 s tick): after 20 s the run's end is there too.
@@ -118,10 +133,17 @@ TEST_CASE("where the loop is not linear or does not settle, the last logged y, w
     std::string reason;
   };
   for (const Case& c : std::vector<Case>{
-           {"antenna/pid_limited.yaml", {}, "the plant is not linear"},
+           // 20 rad is beyond what +-100 V reach in 6 s: the limits act to the end.
+           {"antenna/pid_limited.yaml",
+            {"setpoint.value=20.0", "duration=6.0"},
+            "not linear over the last quarter of the run (converter 'converter': voltage "
+            "limits ignored; the controller's output limits)"},
            {"antenna/open_loop_step.yaml", {}, "does not settle in open loop"},
            {"dc_motor/load_disturbance.yaml", {}, "the input 'tau_load' does not end constant"},
-           {"generic/pid_second_order.yaml", {"controller.u_max=5.0"}, "output is limited"},
+           // G(0) = 1 needs u = 1 at rest.
+           {"generic/pid_second_order.yaml",
+            {"controller.u_max=0.5"},
+            "steady state is outside the controller's limits"},
        }) {
     CAPTURE(c.file);
     ScenarioRun run(load_scenario(kScenarios + c.file, c.overrides));

@@ -41,6 +41,8 @@ class PluginComponent final : public Component {
   // x = 0, u = 0 (then with a note). Throws InputError when the plugin fails.
   LinearBlock linearization() const override;
   std::string linearization_note() const override;
+  // Only with the plugin's own linear model: difference quotients at 0 model no region.
+  bool acts_linearly(std::span<const double> x, std::span<const double> u) const override;
   nlohmann::json parameters() const override { return parameters_; }
 
   // The message of the first failure of outputs() or derivatives(); empty when none.

@@ -3,8 +3,10 @@
 // the registries. Building is what `cosim validate` checks; run() is what `cosim run` does.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cosim/assembly/discrete_scenario.hpp"
 #include "cosim/assembly/registries.hpp"
@@ -35,8 +37,10 @@ struct LinearLoop {
   std::string measured;  // the model's output the sensor reads (y, or its filter's)
   // Every signal the run adds to a plant input other than the command: (model input, signal).
   std::vector<std::pair<std::size_t, SignalPtr>> input_signals;
-  double reference_gain = 0.0;      // kr, with feedback_gain
-  bool controller_limited = false;  // limits act on u (ControlLaw::output_limited)
+  double reference_gain = 0.0;  // kr, with feedback_gain
+  // The controller's output limits (ControlLaw::u_min, u_max): the law holds inside them.
+  double u_min = -std::numeric_limits<double>::infinity();
+  double u_max = std::numeric_limits<double>::infinity();
 };
 
 class ScenarioRun {
@@ -60,6 +64,10 @@ class ScenarioRun {
   // Runs once; the observers see every log point (the trace also goes to trace()).
   RunStats run(std::vector<Observer*> observers = {});
   const MemoryLog& trace() const { return trace_; }
+  // After run(): true when at every log point from from_s on the plant acts linearly
+  // (Plant::acts_linearly) and a digital controller's command is strictly inside its
+  // limits, so that from there on the run is its linear loop. A continuous plant only.
+  bool acts_linearly_from(double from_s) const;
 
  private:
   Scenario scenario_;
@@ -71,6 +79,10 @@ class ScenarioRun {
   bool has_analog_baseline_ = false;
   MemoryLog trace_;
   std::unique_ptr<DiscreteScenario> discrete_;
+  // What drives the plant's inputs: the signals the simulator adds, and a digital
+  // controller's held command.
+  std::vector<std::pair<std::size_t, SignalPtr>> input_signals_;
+  std::optional<std::size_t> held_command_input_;
 };
 
 }  // namespace cosim

@@ -48,13 +48,11 @@ class PidController final : public DiscreteController {
   double update(double reference, std::span<const double> measurement) override;
   nlohmann::json describe() const override;
   std::optional<ControlLaw> control_law() const override {
-    return ControlLaw{transfer_function(), {}, 0.0, has_limits()};
+    return ControlLaw{transfer_function(), {}, 0.0, parameters_.u_min, parameters_.u_max};
   }
 
   // The unlimited controller Kp + I(z) + D(z) as one C(z), for the loop's linear model.
   TransferFunction transfer_function() const;
-  // u_min or u_max is finite.
-  bool has_limits() const;
   // The integral part's state I(k) after the last update.
   double integral() const { return integral_; }
 

@@ -42,6 +42,13 @@ class Component {
   // the model of its linear region, with linearization_note() saying what was dropped.
   virtual LinearBlock linearization() const = 0;
   virtual std::string linearization_note() const { return {}; }
+  // True when at (x, u) the component is inside the region linearization() models (a
+  // saturation within its limits); always for a linear component.
+  virtual bool acts_linearly(std::span<const double> x, std::span<const double> u) const {
+    (void)x;
+    (void)u;
+    return true;
+  }
   // The parameters as given, for reports.
   virtual nlohmann::json parameters() const = 0;
   // Why outputs() or derivatives() failed, for a component that can fail there (it cannot

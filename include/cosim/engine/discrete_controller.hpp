@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
@@ -15,13 +16,14 @@ namespace cosim {
 // The linear part of a controller, as the loop analysis reads it: one of
 //  - error feedback u = C(z) e on e = r - y (y its one measurement), C with its period;
 //  - state feedback u = -K m + kr r on its measurements m, in its own order.
-// Limits and other nonlinear parts are left out; output_limited says when there are some.
+// Limits and other nonlinear parts are left out; u_min and u_max say where the law holds.
 struct ControlLaw {
   std::optional<TransferFunction> error_feedback;
   std::optional<Eigen::RowVectorXd> state_gain;
   double reference_gain = 0.0;  // kr, with state_gain
-  // Limits act on u: the law is the controller only while u stays inside them.
-  bool output_limited = false;
+  // The limits u is clamped to: the law is the controller while u stays strictly inside.
+  double u_min = -std::numeric_limits<double>::infinity();
+  double u_max = std::numeric_limits<double>::infinity();
 };
 
 class DiscreteController {

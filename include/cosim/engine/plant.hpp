@@ -53,6 +53,9 @@ class Plant {
   // nonlinear contribute their linear region; linearization_notes() says which.
   LinearBlock linear_model() const;
   std::vector<std::string> linearization_notes() const;
+  // True when every component acts linearly (Component::acts_linearly) at (t, x, plant
+  // inputs): the plant is its linear_model() there. Leaves outputs() evaluated there.
+  bool acts_linearly(double t_s, std::span<const double> x, std::span<const double> inputs);
 
  private:
   struct Slice {

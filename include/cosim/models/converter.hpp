@@ -31,6 +31,7 @@ class Converter final : public Component {
                    std::span<double> dxdt) const override;
   LinearBlock linearization() const override;
   std::string linearization_note() const override;
+  bool acts_linearly(std::span<const double> x, std::span<const double> u) const override;
   nlohmann::json parameters() const override;
 
  private:
