@@ -15,6 +15,7 @@ option(COSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(COSIM_BUILD_TESTS "Build the Catch2 tests" ON)
 option(COSIM_BUILD_BENCH "Build the benchmarks" ON)
 option(COSIM_BUILD_APP "Build the cosim command (OFF: only the libraries)" ON)
+option(COSIM_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang; scripts/fuzz.sh)" OFF)
 
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -34,6 +35,16 @@ if(COSIM_SANITIZE)
                                                  # GCC 12 reports false maybe-uninitialized
                                                  # warnings in <functional> under ASan.
                                                  -Wno-maybe-uninitialized)
+  target_link_options(cosim_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(COSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "COSIM_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for libFuzzer in every library, with the sanitizers that turn a memory or
+  # arithmetic error into a crash it reports.
+  target_compile_options(cosim_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                 -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(cosim_options INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -73,4 +84,7 @@ if(COSIM_BUILD_TESTS)
 endif()
 if(COSIM_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(COSIM_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -7,16 +7,20 @@
 #                               scripts/run.sh asks for): no catch2, no chromium; a new
 #                               build folder is configured without the tests
 #                               (-DCOSIM_BUILD_TESTS=OFF), one that has them keeps them
+#   scripts/setup.sh fuzz       the libFuzzer harnesses (scripts/fuzz.sh): clang and its
+#                               runtime, build-fuzz/ (COSIM_BUILD_DIR) configured with
+#                               clang++ and -DCOSIM_FUZZ=ON, no tests, no benchmarks
 #   environment: COSIM_BUILD_DIR (default build), COSIM_BUILD_TYPE, COSIM_WERROR=1,
 #                COSIM_SANITIZE=1 (AddressSanitizer + UndefinedBehaviorSanitizer),
-#                COSIM_EXTRA_PACKAGES (more Debian packages, e.g. clang-format)
+#                COSIM_EXTRA_PACKAGES (more Debian packages, e.g. clang-format),
+#                COSIM_FUZZ_CMAKE_ARGS (more CMake options for build-fuzz/, e.g. a compiler launcher)
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 mode=${1:-test}
 case "$mode" in
-  run | test) ;;
-  *) echo "usage: scripts/setup.sh [run|test]" >&2; exit 2 ;;
+  run | test | fuzz) ;;
+  *) echo "usage: scripts/setup.sh [run|test|fuzz]" >&2; exit 2 ;;
 esac
 
 # What the build and the command need (README, "Dependencies").
@@ -27,6 +31,10 @@ test_packages=(catch2
                chromium)  # the report test renders report.html headless
 if [ "$mode" = test ]; then
   packages+=("${test_packages[@]}")
+fi
+# What only the fuzzing needs: clang with libFuzzer and the sanitizers' runtime.
+if [ "$mode" = fuzz ]; then
+  packages+=(clang libclang-rt-14-dev)
 fi
 packages+=(${COSIM_EXTRA_PACKAGES:-})
 
@@ -44,8 +52,18 @@ if [ ${#missing[@]} -gt 0 ]; then
     "${missing[@]}" >/dev/null
 fi
 
-build_dir=${COSIM_BUILD_DIR:-build}
+build_dir=${COSIM_BUILD_DIR:-$([ "$mode" = fuzz ] && echo build-fuzz || echo build)}
 case "$build_dir" in /*) ;; *) build_dir="$root/$build_dir" ;; esac
+if [ "$mode" = fuzz ]; then
+  # -O1 and line tables only, as libFuzzer's documentation advises: fast to build and to
+  # run, stack traces with lines; NDEBUG is not set, so Eigen's bounds asserts stay on.
+  cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Fuzz \
+    -DCMAKE_CXX_FLAGS_FUZZ="-O1 -gline-tables-only" \
+    -DCMAKE_CXX_COMPILER=clang++ -DCOSIM_FUZZ=ON -DCOSIM_BUILD_TESTS=OFF \
+    -DCOSIM_BUILD_BENCH=OFF ${COSIM_FUZZ_CMAKE_ARGS:-} >/dev/null
+  echo "setup: configured $build_dir (the fuzz harnesses, clang)"
+  exit 0
+fi
 tests=OFF
 if [ "$mode" = test ]; then
   tests=ON

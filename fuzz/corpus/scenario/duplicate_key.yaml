@@ -1,0 +1,3 @@
+name: dup
+duration: 1.0
+duration: 2.0

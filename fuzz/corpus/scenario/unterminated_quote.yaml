@@ -1,0 +1,2 @@
+name: "unterminated
+duration: 1.0

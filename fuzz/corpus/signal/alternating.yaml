@@ -1,0 +1,1 @@
+{type: alternating, amplitude: 1}
