@@ -1,8 +1,6 @@
 #include "cosim/analysis/run_metrics.hpp"
 
 #include <algorithm>
-#include <array>
-#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -19,13 +17,6 @@ namespace {
 
 bool is_parameterized(const SpecCheck& spec) {
   return spec.band || spec.after_s || spec.from_s || spec.to_s || is_frequency_spec(spec);
-}
-
-// The shortest text that reads back as v.
-std::string shortest(double v) {
-  std::array<char, 32> text{};
-  const auto end = std::to_chars(text.data(), text.data() + text.size(), v).ptr;
-  return {text.data(), end};
 }
 
 // The log points of a run, or of a time window of it.
@@ -86,12 +77,12 @@ RunMetrics undefined_metrics(RunMetrics m) {
 
 std::string metric_label(const SpecCheck& spec) {
   std::vector<std::string> parameters;
-  if (spec.band) parameters.push_back("band=" + shortest(*spec.band));
-  if (spec.after_s) parameters.push_back("after=" + shortest(*spec.after_s));
-  if (spec.above_rad_s) parameters.push_back("above=" + shortest(*spec.above_rad_s));
-  if (spec.below_rad_s) parameters.push_back("below=" + shortest(*spec.below_rad_s));
-  if (spec.from_s) parameters.push_back("from=" + shortest(*spec.from_s));
-  if (spec.to_s) parameters.push_back("to=" + shortest(*spec.to_s));
+  if (spec.band) parameters.push_back("band=" + exact_number_text(*spec.band));
+  if (spec.after_s) parameters.push_back("after=" + exact_number_text(*spec.after_s));
+  if (spec.above_rad_s) parameters.push_back("above=" + exact_number_text(*spec.above_rad_s));
+  if (spec.below_rad_s) parameters.push_back("below=" + exact_number_text(*spec.below_rad_s));
+  if (spec.from_s) parameters.push_back("from=" + exact_number_text(*spec.from_s));
+  if (spec.to_s) parameters.push_back("to=" + exact_number_text(*spec.to_s));
   if (parameters.empty()) return spec.metric;
   return spec.metric + "(" + joined(parameters, ",") + ")";
 }

@@ -2,7 +2,9 @@
 # text and vector helpers.
 cosim_add_library(core
   complex_text.cpp
+  counter_random.cpp
   name_suggestion.cpp
+  normal_distribution.cpp
   parameter_map.cpp
   parameter_matrix.cpp
   parameter_node.cpp

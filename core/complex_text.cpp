@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "cosim/core/text.hpp"
+
 namespace cosim {
 namespace {
 
@@ -17,13 +19,6 @@ std::optional<double> parse_real(std::string_view text) {
     return std::nullopt;
   }
   return value;
-}
-
-// The shortest decimal text that reads back as v.
-std::string shortest_text(double v) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return {buffer, result.ptr};
 }
 
 }  // namespace
@@ -60,10 +55,10 @@ std::optional<std::complex<double>> parse_complex(std::string_view text) {
 }
 
 std::string complex_text(std::complex<double> value) {
-  if (value.imag() == 0.0) return shortest_text(value.real());
-  const std::string imag = shortest_text(value.imag()) + "j";
+  if (value.imag() == 0.0) return exact_number_text(value.real());
+  const std::string imag = exact_number_text(value.imag()) + "j";
   if (value.real() == 0.0) return imag;
-  return shortest_text(value.real()) + (value.imag() > 0.0 ? "+" : "") + imag;
+  return exact_number_text(value.real()) + (value.imag() > 0.0 ? "+" : "") + imag;
 }
 
 }  // namespace cosim

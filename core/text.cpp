@@ -1,5 +1,6 @@
 #include "cosim/core/text.hpp"
 
+#include <charconv>
 #include <iomanip>
 #include <sstream>
 
@@ -18,6 +19,12 @@ std::string number_text(double v) {
   std::ostringstream s;
   s << std::setprecision(6) << v + 0.0;  // + 0.0: -0 prints as 0
   return s.str();
+}
+
+std::string exact_number_text(double v) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return {buffer, result.ptr};
 }
 
 std::string time_text(double t_s) {

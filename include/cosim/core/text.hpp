@@ -13,6 +13,8 @@ std::string joined(const std::vector<std::string>& names, std::string_view separ
 
 // 6 significant digits; -0 prints as 0.
 std::string number_text(double v);
+// The shortest text that reads back as exactly v (std::to_chars): "0.1", "1e-05".
+std::string exact_number_text(double v);
 // A time in a message, with the 9 significant digits that tell apart two ticks of a
 // run of 10^6 samples: "0.000123", "1.23456789".
 std::string time_text(double t_s);
