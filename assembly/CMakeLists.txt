@@ -14,6 +14,8 @@ cosim_add_library(assembly
   scenario_overrides.cpp
   scenario_run.cpp
   signal_parser.cpp
+  sweep_plan.cpp
+  sweep_section.cpp
   yaml_document.cpp
 )
 target_link_libraries(cosim_assembly PUBLIC cosim_models cosim_controllers)

@@ -315,6 +315,8 @@ Scenario load_scenario(const std::filesystem::path& path,
   m.allow("specs");
   if (m.has("compare")) s.compare = parse_compare(m.map("compare"));
   m.allow("compare");
+  if (m.has("sweep")) s.sweep = parse_sweep_section(m.map("sweep"));
+  m.allow("sweep");
   m.reject_unknown_keys();
   return s;
 }

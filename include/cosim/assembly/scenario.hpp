@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cosim/assembly/discrete_plant_spec.hpp"
+#include "cosim/assembly/sweep_section.hpp"
 #include "cosim/core/parameter_map.hpp"
 #include "cosim/engine/cvode_integrator.hpp"
 #include "cosim/engine/signal.hpp"
@@ -94,6 +95,8 @@ struct Scenario {
   std::vector<SpecCheck> specs;
   // compare: key path -> the values `cosim compare` runs (every combination).
   std::vector<std::pair<std::string, std::vector<std::string>>> compare;
+  // sweep: the grids and draws `cosim sweep` runs (docs/sweeps.md).
+  std::optional<SweepSpec> sweep;
 };
 
 // The metric names a spec may name, in report order: the ones every run reports, and
