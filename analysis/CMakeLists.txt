@@ -12,6 +12,7 @@ cosim_add_library(analysis
   operating_point.cpp
   run_metrics.cpp
   stability.cpp
+  work_queue.cpp
 )
 find_package(Threads REQUIRED)  # the comparison runs its variants on threads
 target_link_libraries(cosim_analysis PUBLIC cosim_assembly PRIVATE Threads::Threads)

@@ -1,13 +1,11 @@
 #include "cosim/analysis/comparison.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cmath>
-#include <exception>
 #include <limits>
-#include <thread>
 
+#include "cosim/analysis/work_queue.hpp"
 #include "cosim/core/error.hpp"
 
 namespace cosim {
@@ -124,29 +122,12 @@ std::vector<VariantResult> run_variants(const std::filesystem::path& scenario_fi
                                         const std::vector<CompareVariant>& variants,
                                         const ComparisonOptions& options) {
   std::vector<VariantResult> results(variants.size());
-  std::vector<std::exception_ptr> errors(variants.size());
-  std::atomic<std::size_t> next{0};
-  // Variant i runs on whichever worker takes it and its result lands at i.
-  const auto work = [&] {
-    for (std::size_t i = next++; i < variants.size(); i = next++) {
-      try {
+  run_work_queue(
+      variants.size(), options.threads,
+      [&](std::size_t i) {
         results[i] = build_and_run(scenario_file, overrides, variants[i], i, options.run_variant);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-      if (options.item_done) options.item_done();
-    }
-  };
-  unsigned threads = options.threads;
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = std::min<unsigned>(threads, static_cast<unsigned>(variants.size()));
-  std::vector<std::thread> pool;
-  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+      },
+      options.item_done);
   return results;
 }
 
