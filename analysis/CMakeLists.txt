@@ -1,6 +1,6 @@
 # The loop's linear analysis (loop gain, operating point, frequency-domain specs, the
 # discrete plant's closed forms), a finished run's metrics and verdicts, and the comparison
-# of a scenario's variants.
+# of a scenario's variants, the runs of a sweep and their statistics.
 cosim_add_library(analysis
   comparison.cpp
   discrete_analysis.cpp
@@ -12,7 +12,9 @@ cosim_add_library(analysis
   operating_point.cpp
   run_metrics.cpp
   stability.cpp
+  sweep.cpp
+  sweep_statistics.cpp
   work_queue.cpp
 )
-find_package(Threads REQUIRED)  # the comparison runs its variants on threads
+find_package(Threads REQUIRED)  # the work queue runs compare variants and sweep runs on threads
 target_link_libraries(cosim_analysis PUBLIC cosim_assembly PRIVATE Threads::Threads)

@@ -7,6 +7,7 @@ add_library(cosim_app
   commands.cpp
   compare_command.cpp
   compare_script.cpp
+  csv_fields.cpp
   lti_json.cpp
   lti_text.cpp
   gnuplot_script.cpp
@@ -23,6 +24,9 @@ add_library(cosim_app
   results_folder.cpp
   run_output.cpp
   summary.cpp
+  sweep_command.cpp
+  sweep_json.cpp
+  sweep_table.cpp
 )
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)

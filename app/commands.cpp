@@ -6,6 +6,7 @@
 #include "app/run_output.hpp"
 #include "cosim/analysis/comparison.hpp"
 #include "cosim/analysis/loop_poles.hpp"
+#include "cosim/analysis/sweep.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
 
@@ -47,6 +48,9 @@ int validate_command(const RunRequest& request, std::ostream& out) {
                                                    ? std::vector<CompareVariant>{}
                                                    : compare_variants(s, run.has_analog_baseline());
   check_variants(request.scenario_file, request.overrides, variants);
+  const std::optional<SweepPlan> sweep =
+      s.sweep ? std::optional(SweepPlan(*s.sweep)) : std::nullopt;
+  if (sweep) check_sweep_runs(request.scenario_file, request.overrides, *sweep);
   out << request.scenario_file.string() << ": valid scenario '" << s.name << "': ";
   if (const DiscreteScenario* d = run.discrete()) {
     out << "discrete plant of order " << d->plant().den.size() - 1 << ", " << d->samples()
@@ -56,6 +60,7 @@ int validate_command(const RunRequest& request, std::ostream& out) {
   }
   out << s.specs.size() << " specs";
   if (!variants.empty()) out << ", " << variants.size() << " compare variants";
+  if (sweep) out << ", " << sweep->run_count() << " sweep runs";
   out << "\n";
   return 0;
 }

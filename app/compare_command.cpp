@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "app/csv_fields.hpp"
 #include "app/plot_command.hpp"
 #include "app/progress.hpp"
 #include "app/report.hpp"
@@ -108,13 +109,6 @@ nlohmann::json variant_json(const CompareVariant& v, const VariantResult& r) {
     j["error"] = r.failure;
   }
   return j;
-}
-
-std::string csv_field(std::string text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
 }
 
 std::string compare_csv(const Scenario& scenario, const std::vector<CompareVariant>& variants,

@@ -1,4 +1,4 @@
-// cosim: run, compare, validate and analyze scenario files, and plot their results.
+// cosim: run, compare, sweep, validate and analyze scenario files, and plot their results.
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <optional>
@@ -10,6 +10,7 @@
 #include "app/compare_command.hpp"
 #include "app/plot_command.hpp"
 #include "app/progress.hpp"
+#include "app/sweep_command.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/core/name_suggestion.hpp"
 #include "cosim/core/text.hpp"
@@ -83,6 +84,22 @@ int main(int argc, char** argv) {
   compare->add_flag("--report", request.report, "also write report.html with the figures");
   add_format(compare);
 
+  cosim::SweepRequest sweep_request;
+  std::string shard;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "run every run of the scenario's sweep: section, with statistics");
+  sweep->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
+  sweep->add_option("--out", out_dir, "output folder (default: results/<scenario name>)");
+  sweep->add_option("--set", request.overrides, "override a value of the file: key.path=value");
+  sweep->add_option("--threads", sweep_request.threads, "worker threads (default: one per core)");
+  sweep->add_option("--shard", shard, "run only shard I of N: the runs with index % N == I-1");
+
+  std::vector<std::filesystem::path> merge_dirs;
+  CLI::App* merge =
+      app.add_subcommand("sweep-merge", "merge the folders of a sweep's shards into one");
+  merge->add_option("DIR", merge_dirs, "the shards' folders")->required();
+  merge->add_option("--out", out_dir, "output folder (required)")->required();
+
   std::filesystem::path plot_dir;
   CLI::App* plot =
       app.add_subcommand("plot", "draw the figures of a results folder already written");
@@ -106,7 +123,8 @@ int main(int argc, char** argv) {
 
   std::string help_topic;
   CLI::App* help = app.add_subcommand("help", "print the help of cosim or of one command");
-  help->add_option("COMMAND", help_topic, "the command: run, compare, analyze, validate, plot");
+  help->add_option("COMMAND", help_topic,
+                   "the command: run, compare, sweep, sweep-merge, analyze, validate, plot");
 
   // CLI11 would call an unknown command a missing one ("A subcommand is required").
   if (const auto name = command_named(argc, argv); name && !find_command(app, *name)) {
@@ -141,6 +159,12 @@ int main(int argc, char** argv) {
       return cosim::compare_command(request, std::cout, 0, cosim::stderr_if_terminal());
     }
     if (plot->parsed()) return cosim::plot_command(plot_dir, std::cout);
+    if (sweep->parsed()) {
+      sweep_request.run = request;
+      if (!shard.empty()) sweep_request.shard = cosim::parse_shard(shard);
+      return cosim::sweep_command(sweep_request, std::cout, cosim::stderr_if_terminal());
+    }
+    if (merge->parsed()) return cosim::sweep_merge_command(merge_dirs, out_dir, std::cout);
     return cosim::validate_command(request, std::cout);
   } catch (const cosim::InputError& e) {
     std::cerr << "cosim: error: " << e.what() << "\n";

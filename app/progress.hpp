@@ -11,17 +11,17 @@
 
 namespace cosim {
 
-// The line for `done` of `total` items after elapsed_s; the estimate assumes the items
-// left take as long on average as the ones done.
+// The line for `done` of `total` items after elapsed_s, with ", N failed" when some
+// failed; the estimate assumes the items left take as long on average as the ones done.
 std::string progress_text(const std::string& what, std::size_t done, std::size_t total,
-                          double elapsed_s);
+                          double elapsed_s, std::size_t failed = 0);
 
 class Progress {
  public:
   // terminal: where the line goes, or nullptr for none.
   Progress(std::string what, std::size_t total, std::ostream* terminal);
   // Thread-safe: called by whichever worker finished an item. The last one ends the line.
-  void item_done();
+  void item_done(bool failed = false);
 
  private:
   std::string what_;
@@ -30,6 +30,7 @@ class Progress {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::mutex mutex_;
   std::size_t done_ = 0;
+  std::size_t failed_ = 0;
 };
 
 // &std::cerr when stderr is a terminal, else nullptr.

@@ -46,11 +46,13 @@ std::string sha256_hex(const std::string& bytes) {
   return hex;
 }
 
+std::string file_sha256(const std::filesystem::path& file) { return sha256_hex(file_bytes(file)); }
+
 nlohmann::json provenance_json(const std::filesystem::path& scenario_file,
                                const std::vector<std::string>& overrides, const RunStart& start) {
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start.steady;
   return {{"scenario_file", std::filesystem::absolute(scenario_file).lexically_normal().string()},
-          {"scenario_sha256", sha256_hex(file_bytes(scenario_file))},
+          {"scenario_sha256", file_sha256(scenario_file)},
           {"overrides", overrides},
           {"started_utc", iso8601_utc(start.utc)},
           {"wall_time_s", wall.count()}};

@@ -23,6 +23,9 @@ struct RunStart {
 nlohmann::json provenance_json(const std::filesystem::path& scenario_file,
                                const std::vector<std::string>& overrides, const RunStart& start);
 
+// The SHA-256 of the file's bytes; throws InputError when it cannot be read.
+std::string file_sha256(const std::filesystem::path& file);
+
 // The SHA-256 of `bytes` as 64 lowercase hex digits (OpenSSL's EVP digest).
 std::string sha256_hex(const std::string& bytes);
 

@@ -40,6 +40,9 @@ std::vector<std::string> files_of(ResultsOf command) {
     case ResultsOf::analyze:
       names = analyze_files();
       break;
+    case ResultsOf::sweep:
+      names = {"sweep.csv", "sweep.json"};
+      break;
   }
   return names;
 }
@@ -60,22 +63,25 @@ void remove_if_empty(const std::filesystem::path& folder) {
   }
 }
 
-}  // namespace
-
-void remove_previous_results(const std::filesystem::path& dir, ResultsOf command) {
-  for (const std::string& name : files_of(command)) remove_file(dir / name);
-  if (command != ResultsOf::compare) return;
-  // Each variant's folder holds a run's files; only those are removed, so that a folder
-  // named variants/ that cosim did not make keeps what it holds.
-  const std::filesystem::path variants = dir / "variants";
+// Each folder under `runs` (variants/, traces/) holds a run's files; only those are
+// removed, so that such a folder that cosim did not make keeps what it holds.
+void remove_run_folders(const std::filesystem::path& runs) {
   std::error_code ec;
-  if (!std::filesystem::is_directory(variants, ec)) return;
-  for (const auto& entry : std::filesystem::directory_iterator(variants)) {
+  if (!std::filesystem::is_directory(runs, ec)) return;
+  for (const auto& entry : std::filesystem::directory_iterator(runs)) {
     if (!entry.is_directory()) continue;
     for (const std::string& name : files_of(ResultsOf::run)) remove_file(entry.path() / name);
     remove_if_empty(entry.path());
   }
-  remove_if_empty(variants);
+  remove_if_empty(runs);
+}
+
+}  // namespace
+
+void remove_previous_results(const std::filesystem::path& dir, ResultsOf command) {
+  for (const std::string& name : files_of(command)) remove_file(dir / name);
+  if (command == ResultsOf::compare) remove_run_folders(dir / "variants");
+  if (command == ResultsOf::sweep) remove_run_folders(dir / "traces");
 }
 
 }  // namespace cosim

@@ -13,10 +13,12 @@ enum class ResultsOf {
             // analyze files it draws
   compare,  // compare.csv/json, the variants' folders, compare figures, report.html
   analyze,  // bode.csv, analysis.json, pole_zero.csv, root_locus.csv, its figures
+  sweep,    // sweep.csv/json, the kept traces' folders
 };
 
 // Removes from `dir` every file that `command` writes under any of its options (for compare,
-// the variants' files too, and their folders when that leaves them empty); the files of
+// the variants' files too, for sweep the kept traces', and their folders when that leaves
+// them empty); the files of
 // the other commands and any other file stay. Throws InputError naming a file that cannot
 // be removed.
 void remove_previous_results(const std::filesystem::path& dir, ResultsOf command);

@@ -1,3 +1,3 @@
 cosim_add_test_runner(cosim_tests_analysis
-  SOURCES compare_variants_test.cpp
+  SOURCES compare_variants_test.cpp counter_random_test.cpp sweep_statistics_test.cpp
   LIBS cosim_analysis)

@@ -1,0 +1,25 @@
+// sweep.csv (docs/output-files.md): one row per run in index order, numbers in the
+// shortest text that reads back to the same double, so that reading the file back (for
+// sweep-merge and --resume) gives exactly the rows that were written.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cosim/analysis/sweep.hpp"
+
+namespace cosim {
+
+// run,status,<swept keys>,<metrics>,<spec labels>,error
+std::vector<std::string> sweep_csv_header(const SweepColumns& columns);
+
+// rows: in the order to write (sweep_command sorts them by index).
+std::string sweep_csv(const SweepColumns& columns, const std::vector<SweepRow>& rows);
+
+// The rows of a sweep.csv written for `columns`; throws InputError naming the file and
+// line when its header is another sweep's or a row cannot be read.
+std::vector<SweepRow> read_sweep_csv(const std::filesystem::path& file,
+                                     const SweepColumns& columns);
+
+}  // namespace cosim
