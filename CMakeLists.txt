@@ -15,6 +15,12 @@ option(COSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(COSIM_BUILD_TESTS "Build the Catch2 tests" ON)
 option(COSIM_BUILD_BENCH "Build the benchmarks" ON)
 option(COSIM_BUILD_APP "Build the cosim command (OFF: only the libraries)" ON)
+# `mpirun -np N cosim sweep` (docs/sweeps.md): on by default where MPI is installed
+# (Debian's libopenmpi-dev).
+# Its C API from C++: without the deprecated C++ bindings.
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI COMPONENTS CXX QUIET)
+option(COSIM_WITH_MPI "cosim sweep over MPI ranks (OpenMPI)" ${MPI_CXX_FOUND})
 
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -33,30 +33,6 @@ SweepRow failed_row(const SweepColumns& columns, SweepRow row, const std::string
   return row;
 }
 
-SweepRow sweep_row(const std::filesystem::path& scenario_file,
-                   const std::vector<std::string>& overrides, const SweepRunPlan& plan,
-                   const SweepColumns& columns, const SweepRunner& runner) {
-  SweepRow row;
-  row.index = plan.index;
-  for (const SweptValue& v : plan.values) row.values.push_back(v.text);
-  VariantRun result;
-  try {
-    ScenarioRun run = build_run(scenario_file, overrides, plan);
-    result = runner(run, plan);
-  } catch (const Error& e) {
-    // A draw the scenario refuses (a negative inertia) or a simulation that fails.
-    return failed_row(columns, std::move(row), e.what());
-  }
-  row.status = result.evaluation.status();
-  for (const std::string& name : columns.metrics) {
-    const std::optional<double> v = find_metric(result.evaluation.metrics, name);
-    row.metrics.push_back(v && std::isfinite(*v) ? *v : kNaN);
-  }
-  for (const SpecVerdict& v : result.evaluation.verdicts) row.passes.push_back(v.pass);
-  row.passes.resize(columns.specs.size(), false);
-  return row;
-}
-
 }  // namespace
 
 SweepColumns sweep_columns(const Scenario& scenario, const SweepPlan& plan) {
@@ -96,6 +72,30 @@ void check_sweep_runs(const std::filesystem::path& scenario_file,
   }
 }
 
+SweepRow run_sweep_row(const std::filesystem::path& scenario_file,
+                       const std::vector<std::string>& overrides, const SweepRunPlan& plan,
+                       const SweepColumns& columns, const SweepRunner& runner) {
+  SweepRow row;
+  row.index = plan.index;
+  for (const SweptValue& v : plan.values) row.values.push_back(v.text);
+  VariantRun result;
+  try {
+    ScenarioRun run = build_run(scenario_file, overrides, plan);
+    result = runner(run, plan);
+  } catch (const Error& e) {
+    // A draw the scenario refuses (a negative inertia) or a simulation that fails.
+    return failed_row(columns, std::move(row), e.what());
+  }
+  row.status = result.evaluation.status();
+  for (const std::string& name : columns.metrics) {
+    const std::optional<double> v = find_metric(result.evaluation.metrics, name);
+    row.metrics.push_back(v && std::isfinite(*v) ? *v : kNaN);
+  }
+  for (const SpecVerdict& v : result.evaluation.verdicts) row.passes.push_back(v.pass);
+  row.passes.resize(columns.specs.size(), false);
+  return row;
+}
+
 std::vector<SweepRow> run_sweep(const std::filesystem::path& scenario_file,
                                 const std::vector<std::string>& overrides, const SweepPlan& plan,
                                 const SweepColumns& columns,
@@ -103,7 +103,8 @@ std::vector<SweepRow> run_sweep(const std::filesystem::path& scenario_file,
                                 const SweepOptions& options) {
   std::vector<SweepRow> rows(indices.size());
   run_work_queue(indices.size(), options.threads, [&](std::size_t i) {
-    rows[i] = sweep_row(scenario_file, overrides, plan.run(indices[i]), columns, options.runner);
+    rows[i] =
+        run_sweep_row(scenario_file, overrides, plan.run(indices[i]), columns, options.runner);
     if (options.row_done) options.row_done(rows[i]);
   });
   return rows;

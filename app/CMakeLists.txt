@@ -26,6 +26,8 @@ add_library(cosim_app
   summary.cpp
   sweep_command.cpp
   sweep_json.cpp
+  sweep_merge.cpp
+  sweep_results.cpp
   sweep_table.cpp
 )
 find_package(CLI11 REQUIRED)
@@ -36,6 +38,13 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
 target_include_directories(cosim_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cosim_app PUBLIC cosim_analysis cosim_options Threads::Threads
                       PRIVATE PkgConfig::MATIO OpenSSL::Crypto)
+
+if(COSIM_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_sources(cosim_app PRIVATE mpi_ranks.cpp)
+  target_link_libraries(cosim_app PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(cosim_app PUBLIC COSIM_WITH_MPI)
+endif()
 
 add_executable(cosim main.cpp)
 target_link_libraries(cosim PRIVATE cosim_app CLI11::CLI11)

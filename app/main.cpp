@@ -11,6 +11,9 @@
 #include "app/plot_command.hpp"
 #include "app/progress.hpp"
 #include "app/sweep_command.hpp"
+#ifdef COSIM_WITH_MPI
+#include "app/mpi_ranks.hpp"
+#endif
 #include "cosim/core/error.hpp"
 #include "cosim/core/name_suggestion.hpp"
 #include "cosim/core/text.hpp"
@@ -152,6 +155,18 @@ int main(int argc, char** argv) {
   request.mat = format == "mat";
   if (!analysis_out_dir.empty()) analysis.out_dir = analysis_out_dir;
 
+#ifdef COSIM_WITH_MPI
+  // Under mpirun a sweep's runs go to the ranks; rank 0 alone prints, errors included.
+  std::optional<cosim::MpiRanks> ranks;
+  if (sweep->parsed() && cosim::launched_by_mpi()) {
+    ranks.emplace();
+    if (ranks->size() > 1) sweep_request.ranks = &*ranks;
+  }
+  std::ostream nowhere(nullptr);  // a stream without a buffer writes nothing
+  std::ostream& errors = !ranks || ranks->writes_results() ? std::cerr : nowhere;
+#else
+  std::ostream& errors = std::cerr;
+#endif
   try {
     if (run->parsed()) return cosim::run_command(request, std::cout);
     if (analyze->parsed()) return cosim::analyze_command(analysis, std::cout);
@@ -167,13 +182,13 @@ int main(int argc, char** argv) {
     if (merge->parsed()) return cosim::sweep_merge_command(merge_dirs, out_dir, std::cout);
     return cosim::validate_command(request, std::cout);
   } catch (const cosim::InputError& e) {
-    std::cerr << "cosim: error: " << e.what() << "\n";
+    errors << "cosim: error: " << e.what() << "\n";
     return cosim::kExitBadInput;
   } catch (const cosim::SimulationError& e) {
-    std::cerr << "cosim: simulation failed: " << e.what() << "\n";
+    errors << "cosim: simulation failed: " << e.what() << "\n";
     return cosim::kExitSimulationFailed;
   } catch (const std::exception& e) {
-    std::cerr << "cosim: error: " << e.what() << "\n";
+    errors << "cosim: error: " << e.what() << "\n";
     return cosim::kExitSimulationFailed;
   }
 }

@@ -11,6 +11,7 @@
 
 #include "app/commands.hpp"
 #include "app/sweep_json.hpp"
+#include "app/sweep_ranks.hpp"
 
 namespace cosim {
 
@@ -18,12 +19,16 @@ struct SweepRequest {
   RunRequest run;        // scenario file, --out, --set
   unsigned threads = 0;  // 0: one per core
   std::optional<Shard> shard;
+  // The MPI job's ranks to deal the runs to (then `threads` does not apply); null: this
+  // process's threads.
+  SweepRanks* ranks = nullptr;
 };
 
 // "I/N" with 1 <= I <= N; throws InputError naming the option otherwise.
 Shard parse_shard(const std::string& text);
 
 // 0 when the sweep ran, whatever its pass rate (failed runs are rows); 2 for bad input.
+// Under MPI every rank calls it; only rank 0 writes and prints.
 int sweep_command(const SweepRequest& request, std::ostream& out,
                   std::ostream* progress_terminal = nullptr);
 

@@ -55,19 +55,48 @@ std::vector<std::string> sweep_csv_header(const SweepColumns& columns) {
   return header;
 }
 
-std::string sweep_csv(const SweepColumns& columns, const std::vector<SweepRow>& rows) {
-  std::ostringstream csv;
-  const std::vector<std::string> header = sweep_csv_header(columns);
-  for (std::size_t i = 0; i < header.size(); ++i) csv << (i ? "," : "") << csv_field(header[i]);
-  csv << "\n";
-  for (const SweepRow& row : rows) {
-    csv << row.index << "," << status_name(row.status);
-    for (const std::string& v : row.values) csv << "," << csv_field(v);
-    for (const double v : row.metrics) csv << "," << (std::isnan(v) ? "" : exact_number_text(v));
-    for (const bool pass : row.passes) csv << "," << (pass ? kPass : kFail);
-    csv << "," << csv_field(row.error) << "\n";
+std::string sweep_csv_line(const SweepRow& row) {
+  std::ostringstream line;
+  line << row.index << "," << status_name(row.status);
+  for (const std::string& v : row.values) line << "," << csv_field(v);
+  for (const double v : row.metrics) line << "," << (std::isnan(v) ? "" : exact_number_text(v));
+  for (const bool pass : row.passes) line << "," << (pass ? kPass : kFail);
+  line << "," << csv_field(row.error);
+  return line.str();
+}
+
+SweepRow parse_sweep_csv_line(const std::string& line, const SweepColumns& columns,
+                              const std::string& where) {
+  const std::size_t keys = columns.keys.size(), metrics = columns.metrics.size();
+  const std::size_t specs = columns.specs.size();
+  const std::vector<std::string> f = csv_fields(line, where);
+  if (f.size() != 3 + keys + metrics + specs) {
+    throw InputError(where + ": expected " + std::to_string(3 + keys + metrics + specs) +
+                     " fields, got " + std::to_string(f.size()));
   }
-  return csv.str();
+  SweepRow row;
+  row.index = run_index(f[0], where);
+  row.status = status_named(f[1], where);
+  std::size_t at = 2;
+  for (std::size_t k = 0; k < keys; ++k) row.values.push_back(f[at++]);
+  for (std::size_t k = 0; k < metrics; ++k) row.metrics.push_back(number_or_nan(f[at++], where));
+  for (std::size_t k = 0; k < specs; ++k) {
+    if (f[at] != kPass && f[at] != kFail) {
+      throw InputError(where + ": '" + f[at] + "' is neither pass nor fail");
+    }
+    row.passes.push_back(f[at++] == kPass);
+  }
+  row.error = f[at];
+  return row;
+}
+
+std::string sweep_csv(const SweepColumns& columns, const std::vector<SweepRow>& rows) {
+  std::string csv;
+  const std::vector<std::string> header = sweep_csv_header(columns);
+  for (std::size_t i = 0; i < header.size(); ++i) csv += (i ? "," : "") + csv_field(header[i]);
+  csv += "\n";
+  for (const SweepRow& row : rows) csv += sweep_csv_line(row) + "\n";
+  return csv;
 }
 
 std::vector<SweepRow> read_sweep_csv(const std::filesystem::path& file,
@@ -81,30 +110,10 @@ std::vector<SweepRow> read_sweep_csv(const std::filesystem::path& file,
                      ":1: the columns are not this sweep's (another scenario, "
                      "other overrides or another version of the file)");
   }
-  const std::size_t keys = columns.keys.size(), metrics = columns.metrics.size();
-  const std::size_t specs = columns.specs.size();
   std::vector<SweepRow> rows;
   for (int number = 2; std::getline(in, line); ++number) {
-    const std::string where = file.string() + ":" + std::to_string(number);
-    const std::vector<std::string> f = csv_fields(line, where);
-    if (f.size() != 3 + keys + metrics + specs) {
-      throw InputError(where + ": expected " + std::to_string(3 + keys + metrics + specs) +
-                       " fields, got " + std::to_string(f.size()));
-    }
-    SweepRow row;
-    row.index = run_index(f[0], where);
-    row.status = status_named(f[1], where);
-    std::size_t at = 2;
-    for (std::size_t k = 0; k < keys; ++k) row.values.push_back(f[at++]);
-    for (std::size_t k = 0; k < metrics; ++k) row.metrics.push_back(number_or_nan(f[at++], where));
-    for (std::size_t k = 0; k < specs; ++k) {
-      if (f[at] != kPass && f[at] != kFail) {
-        throw InputError(where + ": '" + f[at] + "' is neither pass nor fail");
-      }
-      row.passes.push_back(f[at++] == kPass);
-    }
-    row.error = f[at];
-    rows.push_back(std::move(row));
+    rows.push_back(
+        parse_sweep_csv_line(line, columns, file.string() + ":" + std::to_string(number)));
   }
   return rows;
 }

@@ -9,3 +9,7 @@ cosim_add_test_runner(cosim_tests_app
 # The exit-status tests run the real command line.
 target_compile_definitions(cosim_tests_app PRIVATE COSIM_EXE="$<TARGET_FILE:cosim>")
 add_dependencies(cosim_tests_app cosim)
+if(COSIM_WITH_MPI)  # mpirun -np 2 cosim sweep against the threaded sweep
+  target_sources(cosim_tests_app PRIVATE sweep_mpi_test.cpp)
+  target_compile_definitions(cosim_tests_app PRIVATE COSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()

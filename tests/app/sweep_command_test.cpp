@@ -35,7 +35,10 @@ void sweep(const std::filesystem::path& out, unsigned threads,
            std::optional<Shard> shard = std::nullopt,
            const std::vector<std::string>& overrides = kSmall, const std::string& file = kSweep) {
   std::ostringstream terminal;
-  SweepRequest request{{file, out, overrides}, threads, shard};
+  SweepRequest request;
+  request.run = {file, out, overrides};
+  request.threads = threads;
+  request.shard = shard;
   REQUIRE(sweep_command(request, terminal) == 0);
 }
 

@@ -62,6 +62,12 @@ std::vector<std::string> sweep_run_overrides(const std::vector<std::string>& ove
 void check_sweep_runs(const std::filesystem::path& scenario_file,
                       const std::vector<std::string>& overrides, const SweepPlan& plan);
 
+// One run: built, run by `runner` and reduced to its row (failed when it cannot be built
+// or its simulation fails). What each worker of run_sweep, or each MPI rank, does.
+SweepRow run_sweep_row(const std::filesystem::path& scenario_file,
+                       const std::vector<std::string>& overrides, const SweepRunPlan& plan,
+                       const SweepColumns& columns, const SweepRunner& runner);
+
 // Runs the planned runs of `indices`; the rows come back in the order of `indices`.
 std::vector<SweepRow> run_sweep(const std::filesystem::path& scenario_file,
                                 const std::vector<std::string>& overrides, const SweepPlan& plan,

@@ -1,0 +1,25 @@
+// Where a sweep's runs go when not on this process's threads: the ranks of an MPI job
+// (app/mpi_ranks.hpp). Rank 0 deals the runs one at a time to whichever rank is free and
+// writes the files; every rank has read and checked the same scenario before.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+
+namespace cosim {
+
+class SweepRanks {
+ public:
+  virtual ~SweepRanks() = default;
+  // Whether this process writes the results and prints (rank 0).
+  virtual bool writes_results() const = 0;
+  // Runs run_item(i) for every i < count on the other ranks; on the writer item_done(i,
+  // text) receives each item's text as it arrives. Returns when every item is done.
+  virtual void run(std::size_t count, const std::function<std::string(std::size_t)>& run_item,
+                   const std::function<void(std::size_t, const std::string&)>& item_done) = 0;
+  // Ends every rank at once (the writer failed where the others cannot know it).
+  [[noreturn]] virtual void abort(int exit_status) = 0;
+};
+
+}  // namespace cosim
