@@ -3,3 +3,8 @@
 add_executable(cosim_bench_antenna_loop antenna_loop_bench.cpp)
 target_link_libraries(cosim_bench_antenna_loop
   PRIVATE cosim_engine cosim_models cosim_controllers cosim_options SUNDIALS::cvode_shared)
+
+# What a sweep costs per run over the run itself, on 1 and 2 workers (bench/README.md).
+add_executable(cosim_bench_sweep sweep_bench.cpp)
+target_link_libraries(cosim_bench_sweep PRIVATE cosim_analysis cosim_options)
+target_compile_definitions(cosim_bench_sweep PRIVATE COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
