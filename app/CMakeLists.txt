@@ -27,6 +27,7 @@ add_library(cosim_app
   sweep_command.cpp
   sweep_json.cpp
   sweep_merge.cpp
+  sweep_partial.cpp
   sweep_results.cpp
   sweep_table.cpp
 )

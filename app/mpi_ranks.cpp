@@ -15,8 +15,8 @@ namespace cosim {
 
 namespace {
 
-// A worker's message to rank 0: its last item's position (8 bytes) and text, or nothing
-// when it starts ("ready"). Rank 0's answer: the position of the next item, or stop.
+// A worker's message to rank 0: its last item (8 bytes) and its text, or nothing when it
+// starts ("ready"). Rank 0's answer: the next item, or stop.
 constexpr int kTagResult = 1;
 constexpr int kTagWork = 2;
 constexpr int kTagStop = 3;
@@ -43,16 +43,17 @@ void MpiRanks::abort(int exit_status) {
   std::abort();
 }
 
-void MpiRanks::run(std::size_t count, const std::function<std::string(std::size_t)>& run_item,
+void MpiRanks::run(const std::vector<std::size_t>& items,
+                   const std::function<std::string(std::size_t)>& run_item,
                    const std::function<void(std::size_t, const std::string&)>& item_done) {
   if (rank_ == 0) {
-    deal(count, item_done);
+    deal(items, item_done);
   } else {
     work(run_item);
   }
 }
 
-void MpiRanks::deal(std::size_t count,
+void MpiRanks::deal(const std::vector<std::size_t>& items,
                     const std::function<void(std::size_t, const std::string&)>& done) {
   std::size_t next = 0;
   int working = size_ - 1;
@@ -73,14 +74,14 @@ void MpiRanks::deal(std::size_t count,
     MPI_Recv(message.data(), size, MPI_CHAR, status.MPI_SOURCE, kTagResult, MPI_COMM_WORLD,
              MPI_STATUS_IGNORE);
     if (message.size() >= sizeof(std::uint64_t)) {
-      std::uint64_t position = 0;
-      std::memcpy(&position, message.data(), sizeof position);
-      done(static_cast<std::size_t>(position),
-           std::string(message.begin() + sizeof position, message.end()));
+      std::uint64_t item = 0;
+      std::memcpy(&item, message.data(), sizeof item);
+      done(static_cast<std::size_t>(item),
+           std::string(message.begin() + sizeof item, message.end()));
     }
-    if (next < count) {
-      const std::uint64_t position = next++;
-      MPI_Send(&position, 1, MPI_UINT64_T, status.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
+    if (next < items.size()) {
+      const std::uint64_t item = items[next++];
+      MPI_Send(&item, 1, MPI_UINT64_T, status.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
     } else {
       MPI_Send(nullptr, 0, MPI_UINT64_T, status.MPI_SOURCE, kTagStop, MPI_COMM_WORLD);
       --working;
@@ -93,21 +94,21 @@ void MpiRanks::work(const std::function<std::string(std::size_t)>& run_item) {
   while (true) {
     MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, kTagResult,
              MPI_COMM_WORLD);
-    std::uint64_t position = 0;
+    std::uint64_t item = 0;
     MPI_Status status;
-    MPI_Recv(&position, 1, MPI_UINT64_T, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+    MPI_Recv(&item, 1, MPI_UINT64_T, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
     if (status.MPI_TAG == kTagStop) return;
     std::string text;
     try {
-      text = run_item(static_cast<std::size_t>(position));
+      text = run_item(static_cast<std::size_t>(item));
     } catch (const std::exception& e) {
       // A run's own failures are rows; anything else leaves rank 0 waiting: end the job.
       std::cerr << "cosim: error: rank " << rank_ << ": " << e.what() << "\n";
       abort(3);
     }
-    message.resize(sizeof position + text.size());
-    std::memcpy(message.data(), &position, sizeof position);
-    std::memcpy(message.data() + sizeof position, text.data(), text.size());
+    message.resize(sizeof item + text.size());
+    std::memcpy(message.data(), &item, sizeof item);
+    std::memcpy(message.data() + sizeof item, text.data(), text.size());
   }
 }
 

@@ -21,12 +21,14 @@ class MpiRanks : public SweepRanks {
 
   int size() const { return size_; }
   bool writes_results() const override { return rank_ == 0; }
-  void run(std::size_t count, const std::function<std::string(std::size_t)>& run_item,
+  void run(const std::vector<std::size_t>& items,
+           const std::function<std::string(std::size_t)>& run_item,
            const std::function<void(std::size_t, const std::string&)>& item_done) override;
   [[noreturn]] void abort(int exit_status) override;
 
  private:
-  void deal(std::size_t count, const std::function<void(std::size_t, const std::string&)>& done);
+  void deal(const std::vector<std::size_t>& items,
+            const std::function<void(std::size_t, const std::string&)>& done);
   void work(const std::function<std::string(std::size_t)>& run_item);
 
   int rank_ = 0;

@@ -41,7 +41,7 @@ std::vector<std::string> files_of(ResultsOf command) {
       names = analyze_files();
       break;
     case ResultsOf::sweep:
-      names = {"sweep.csv", "sweep.json"};
+      names = {"sweep.csv", "sweep.json", "sweep.partial.csv", "sweep.partial.json"};
       break;
   }
   return names;

@@ -2,11 +2,14 @@
 
 #include <charconv>
 #include <iostream>
+#include <mutex>
+#include <set>
 
 #include "app/progress.hpp"
 #include "app/provenance.hpp"
 #include "app/results_folder.hpp"
 #include "app/run_output.hpp"
+#include "app/sweep_partial.hpp"
 #include "app/sweep_results.hpp"
 #include "app/sweep_table.hpp"
 #include "cosim/core/error.hpp"
@@ -59,10 +62,22 @@ int sweep_command(const SweepRequest& request, std::ostream& out, std::ostream* 
   const std::filesystem::path dir =
       run.out_dir.value_or(std::filesystem::path("results") / sweep.scenario.name);
   const bool writer = !request.ranks || request.ranks->writes_results();
+  const KeepTraces keep = sweep.plan.spec().keep_traces;
+  const SweepIdentity identity{sweep.scenario.name,
+                               std::filesystem::absolute(run.scenario_file).lexically_normal(),
+                               file_sha256(run.scenario_file), run.overrides, request.shard};
+  const nlohmann::json identity_json = sweep_identity_json(identity, sweep.plan);
+  ResumedRows resumed;
+  std::optional<PartialRows> partial;
   if (writer) {
     try {
       create_output_folder(dir);
-      remove_previous_results(dir, ResultsOf::sweep);
+      if (request.resume) resumed = resumable_rows(dir, identity_json, sweep.columns);
+      // Resumed traces of keep_traces: all are the resumed runs'; the rest is redone.
+      if (!request.resume || keep != KeepTraces::all) {
+        remove_previous_results(dir, ResultsOf::sweep);
+      }
+      partial.emplace(dir, identity_json, sweep.columns, resumed.rows);
     } catch (const InputError& e) {
       if (!request.ranks) throw;
       std::cerr << "cosim: error: " << e.what() << "\n";
@@ -71,45 +86,57 @@ int sweep_command(const SweepRequest& request, std::ostream& out, std::ostream* 
   }
 
   const std::vector<std::size_t> indices = shard_indices(sweep.plan.run_count(), request.shard);
-  const KeepTraces keep = sweep.plan.spec().keep_traces;
-  Progress progress("sweep runs", indices.size(), writer ? progress_terminal : nullptr);
+  std::set<std::size_t> done;
+  for (const SweepRow& row : resumed.rows) done.insert(row.index);
+  std::vector<std::size_t> to_run;
+  for (const std::size_t k : indices) {
+    if (!done.count(k)) to_run.push_back(k);
+  }
+  Progress progress("sweep runs", to_run.size(), writer ? progress_terminal : nullptr);
   const SweepRunner runner = keep == KeepTraces::all
                                  ? writing_traces(dir, run, sweep.plan.run_count())
                                  : SweepRunner(run_sweep_run_in_memory);
-  std::vector<SweepRow> rows;
+  std::vector<SweepRow> rows = resumed.rows;
+  const auto row_done = [&](SweepRow row) {
+    partial->append(row);
+    progress.item_done(row.status == RunStatus::failed);
+    rows.push_back(std::move(row));
+  };
   if (request.ranks) {
     // Each rank runs its runs to their sweep.csv lines; rank 0 reads them back.
-    rows.resize(indices.size());
     request.ranks->run(
-        indices.size(),
-        [&](std::size_t i) {
-          return sweep_csv_line(run_sweep_row(run.scenario_file, run.overrides,
-                                              sweep.plan.run(indices[i]), sweep.columns, runner));
+        to_run,
+        [&](std::size_t k) {
+          return sweep_csv_line(run_sweep_row(run.scenario_file, run.overrides, sweep.plan.run(k),
+                                              sweep.columns, runner));
         },
-        [&](std::size_t i, const std::string& line) {
-          rows[i] = parse_sweep_csv_line(line, sweep.columns, "run " + std::to_string(indices[i]));
-          progress.item_done(rows[i].status == RunStatus::failed);
+        [&](std::size_t k, const std::string& line) {
+          row_done(parse_sweep_csv_line(line, sweep.columns, "run " + std::to_string(k)));
         });
     if (!writer) return 0;
   } else {
+    std::mutex rows_mutex;  // row_done runs on the worker that finished the run
     SweepOptions options;
     options.threads = request.threads;
     options.runner = runner;
     options.row_done = [&](const SweepRow& row) {
-      progress.item_done(row.status == RunStatus::failed);
+      const std::lock_guard<std::mutex> lock(rows_mutex);
+      row_done(row);
     };
-    rows = run_sweep(run.scenario_file, run.overrides, sweep.plan, sweep.columns, indices, options);
+    run_sweep(run.scenario_file, run.overrides, sweep.plan, sweep.columns, to_run, options);
   }
 
   const SweepStatistics statistics = sweep_statistics(sweep.columns, sweep.numeric, rows);
   std::vector<KeptTrace> kept;
   if (keep == KeepTraces::all) kept = all_kept(rows, sweep.plan.run_count());
   if (keep == KeepTraces::worst) kept = rerun_worst(dir, run, sweep, statistics);
-  const SweepIdentity identity{sweep.scenario.name,
-                               std::filesystem::absolute(run.scenario_file).lexically_normal(),
-                               file_sha256(run.scenario_file), run.overrides, request.shard};
   const SweepFiles files = write_sweep_files(dir, identity, sweep, rows, statistics, kept);
+  partial->remove();
 
+  if (!resumed.source.empty()) {
+    out << "resumed     " << resumed.rows.size() << " runs from " << resumed.source.string()
+        << "; ran the other " << to_run.size() << "\n";
+  }
   out << "scenario    " << sweep.scenario.name << ": " << indices.size() << " runs";
   if (request.shard) {
     out << " (shard " << request.shard->index << "/" << request.shard->count << " of "

@@ -19,6 +19,7 @@ struct SweepRequest {
   RunRequest run;        // scenario file, --out, --set
   unsigned threads = 0;  // 0: one per core
   std::optional<Shard> shard;
+  bool resume = false;  // keep the rows already in the folder, run only the others
   // The MPI job's ranks to deal the runs to (then `threads` does not apply); null: this
   // process's threads.
   SweepRanks* ranks = nullptr;

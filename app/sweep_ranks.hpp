@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace cosim {
 
@@ -14,9 +15,11 @@ class SweepRanks {
   virtual ~SweepRanks() = default;
   // Whether this process writes the results and prints (rank 0).
   virtual bool writes_results() const = 0;
-  // Runs run_item(i) for every i < count on the other ranks; on the writer item_done(i,
-  // text) receives each item's text as it arrives. Returns when every item is done.
-  virtual void run(std::size_t count, const std::function<std::string(std::size_t)>& run_item,
+  // Runs run_item(item) for every item of `items` on the other ranks; on the writer
+  // item_done(item, text) receives each item's text as it arrives. Only the writer's
+  // `items` count: the others run what it deals them. Returns when every item is done.
+  virtual void run(const std::vector<std::size_t>& items,
+                   const std::function<std::string(std::size_t)>& run_item,
                    const std::function<void(std::size_t, const std::string&)>& item_done) = 0;
   // Ends every rank at once (the writer failed where the others cannot know it).
   [[noreturn]] virtual void abort(int exit_status) = 0;

@@ -10,6 +10,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -233,4 +234,55 @@ TEST_CASE("validate checks the sweep section and every grid point", "[sweep]") {
   CHECK(o.exit_status == 2);
   CHECK_THAT(o.stderr_text, Catch::Contains("no sweep section"));
   CHECK_FALSE(std::filesystem::exists(dir.path() / "none"));
+}
+
+TEST_CASE("resume runs only the runs an interrupted sweep's partial file lacks", "[sweep]") {
+  const TempDir dir;
+  sweep(dir.path() / "whole", 2);
+  // What a sweep killed after 3 of its 6 runs leaves: its identity, the header and the
+  // runs it finished in the order they finished, the last line cut short by the kill.
+  const std::filesystem::path cut = dir.path() / "cut";
+  std::filesystem::create_directories(cut);
+  const auto whole = csv_rows(dir.path() / "whole" / "sweep.csv");
+  std::istringstream lines(read_text(dir.path() / "whole" / "sweep.csv"));
+  std::vector<std::string> text;
+  for (std::string line; std::getline(lines, line);) text.push_back(line);
+  // Run 4's error field says where it came from: a run read back is not run again.
+  const std::string run4 = text[5] + "X";  // its empty error field, the last, becomes "X"
+  std::ofstream(cut / "sweep.partial.csv") << text[0] << "\n"
+                                           << text[3] << "\n"
+                                           << run4 << "\n"
+                                           << text[1] << "\n"
+                                           << text[2].substr(0, 9);
+  const auto json = nlohmann::json::parse(read_text(dir.path() / "whole" / "sweep.json"));
+  nlohmann::json identity;
+  for (const char* key :
+       {"scenario", "scenario_file", "scenario_sha256", "overrides", "sweep", "cosim_version"}) {
+    identity[key] = json.at(key);
+  }
+  identity["shard"] = nullptr;
+  std::ofstream(cut / "sweep.partial.json") << identity.dump(2) << "\n";
+
+  std::ostringstream terminal;
+  SweepRequest request;
+  request.run = {kSweep, cut, kSmall};
+  request.threads = 2;
+  request.resume = true;
+  REQUIRE(sweep_command(request, terminal) == 0);
+  CHECK_THAT(terminal.str(),
+             Catch::Contains("resumed     3 runs from") && Catch::Contains("ran the other 3"));
+  const auto resumed = csv_rows(cut / "sweep.csv");
+  REQUIRE(resumed.size() == whole.size());
+  for (std::size_t i = 0; i < whole.size(); ++i) {
+    std::vector<std::string> expected = whole[i];
+    if (i == 5) expected.back() = "X";  // run 4, from the partial file
+    CHECK(resumed[i] == expected);
+  }
+  CHECK_FALSE(std::filesystem::exists(cut / "sweep.partial.csv"));
+  CHECK_FALSE(std::filesystem::exists(cut / "sweep.partial.json"));
+  // Another sweep's partial results are refused, not mixed in.
+  std::ofstream(cut / "sweep.partial.csv") << text[0] << "\n";
+  std::ofstream(cut / "sweep.partial.json") << identity.dump(2) << "\n";
+  request.run.overrides = {"sweep.samples=3", "sweep.keep_traces=none", "sweep.seed=9"};
+  CHECK_THROWS_WITH(sweep_command(request, terminal), Catch::Contains("another sweep's results"));
 }
