@@ -29,6 +29,7 @@ add_library(cosim_app
   sweep_merge.cpp
   sweep_partial.cpp
   sweep_results.cpp
+  sweep_script.cpp
   sweep_table.cpp
 )
 find_package(CLI11 REQUIRED)

@@ -96,6 +96,8 @@ int main(int argc, char** argv) {
   sweep->add_option("--set", request.overrides, "override a value of the file: key.path=value");
   sweep->add_option("--threads", sweep_request.threads, "worker threads (default: one per core)");
   sweep->add_option("--shard", shard, "run only shard I of N: the runs with index % N == I-1");
+  sweep->add_flag("--plot", request.plot,
+                  "also draw sweep_histograms and sweep_scatter .png/.svg with gnuplot");
   sweep->add_flag("--resume", sweep_request.resume,
                   "keep the runs the folder already holds (an interrupted sweep), run the rest");
 

@@ -181,6 +181,12 @@ void plot_compare(const std::filesystem::path& dir, std::ostream& out) {
   print_figures(out, dir, script, {"compare", "compare_metrics"});
 }
 
+void plot_sweep(const std::filesystem::path& dir, std::ostream& out) {
+  const std::vector<std::string> figures = write_sweep_script(dir);
+  run_gnuplot(dir, "sweep.gp");
+  print_figures(out, dir, "sweep.gp", figures);
+}
+
 void plot_analyze(const std::filesystem::path& dir, std::ostream& out) {
   const std::string script = write_analyze_script(dir);
   run_gnuplot(dir, script);
@@ -191,12 +197,15 @@ int plot_command(const std::filesystem::path& dir, std::ostream& out) {
   const bool compare = std::filesystem::exists(dir / "compare.csv");
   const bool response = std::filesystem::exists(dir / "trace.csv");
   const bool analysis = std::filesystem::exists(dir / "analysis.json");
-  if (!compare && !response && !analysis) {
-    throw InputError(dir.string() + ": no trace.csv, compare.csv or analysis.json to plot");
+  const bool sweep = std::filesystem::exists(dir / "sweep.json");
+  if (!compare && !response && !analysis && !sweep) {
+    throw InputError(dir.string() +
+                     ": no trace.csv, compare.csv, sweep.json or analysis.json to plot");
   }
   if (response) plot_response(dir, out);
   if (compare) plot_compare(dir, out);
   if (analysis) plot_analyze(dir, out);
+  if (sweep) plot_sweep(dir, out);
   return 0;
 }
 

@@ -13,6 +13,8 @@ namespace cosim {
 void plot_response(const std::filesystem::path& dir, std::ostream& out);
 // compare.png/.svg and compare_metrics.png/.svg from DIR's compare.csv/json and variants.
 void plot_compare(const std::filesystem::path& dir, std::ostream& out);
+// sweep_histograms and sweep_scatter .png/.svg from DIR's sweep.csv and sweep.json.
+void plot_sweep(const std::filesystem::path& dir, std::ostream& out);
 
 // pole_zero, bode and root_locus (.png/.svg) from DIR's analysis.json, pole_zero.csv,
 // root_locus.csv and bode.csv (analyze_figures.hpp).

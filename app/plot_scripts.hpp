@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace cosim {
 
@@ -40,5 +41,12 @@ std::string write_response_script(const std::filesystem::path& dir);
 // compare_metrics.png/.svg from DIR/compare.csv, DIR/compare.json and the variants'
 // trace.csv. Returns the script's file name.
 std::string write_compare_script(const std::filesystem::path& dir);
+
+// DIR/sweep.gp, drawing from DIR/sweep.csv and DIR/sweep.json sweep_histograms.png/.svg (a
+// histogram of each spec's metric with its bound) and sweep_scatter.png/.svg (the two keys
+// most rank-correlated with the metric of the spec most runs fail, each run a point coloured
+// by its verdict). Returns the figures it draws: none without specs, no scatter without a
+// numeric key. The script is DIR/sweep.gp.
+std::vector<std::string> write_sweep_script(const std::filesystem::path& dir);
 
 }  // namespace cosim

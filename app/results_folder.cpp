@@ -41,7 +41,8 @@ std::vector<std::string> files_of(ResultsOf command) {
       names = analyze_files();
       break;
     case ResultsOf::sweep:
-      names = {"sweep.csv", "sweep.json", "sweep.partial.csv", "sweep.partial.json"};
+      names = {"sweep.csv", "sweep.json", "sweep.partial.csv", "sweep.partial.json", "sweep.gp"};
+      add_figures(names, {"sweep_histograms", "sweep_scatter"});
       break;
   }
   return names;

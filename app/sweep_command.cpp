@@ -5,6 +5,7 @@
 #include <mutex>
 #include <set>
 
+#include "app/plot_command.hpp"
 #include "app/progress.hpp"
 #include "app/provenance.hpp"
 #include "app/results_folder.hpp"
@@ -149,6 +150,7 @@ int sweep_command(const SweepRequest& request, std::ostream& out, std::ostream* 
   if (!kept.empty())
     out << ", " << kept.size() << " traces under " << (dir / "traces").string() << "/";
   out << "\n";
+  if (run.plot && can_draw_figures("figures")) plot_sweep(dir, out);
   return 0;
 }
 

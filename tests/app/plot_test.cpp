@@ -11,6 +11,7 @@
 #include "app/commands.hpp"
 #include "app/compare_command.hpp"
 #include "app/plot_scripts.hpp"
+#include "app/sweep_command.hpp"
 #include "cosim/core/error.hpp"
 #include "tests/app/figure_checks.hpp"
 #include "tests/temp_dir.hpp"
@@ -182,4 +183,31 @@ TEST_CASE("cosim plot DIR: a folder without results, gnuplot missing", "[plot]")
   }
   setenv("PATH", path.c_str(), 1);
   CHECK(message.find("gnuplot: not found on PATH") != std::string::npos);
+}
+
+TEST_CASE("sweep --plot draws each spec's histogram and the runs over the sensitive keys",
+          "[plot]") {
+  const TempDir dir;
+  SweepRequest request;
+  request.run = {COSIM_SOURCE_DIR "/scenarios/dc_motor/sweep_tolerances.yaml",
+                 dir.path(),
+                 {"sweep.samples=3", "sweep.keep_traces=none"}};
+  request.run.plot = true;
+  std::ostringstream terminal;
+  REQUIRE(sweep_command(request, terminal) == 0);
+  CHECK(terminal.str().find("sweep_histograms.png/.svg") != std::string::npos);
+  // Five specs: 60 px of title and 260 px per panel, each panel a histogram.
+  check_png(dir.path() / "sweep_histograms.png", FigureSize{900, 60 + 5 * 260});
+  CHECK(svg_plot_elements(dir.path() / "sweep_histograms.svg") == 5);
+  const std::string histograms = read_text(dir.path() / "sweep_histograms.svg");
+  CHECK(histograms.find("peak &lt;= 12: ") != std::string::npos);
+  // The pass and fail points, over the two keys most correlated with the failing metric.
+  check_png(dir.path() / "sweep_scatter.png", FigureSize{800, 650});
+  CHECK(svg_plot_elements(dir.path() / "sweep_scatter.svg") == 2);
+  CHECK(read_text(dir.path() / "sweep_scatter.svg").find("runs by their verdict on ") !=
+        std::string::npos);
+  // `cosim plot DIR` redraws them from the folder.
+  std::ostringstream again;
+  CHECK(plot_command(dir.path(), again) == 0);
+  CHECK(again.str().find("sweep_scatter.png/.svg") != std::string::npos);
 }
