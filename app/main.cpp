@@ -110,7 +110,9 @@ int main(int argc, char** argv) {
   std::filesystem::path plot_dir;
   CLI::App* plot =
       app.add_subcommand("plot", "draw the figures of a results folder already written");
-  plot->add_option("DIR", plot_dir, "folder with trace.csv or compare.csv")->required();
+  plot->add_option("DIR", plot_dir,
+                   "folder with trace.csv, compare.csv, sweep.json or analysis.json")
+      ->required();
 
   CLI::App* validate = app.add_subcommand("validate", "check a scenario without running it");
   validate->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
