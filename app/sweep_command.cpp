@@ -1,5 +1,6 @@
 #include "app/sweep_command.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <iostream>
 #include <mutex>
@@ -31,10 +32,13 @@ SweepRunner writing_traces(const std::filesystem::path& dir, const RunRequest& r
   };
 }
 
-std::vector<KeptTrace> all_kept(const std::vector<SweepRow>& rows, std::size_t run_count) {
+// keep_traces: all: every run that wrote its files (not one the scenario refused).
+std::vector<KeptTrace> all_kept(const std::filesystem::path& dir, const std::vector<SweepRow>& rows,
+                                std::size_t run_count) {
   std::vector<KeptTrace> kept;
   for (const SweepRow& row : rows) {
-    kept.push_back({row.index, trace_folder(row.index, run_count), {}});
+    const std::string folder = trace_folder(row.index, run_count);
+    if (std::filesystem::exists(dir / folder)) kept.push_back({row.index, folder, {}});
   }
   return kept;
 }
@@ -127,9 +131,12 @@ int sweep_command(const SweepRequest& request, std::ostream& out, std::ostream* 
     run_sweep(run.scenario_file, run.overrides, sweep.plan, sweep.columns, to_run, options);
   }
 
+  // In run order from here on: the rows came in the order the runs finished.
+  std::sort(rows.begin(), rows.end(),
+            [](const SweepRow& a, const SweepRow& b) { return a.index < b.index; });
   const SweepStatistics statistics = sweep_statistics(sweep.columns, sweep.numeric, rows);
   std::vector<KeptTrace> kept;
-  if (keep == KeepTraces::all) kept = all_kept(rows, sweep.plan.run_count());
+  if (keep == KeepTraces::all) kept = all_kept(dir, rows, sweep.plan.run_count());
   if (keep == KeepTraces::worst) kept = rerun_worst(dir, run, sweep, statistics);
   const SweepFiles files = write_sweep_files(dir, identity, sweep, rows, statistics, kept);
   partial->remove();

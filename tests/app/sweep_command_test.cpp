@@ -286,3 +286,28 @@ TEST_CASE("resume runs only the runs an interrupted sweep's partial file lacks",
   request.run.overrides = {"sweep.samples=3", "sweep.keep_traces=none", "sweep.seed=9"};
   CHECK_THROWS_WITH(sweep_command(request, terminal), Catch::Contains("another sweep's results"));
 }
+
+TEST_CASE("keep_traces all lists every run that wrote its files, in run order", "[sweep]") {
+  const TempDir dir;
+  const auto file = dir.write("tiny.yaml", kTinyScenario +
+                                               "sweep:\n  samples: 6\n  keep_traces: all\n"
+                                               "  draws:\n    plant.components.rotor.J: "
+                                               "{distribution: uniform, min: -0.5, max: 1.5}\n");
+  sweep(dir.path() / "one", 1, std::nullopt, {}, file.string());
+  sweep(dir.path() / "two", 2, std::nullopt, {}, file.string());
+  CHECK(read_text(dir.path() / "one" / "sweep.json") ==
+        read_text(dir.path() / "two" / "sweep.json"));
+  const auto rows = csv_rows(dir.path() / "two" / "sweep.csv");
+  const auto json = nlohmann::json::parse(read_text(dir.path() / "two" / "sweep.json"));
+  std::vector<std::size_t> expected;  // the runs that were built (a refused J writes nothing)
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    if (rows[i][column(rows[0], "status")] != "failed") expected.push_back(i - 1);
+  }
+  std::vector<std::size_t> kept;
+  for (const auto& k : json.at("kept_traces")) {
+    kept.push_back(k.at("run"));
+    CHECK(std::filesystem::exists(dir.path() / "two" / k.at("folder").get<std::string>() /
+                                  "summary.json"));
+  }
+  CHECK(kept == expected);
+}
