@@ -7,6 +7,7 @@ add_library(cosim_app
   commands.cpp
   compare_command.cpp
   compare_script.cpp
+  csv_fields.cpp
   lti_json.cpp
   lti_text.cpp
   gnuplot_script.cpp
@@ -23,6 +24,13 @@ add_library(cosim_app
   results_folder.cpp
   run_output.cpp
   summary.cpp
+  sweep_command.cpp
+  sweep_json.cpp
+  sweep_merge.cpp
+  sweep_partial.cpp
+  sweep_results.cpp
+  sweep_script.cpp
+  sweep_table.cpp
 )
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
@@ -32,6 +40,13 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
 target_include_directories(cosim_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cosim_app PUBLIC cosim_analysis cosim_options Threads::Threads
                       PRIVATE PkgConfig::MATIO OpenSSL::Crypto)
+
+if(COSIM_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_sources(cosim_app PRIVATE mpi_ranks.cpp)
+  target_link_libraries(cosim_app PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(cosim_app PUBLIC COSIM_WITH_MPI)
+endif()
 
 add_executable(cosim main.cpp)
 target_link_libraries(cosim PRIVATE cosim_app CLI11::CLI11)

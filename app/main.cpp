@@ -1,4 +1,4 @@
-// cosim: run, compare, validate and analyze scenario files, and plot their results.
+// cosim: run, compare, sweep, validate and analyze scenario files, and plot their results.
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <iostream>
@@ -11,6 +11,10 @@
 #include "app/compare_command.hpp"
 #include "app/plot_command.hpp"
 #include "app/progress.hpp"
+#include "app/sweep_command.hpp"
+#ifdef COSIM_WITH_MPI
+#include "app/mpi_ranks.hpp"
+#endif
 #include "cosim/core/error.hpp"
 #include "cosim/core/name_suggestion.hpp"
 #include "cosim/core/stop_request.hpp"
@@ -106,10 +110,32 @@ int main(int argc, char** argv) {
                    "not depend on it")
       ->check(CLI::Range(1u, 1024u));
 
+  cosim::SweepRequest sweep_request;
+  std::string shard;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "run every run of the scenario's sweep: section, with statistics");
+  sweep->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
+  sweep->add_option("--out", out_dir, "output folder (default: results/<scenario name>)");
+  sweep->add_option("--set", request.overrides, "override a value of the file: key.path=value");
+  sweep->add_option("--threads", sweep_request.threads, "worker threads (default: one per core)");
+  sweep->add_option("--shard", shard, "run only shard I of N: the runs with index % N == I-1");
+  sweep->add_flag("--plot", request.plot,
+                  "also draw sweep_histograms and sweep_scatter .png/.svg with gnuplot");
+  sweep->add_flag("--resume", sweep_request.resume,
+                  "keep the runs the folder already holds (an interrupted sweep), run the rest");
+
+  std::vector<std::filesystem::path> merge_dirs;
+  CLI::App* merge =
+      app.add_subcommand("sweep-merge", "merge the folders of a sweep's shards into one");
+  merge->add_option("DIR", merge_dirs, "the shards' folders")->required();
+  merge->add_option("--out", out_dir, "output folder (required)")->required();
+
   std::filesystem::path plot_dir;
   CLI::App* plot =
       app.add_subcommand("plot", "draw the figures of a results folder already written");
-  plot->add_option("DIR", plot_dir, "folder with trace.csv or compare.csv")->required();
+  plot->add_option("DIR", plot_dir,
+                   "folder with trace.csv, compare.csv, sweep.json or analysis.json")
+      ->required();
 
   CLI::App* validate = app.add_subcommand("validate", "check a scenario without running it");
   validate->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
@@ -129,7 +155,8 @@ int main(int argc, char** argv) {
 
   std::string help_topic;
   CLI::App* help = app.add_subcommand("help", "print the help of cosim or of one command");
-  help->add_option("COMMAND", help_topic, "the command: run, compare, analyze, validate, plot");
+  help->add_option("COMMAND", help_topic,
+                   "the command: run, compare, sweep, sweep-merge, analyze, validate, plot");
 
   // CLI11 would call an unknown command a missing one ("A subcommand is required").
   if (const auto name = command_named(argc, argv); name && !find_command(app, *name)) {
@@ -157,6 +184,18 @@ int main(int argc, char** argv) {
   request.mat = format == "mat";
   if (!analysis_out_dir.empty()) analysis.out_dir = analysis_out_dir;
 
+#ifdef COSIM_WITH_MPI
+  // Under mpirun a sweep's runs go to the ranks; rank 0 alone prints, errors included.
+  std::optional<cosim::MpiRanks> ranks;
+  if (sweep->parsed() && cosim::launched_by_mpi()) {
+    ranks.emplace();
+    if (ranks->size() > 1) sweep_request.ranks = &*ranks;
+  }
+  std::ostream nowhere(nullptr);  // a stream without a buffer writes nothing
+  std::ostream& errors = !ranks || ranks->writes_results() ? std::cerr : nowhere;
+#else
+  std::ostream& errors = std::cerr;
+#endif
   stop_on_signals();
   try {
     const int status = [&] {
@@ -166,27 +205,33 @@ int main(int argc, char** argv) {
         return cosim::compare_command(request, std::cout, threads, cosim::stderr_if_terminal());
       }
       if (plot->parsed()) return cosim::plot_command(plot_dir, std::cout);
+      if (sweep->parsed()) {
+        sweep_request.run = request;
+        if (!shard.empty()) sweep_request.shard = cosim::parse_shard(shard);
+        return cosim::sweep_command(sweep_request, std::cout, cosim::stderr_if_terminal());
+      }
+      if (merge->parsed()) return cosim::sweep_merge_command(merge_dirs, out_dir, std::cout);
       return cosim::validate_command(request, std::cout);
     }();
     // A signal after the last simulation step: the files are complete, the caller asked
     // to stop all the same.
     if (const int signal_number = cosim::stop_requested()) {
-      std::cerr << "cosim: interrupted by " << cosim::signal_name(signal_number)
-                << " after the work was done; its files are complete\n";
+      errors << "cosim: interrupted by " << cosim::signal_name(signal_number)
+             << " after the work was done; its files are complete\n";
       return cosim::exit_status_of_signal(signal_number);
     }
     return status;
   } catch (const cosim::Interrupted& e) {
-    std::cerr << "cosim: " << e.what() << "\n";
+    errors << "cosim: " << e.what() << "\n";
     return cosim::exit_status_of_signal(e.signal_number());
   } catch (const cosim::InputError& e) {
-    std::cerr << "cosim: error: " << e.what() << "\n";
+    errors << "cosim: error: " << e.what() << "\n";
     return cosim::kExitBadInput;
   } catch (const cosim::SimulationError& e) {
-    std::cerr << "cosim: simulation failed: " << e.what() << "\n";
+    errors << "cosim: simulation failed: " << e.what() << "\n";
     return cosim::kExitSimulationFailed;
   } catch (const std::exception& e) {
-    std::cerr << "cosim: error: " << e.what() << "\n";
+    errors << "cosim: error: " << e.what() << "\n";
     return cosim::kExitSimulationFailed;
   }
 }
