@@ -18,13 +18,17 @@ namespace {
 
 const std::string kSweep = COSIM_SOURCE_DIR "/scenarios/dc_motor/sweep_tolerances.yaml";
 
-// Exit status of `mpirun -np ranks cosim sweep kSweep` (3 samples) into out.
+// Exit status of `mpirun -np ranks cosim sweep kSweep` (3 samples) into out. OpenMPI does
+// not free what MPI_Init allocates (its plugins' tables, copies of argv), which the leak
+// checker of a sanitizer build would report as the ranks' leaks and fail them: under
+// mpirun leak checking is off (-x ASAN_OPTIONS, ignored by a build without ASan); the
+// threaded sweep tests check cosim's own code for leaks.
 int mpi_sweep(int ranks, const std::filesystem::path& out) {
-  const std::string command = std::string(COSIM_MPIEXEC) + " -np " + std::to_string(ranks) +
-                              " --oversubscribe --allow-run-as-root '" + COSIM_EXE + "' sweep '" +
-                              kSweep +
-                              "' --set sweep.samples=3 --set sweep.keep_traces=none --out '" +
-                              out.string() + "' > '" + out.string() + ".log' 2>&1";
+  const std::string command =
+      std::string(COSIM_MPIEXEC) + " -x ASAN_OPTIONS=detect_leaks=0" + " -np " +
+      std::to_string(ranks) + " --oversubscribe --allow-run-as-root '" + COSIM_EXE + "' sweep '" +
+      kSweep + "' --set sweep.samples=3 --set sweep.keep_traces=none --out '" + out.string() +
+      "' > '" + out.string() + ".log' 2>&1";
   const int status = std::system(command.c_str());
   REQUIRE(WIFEXITED(status));
   return WEXITSTATUS(status);
