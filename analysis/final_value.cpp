@@ -3,8 +3,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <complex>
 
+#include "cosim/analysis/loop_poles.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/text.hpp"
 #include "cosim/lti/minimal_realization.hpp"
@@ -38,12 +38,6 @@ std::optional<double> end_value(const Signal& signal, double duration_s) {
   return signal.value(duration_s);
 }
 
-bool all_stable(const Roots& poles, bool discrete) {
-  return std::all_of(poles.begin(), poles.end(), [&](const std::complex<double>& p) {
-    return discrete ? std::abs(p) < 1.0 : p.real() < 0.0;
-  });
-}
-
 // The steady state of the modes y can see must exist: every eigenvalue of the observable
 // part of (A, C_y) in the open left half-plane. (Inputs and the initial state together
 // move every mode, so only observability decides.)
@@ -52,7 +46,7 @@ bool open_loop_settles(const LinearBlock& model, Eigen::Index y) {
   if (n == 0) return true;
   const StateSpace seen = minimal_realization(
       {model.A, Eigen::MatrixXd::Identity(n, n), model.C.row(y), Eigen::MatrixXd::Zero(1, n)});
-  return all_stable(poles(seen), false);
+  return LoopPoles{poles(seen), false}.stable();
 }
 
 // 1 / v for each entry, 1 where v is 0 (a row or column of zeros stays as it is).
@@ -181,7 +175,7 @@ SteadyOutcome discrete_steady_state(const DiscreteScenario& d, double r) {
   const TransferFunction& P = d.plant();
   const auto at_one = [](const Eigen::VectorXd& p) { return poly_evaluate(p, 1.0).real(); };
   if (!d.controller()) {
-    if (!all_stable(poly_roots(P.den), true)) return not_exact("the plant is not stable");
+    if (!LoopPoles{poly_roots(P.den), true}.stable()) return not_exact("the plant is not stable");
     return {at_one(P.num) / at_one(P.den) * r, {}};
   }
   const TransferFunction& C = *d.controller();

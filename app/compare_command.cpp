@@ -162,8 +162,9 @@ int compare_command(const RunRequest& request, std::ostream& out, unsigned threa
         {threads, writing_to(dir, request.overrides, request.mat), [&] { progress.item_done(); }});
   } catch (const Interrupted&) {
     out << "kept        " << (dir / "variants").string()
-        << "/: the variants that finished; the others' summary.json says status interrupted;"
-           " no compare.csv or compare.json\n";
+        << "/: the variants that finished (one that was running says status interrupted in "
+           "its summary.json, one that had not started has no folder); no compare.csv or "
+           "compare.json\n";
     throw;
   } catch (...) {
     // A compare that cannot finish leaves no half of itself behind: the variants that
