@@ -6,6 +6,7 @@ cosim_add_library(core
   parameter_map.cpp
   parameter_matrix.cpp
   parameter_node.cpp
+  resource_limits.cpp
   text.cpp
 )
 target_link_libraries(cosim_core PUBLIC Eigen3::Eigen)

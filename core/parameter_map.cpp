@@ -18,10 +18,12 @@ std::string shape(const ParameterNode& n) {
 
 }  // namespace
 
-ParameterMap::ParameterMap(ParameterNode node, std::string file, std::string path)
+ParameterMap::ParameterMap(ParameterNode node, std::string file, std::string path,
+                           ResourceLimits limits)
     : node_(std::make_shared<const ParameterNode>(std::move(node))),
       file_(std::move(file)),
-      path_(std::move(path)) {
+      path_(std::move(path)),
+      limits_(limits) {
   if (!node_->is_map()) {
     throw InputError(location(*node_) + ": " + (path_.empty() ? "the document" : path_) +
                      ": expected a mapping of keys to values");
@@ -46,13 +48,22 @@ void ParameterMap::fail_here(const std::string& reason) const {
                    reason);
 }
 
-bool ParameterMap::has(std::string_view key) const { return node_->find(key) != nullptr; }
+bool ParameterMap::has(std::string_view key) const {
+  const ParameterNode* n = node_->find(key);
+  return n != nullptr && !n->is_null();
+}
+
+void ParameterMap::require_within(std::string_view key, Limit which, double count,
+                                  const std::string& what) const {
+  if (const std::optional<std::string> why = limits_.excess(which, count, what)) fail(key, *why);
+}
 
 const ParameterNode& ParameterMap::required(std::string_view key) {
   known_.emplace(key);
   const ParameterNode* n = node_->find(key);
   if (n == nullptr) reject_misspelling_of(key);
-  if (n == nullptr || n->is_null()) fail(key, "missing (required)");
+  if (n == nullptr) fail(key, "missing (required)");
+  if (n->is_null()) fail(key, "has no value (required)");
   return *n;
 }
 
@@ -154,7 +165,7 @@ std::vector<std::string> ParameterMap::strings(std::string_view key) {
 }
 
 ParameterMap ParameterMap::map(std::string_view key) {
-  return ParameterMap(required(key), file_, key_path(key));
+  return ParameterMap(required(key), file_, key_path(key), limits_);
 }
 
 std::vector<ParameterNode> ParameterMap::sequence(std::string_view key) {

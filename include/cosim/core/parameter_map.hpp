@@ -16,15 +16,19 @@
 #include <vector>
 
 #include "cosim/core/parameter_node.hpp"
+#include "cosim/core/resource_limits.hpp"
 
 namespace cosim {
 
 class ParameterMap {
  public:
-  // `path` is the key path of this map ("" for the document root). Throws InputError
-  // when the node is not a mapping.
-  ParameterMap(ParameterNode node, std::string file, std::string path);
+  // `path` is the key path of this map ("" for the document root); `limits` bound what its
+  // values may ask for (a polynomial's order, a table's points) and pass to the maps read
+  // from it. Throws InputError when the node is not a mapping.
+  ParameterMap(ParameterNode node, std::string file, std::string path,
+               ResourceLimits limits = ResourceLimits());
 
+  // The key is written with a value: `delay: ~` (or `delay:`) says nothing, as if absent.
   bool has(std::string_view key) const;
   // Marks an optional key as known without reading it (its reader is elsewhere).
   void allow(std::string_view key) { known_.emplace(key); }
@@ -57,6 +61,10 @@ class ParameterMap {
   [[noreturn]] void fail_here(const std::string& reason) const;
 
   const std::string& file() const { return file_; }
+  const ResourceLimits& limits() const { return limits_; }
+  // Fails at `key` when `count` is above the limit (ResourceLimits::excess says how).
+  void require_within(std::string_view key, Limit which, double count,
+                      const std::string& what) const;
   std::string key_path(std::string_view key) const;
   std::string location(const ParameterNode& node) const;
 
@@ -69,6 +77,7 @@ class ParameterMap {
   std::shared_ptr<const ParameterNode> node_;  // shared: copies of a map are cheap
   std::string file_;
   std::string path_;
+  ResourceLimits limits_;
   std::set<std::string, std::less<>> known_;
 };
 

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <complex>
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,5 +20,12 @@ std::string number_text(double v);
 std::string time_text(double t_s);
 // "0.5", "0.5+0.2j", "-1-3j": each part with 6 significant digits.
 std::string number_text(std::complex<double> c);
+// A count of things, every digit of it up to 10^15 ("1000001", not "1e+06", where a
+// limit of 1000000 is compared with it), beyond as time_text does: "1e+300".
+std::string count_text(double n);
+
+// Where `text` first breaks UTF-8 (a stray byte, a truncated or overlong sequence, a
+// surrogate, a code point above U+10FFFF): its byte offset; nullopt for valid UTF-8.
+std::optional<std::size_t> invalid_utf8_at(std::string_view text);
 
 }  // namespace cosim
