@@ -8,6 +8,8 @@
 #include "cosim/core/error.hpp"
 #include "cosim/core/name_suggestion.hpp"
 #include "cosim/core/parameter_map.hpp"
+#include "cosim/core/resource_limits.hpp"
+#include "cosim/core/text.hpp"
 #include "tests/temp_dir.hpp"
 
 using namespace cosim;
@@ -173,4 +175,69 @@ TEST_CASE("a folder given as the scenario file is a clear error", "[parameters]"
   CHECK_THROWS_WITH(load_yaml_file((dir.path() / "none.yaml").string()),
                     Catch::Equals((dir.path() / "none.yaml").string() +
                                   ": cannot read the scenario file: No such file or directory"));
+}
+
+TEST_CASE("an alias is a copy of the value it names, counted in yaml_values", "[parameters]") {
+  // The values by hand: the root mapping, key a, the list and its 2 items, key b and the
+  // alias's copy of the list (3): 9.
+  const std::string text = "a: &x [1, 2]\nb: *x\n";
+  ResourceLimits nine;
+  nine.set(Limit::yaml_values, 9);
+  const ParameterNode root = parse_yaml_text(text, "p.yaml", nine);
+  REQUIRE(root.find("b")->is_list());
+  CHECK((*root.find("b"))[1].text() == "2");
+  ResourceLimits eight = nine;
+  eight.set(Limit::yaml_values, 8);
+  CHECK_THROWS_WITH(parse_yaml_text(text, "p.yaml", eight),
+                    Catch::Equals("p.yaml:2: values in the document, its aliases expanded, so far: "
+                                  "9, above the limit of 8 (raise it with --limit "
+                                  "yaml_values=N)"));
+  // Inside the value it names, an alias would be endless.
+  CHECK_THROWS_WITH(parse_yaml_text("a: &x {b: [1, *x]}\n", "p.yaml"),
+                    Catch::Equals("p.yaml:1: an alias refers to the value it is part of (anchored "
+                                  "at line 1): the value would be endless"));
+}
+
+TEST_CASE("nesting is read to kMaxNestingDepth levels and refused past it", "[parameters]") {
+  // The root mapping is one level: a list nested n deep under key a is n + 1.
+  const auto nested = [](int n) {
+    return "a: " + std::string(n, '[') + std::string(n, ']') + "\n";
+  };
+  CHECK_NOTHROW(parse_yaml_text(nested(kMaxNestingDepth - 1), "p.yaml"));
+  CHECK_THROWS_WITH(parse_yaml_text(nested(kMaxNestingDepth), "p.yaml"),
+                    Catch::Equals("p.yaml:1: lists and mappings nested deeper than 100 levels"));
+}
+
+TEST_CASE("a mapping of more than kMaxMappingKeys keys is refused", "[parameters]") {
+  std::string text;
+  for (std::size_t i = 0; i < kMaxMappingKeys; ++i) text += "k" + std::to_string(i) + ": 1\n";
+  CHECK(parse_yaml_text(text, "p.yaml").size() == kMaxMappingKeys);
+  CHECK_THROWS_WITH(parse_yaml_text(text + "one_more: 1\n", "p.yaml"),
+                    Catch::Equals("p.yaml:1001: more than 1000 keys in one mapping"));
+}
+
+TEST_CASE("UTF-8 is checked byte by byte", "[parameters]") {
+  CHECK(invalid_utf8_at("plain, \xc3\xa9t\xc3\xa9, \xe2\x82\xac, \xf0\x9f\x98\x80") ==
+        std::nullopt);
+  CHECK(invalid_utf8_at("ab\xff") == 2u);            // never a UTF-8 byte
+  CHECK(invalid_utf8_at("a\x80") == 1u);             // a continuation without its lead
+  CHECK(invalid_utf8_at("a\xc3") == 1u);             // truncated
+  CHECK(invalid_utf8_at("\xc0\xaf") == 0u);          // overlong '/'
+  CHECK(invalid_utf8_at("\xed\xa0\x80") == 0u);      // a UTF-16 surrogate, U+D800
+  CHECK(invalid_utf8_at("\xf4\x90\x80\x80") == 0u);  // above U+10FFFF
+  CHECK_THROWS_WITH(parse_yaml_text("name: ok\nother: b\xffz\n", "p.yaml"),
+                    Catch::Equals("p.yaml:2: not valid UTF-8 (a scenario is UTF-8 text; byte 17 is "
+                                  "not)"));
+}
+
+TEST_CASE("a limit is set by name and counts print every digit", "[parameters]") {
+  ResourceLimits limits;
+  apply_limit(limits, "log_rows=5e6");
+  CHECK(limits.value(Limit::log_rows) == 5000000);
+  CHECK(limits.excess(Limit::log_rows, 5e6, "rows") == std::nullopt);
+  CHECK(limits.excess(Limit::log_rows, 5e6 + 1, "rows") ==
+        "rows: 5000001, above the limit of 5000000 (raise it with --limit log_rows=N)");
+  CHECK(count_text(1e300) == "1e+300");
+  CHECK_THROWS_WITH(apply_limit(limits, "log_rows=-1"),
+                    Catch::StartsWith("--limit log_rows=-1: the limit must be a whole number"));
 }
