@@ -34,16 +34,37 @@ bool runs_analog(const std::vector<std::string>& assignments) {
   });
 }
 
+// Where a variant's error belongs: "FILE:LINE: compare.KEY" of the entry whose value fails
+// with the file alone, else (only the combination fails) of its first entry.
+std::string blamed_entry(const std::filesystem::path& scenario_file,
+                         const std::vector<std::string>& overrides, const CompareVariant& variant,
+                         const ResourceLimits& limits) {
+  const auto entry = [&](std::size_t i) {
+    const std::string& a = variant.assignments[i];
+    return variant.locations[i] + ": compare." + a.substr(0, a.find('='));
+  };
+  for (std::size_t i = 0; i < variant.locations.size(); ++i) {
+    std::vector<std::string> alone = overrides;
+    alone.push_back(variant.assignments[i]);
+    try {
+      ScenarioRun(load_scenario(scenario_file, alone, limits));
+    } catch (const InputError&) {
+      return entry(i);
+    }
+  }
+  return variant.locations.empty() ? scenario_file.string() + ": compare" : entry(0);
+}
+
 // The variant built, not run: the file with the overrides, then the variant's assignments.
-// Its errors name the variant, since the file alone is valid.
+// Its errors name the variant and its compare entry, since the file alone is valid.
 ScenarioRun build_variant(const std::filesystem::path& scenario_file,
-                          const std::vector<std::string>& overrides,
-                          const CompareVariant& variant) {
+                          const std::vector<std::string>& overrides, const CompareVariant& variant,
+                          const ResourceLimits& limits) {
   try {
-    return ScenarioRun(load_scenario(scenario_file, variant_overrides(overrides, variant)));
+    return ScenarioRun(load_scenario(scenario_file, variant_overrides(overrides, variant), limits));
   } catch (const InputError& e) {
-    throw InputError(scenario_file.string() + ": compare: variant '" + variant.label +
-                     "': " + e.what());
+    throw InputError(blamed_entry(scenario_file, overrides, variant, limits) + ": variant '" +
+                     variant.label + "': " + e.what());
   }
 }
 
@@ -51,12 +72,12 @@ ScenarioRun build_variant(const std::filesystem::path& scenario_file,
 VariantResult build_and_run(const std::filesystem::path& scenario_file,
                             const std::vector<std::string>& overrides,
                             const CompareVariant& variant, std::size_t index,
-                            const VariantRunner& runner) {
-  ScenarioRun run = build_variant(scenario_file, overrides, variant);
+                            const ComparisonOptions& options) {
+  ScenarioRun run = build_variant(scenario_file, overrides, variant, options.limits);
   VariantResult result;
   result.controller = controller_report(run);
   try {
-    result.run = runner(run, variant, index);
+    result.run = options.run_variant(run, variant, index);
     result.stability = result.run->evaluation.stability;
   } catch (const SimulationError& e) {
     result.stability = loop_stability(run);
@@ -75,14 +96,15 @@ std::vector<std::string> variant_overrides(const std::vector<std::string>& overr
 }
 
 std::vector<CompareVariant> compare_variants(const Scenario& scenario, bool has_analog_baseline) {
-  std::vector<CompareVariant> variants{{"", "", {}}};
-  for (const auto& [key, values] : scenario.compare) {
+  std::vector<CompareVariant> variants{{"", "", {}, {}}};
+  for (const CompareAxis& axis : scenario.compare) {
     std::vector<CompareVariant> next;
     for (const CompareVariant& v : variants) {
-      for (const std::string& value : values) {
+      for (std::size_t i = 0; i < axis.values.size(); ++i) {
         CompareVariant w = v;
-        w.label += (w.label.empty() ? "" : " ") + last_key(key) + "=" + value;
-        w.assignments.push_back(key + "=" + value);
+        w.label += (w.label.empty() ? "" : " ") + last_key(axis.key) + "=" + axis.values[i];
+        w.assignments.push_back(axis.key + "=" + axis.values[i]);
+        w.locations.push_back(axis.locations[i]);
         next.push_back(std::move(w));
       }
     }
@@ -91,7 +113,7 @@ std::vector<CompareVariant> compare_variants(const Scenario& scenario, bool has_
   const bool listed = std::any_of(variants.begin(), variants.end(),
                                   [](const auto& v) { return runs_analog(v.assignments); });
   if (has_analog_baseline && !listed) {
-    variants.push_back({"analog baseline", "", {"controller.discretize=none"}});
+    variants.push_back({"analog baseline", "", {"controller.discretize=none"}, {}});
   }
   for (std::size_t i = 0; i < variants.size(); ++i) {
     if (runs_analog(variants[i].assignments)) variants[i].label = "analog baseline";
@@ -115,8 +137,10 @@ VariantRun run_in_memory(ScenarioRun& run, const CompareVariant&, std::size_t) {
 
 void check_variants(const std::filesystem::path& scenario_file,
                     const std::vector<std::string>& overrides,
-                    const std::vector<CompareVariant>& variants) {
-  for (const CompareVariant& variant : variants) build_variant(scenario_file, overrides, variant);
+                    const std::vector<CompareVariant>& variants, const ResourceLimits& limits) {
+  for (const CompareVariant& variant : variants) {
+    build_variant(scenario_file, overrides, variant, limits);
+  }
 }
 
 std::vector<VariantResult> run_variants(const std::filesystem::path& scenario_file,
@@ -130,7 +154,7 @@ std::vector<VariantResult> run_variants(const std::filesystem::path& scenario_fi
   const auto work = [&] {
     for (std::size_t i = next++; i < variants.size(); i = next++) {
       try {
-        results[i] = build_and_run(scenario_file, overrides, variants[i], i, options.run_variant);
+        results[i] = build_and_run(scenario_file, overrides, variants[i], i, options);
       } catch (...) {
         errors[i] = std::current_exception();
       }

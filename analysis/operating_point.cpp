@@ -27,7 +27,7 @@ double mean_over_run(const Signal& signal, double duration_s) {
 std::vector<OperatingInput> constant_inputs(const Scenario& s,
                                             const std::vector<std::string>& names) {
   std::vector<OperatingInput> inputs;
-  const std::string open_loop_input = s.controller ? "" : s.plant.inputs.front().first;
+  const std::string open_loop_input = s.controller ? "" : s.plant.inputs.front().name;
   for (const std::string& name : names) {
     OperatingInput in{name, 0.0, "no signal"};
     if (name == open_loop_input) {
@@ -141,8 +141,8 @@ OperatingPoint operating_point(const ScenarioRun& run) {
   std::vector<std::string> names;
   std::vector<Index> columns;
   for (const auto& input : s.plant.inputs) {
-    names.push_back(input.first);
-    columns.push_back(static_cast<Index>(index_of(loop.input_names, input.first)));
+    names.push_back(input.name);
+    columns.push_back(static_cast<Index>(index_of(loop.input_names, input.name)));
   }
   op.inputs = constant_inputs(s, names);
   const auto k = static_cast<Index>(kept.size());

@@ -81,7 +81,7 @@ int analyze_discrete_plant(const AnalyzeRequest& request, const ScenarioRun& run
 }  // namespace
 
 int analyze_command(const AnalyzeRequest& request, std::ostream& out) {
-  const ScenarioRun run(load_scenario(request.scenario_file, request.overrides));
+  const ScenarioRun run(load_scenario(request.scenario_file, request.overrides, request.limits));
   if (run.discrete()) return analyze_discrete_plant(request, run, out);
   const LoopAnalysis analysis = analyze_loop(run);
   std::optional<std::filesystem::path> bode;

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "cosim/core/resource_limits.hpp"
+
 namespace cosim {
 
 struct AnalyzeRequest {
@@ -18,6 +20,7 @@ struct AnalyzeRequest {
   bool bode = false;                             // also write the loop gain's bode.csv
   std::optional<std::filesystem::path> out_dir;  // for bode.csv; default results/<name>
   bool plot = false;  // also bode.csv and the figures there (analyze_figures.hpp)
+  ResourceLimits limits = ResourceLimits();  // the defaults, or raised with --limit
 };
 
 // Prints the analysis (analysis/loop_analysis.hpp or, for a discrete plant,

@@ -12,7 +12,7 @@
 namespace cosim {
 
 int run_command(const RunRequest& request, std::ostream& out) {
-  ScenarioRun run(load_scenario(request.scenario_file, request.overrides));
+  ScenarioRun run(load_scenario(request.scenario_file, request.overrides, request.limits));
   const Scenario& s = run.scenario();
   const std::filesystem::path dir =
       request.out_dir.value_or(std::filesystem::path("results") / s.name);
@@ -41,12 +41,12 @@ int run_command(const RunRequest& request, std::ostream& out) {
 }
 
 int validate_command(const RunRequest& request, std::ostream& out) {
-  const ScenarioRun run(load_scenario(request.scenario_file, request.overrides));
+  const ScenarioRun run(load_scenario(request.scenario_file, request.overrides, request.limits));
   const Scenario& s = run.scenario();
   const std::vector<CompareVariant> variants = s.compare.empty()
                                                    ? std::vector<CompareVariant>{}
                                                    : compare_variants(s, run.has_analog_baseline());
-  check_variants(request.scenario_file, request.overrides, variants);
+  check_variants(request.scenario_file, request.overrides, variants, request.limits);
   out << request.scenario_file.string() << ": valid scenario '" << s.name << "': ";
   if (const DiscreteScenario* d = run.discrete()) {
     out << "discrete plant of order " << d->plant().den.size() - 1 << ", " << d->samples()

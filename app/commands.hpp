@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "cosim/core/resource_limits.hpp"
+
 namespace cosim {
 
 inline constexpr int kExitSpecFailed = 1;
@@ -21,6 +23,7 @@ struct RunRequest {
   bool plot = false;                             // also draw the figures (gnuplot)
   bool report = false;                           // also report.html (and the figures)
   bool mat = false;                              // also write results.mat (--format mat)
+  ResourceLimits limits = ResourceLimits();      // the defaults, or raised with --limit
 };
 
 // Runs the scenario, writes trace.csv and summary.json (complete or not at all), and with

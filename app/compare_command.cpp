@@ -147,22 +147,23 @@ std::string compare_csv(const Scenario& scenario, const std::vector<CompareVaria
 
 int compare_command(const RunRequest& request, std::ostream& out, unsigned threads,
                     std::ostream* progress_terminal) {
-  const Scenario base = load_scenario(request.scenario_file, request.overrides);
+  const Scenario base = load_scenario(request.scenario_file, request.overrides, request.limits);
   if (base.compare.empty()) {
     throw InputError(base.file + ": compare: the scenario has no compare section to run");
   }
   const std::vector<CompareVariant> variants =
       compare_variants(base, ScenarioRun(base).has_analog_baseline());
   // Every variant is valid before anything is written: no half-written folder.
-  check_variants(request.scenario_file, request.overrides, variants);
+  check_variants(request.scenario_file, request.overrides, variants, request.limits);
   const std::filesystem::path dir =
       request.out_dir.value_or(std::filesystem::path("results") / base.name);
   create_output_folder(dir);
   remove_previous_results(dir, ResultsOf::compare);
   Progress progress("compare variants", variants.size(), progress_terminal);
-  const std::vector<VariantResult> results = run_variants(
-      request.scenario_file, request.overrides, variants,
-      {threads, writing_to(dir, request.overrides, request.mat), [&] { progress.item_done(); }});
+  const std::vector<VariantResult> results =
+      run_variants(request.scenario_file, request.overrides, variants,
+                   {threads, request.limits, writing_to(dir, request.overrides, request.mat),
+                    [&] { progress.item_done(); }});
 
   nlohmann::json json{{"scenario", base.name}, {"variants", nlohmann::json::array()}};
   for (std::size_t i = 0; i < variants.size(); ++i) {

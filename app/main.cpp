@@ -1,6 +1,7 @@
 // cosim: run, compare, validate and analyze scenario files, and plot their results.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <new>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "app/progress.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/core/name_suggestion.hpp"
+#include "cosim/core/resource_limits.hpp"
 #include "cosim/core/text.hpp"
 #include "cosim/version.hpp"
 
@@ -58,6 +60,12 @@ int main(int argc, char** argv) {
   });
   cosim::RunRequest request;
   std::string out_dir;
+  std::vector<std::string> limits;  // NAME=N, applied to the defaults in order
+  const auto add_limit = [&limits](CLI::App* command) {
+    command->add_option("--limit", limits,
+                        "raise a resource limit: NAME=N (" + cosim::joined(cosim::limit_names()) +
+                            "; docs/scenario-format.md, Limits)");
+  };
 
   CLI::App* run = app.add_subcommand("run", "run a scenario and write trace.csv and summary.json");
   run->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
@@ -72,6 +80,7 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"csv", "mat"}));
   };
   add_format(run);
+  add_limit(run);
 
   CLI::App* compare =
       app.add_subcommand("compare", "run every variant of the scenario's compare: section");
@@ -82,6 +91,7 @@ int main(int argc, char** argv) {
                     "also draw compare.png/.svg and compare_metrics.png/.svg");
   compare->add_flag("--report", request.report, "also write report.html with the figures");
   add_format(compare);
+  add_limit(compare);
 
   std::filesystem::path plot_dir;
   CLI::App* plot =
@@ -91,6 +101,7 @@ int main(int argc, char** argv) {
   CLI::App* validate = app.add_subcommand("validate", "check a scenario without running it");
   validate->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
   validate->add_option("--set", request.overrides, "override a value of the file: key.path=value");
+  add_limit(validate);
 
   cosim::AnalyzeRequest analysis;
   std::string analysis_out_dir;
@@ -103,6 +114,7 @@ int main(int argc, char** argv) {
                     "also draw pole_zero, bode and root_locus .png/.svg (writes bode.csv)");
   analyze->add_option("--out", analysis_out_dir, "bode.csv folder (default: results/<name>)");
   analyze->add_option("--set", analysis.overrides, "override a value of the file: key.path=value");
+  add_limit(analyze);
 
   std::string help_topic;
   CLI::App* help = app.add_subcommand("help", "print the help of cosim or of one command");
@@ -135,6 +147,8 @@ int main(int argc, char** argv) {
   if (!analysis_out_dir.empty()) analysis.out_dir = analysis_out_dir;
 
   try {
+    for (const std::string& limit : limits) cosim::apply_limit(request.limits, limit);
+    analysis.limits = request.limits;
     if (run->parsed()) return cosim::run_command(request, std::cout);
     if (analyze->parsed()) return cosim::analyze_command(analysis, std::cout);
     if (compare->parsed()) {
@@ -148,6 +162,12 @@ int main(int argc, char** argv) {
   } catch (const cosim::SimulationError& e) {
     std::cerr << "cosim: simulation failed: " << e.what() << "\n";
     return cosim::kExitSimulationFailed;
+  } catch (const std::bad_alloc&) {
+    // The limits keep every known way there out of reach; whatever is left asked for more
+    // memory than the machine has, which is the input's doing, not the simulation's.
+    std::cerr << "cosim: error: out of memory: the scenario asks for more than this machine "
+                 "has (see the limits in docs/scenario-format.md)\n";
+    return cosim::kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "cosim: error: " << e.what() << "\n";
     return cosim::kExitSimulationFailed;

@@ -55,12 +55,10 @@ json plant_report(const ScenarioRun& run) {
             {"transfer_function", transfer_function_json(d->plant())},
             {"time_unit", s.discrete_plant->period_s ? "s" : "samples"}};
   }
-  const std::string command =
-      s.controller ? s.controller->command
-                   : (s.plant.inputs.empty() ? std::string() : s.plant.inputs.front().first);
+  const std::string& command = run.linear_loop().command;
   const auto input = std::find_if(s.plant.inputs.begin(), s.plant.inputs.end(),
-                                  [&](const auto& in) { return in.first == command; });
-  const std::string drives = input == s.plant.inputs.end() ? std::string() : input->second;
+                                  [&](const PlantInput& in) { return in.name == command; });
+  const std::string drives = input == s.plant.inputs.end() ? std::string() : input->to;
   json connections = json::array();
   for (const auto& c : s.plant.connections) {
     connections.push_back(c.value.from + " -> " + c.value.to);

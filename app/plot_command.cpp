@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <vector>
@@ -187,6 +188,22 @@ void plot_analyze(const std::filesystem::path& dir, std::ostream& out) {
   print_figures(out, dir, script, {"pole_zero", "bode", "root_locus"});
 }
 
+namespace {
+
+// Draws from a folder's files, which may have been edited or cut since cosim wrote them: a
+// JSON file without the keys (or the types) the figures read is refused as the bad input it
+// is, naming the file. `what` names the JSON files that figure reads.
+template <typename Plot>
+void plot_from(const std::filesystem::path& dir, const std::string& what, Plot plot) {
+  try {
+    plot();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError((dir / what).string() + ": not as cosim writes it: " + e.what());
+  }
+}
+
+}  // namespace
+
 int plot_command(const std::filesystem::path& dir, std::ostream& out) {
   const bool compare = std::filesystem::exists(dir / "compare.csv");
   const bool response = std::filesystem::exists(dir / "trace.csv");
@@ -194,9 +211,11 @@ int plot_command(const std::filesystem::path& dir, std::ostream& out) {
   if (!compare && !response && !analysis) {
     throw InputError(dir.string() + ": no trace.csv, compare.csv or analysis.json to plot");
   }
-  if (response) plot_response(dir, out);
-  if (compare) plot_compare(dir, out);
-  if (analysis) plot_analyze(dir, out);
+  if (response) plot_from(dir, "summary.json", [&] { plot_response(dir, out); });
+  if (compare) {
+    plot_from(dir, "compare.json (or a variant's summary.json)", [&] { plot_compare(dir, out); });
+  }
+  if (analysis) plot_from(dir, "analysis.json", [&] { plot_analyze(dir, out); });
   return 0;
 }
 

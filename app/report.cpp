@@ -245,8 +245,8 @@ void report_run(const RunRequest& request, const ScenarioRun& run, const std::fi
   plot_response(dir, out);
   // A discrete plant's analysis (residues, closed forms) has no figures of its own.
   if (!run.discrete() && loop_gain(run)) {
-    AnalyzeRequest figures{request.scenario_file, request.overrides, false, false, dir};
-    figures.plot = true;
+    AnalyzeRequest figures{request.scenario_file, request.overrides, false, false, dir, true,
+                           request.limits};
     // Of analyze's report only the line naming the figures belongs on a run's terminal.
     std::ostringstream analysis;
     analyze_command(figures, analysis);

@@ -1,5 +1,11 @@
 #include "app/run_output.hpp"
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+
 #include "app/mat_results.hpp"
 #include "app/plant_report.hpp"
 #include "app/provenance.hpp"
@@ -14,6 +20,15 @@ void create_output_folder(const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir.string() + ": cannot create the output folder: " + ec.message());
+  // Tried before the run, not found out after it: a folder the files cannot be written into
+  // (read-only, another user's) is bad input like any other path.
+  const std::filesystem::path probe = dir / (".cosim-write-check-" + std::to_string(::getpid()));
+  errno = 0;
+  if (!std::ofstream(probe)) {
+    throw InputError(dir.string() + ": cannot write into the output folder: " +
+                     (errno != 0 ? std::strerror(errno) : "the file system refused a file"));
+  }
+  std::filesystem::remove(probe, ec);
 }
 
 namespace {

@@ -13,6 +13,7 @@ cosim_add_library(assembly
   scenario.cpp
   scenario_overrides.cpp
   scenario_run.cpp
+  scenario_time.cpp
   signal_parser.cpp
   yaml_document.cpp
 )

@@ -1,9 +1,12 @@
 #include "cosim/assembly/discrete_plant_spec.hpp"
 
+#include "assembly/scenario_time.hpp"
+
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/core/eigen_conversions.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/core/parameter_matrix.hpp"
+#include "cosim/core/text.hpp"
 
 namespace cosim {
 
@@ -92,7 +95,7 @@ DiscretePlantSpec parse_discrete_plant(ParameterMap plant) {
   ParameterMap m = plant.map("discrete");
   plant.reject_unknown_keys();  // components, inputs, ... belong to continuous plants
   DiscretePlantSpec p;
-  if (m.has("period")) p.period_s = m.positive_number("period");
+  if (m.has("period")) p.period_s = time_span(m, "period");
   m.allow("period");
   const char* kinds[] = {"difference_equation", "transfer_function", "state_space"};
   int given = 0;
@@ -117,9 +120,9 @@ DiscretePlantSpec parse_discrete_plant(ParameterMap plant) {
 
 ControllerSpec parse_discrete_controller(ParameterMap m, const DiscretePlantSpec& plant) {
   ControllerSpec c{m.string("type"), plant.sample_period_s(), 0.0, 0.0, "u", m};
-  if (m.has("period") && m.positive_number("period") != plant.sample_period_s()) {
+  if (m.has("period") && time_span(m, "period") != plant.sample_period_s()) {
     m.fail("period", "a controller of a discrete plant runs at the plant's period (" +
-                         std::to_string(plant.sample_period_s()) + ")");
+                         time_text(plant.sample_period_s()) + " s)");
   }
   m.allow("period");
   c.parameters = m;  // keeps the marks: the discrete loop builder checks the rest

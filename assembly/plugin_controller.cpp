@@ -1,6 +1,5 @@
 #include "cosim/assembly/plugin_controller.hpp"
 
-#include <algorithm>
 #include <memory>
 
 #include "assembly/plugin_entry.hpp"
@@ -36,13 +35,7 @@ std::vector<Sampler> plugin_samplers(ParameterMap& p, const ControlledPlant& pla
     samplers.emplace_back(Sampler::Source::measured_output, 0);
     return samplers;
   }
-  const std::vector<std::string>& names = plant.state_names;
-  for (const std::string& state : p.strings("states")) {
-    const auto it = std::find(names.begin(), names.end(), state);
-    if (it == names.end()) p.fail("states", "'" + state + "' is not a plant state");
-    samplers.emplace_back(Sampler::Source::state, static_cast<std::size_t>(it - names.begin()));
-  }
-  return samplers;
+  return state_samplers(p, "states", plant.state_names);
 }
 
 }  // namespace

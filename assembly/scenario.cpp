@@ -1,11 +1,15 @@
 #include "cosim/assembly/scenario.hpp"
 
 #include <algorithm>
+#include <map>
 
+#include "assembly/scenario_time.hpp"
 #include "assembly/yaml_document.hpp"
 #include "cosim/assembly/scenario_overrides.hpp"
 #include "cosim/assembly/signal_parser.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/core/text.hpp"
+#include "cosim/engine/sim_time.hpp"
 
 namespace cosim {
 
@@ -29,6 +33,27 @@ Located<Connection> parse_connection(const ParameterNode& node, const std::strin
           parameter_location(file, node)};
 }
 
+// A component input takes one driver, a connection or a plant input: two would be added,
+// which no file means (a second `- a.y -> b.u`, a plant input on a wired input).
+void require_single_drivers(const PlantSpec& plant) {
+  std::map<std::string, std::string> driver;  // component input -> what drives it, and where
+  const auto drive = [&](const std::string& input, const std::string& location,
+                         const std::string& key, const std::string& by) {
+    const auto [first, fresh] = driver.emplace(input, by + " at " + location);
+    if (!fresh) {
+      throw InputError(location + ": " + key + ": '" + input + "' is driven already, by " +
+                       first->second + " (a component input takes one driver)");
+    }
+  };
+  for (const auto& c : plant.connections) {
+    drive(c.value.to, c.location, "plant.connections",
+          "the connection '" + c.value.from + " -> " + c.value.to + "'");
+  }
+  for (const PlantInput& in : plant.inputs) {
+    drive(in.to, in.location, "plant.inputs." + in.name, "plant input '" + in.name + "'");
+  }
+}
+
 PlantSpec parse_plant(ParameterMap m) {
   PlantSpec plant;
   ParameterMap components = m.map("components");
@@ -46,8 +71,9 @@ PlantSpec parse_plant(ParameterMap m) {
   m.allow("connections");  // a plant of one component needs none
   ParameterMap inputs = m.map("inputs");
   for (const std::string& name : inputs.keys()) {
-    plant.inputs.emplace_back(name, inputs.string(name));
+    plant.inputs.push_back({name, inputs.string(name), inputs.location(inputs.node(name))});
   }
+  require_single_drivers(plant);
   plant.output = {m.string("output"), m.location(m.node("output"))};
   if (m.has("initial_state")) {
     ParameterMap initial = m.map("initial_state");
@@ -61,6 +87,16 @@ PlantSpec parse_plant(ParameterMap m) {
   return plant;
 }
 
+// A number in [low, high], refused with the range it must be in.
+double number_in(ParameterMap& m, std::string_view key, double low, double high) {
+  const double v = m.number(key);
+  if (!(v >= low && v <= high)) {
+    m.fail(key, "must be in [" + number_text(low) + ", " + number_text(high) + "] (got " +
+                    number_text(v) + ")");
+  }
+  return v;
+}
+
 IntegratorOptions parse_solver(ParameterMap m) {
   IntegratorOptions o;
   const std::string method = m.optional_string("method").value_or("bdf");
@@ -71,8 +107,11 @@ IntegratorOptions parse_solver(ParameterMap m) {
   } else {
     m.fail("method", "unknown method '" + method + "' (known: bdf, adams)");
   }
-  if (m.has("rtol")) o.rtol = m.positive_number("rtol");
-  if (m.has("atol")) o.atol = m.positive_number("atol");
+  // CVODE needs rtol above its unit roundoff (2.2e-16) to make progress, and a looser one
+  // than 10% is no accuracy at all. Below 1e-100 atol gives error weights 1 / atol whose
+  // squares overflow in CVODE's norms; 1e6 is above any state error a run could accept.
+  if (m.has("rtol")) o.rtol = number_in(m, "rtol", 1e-14, 0.1);
+  if (m.has("atol")) o.atol = number_in(m, "atol", 1e-100, 1e6);
   if (m.has("max_step")) o.max_step_s = m.positive_number("max_step");
   m.allow("rtol");
   m.allow("atol");
@@ -81,28 +120,37 @@ IntegratorOptions parse_solver(ParameterMap m) {
   return o;
 }
 
-ControllerSpec parse_controller(ParameterMap m, const PlantSpec& plant) {
-  ControllerSpec c{m.string("type"), m.positive_number("period"), 0.0, 0.0, {}, m};
-  if (m.has("offset")) c.offset_s = m.non_negative_number("offset");
-  if (m.has("delay")) c.delay_s = m.non_negative_number("delay");
-  if (c.delay_s >= c.period_s) m.fail("delay", "the computation delay must be below the period");
-  c.command =
-      m.optional_string("command").value_or(plant.inputs.empty() ? "" : plant.inputs[0].first);
-  const bool known = std::any_of(plant.inputs.begin(), plant.inputs.end(),
-                                 [&](const auto& in) { return in.first == c.command; });
-  if (!known) m.fail("command", "'" + c.command + "' is not one of plant.inputs");
+bool is_plant_input(const PlantSpec& plant, const std::string& name) {
+  return std::any_of(plant.inputs.begin(), plant.inputs.end(),
+                     [&](const PlantInput& in) { return in.name == name; });
+}
+
+ControllerSpec parse_controller(ParameterMap m, const PlantSpec& plant, double duration_s) {
+  ControllerSpec c{m.string("type"), time_span(m, "period"), 0.0, 0.0, {}, m};
+  if (m.has("offset")) c.offset_s = time_point(m, "offset");
+  if (m.has("delay")) c.delay_s = time_point(m, "delay");
   m.allow("offset");
   m.allow("delay");
+  if (c.delay_s >= c.period_s) m.fail("delay", "the computation delay must be below the period");
+  m.require_within("period", Limit::controller_ticks,
+                   c.offset_s > duration_s ? 0.0 : ticks_over(duration_s - c.offset_s, c.period_s),
+                   "controller ticks (duration " + time_text(duration_s) + " s / period " +
+                       time_text(c.period_s) + " s + 1)");
+  c.command =
+      m.optional_string("command").value_or(plant.inputs.empty() ? "" : plant.inputs[0].name);
+  const bool known = is_plant_input(plant, c.command);
+  if (!known) m.fail("command", "'" + c.command + "' is not one of plant.inputs");
   c.parameters = m;  // keeps the marks: the controller factory checks the rest
   return c;
 }
 
-SensorNoiseSpec parse_sensor_noise(ParameterMap m) {
+SensorNoiseSpec parse_sensor_noise(ParameterMap m, SignalReading& signals) {
   SensorNoiseSpec noise;
-  if (m.has("signal"))
-    noise.signal = parse_signal(m.node("signal"), m.file(), m.key_path("signal"));
+  if (m.has("signal")) noise.signal = parse_signal(m.node("signal"), m.key_path("signal"), signals);
   m.allow("signal");
-  if (m.has("std")) noise.std = m.non_negative_number("std");
+  // Up to 1e9 units of y: far above any sensor's noise, and far below where y + std N(0, 1)
+  // would overflow into an infinite measurement.
+  if (m.has("std")) noise.std = number_in(m, "std", 0.0, 1e9);
   m.allow("std");
   const double seed = m.number_or("seed", 0.0);
   if (seed < 0.0 || seed != static_cast<double>(static_cast<std::uint64_t>(seed))) {
@@ -113,19 +161,21 @@ SensorNoiseSpec parse_sensor_noise(ParameterMap m) {
   return noise;
 }
 
-void parse_disturbances(ParameterMap m, Scenario& s) {
+void parse_disturbances(ParameterMap m, Scenario& s, SignalReading& signals) {
   if (m.has("inputs")) {
     ParameterMap inputs = m.map("inputs");
     for (const std::string& name : inputs.keys()) {
-      const bool known = std::any_of(s.plant.inputs.begin(), s.plant.inputs.end(),
-                                     [&](const auto& in) { return in.first == name; });
-      if (!known) inputs.fail(name, "'" + name + "' is not one of plant.inputs");
+      if (!is_plant_input(s.plant, name)) {
+        inputs.fail(name, "'" + name + "' is not one of plant.inputs");
+      }
       s.input_disturbances.emplace_back(
-          name, parse_signal(inputs.node(name), m.file(), inputs.key_path(name)));
+          name, parse_signal(inputs.node(name), inputs.key_path(name), signals));
     }
   }
   m.allow("inputs");
-  if (m.has("sensor_noise")) s.sensor_noise = parse_sensor_noise(m.map("sensor_noise"));
+  if (m.has("sensor_noise")) {
+    s.sensor_noise = parse_sensor_noise(m.map("sensor_noise"), signals);
+  }
   m.allow("sensor_noise");
   m.reject_unknown_keys();
 }
@@ -221,18 +271,24 @@ std::vector<SpecCheck> parse_specs(ParameterMap& root, double duration_s) {
   return specs;
 }
 
-// Each key is a --set path; its values are scalars, checked when each variant loads.
-std::vector<std::pair<std::string, std::vector<std::string>>> parse_compare(ParameterMap m) {
-  std::vector<std::pair<std::string, std::vector<std::string>>> axes;
+// Each key is a --set path; its values are scalars, checked when each variant loads. Every
+// combination is a variant, which validate builds and compare runs.
+std::vector<CompareAxis> parse_compare(ParameterMap m) {
+  std::vector<CompareAxis> axes;
+  double variants = 1.0;
   for (const std::string& key : m.keys()) {
     const ParameterNode& values = m.node(key);
     if (!values.is_list() || values.size() == 0) m.fail(key, "expected a non-empty list of values");
-    std::vector<std::string> texts;
+    CompareAxis axis{key, {}, {}};
     for (const auto& v : values) {
       if (!v.is_scalar()) m.fail(key, "expected a list of values");
-      texts.push_back(v.text());
+      axis.values.push_back(v.text());
+      axis.locations.push_back(m.location(v));
     }
-    axes.emplace_back(key, std::move(texts));
+    variants *= static_cast<double>(axis.values.size());
+    m.require_within(key, Limit::compare_variants, variants,
+                     "variants (every combination of the values so far)");
+    axes.push_back(std::move(axis));
   }
   return axes;
 }
@@ -257,23 +313,31 @@ const std::vector<std::string>& frequency_metric_names() {
   return names;
 }
 
-Scenario load_scenario(const std::filesystem::path& path,
-                       const std::vector<std::string>& overrides) {
+Scenario load_scenario(const std::filesystem::path& path, const std::vector<std::string>& overrides,
+                       const ResourceLimits& limits) {
   const std::string file = path.string();
-  ParameterNode root = load_yaml_file(file);
+  ParameterNode root = load_yaml_file(file, limits);
   for (const std::string& o : overrides) apply_override(root, o, file);
 
-  ParameterMap m(root, file, "");
+  ParameterMap m(std::move(root), file, "", limits);
   Scenario s;
   s.file = file;
+  s.limits = limits;
   s.name = m.string("name");
   if (s.name.empty() || s.name.find_first_of("/\\") != std::string::npos || s.name == "." ||
       s.name == "..") {
     m.fail("name", "must be a non-empty name without '/' (it names the results folder)");
   }
   s.description = m.optional_string("description").value_or("");
-  s.duration_s = m.positive_number("duration");
-  s.log_period_s = m.has("log_period") ? m.positive_number("log_period") : s.duration_s / 1000.0;
+  s.duration_s = time_span(m, "duration");
+  if (m.has("log_period")) {
+    s.log_period_s = time_span(m, "log_period");
+    m.require_within("log_period", Limit::log_rows, ticks_over(s.duration_s, s.log_period_s),
+                     "log rows (duration " + time_text(s.duration_s) + " s / log_period " +
+                         time_text(s.log_period_s) + " s + 1)");
+  } else {
+    s.log_period_s = s.duration_s / 1000.0;
+  }
   m.allow("log_period");
   if (m.has("solver")) s.solver = parse_solver(m.map("solver"));
   m.allow("solver");
@@ -283,8 +347,17 @@ Scenario load_scenario(const std::filesystem::path& path,
     for (const char* key : {"log_period", "solver", "sensor", "disturbances"}) {
       if (m.has(key)) m.fail(key, "does not apply to a discrete plant (run sample by sample)");
     }
+    const double period_s = s.discrete_plant->sample_period_s();
+    m.require_within("duration", Limit::log_rows, ticks_over(s.duration_s, period_s),
+                     "samples of the discrete plant, each a trace row (duration " +
+                         time_text(s.duration_s) + " / period " + time_text(period_s) + " + 1)");
   } else {
     s.plant = parse_plant(plant);
+    if (!m.has("log_period") && seconds_to_simtime(s.log_period_s) <= 0) {
+      m.fail("duration", time_text(s.duration_s) +
+                             " s makes the default log period (duration / 1000) shorter than 1 "
+                             "ns: give log_period");
+    }
   }
   if (m.has("sensor")) {
     ParameterMap sensor = m.map("sensor");
@@ -303,13 +376,14 @@ Scenario load_scenario(const std::filesystem::path& path,
   if (m.has("controller")) {
     s.controller = s.discrete_plant
                        ? parse_discrete_controller(m.map("controller"), *s.discrete_plant)
-                       : parse_controller(m.map("controller"), s.plant);
+                       : parse_controller(m.map("controller"), s.plant, s.duration_s);
   }
   m.allow("controller");
-  const std::optional<double> sample_period_s =
-      s.discrete_plant ? std::optional(s.discrete_plant->sample_period_s()) : std::nullopt;
-  s.setpoint = parse_signal(m.node("setpoint"), file, "setpoint", sample_period_s);
-  if (m.has("disturbances")) parse_disturbances(m.map("disturbances"), s);
+  SignalReading signals{
+      file, limits, s.duration_s,
+      s.discrete_plant ? std::optional(s.discrete_plant->sample_period_s()) : std::nullopt};
+  s.setpoint = parse_signal(m.node("setpoint"), "setpoint", signals);
+  if (m.has("disturbances")) parse_disturbances(m.map("disturbances"), s, signals);
   m.allow("disturbances");
   if (m.has("specs")) s.specs = parse_specs(m, s.duration_s);
   m.allow("specs");

@@ -6,6 +6,7 @@
 
 #include "assembly/yaml_document.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/core/text.hpp"
 
 namespace cosim {
 
@@ -22,6 +23,10 @@ class Override {
   }
 
   void apply(ParameterNode& root) const {
+    // Like the file: a name that is not UTF-8 could not be written to summary.json.
+    if (const std::optional<std::size_t> bad = invalid_utf8_at(assignment_)) {
+      fail("not valid UTF-8 (byte " + std::to_string(*bad) + " is not)");
+    }
     const std::size_t eq = assignment_.find('=');
     if (eq == std::string::npos || eq == 0) fail("expected key.path=value");
     const std::vector<std::string> keys = path_keys(assignment_.substr(0, eq));

@@ -46,8 +46,10 @@ void add_analog_controller(Plant& plant, const Scenario& s, const TransferFuncti
   plant.connect(measured_output(s), in, -1.0);
   if (s.sensor_noise.signal && !s.anti_aliasing_cutoff_hz)
     plant.connect_input(kAnalogNoise, in, -1.0);
-  for (const auto& [input, to] : s.plant.inputs) {
-    if (input == s.controller->command) plant.connect(std::string(kAnalogController) + ".y", to);
+  for (const PlantInput& input : s.plant.inputs) {
+    if (input.name == s.controller->command) {
+      plant.connect(std::string(kAnalogController) + ".y", input.to);
+    }
   }
 }
 
@@ -101,32 +103,60 @@ void check_internal_names(const Scenario& s, bool analog) {
     components.push_back({kSensorFilter, "the sensor's anti-aliasing filter"});
   }
   if (noise_in_plant(s, analog)) inputs.push_back({kAnalogNoise, "the sensor's noise signal"});
-  const auto check = [&](const std::string& name, const std::vector<Taken>& taken,
-                         const char* section, const char* what) {
+  const auto check = [&](const std::string& name, const std::string& location,
+                         const std::vector<Taken>& taken, const char* section, const char* what) {
     for (const Taken& t : taken) {
       if (name == t.name) {
-        throw InputError(s.file + ": plant." + section + "." + name + ": the " + what + " name '" +
-                         name + "' is used by " + t.by + " in this scenario; " + "rename the " +
-                         what);
+        throw InputError(location + ": plant." + section + "." + name + ": the " + what +
+                         " name '" + name + "' is used by " + t.by + " in this scenario; " +
+                         "rename the " + what);
       }
     }
   };
   for (const ComponentSpec& c : s.plant.components) {
-    check(c.name, components, "components", "component");
+    check(c.name, c.parameters.location(c.parameters.root()), components, "components",
+          "component");
   }
-  for (const auto& [input, to] : s.plant.inputs) check(input, inputs, "inputs", "input");
+  for (const PlantInput& input : s.plant.inputs) {
+    check(input.name, input.location, inputs, "inputs", "input");
+  }
+}
+
+// Every input of the file's components is driven, by a connection or a plant input: one
+// left open would read 0, a loop the file did not describe (a motor without its back-emf).
+// Each has at most one driver (parse_plant checks that where the file says it).
+void require_driven(const Plant& plant, const PlantSpec& spec) {
+  std::vector<std::string> driven;
+  for (const auto& c : spec.connections) driven.push_back(c.value.to);
+  for (const PlantInput& input : spec.inputs) driven.push_back(input.to);
+  for (const ComponentSpec& c : spec.components) {
+    for (const std::string& input : component_of(plant, c.name)->input_names()) {
+      if (!contains(driven, c.name + "." + input)) {
+        c.parameters.fail_here("input '" + input +
+                               "' is not driven: connect it in plant.connections or name it "
+                               "in plant.inputs (a plant input without a signal is 0)");
+      }
+    }
+  }
 }
 
 std::unique_ptr<Plant> build_plant(const Scenario& s, const ComponentRegistry& registry,
                                    const std::optional<TransferFunction>& analog) {
   check_internal_names(s, analog.has_value());
   auto plant = std::make_unique<Plant>();
-  for (const ComponentSpec& c : s.plant.components) plant->add(make_component(c, registry));
+  std::size_t states = 0;
+  for (const ComponentSpec& c : s.plant.components) {
+    const Component& added = plant->add(make_component(c, registry));
+    states += added.state_names().size();
+    c.parameters.require_within("type", Limit::model_order, static_cast<double>(states),
+                                "states in the plant up to this component");
+  }
   for (const auto& c : s.plant.connections) {
     check_connection(*plant, c);
     plant->connect(c.value.from, c.value.to);
   }
-  for (const auto& [input, to] : s.plant.inputs) plant->connect_input(input, to);
+  for (const PlantInput& input : s.plant.inputs) plant->connect_input(input.name, input.to);
+  require_driven(*plant, s.plant);
   if (s.anti_aliasing_cutoff_hz) {
     plant->add(std::make_unique<LtiComponent>(kSensorFilter,
                                               anti_aliasing_filter(*s.anti_aliasing_cutoff_hz)));
@@ -205,7 +235,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
   std::unique_ptr<Plant> bare_plant = build_plant(s, registries.components, std::nullopt);
   const std::string command =
       s.controller ? s.controller->command
-                   : (s.plant.inputs.empty() ? std::string() : s.plant.inputs.front().first);
+                   : (s.plant.inputs.empty() ? std::string() : s.plant.inputs.front().name);
   if (command.empty()) throw InputError(s.file + ": plant.inputs: no input to drive");
   const std::size_t command_input = *bare_plant->find_input(command);
   const std::size_t measured = *bare_plant->find_output(measured_output(s));
@@ -221,8 +251,6 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
 
   std::optional<ControllerBuild> controller;
   if (s.controller) {
-    const SimTime period = seconds_to_simtime(s.controller->period_s);
-    if (period <= 0) throw InputError(s.file + ": controller.period: below 1 ns");
     const StateSpace zoh =
         c2d(linear_loop_.plant, s.controller->period_s, DiscretizationMethod::zoh);
     const ControlledPlant controlled{bare_plant->state_names(), linear_loop_.plant, zoh,
@@ -245,7 +273,6 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
   SimulationOptions options;
   options.duration = seconds_to_simtime(s.duration_s);
   options.log_period = seconds_to_simtime(s.log_period_s);
-  if (options.log_period <= 0) throw InputError(s.file + ": log_period: below 1 ns");
   options.integrator = s.solver;
   simulator_ = std::make_unique<Simulator>(*plant_, initial_state(*plant_, s.plant), options);
   simulator_->set_reference(s.setpoint);

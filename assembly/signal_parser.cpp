@@ -2,6 +2,8 @@
 
 #include <numbers>
 
+#include "assembly/scenario_time.hpp"
+
 #include "cosim/core/error.hpp"
 #include "cosim/core/parameter_map.hpp"
 
@@ -24,9 +26,23 @@ SignalPtr parse_sine(ParameterMap& m) {
   return sine_signal(amplitude, omega_rad_s, phase, m.number_or("offset", 0.0));
 }
 
-SignalPtr parse_table(ParameterMap& m) {
+// A continuous run's breakpoints with `count` more at `key`, within the limit.
+void add_breakpoints(ParameterMap& m, std::string_view key, double count, SignalReading& reading) {
+  if (reading.discrete_period_s) return;
+  reading.breakpoints += count;
+  m.require_within(key, Limit::breakpoints, reading.breakpoints,
+                   "breakpoints where the scenario's signals stop the integrator (steps, "
+                   "impulses, table points, sequence samples; this signal's included)");
+}
+
+SignalPtr parse_table(ParameterMap& m, SignalReading& reading) {
+  const ParameterNode& points = m.node("points");
+  if (!points.is_list()) m.fail("points", "expected a list");
+  m.require_within("points", Limit::table_points, static_cast<double>(points.size()),
+                   "points in the table");
+  add_breakpoints(m, "points", static_cast<double>(points.size()), reading);
   std::vector<double> times, values;
-  for (const ParameterNode& point : m.sequence("points")) {
+  for (const ParameterNode& point : points) {
     const bool pair = point.is_list() && point.size() == 2;
     const std::optional<double> t = pair ? point[0].number() : std::nullopt;
     const std::optional<double> v = pair ? point[1].number() : std::nullopt;
@@ -44,53 +60,58 @@ SignalPtr parse_table(ParameterMap& m) {
   }
 }
 
-// The sample period of alternating and geometric: `period`, else the scenario's default.
-double sequence_period(ParameterMap& m, std::optional<double> sample_period_s) {
-  if (m.has("period") || !sample_period_s) return m.positive_number("period");
-  return *sample_period_s;
+// The sample period of alternating and geometric: `period`, else the discrete plant's. In
+// a continuous run each sample up to the duration is a breakpoint.
+double sequence_period(ParameterMap& m, SignalReading& reading) {
+  if (!m.has("period") && reading.discrete_period_s) return *reading.discrete_period_s;
+  const double period_s = m.positive_number("period");
+  add_breakpoints(m, "period", ticks_over(reading.duration_s, period_s), reading);
+  return period_s;
 }
 
 }  // namespace
 
-SignalPtr parse_signal(const ParameterNode& node, const std::string& file, const std::string& path,
-                       std::optional<double> sample_period_s) {
+SignalPtr parse_signal(const ParameterNode& node, const std::string& path, SignalReading& reading) {
   if (node.is_scalar()) {
     const std::optional<double> value = node.number();
     if (!value) {
-      throw InputError(parameter_location(file, node) + ": " + path +
+      throw InputError(parameter_location(reading.file, node) + ": " + path +
                        ": expected a number or a signal mapping with a type");
     }
     return constant_signal(*value);
   }
-  ParameterMap m(node, file, path);
+  ParameterMap m(node, reading.file, path, reading.limits);
   const std::string type = m.string("type");
   SignalPtr signal;
   if (type == "constant") {
     signal = constant_signal(m.number("value"));
   } else if (type == "step") {
     signal = step_signal(m.number("value"), m.number_or("time", 0.0), m.number_or("initial", 0.0));
+    add_breakpoints(m, "type", 1.0, reading);
   } else if (type == "ramp") {
     signal = ramp_signal(m.number("slope"), m.number_or("start", 0.0), m.number_or("initial", 0.0));
+    add_breakpoints(m, "type", 1.0, reading);
   } else if (type == "sine") {
     signal = parse_sine(m);
   } else if (type == "impulse") {
     signal = impulse_signal(m.number_or("area", 1.0), m.number_or("time", 0.0));
+    add_breakpoints(m, "type", 1.0, reading);
   } else if (type == "sum") {
     std::vector<SignalPtr> terms;
-    const auto items = m.sequence("terms");
+    const ParameterNode& items = m.node("terms");
+    if (!items.is_list()) m.fail("terms", "expected a list");
     for (std::size_t i = 0; i < items.size(); ++i) {
-      terms.push_back(parse_signal(items[i], file, m.key_path("terms") + "." + std::to_string(i),
-                                   sample_period_s));
+      terms.push_back(
+          parse_signal(items[i], m.key_path("terms") + "." + std::to_string(i), reading));
     }
     signal = sum_signal(std::move(terms));
   } else if (type == "table") {
-    signal = parse_table(m);
+    signal = parse_table(m, reading);
   } else if (type == "alternating") {
-    signal = alternating_signal(m.number_or("amplitude", 1.0), sequence_period(m, sample_period_s));
+    signal = alternating_signal(m.number_or("amplitude", 1.0), sequence_period(m, reading));
   } else if (type == "geometric") {
     const double ratio = m.number("ratio");
-    signal =
-        geometric_signal(ratio, sequence_period(m, sample_period_s), m.number_or("amplitude", 1.0));
+    signal = geometric_signal(ratio, sequence_period(m, reading), m.number_or("amplitude", 1.0));
   } else {
     m.fail("type", "unknown signal type '" + type +
                        "' (known: constant, step, ramp, sine, impulse, sum, table, alternating, "

@@ -6,6 +6,7 @@ cosim_add_library(controllers
   discretize_key.cpp
   pid_controller.cpp
   state_feedback.cpp
+  state_samplers.cpp
   transfer_function_controller.cpp
 )
 target_link_libraries(cosim_controllers PUBLIC cosim_engine cosim_lti)

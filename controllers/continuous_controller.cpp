@@ -17,17 +17,10 @@ TransferFunction parse_c_of_s(ParameterMap& p) {
   if (by_coefficients == by_roots) {
     p.fail_here("give C(s) either as num/den or as zeros/poles/gain");
   }
-  try {
-    if (by_coefficients)
-      return make_transfer_function(to_eigen(p.numbers("num")), to_eigen(p.numbers("den")));
-    const Roots zeros = p.has("zeros") ? conjugate_closed_roots(p, "zeros") : Roots{};
-    p.allow("zeros");
-    return to_transfer_function(
-        ZeroPoleGain{zeros, conjugate_closed_roots(p, "poles"), p.number("gain"), 0.0});
-  } catch (const InputError& e) {
-    if (std::string(e.what()).rfind(p.file(), 0) == 0) throw;
-    p.fail_here(e.what());
-  }
+  // Improper, C(s) would have no realization to run analog and no proper discretization.
+  const std::string why_proper = "a controller C(s) must be proper";
+  if (by_coefficients) return parameter_transfer_function(p, 0.0, why_proper);
+  return to_transfer_function(parameter_zero_pole_gain(p, why_proper));
 }
 
 }  // namespace

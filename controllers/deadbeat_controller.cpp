@@ -4,20 +4,15 @@
 #include "cosim/core/eigen_conversions.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/lti/deadbeat.hpp"
+#include "cosim/lti/parameter_roots.hpp"
 
 namespace cosim {
 
 ControllerBuild make_deadbeat_controller(ControllerContext& context) {
   ParameterMap& p = context.parameters;
   ParameterMap w = p.map("closed_loop");
-  TransferFunction desired;
-  try {
-    desired = make_transfer_function(to_eigen(w.numbers("num")), to_eigen(w.numbers("den")),
-                                     context.period_s);
-  } catch (const InputError& e) {
-    if (std::string(e.what()).rfind(p.file(), 0) == 0) throw;
-    w.fail_here(e.what());
-  }
+  const TransferFunction desired = parameter_transfer_function(
+      w, context.period_s, "the closed loop cannot answer before the set-point changes");
   w.reject_unknown_keys();
   TransferFunction c_of_z;
   try {

@@ -6,6 +6,7 @@
 
 #include "cosim/controllers/discretize_key.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/core/text.hpp"
 #include "cosim/lti/discretize.hpp"
 
 namespace cosim {
@@ -25,13 +26,12 @@ void check(const PidParameters& p) {
   finite("Kd", p.Kd);
   finite("Tf", p.Tf_s);
   if (p.Kd != 0.0 && !(p.Tf_s > 0.0)) {
-    fail("the derivative filter needs Tf > 0 [s] when Kd != 0 (got " + std::to_string(p.Tf_s) +
-         ")");
+    fail("the derivative filter needs Tf > 0 [s] when Kd != 0 (got " + time_text(p.Tf_s) + ")");
   }
   if (!(p.period_s > 0.0) || !std::isfinite(p.period_s)) fail("the period must be > 0 [s]");
   if (std::isnan(p.u_min) || std::isnan(p.u_max) || !(p.u_min < p.u_max)) {
-    fail("the output limits need u_min < u_max (got " + std::to_string(p.u_min) + ", " +
-         std::to_string(p.u_max) + ")");
+    fail("the output limits need u_min < u_max (got " + number_text(p.u_min) + ", " +
+         number_text(p.u_max) + ")");
   }
   // Kd s/(Tf s + 1) = Kd/Tf - (Kd/Tf^2)/(s + 1/Tf): its impulse response starts with a Dirac
   // of weight Kd/Tf, which samples of h(kT) cannot represent.

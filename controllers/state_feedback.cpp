@@ -1,6 +1,5 @@
 #include "cosim/controllers/state_feedback.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "cosim/core/eigen_conversions.hpp"
@@ -46,13 +45,7 @@ ControllerBuild make_state_feedback(ControllerContext& context) {
   const std::vector<std::string>& plant_states = context.plant.state_names;
   const std::vector<std::string> states = p.strings("states");
   ControllerBuild b;
-  std::vector<Eigen::Index> plant_index;
-  for (const std::string& name : states) {
-    const auto it = std::find(plant_states.begin(), plant_states.end(), name);
-    if (it == plant_states.end()) p.fail("states", "'" + name + "' is not a plant state");
-    plant_index.push_back(it - plant_states.begin());
-    b.samplers.emplace_back(Sampler::Source::state, static_cast<std::size_t>(plant_index.back()));
-  }
+  b.samplers = state_samplers(p, "states", plant_states);
   const ParameterNode& kr_node = p.node("kr");
   const bool kr_auto = kr_node.is_scalar() && kr_node.text() == "auto";
   const std::optional<double> kr = kr_auto ? std::nullopt : std::optional(p.number("kr"));
@@ -89,7 +82,7 @@ ControllerBuild make_state_feedback(ControllerContext& context) {
   // The design is in the plant's state order; the controller samples in the listed order.
   Eigen::RowVectorXd K(static_cast<Eigen::Index>(states.size()));
   for (std::size_t i = 0; i < states.size(); ++i) {
-    K[static_cast<Eigen::Index>(i)] = K_plant[plant_index[i]];
+    K[static_cast<Eigen::Index>(i)] = K_plant[static_cast<Eigen::Index>(b.samplers[i].index())];
   }
   b.controller = std::make_unique<StateFeedback>(K, reference_gain_value);
   // The requested z-plane poles, for the figures that mark them next to the achieved ones.

@@ -4,6 +4,7 @@
 
 #include "cosim/core/eigen_conversions.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/lti/parameter_roots.hpp"
 
 namespace cosim {
 
@@ -40,10 +41,9 @@ nlohmann::json TransferFunctionController::describe() const {
 
 ControllerBuild make_transfer_function_controller(ControllerContext& context) {
   ParameterMap& p = context.parameters;
-  return output_feedback(p, [&] {
-    return std::make_unique<TransferFunctionController>(make_transfer_function(
-        to_eigen(p.numbers("num")), to_eigen(p.numbers("den")), context.period_s));
-  });
+  const TransferFunction c_of_z =
+      parameter_transfer_function(p, context.period_s, "its output would depend on future errors");
+  return output_feedback(p, [&] { return std::make_unique<TransferFunctionController>(c_of_z); });
 }
 
 }  // namespace cosim

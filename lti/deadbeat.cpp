@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cosim/core/error.hpp"
+#include "cosim/core/text.hpp"
 #include "cosim/lti/cancel_common_roots.hpp"
 
 namespace cosim {
@@ -66,8 +67,8 @@ DeadbeatDesign design_deadbeat(const TransferFunction& plant,
   require_discrete_proper(p, "the plant P");
   require_discrete_proper(w, "the desired closed loop W");
   if (p.period_s != w.period_s) {
-    throw InputError("deadbeat design: P and W have different periods (" +
-                     std::to_string(p.period_s) + " s and " + std::to_string(w.period_s) + " s)");
+    throw InputError("deadbeat design: P and W have different periods (" + time_text(p.period_s) +
+                     " s and " + time_text(w.period_s) + " s)");
   }
   if (is_zero(p.num)) throw InputError("deadbeat design: the plant P is zero");
   if (is_zero(w.num)) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cosim/core/error.hpp"
+#include "cosim/core/text.hpp"
 
 namespace cosim::detail {
 
@@ -16,11 +17,11 @@ void check_c2d_request(bool input_is_discrete, double period_s, DiscretizationMe
   }
   if (!(period_s > 0.0) || !std::isfinite(period_s)) {
     throw InputError(what + ": the sample period must be positive and finite, got " +
-                     std::to_string(period_s) + " s");
+                     time_text(period_s) + " s");
   }
   if (method != DiscretizationMethod::tustin_prewarp) {
     if (prewarp_rad_s != 0.0) {
-      throw InputError(what + ": a prewarp frequency (" + std::to_string(prewarp_rad_s) +
+      throw InputError(what + ": a prewarp frequency (" + number_text(prewarp_rad_s) +
                        " rad/s) is only used by the 'prewarp' method");
     }
     return;
@@ -28,8 +29,8 @@ void check_c2d_request(bool input_is_discrete, double period_s, DiscretizationMe
   const double half_angle = prewarp_rad_s * period_s / 2.0;
   if (!(prewarp_rad_s > 0.0) || !(half_angle < std::numbers::pi / 2.0)) {
     throw InputError(what + ": the prewarp frequency must be in (0, pi/T) = (0, " +
-                     std::to_string(std::numbers::pi / period_s) + ") rad/s so that w0 T/2 < " +
-                     "pi/2, got " + std::to_string(prewarp_rad_s) + " rad/s");
+                     number_text(std::numbers::pi / period_s) + ") rad/s so that w0 T/2 < " +
+                     "pi/2, got " + number_text(prewarp_rad_s) + " rad/s");
   }
 }
 

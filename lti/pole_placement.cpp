@@ -3,6 +3,7 @@
 #include <string>
 
 #include "cosim/core/error.hpp"
+#include "cosim/core/text.hpp"
 
 namespace cosim {
 namespace {
@@ -29,9 +30,8 @@ RootPairing check_placement_request(const MatrixXd& A, const MatrixXd& B, const 
   }
   RootPairing pairing = pair_conjugates(poles);
   if (pairing.unpaired) {
-    throw InputError("pole placement: the pole (" + std::to_string(pairing.unpaired->real()) +
-                     ", " + std::to_string(pairing.unpaired->imag()) +
-                     "i) has no complex-conjugate partner; a real gain K can only place "
+    throw InputError("pole placement: the pole " + number_text(*pairing.unpaired) +
+                     " has no complex-conjugate partner; a real gain K can only place "
                      "conjugate-closed sets");
   }
   const Eigen::Index rank = numerical_rank(controllability_matrix(A, B));
@@ -117,9 +117,14 @@ double reference_gain(const StateSpace& plant, const RowVectorXd& K) {
   const Eigen::VectorXd x_per_r = lu.solve(plant.B);
   const double dc = (output * x_per_r)(0) + plant.D(0, 0);
   const double scale = output.norm() * x_per_r.norm() + std::abs(plant.D(0, 0));
-  if (std::abs(dc) <= 1e-12 * scale) {
-    throw InputError("reference gain: the closed loop's DC gain from r to y is zero (a zero at " +
-                     std::string(plant.is_discrete() ? "z = 1" : "s = 0") +
+  // Zero to roundoff, or so near zero that kr = 1 / dc would be a billion times the size the
+  // gain's terms have: kr would amplify roundoff, or a zero at DC the model nearly has, into
+  // an output of absurd size (a speed output under a loop that holds an angle).
+  constexpr double kZeroGainRelative = 1e-9;
+  if (std::abs(dc) <= kZeroGainRelative * scale) {
+    throw InputError("reference gain: the closed loop's DC gain from r to y is " + number_text(dc) +
+                     ", zero to within 1e-9 of its terms' size " + number_text(scale) +
+                     " (a zero at " + std::string(plant.is_discrete() ? "z = 1" : "s = 0") +
                      "), so no kr gives unit gain");
   }
   return 1.0 / dc;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cosim/core/error.hpp"
+#include "cosim/core/text.hpp"
 
 namespace cosim {
 namespace {
@@ -15,7 +16,7 @@ constexpr double kRootAtPointTolerance = 1e-10;
 void require_same_period(const TransferFunction& a, const TransferFunction& b, const char* what) {
   if (a.period_s != b.period_s) {
     throw InputError(std::string(what) + ": cannot connect systems with different periods (" +
-                     std::to_string(a.period_s) + " s and " + std::to_string(b.period_s) +
+                     time_text(a.period_s) + " s and " + time_text(b.period_s) +
                      " s; 0 means continuous)");
   }
 }
@@ -40,7 +41,7 @@ TransferFunction make_transfer_function(const Eigen::VectorXd& num, const Eigen:
   }
   if (!(period_s >= 0.0) || !std::isfinite(period_s)) {
     throw InputError("transfer function: period must be 0 (continuous) or positive, got " +
-                     std::to_string(period_s) + " s");
+                     time_text(period_s) + " s");
   }
   const Eigen::VectorXd d = poly_trim(den);
   if (d.size() == 1 && d[0] == 0.0) {

@@ -74,35 +74,25 @@ std::string shape_text(const Eigen::MatrixXd& M) {
 
 }  // namespace
 
+constexpr const char* kPlantProper = "a plant must be proper";
+
 std::unique_ptr<Component> make_transfer_function_component(ComponentContext& context) {
   ParameterMap& p = context.parameters;
-  const Eigen::VectorXd num = parameter_coefficients(p, "num");
-  const Eigen::VectorXd den = parameter_coefficients(p, "den");
-  if (den.isZero(0.0)) p.fail("den", "is the zero polynomial");
-  const Eigen::Index num_degree = poly_degree(num);
-  const Eigen::Index den_degree = poly_degree(den);
-  if (num_degree > den_degree) {
-    p.fail("num", "improper: degree " + std::to_string(num_degree) + " above the denominator's " +
-                      std::to_string(den_degree) + " (a plant must be proper)");
-  }
-  const TransferFunction tf = make_transfer_function(num, den);
+  const TransferFunction tf = parameter_transfer_function(p, 0.0, kPlantProper);
   require_minimal(p, "num", cosim::zeros(tf), cosim::poles(tf));
-  return realized(context, tf, {{"num", to_vector(num)}, {"den", to_vector(den)}});
+  // The report gives the coefficients as written (tf is normalized to a monic den).
+  return realized(context, tf,
+                  {{"num", to_vector(parameter_coefficients(p, "num"))},
+                   {"den", to_vector(parameter_coefficients(p, "den"))}});
 }
 
 std::unique_ptr<Component> make_zpk_component(ComponentContext& context) {
   ParameterMap& p = context.parameters;
-  const Roots zeros = p.has("zeros") ? conjugate_closed_roots(p, "zeros") : Roots{};
-  p.allow("zeros");
-  const Roots poles = conjugate_closed_roots(p, "poles");
-  const double gain = p.number("gain");
-  if (zeros.size() > poles.size()) {
-    p.fail("zeros", "improper: " + std::to_string(zeros.size()) + " zeros and " +
-                        std::to_string(poles.size()) + " poles (a plant must be proper)");
-  }
-  require_minimal(p, "zeros", zeros, poles);
-  return realized(context, to_transfer_function(ZeroPoleGain{zeros, poles, gain, 0.0}),
-                  {{"zeros", texts_of(zeros)}, {"poles", texts_of(poles)}, {"gain", gain}});
+  const ZeroPoleGain zpk = parameter_zero_pole_gain(p, kPlantProper);
+  require_minimal(p, "zeros", zpk.zeros, zpk.poles);
+  return realized(
+      context, to_transfer_function(zpk),
+      {{"zeros", texts_of(zpk.zeros)}, {"poles", texts_of(zpk.poles)}, {"gain", zpk.gain}});
 }
 
 std::unique_ptr<Component> make_state_space_component(ComponentContext& context) {

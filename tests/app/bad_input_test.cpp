@@ -2,6 +2,7 @@
 // with one edit, and the error must name the file, the line of the edit and the key
 // path, so a user can go straight to the mistake.
 #include <catch2/catch.hpp>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -179,15 +180,177 @@ TEST_CASE("K length differs from the number of states", "[bad_input]") {
 }
 
 TEST_CASE("improper transfer function controller", "[bad_input]") {
-  // The error is about num and den together, so it names the controller mapping, which
-  // yaml-cpp marks at its first key.
   check_rejected({{{"  type: state_feedback", "  type: transfer_function"},
                    {"  states: [rotor.theta, rotor.w, converter.u]", "  num: [1.0, 0.0, 0.0]"},
                    {"  K: [1.0, 1.0, 0.1]", "  den: [1.0, 0.5]"},
                    {"  kr: 1.0", ""}},
-                  "type: transfer_function",
+                  "num: [1.0, 0.0, 0.0]",
+                  "controller.num",
+                  "improper: degree 2 above the denominator's 1 (its output would depend on "
+                  "future errors)"});
+}
+
+TEST_CASE("an improper C(s) is refused at num under every discretization and analog",
+          "[bad_input]") {
+  // Under Tustin it was accepted (a pole at |z| = 0.9999999999999974 called stable); with
+  // none it was refused without file, line or key.
+  for (const char* method : {"tustin", "zoh", "none"}) {
+    DYNAMIC_SECTION(method) {
+      check_rejected(
+          {{{"  type: state_feedback", std::string("  type: continuous\n  discretize: ") + method},
+            {"  states: [rotor.theta, rotor.w, converter.u]", "  num: [1, 0, 0]"},
+            {"  K: [1.0, 1.0, 0.1]", "  den: [1, 1]"},
+            {"  kr: 1.0", ""}},
+           "num: [1, 0, 0]",
+           "controller.num",
+           "improper: degree 2 above the denominator's 1 (a controller C(s) must be "
+           "proper)"});
+    }
+  }
+  check_rejected({{{"  type: state_feedback", "  type: continuous\n  discretize: tustin"},
+                   {"  states: [rotor.theta, rotor.w, converter.u]", "  zeros: [-1, -2]"},
+                   {"  K: [1.0, 1.0, 0.1]", "  poles: [-3]"},
+                   {"  kr: 1.0", "  gain: 1"}},
+                  "zeros: [-1, -2]",
+                  "controller.zeros",
+                  "improper: 2 zeros and 1 poles"});
+}
+
+TEST_CASE("a key written twice anywhere is refused at its second line", "[bad_input]") {
+  // A second `v:` in plant.inputs rewired the command while validate said the file was fine.
+  check_rejected({{{"    v: converter.v", "    v: converter.v\n    v: rotor.tau_load"}},
+                  "v: rotor.tau_load",
+                  "",
+                  "key 'v' is written twice in the same mapping"});
+  check_rejected({{{"  period: 0.1", "  period: 0.1\n  period: 0.2"}},
+                  "period: 0.2",
+                  "",
+                  "key 'period' is written twice in the same mapping"});
+  // Two components of one name are the same: a key written twice.
+  check_rejected({{{"    converter: {type: converter, tau: 0.1}",
+                    "    converter: {type: converter, tau: 0.1}\n"
+                    "    converter: {type: converter, tau: 0.2}"}},
+                  "tau: 0.2",
+                  "",
+                  "key 'converter' is written twice in the same mapping"});
+}
+
+TEST_CASE("a component input driven twice is refused at its second driver", "[bad_input]") {
+  // By a connection and by plant.inputs: the two were added.
+  check_rejected({{{"    tau_load: rotor.tau_load", "    tau_load: rotor.torque"}},
+                  "tau_load: rotor.torque",
+                  "plant.inputs.tau_load",
+                  "'rotor.torque' is driven already, by the connection 'converter.u -> "
+                  "rotor.torque' at "});
+  // By two connections.
+  check_rejected(
+      {{{"    - converter.u -> rotor.torque",
+         "    - converter.u -> rotor.torque\n    - rotor.w -> rotor.torque"}},
+       "rotor.w -> rotor.torque",
+       "plant.connections",
+       "'rotor.torque' is driven already, by the connection 'converter.u -> rotor.torque'"});
+}
+
+TEST_CASE("a component input that nothing drives is refused at its component", "[bad_input]") {
+  // It read 0: a loop the file does not describe (a motor without its back-emf).
+  check_rejected(
+      {{{"    tau_load: rotor.tau_load", ""}, {"    tau_load: {type: constant, value: 0.0}", ""}},
+       "type: rotor",
+       "plant.components.rotor",
+       "input 'tau_load' is not driven"});
+}
+
+TEST_CASE("a state listed twice in a state feedback is refused", "[bad_input]") {
+  check_rejected({{{"  states: [rotor.theta, rotor.w, converter.u]",
+                    "  states: [rotor.theta, rotor.theta, rotor.theta]"}},
+                  "states: [rotor.theta, rotor.theta",
+                  "controller.states",
+                  "'rotor.theta' is listed twice"});
+}
+
+TEST_CASE("kr auto is refused when the DC gain from r to y is zero, with the threshold",
+          "[bad_input]") {
+  // The speed under a loop that holds the angle has no DC gain from r; kr = 7.6e14 gave a
+  // y peaking at 2.7e15 with exit 0.
+  check_rejected({{{"  output: rotor.theta", "  output: rotor.w"},
+                   {"  K: [1.0, 1.0, 0.1]", "  poles: [0.35, 0.45, 0.65]"},
+                   {"  kr: 1.0", "  kr: auto"}},
+                  "type: state_feedback",
                   "controller",
-                  "improper (deg num 2 > deg den 1)"});
+                  "zero to within 1e-9 of its terms' size"});
+}
+
+TEST_CASE("noise std and solver tolerances outside their ranges are refused", "[bad_input]") {
+  // std 1e308 wrote inf into trace.csv with exit 0.
+  check_rejected({{{"    tau_load: {type: constant, value: 0.0}",
+                    "    tau_load: {type: constant, value: 0.0}\n  sensor_noise: {std: 1.0e308}"}},
+                  "sensor_noise: {std: 1.0e308}",
+                  "disturbances.sensor_noise.std",
+                  "must be in [0, 1e+09] (got 1e+308)"});
+  // rtol 1 and 1e6 were accepted; 1e-16 failed inside CVODE (exit 3).
+  for (const auto& [key, value, range] :
+       {std::tuple{"rtol", "1", "[1e-14, 0.1]"}, std::tuple{"rtol", "1.0e6", "[1e-14, 0.1]"},
+        std::tuple{"rtol", "1.0e-16", "[1e-14, 0.1]"},
+        std::tuple{"atol", "1.0e-120", "[1e-100, 1e+06]"},
+        std::tuple{"atol", "1.0e7", "[1e-100, 1e+06]"}}) {
+    DYNAMIC_SECTION(key << " = " << value) {
+      const std::string line = std::string("  ") + key + ": " + value;
+      check_rejected({{{"  method: bdf", "  method: bdf\n" + line}},
+                      line,
+                      std::string("solver.") + key,
+                      std::string("must be in ") + range});
+    }
+  }
+}
+
+TEST_CASE("text that is not UTF-8 is refused at its line when the file is read", "[bad_input]") {
+  // A name with a byte 0xff passed validate, simulated and then died writing JSON (exit 3).
+  check_rejected({{{"name: tiny", "name: ti\xffny"}}, "name: ti", "", "not valid UTF-8"});
+  check_rejected({{{"    rotor:", "    rot\xc3r:"}}, "rot\xc3r:", "", "not valid UTF-8"});
+}
+
+TEST_CASE("an unterminated quote is a YAML error at its line", "[bad_input]") {
+  // yaml-cpp read the rest of the file into the name and blamed duration: missing.
+  check_rejected({{{"name: tiny", "name: \"tiny"}},
+                  "name: \"tiny",
+                  "",
+                  "not valid YAML: the quote \" opened here is never closed"});
+  check_rejected({{{"  output: rotor.theta", "  output: 'rotor.theta"}},
+                  "output: 'rotor",
+                  "",
+                  "not valid YAML: the quote ' opened here is never closed"});
+}
+
+TEST_CASE("a duration or a period the engine's clock cannot hold is refused at its key, %.9g",
+          "[bad_input]") {
+  // 1e-12 said "duration must be > 0" (no file, no line); 1e300 was echoed with 300 digits.
+  check_rejected({{{"duration: 1.0", "duration: 1.0e-12"}},
+                  "duration: 1.0e-12",
+                  "duration",
+                  "1e-12 s is below 1 ns, the engine's time step"});
+  check_rejected({{{"duration: 1.0", "duration: 1.0e300"}},
+                  "duration: 1.0e300",
+                  "duration",
+                  "1e+300 s is beyond the engine's clock"});
+  check_rejected({{{"  period: 0.1", "  period: 1.0e300"}},
+                  "period: 1.0e300",
+                  "controller.period",
+                  "1e+300 s is beyond the engine's clock"});
+  check_rejected({{{"  period: 0.1", "  period: 0.1\n  offset: 1.0e300"}},
+                  "offset: 1.0e300",
+                  "controller.offset",
+                  "1e+300 s is beyond the engine's clock"});
+}
+
+TEST_CASE("a key written without a value is absent when optional, and named when required",
+          "[bad_input]") {
+  // `delay: ~` said "missing (required)" for an optional key.
+  const TempDir dir;
+  const auto file = dir.write(
+      "null.yaml", replace_line(kTinyScenario, "  period: 0.1", "  period: 0.1\n  delay: ~"));
+  CHECK(ScenarioRun(load_scenario(file)).scenario().controller->delay_s == 0.0);
+  check_rejected(
+      {{{"duration: 1.0", "duration: ~"}}, "duration: ~", "duration", "has no value (required)"});
 }
 
 TEST_CASE("unknown plant input in disturbances", "[bad_input]") {
@@ -214,12 +377,18 @@ TEST_CASE("an algebraic loop", "[bad_input]") {
 }
 
 TEST_CASE("a plant name that the analog baseline needs for itself", "[bad_input]") {
-  const std::string file = COSIM_SOURCE_DIR "/scenarios/dc_motor/analog_baseline.yaml";
-  // The baseline drives its controller with a plant input named r.
-  CHECK_THROWS_WITH(ScenarioRun(load_scenario(file, {"plant.inputs.r=rotor.tau_load"})),
-                    Catch::Contains("analog_baseline.yaml: plant.inputs.r:") &&
+  // The baseline drives its controller with a plant input named r: the load input renamed.
+  const std::string load = "    tau_load: rotor.tau_load      # load torque tau_r [N m]";
+  const TempDir dir;
+  const std::string text =
+      replace_line(read_text(COSIM_SOURCE_DIR "/scenarios/dc_motor/analog_baseline.yaml"), load,
+                   "    r: rotor.tau_load");
+  const auto file = dir.write("baseline.yaml", text);
+  CHECK_THROWS_WITH(ScenarioRun(load_scenario(file)),
+                    Catch::StartsWith(file.string() + ":" +
+                                      std::to_string(line_of(text, "    r: rotor.tau_load")) +
+                                      ": plant.inputs.r:") &&
                         Catch::Contains("the analog baseline's set-point"));
   // Discretized, the controller is not part of the plant: the name is free again.
-  CHECK_NOTHROW(ScenarioRun(
-      load_scenario(file, {"plant.inputs.r=rotor.tau_load", "controller.discretize=tustin"})));
+  CHECK_NOTHROW(ScenarioRun(load_scenario(file, {"controller.discretize=tustin"})));
 }

@@ -130,8 +130,12 @@ TEST_CASE("validate builds every compare variant, and compare writes nothing whe
   const auto o = run_cosim(dir, "validate " + quoted(bad));
   CHECK(o.exit_status == 2);
   CHECK(is_one_line(o.stderr_text));
-  CHECK_THAT(o.stderr_text, Catch::Contains(bad.string() + ": compare: variant 'period=-0.05': ") &&
-                                Catch::Contains("controller.period: must be > 0"));
+  // At the line of the value that fails (the tiny scenario's lines, then compare:).
+  const int line = cosim::test::line_of(cosim::test::kTinyScenario, "  - {metric") + 2;
+  CHECK_THAT(o.stderr_text,
+             Catch::Contains(bad.string() + ":" + std::to_string(line) +
+                             ": compare.controller.period: variant 'period=-0.05': ") &&
+                 Catch::Contains("controller.period: must be > 0"));
   const auto out = dir.path() / "out";
   const auto compare = run_cosim(dir, "compare " + quoted(bad) + " --out " + quoted(out));
   CHECK(compare.exit_status == 2);
@@ -142,7 +146,8 @@ TEST_CASE("validate builds every compare variant, and compare writes nothing whe
       dir, "validate " + quoted(good) + " --set 'compare.controller.period=[0.1, -0.05]'");
   CHECK(set.exit_status == 2);
   CHECK_THAT(set.stderr_text,
-             Catch::Contains(good.string() + ": compare: variant 'period=-0.05': "));
+             Catch::Contains(good.string() + " (--set): compare.controller.period: variant "
+                                             "'period=-0.05': "));
 }
 
 TEST_CASE("without gnuplot, --plot and --report skip the figures and keep the run's status",

@@ -83,8 +83,8 @@ TEST_CASE("an override sets a list, a key holding dots and an entry of compare:"
   CHECK(w->value.second == 5.0);
   CHECK(w->location == free_response + " (--set)");
   REQUIRE(s.compare.size() == 1);
-  CHECK(s.compare[0].first == "controller.period");
-  CHECK(s.compare[0].second == std::vector<std::string>{"0.1", "0.05"});
+  CHECK(s.compare[0].key == "controller.period");
+  CHECK(s.compare[0].values == std::vector<std::string>{"0.1", "0.05"});
 
   // K as a list: three gains for the three states, the design's report shows them.
   ScenarioRun run(load_scenario(kStateFeedback, {"controller.K=[100, 10, 0.1]"}));

@@ -9,7 +9,8 @@ using namespace cosim;
 
 TEST_CASE("alternating and geometric parse with their period or the discrete plant's", "[signal]") {
   const auto parse = [](const std::string& text, std::optional<double> period_s) {
-    return parse_signal(parse_yaml_text(text, "s.yaml"), "s.yaml", "setpoint", period_s);
+    SignalReading reading{"s.yaml", {}, 10.0, period_s};
+    return parse_signal(parse_yaml_text(text, "s.yaml"), "setpoint", reading);
   };
   CHECK(parse("{type: alternating}", 0.1)->value(0.3) == -1.0);
   CHECK(parse("{type: alternating, period: 1, amplitude: 3}", 0.1)->value(0.3) == 3.0);

@@ -124,5 +124,24 @@ TEST_CASE("reference_gain: closed forms and the cases where it cannot exist", "[
   StateSpace blind = first;
   blind.C.setZero();
   CHECK_THROWS_WITH(cosim::reference_gain(blind, Eigen::RowVectorXd::Ones(1)),
-                    Catch::Contains("DC gain from r to y is zero"));
+                    Catch::Contains("DC gain from r to y is 0, zero to within 1e-9"));
+}
+
+TEST_CASE("reference_gain: a DC gain below 1e-9 of its terms' size counts as zero",
+          "[lti][place]") {
+  // x1' = -x1 + u, x2' = -x2 + u, y = x1 - (1 - e) x2, K = 0: at rest x1 = x2 = r, so the
+  // DC gain is e and its terms' size ||C|| ||x_r|| = sqrt(1 + (1 - e)^2) sqrt(2), about 2.
+  // e = 1e-10 is below 1e-9 of it: kr = 1e10 would amplify what is nearly a zero at s = 0.
+  const auto twin = [](double e) {
+    Eigen::MatrixXd C(1, 2);
+    C << 1.0, -(1.0 - e);
+    return StateSpace{-Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Ones(2, 1), C,
+                      Eigen::MatrixXd::Zero(1, 1)};
+  };
+  CHECK_THROWS_WITH(cosim::reference_gain(twin(1e-10), Eigen::RowVectorXd::Zero(2)),
+                    Catch::Contains("DC gain from r to y is 1e-10, zero to within 1e-9 of its "
+                                    "terms' size 2 (a zero at s = 0)"));
+  // e = 1e-8 is 5e-9 of it, a real (small) gain: kr = 1 / e.
+  CHECK(cosim::reference_gain(twin(1e-8), Eigen::RowVectorXd::Zero(2)) ==
+        Approx(1e8).epsilon(1e-6));
 }

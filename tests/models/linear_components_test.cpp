@@ -28,13 +28,16 @@ constexpr double a2 = L * J, a1 = L * b + R * J, a0 = R * b + k * k;
 // An open-loop run of a unit step on the plant input `v` (the first), tight enough that
 // two realizations of one model agree far below 1e-9: rtol 1e-13, and an atol below the
 // smallest state's scale (the canonical form's x2 is w / 1.8e7, about 1e-6).
+// `more_inputs`: further plant inputs (lines "    name: component.input"), driven by no
+// signal, for component inputs that nothing else drives.
 std::string open_loop(const std::string& components, const std::string& input,
-                      const std::string& output, const std::string& connections = "[]") {
+                      const std::string& output, const std::string& connections = "[]",
+                      const std::string& more_inputs = "") {
   return "name: linear\nduration: 0.02\nlog_period: 2.0e-4\n"
          "solver: {rtol: 1.0e-13, atol: 1.0e-22}\n"
          "plant:\n  components:\n" +
-         components + "  connections: " + connections + "\n  inputs:\n    v: " + input +
-         "\n  output: " + output + "\nsetpoint: {type: step, value: 1.0}\n";
+         components + "  connections: " + connections + "\n  inputs:\n    v: " + input + "\n" +
+         more_inputs + "  output: " + output + "\nsetpoint: {type: step, value: 1.0}\n";
 }
 
 MemoryLog run_text(const std::string& text) {
@@ -148,7 +151,8 @@ std::string location_of(const std::string& text, const std::string& needle) {
 TEST_CASE("transfer_function, zpk and state_space of Gv run as the motor built from its parts",
           "[models][linear]") {
   const MemoryLog parts = run_text(open_loop(kMotorFromParts, "motor.v", "rotor.w",
-                                             "[motor.torque -> rotor.torque, rotor.w -> motor.w]"));
+                                             "[motor.torque -> rotor.torque, rotor.w -> motor.w]",
+                                             "    tau_load: rotor.tau_load\n"));  // no load
   REQUIRE(parts.t_s.size() == 101);
   const std::vector<double> exact = exact_speed(parts.t_s);
   check_same_trace(parts.y, exact);

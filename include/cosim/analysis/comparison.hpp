@@ -25,6 +25,7 @@ struct CompareVariant {
   std::string label;                     // "method=tustin period=0.05", or "analog baseline"
   std::string folder;                    // label made safe as a folder name
   std::vector<std::string> assignments;  // key.path=value
+  std::vector<std::string> locations;    // "file:line" of each value ("" for the baseline's)
 };
 
 // Every combination of the values the scenario's `compare:` section lists, in file order
@@ -67,17 +68,20 @@ using VariantRunner =
 VariantRun run_in_memory(ScenarioRun& run, const CompareVariant& variant, std::size_t index);
 
 struct ComparisonOptions {
-  unsigned threads = 0;  // 0: one per core
+  unsigned threads = 0;                      // 0: one per core
+  ResourceLimits limits = ResourceLimits();  // each variant is loaded within them
   VariantRunner run_variant = run_in_memory;
   std::function<void()> item_done;  // after each variant, on the worker that ran it
 };
 
 // Builds every variant without running it; throws the first one's InputError, naming the
-// variant ("FILE: compare: variant 'method=tustn': ..."): what `cosim validate` checks,
-// and what `cosim compare` checks before it writes anything.
+// variant and the compare entry that makes it fail, the value that fails on its own
+// ("FILE:LINE: compare.controller.discretize: variant 'discretize=tustn': ..."): what
+// `cosim validate` checks, and what `cosim compare` checks before it writes anything.
 void check_variants(const std::filesystem::path& scenario_file,
                     const std::vector<std::string>& overrides,
-                    const std::vector<CompareVariant>& variants);
+                    const std::vector<CompareVariant>& variants,
+                    const ResourceLimits& limits = ResourceLimits());
 
 // Builds each variant from the scenario file with the overrides and then its assignments,
 // and runs them on the options' threads; the results land at their variant's index, so

@@ -12,6 +12,7 @@
 
 #include "cosim/assembly/discrete_plant_spec.hpp"
 #include "cosim/core/parameter_map.hpp"
+#include "cosim/core/resource_limits.hpp"
 #include "cosim/engine/cvode_integrator.hpp"
 #include "cosim/engine/signal.hpp"
 
@@ -36,11 +37,18 @@ struct Connection {
   std::string to;    // "component.input"
 };
 
+// A named plant input and the component input it drives.
+struct PlantInput {
+  std::string name;
+  std::string to;        // "component.input"
+  std::string location;  // "file:line" of the entry in plant.inputs
+};
+
 struct PlantSpec {
   std::vector<ComponentSpec> components;
   std::vector<Located<Connection>> connections;
-  std::vector<std::pair<std::string, std::string>> inputs;  // plant input, component input
-  Located<std::string> output;                              // "component.output"
+  std::vector<PlantInput> inputs;  // in file order: the first is the default command
+  Located<std::string> output;     // "component.output"
   std::vector<Located<std::pair<std::string, double>>> initial_state;  // state, value
 };
 
@@ -75,8 +83,16 @@ struct SpecCheck {
   bool passes(double value) const { return is_upper_bound ? value <= bound : value >= bound; }
 };
 
+// One key of the compare section and the values `cosim compare` gives it.
+struct CompareAxis {
+  std::string key;  // a --set path
+  std::vector<std::string> values;
+  std::vector<std::string> locations;  // "file:line" of each value
+};
+
 struct Scenario {
   std::string file;
+  ResourceLimits limits;  // what it was read with; its build and run keep to them too
   std::string name;
   std::string description;
   double duration_s = 0.0;
@@ -92,8 +108,8 @@ struct Scenario {
   std::vector<std::pair<std::string, SignalPtr>> input_disturbances;  // plant input, signal
   SensorNoiseSpec sensor_noise;
   std::vector<SpecCheck> specs;
-  // compare: key path -> the values `cosim compare` runs (every combination).
-  std::vector<std::pair<std::string, std::vector<std::string>>> compare;
+  // compare: the key paths and the values `cosim compare` runs (every combination).
+  std::vector<CompareAxis> compare;
 };
 
 // The metric names a spec may name, in report order: the ones every run reports, and
@@ -103,9 +119,11 @@ const std::vector<std::string>& parameterized_metric_names();
 // The metrics of the linear loop (the loop gain and its margins), not of the trace.
 const std::vector<std::string>& frequency_metric_names();
 
-// Parses and validates a scenario file after applying `--set key.path=value` overrides.
-// Throws InputError naming the file, the line and the key for anything wrong.
+// Parses and validates a scenario file after applying `--set key.path=value` overrides,
+// within the limits. Throws InputError naming the file, the line and the key for anything
+// wrong, a scenario that asks for more than a limit allows included.
 Scenario load_scenario(const std::filesystem::path& file,
-                       const std::vector<std::string>& overrides = {});
+                       const std::vector<std::string>& overrides = {},
+                       const ResourceLimits& limits = ResourceLimits());
 
 }  // namespace cosim

@@ -6,19 +6,35 @@
 //   {type: impulse, area: 1, time: 0}  (a Dirac delta; a Kronecker delta in discrete time)
 //   {type: alternating, amplitude: 1, period: T}     amplitude * (-1)^k
 //   {type: geometric, ratio: a, amplitude: 1, period: T}   amplitude * a^k
-// The sequences' period defaults to sample_period_s (a discrete plant's period) when given;
-// without it the key is required.
+// The sequences' period defaults to a discrete plant's period; without one the key is
+// required.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 
 #include "cosim/core/parameter_node.hpp"
+#include "cosim/core/resource_limits.hpp"
 #include "cosim/engine/signal.hpp"
 
 namespace cosim {
 
-SignalPtr parse_signal(const ParameterNode& node, const std::string& file, const std::string& path,
-                       std::optional<double> sample_period_s = std::nullopt);
+// What the signals of one scenario are read with, and what they add up to: a continuous
+// run stops its integrator at every step, impulse, table point and sample of a sequence
+// (Signal::append_breakpoints), so their count over all the scenario's signals is kept
+// within Limit::breakpoints before the run can collect them.
+struct SignalReading {
+  std::string file;
+  ResourceLimits limits;
+  double duration_s = std::numeric_limits<double>::infinity();  // the run the signals drive
+  // A discrete plant's period: the sequences' default period. Its run is sample by sample,
+  // without an integrator, so its signals count no breakpoints.
+  std::optional<double> discrete_period_s;
+  double breakpoints = 0.0;  // counted so far
+};
+
+// The signal at `node`, whose key path is `path` (for the messages).
+SignalPtr parse_signal(const ParameterNode& node, const std::string& path, SignalReading& reading);
 
 }  // namespace cosim

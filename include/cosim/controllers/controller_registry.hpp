@@ -71,6 +71,12 @@ ControllerBuild output_feedback(ParameterMap& parameters, Make make) {
   return b;
 }
 
+// The samplers of the plant states listed under `key`, read exactly, in the listed order. A
+// name that is not a plant state is refused at the key, and so is one listed twice (its
+// gains would add up on one state, which no list means).
+std::vector<Sampler> state_samplers(ParameterMap& parameters, std::string_view key,
+                                    const std::vector<std::string>& plant_states);
+
 using ControllerFactory = std::function<ControllerBuild(ControllerContext&)>;
 using ControllerRegistry = Registry<ControllerFactory>;
 

@@ -14,10 +14,12 @@ namespace cosim {
 enum class PlainList { row, column };
 
 // A matrix as a list of rows ([[1, 0], [0, 1]]); a number is 1 x 1; a plain list of
-// numbers is one row or one column as `plain` says. Entries must be finite.
+// numbers is one row or one column as `plain` says. Entries must be finite; rows and columns
+// at most Limit::model_order.
 Eigen::MatrixXd parameter_matrix(ParameterMap& m, std::string_view key, PlainList plain);
 
-// Polynomial coefficients in descending powers: a list of at least one finite number.
+// Polynomial coefficients in descending powers: a list of at least one finite number, of a
+// degree (the coefficients less one) at most Limit::model_order.
 Eigen::VectorXd parameter_coefficients(ParameterMap& m, std::string_view key);
 
 }  // namespace cosim

@@ -33,7 +33,8 @@ Eigen::RowVectorXd place(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
 // kr = 1 / (DC gain of the loop u = -K x + kr r with kr = 1): the DC gain is
 // (C - D K)(-(A - B K))^-1 B + D (continuous) or (C - D K)(I - (A - B K))^-1 B + D (discrete).
 // Single input, single output. Throws InputError when the closed loop has a pole at s = 0 /
-// z = 1 or its DC gain is zero (no kr can give unit gain).
+// z = 1 or its DC gain is zero (no kr can give unit gain): |dc| <= 1e-9 (||C - D K|| ||x_r|| +
+// |D|), x_r the steady state per unit r, the size its terms have.
 double reference_gain(const StateSpace& plant, const Eigen::RowVectorXd& K);
 
 }  // namespace cosim
