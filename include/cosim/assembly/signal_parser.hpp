@@ -10,7 +10,6 @@
 // required.
 #pragma once
 
-#include <limits>
 #include <optional>
 #include <string>
 
@@ -27,7 +26,7 @@ namespace cosim {
 struct SignalReading {
   std::string file;
   ResourceLimits limits;
-  double duration_s = std::numeric_limits<double>::infinity();  // the run the signals drive
+  double duration_s = 0.0;  // the run the signals drive [s]: a sequence's samples up to it
   // A discrete plant's period: the sequences' default period. Its run is sample by sample,
   // without an integrator, so its signals count no breakpoints.
   std::optional<double> discrete_period_s;
