@@ -13,7 +13,7 @@
 namespace cosim {
 
 int run_command(const RunRequest& request, std::ostream& out) {
-  ScenarioRun run(load_scenario(request.scenario_file, request.overrides));
+  ScenarioRun run(load_scenario(request.scenario_file, request.overrides, request.limits));
   const Scenario& s = run.scenario();
   const std::filesystem::path dir =
       request.out_dir.value_or(std::filesystem::path("results") / s.name);
@@ -46,15 +46,15 @@ int run_command(const RunRequest& request, std::ostream& out) {
 }
 
 int validate_command(const RunRequest& request, std::ostream& out) {
-  const ScenarioRun run(load_scenario(request.scenario_file, request.overrides));
+  const ScenarioRun run(load_scenario(request.scenario_file, request.overrides, request.limits));
   const Scenario& s = run.scenario();
   const std::vector<CompareVariant> variants = s.compare.empty()
                                                    ? std::vector<CompareVariant>{}
                                                    : compare_variants(s, run.has_analog_baseline());
-  check_variants(request.scenario_file, request.overrides, variants);
+  check_variants(request.scenario_file, request.overrides, variants, request.limits);
   const std::optional<SweepPlan> sweep =
       s.sweep ? std::optional(SweepPlan(*s.sweep)) : std::nullopt;
-  if (sweep) check_sweep_runs(request.scenario_file, request.overrides, *sweep);
+  if (sweep) check_sweep_runs(request.scenario_file, request.overrides, *sweep, request.limits);
   out << request.scenario_file.string() << ": valid scenario '" << s.name << "': ";
   if (const DiscreteScenario* d = run.discrete()) {
     out << "discrete plant of order " << d->plant().den.size() - 1 << ", " << d->samples()

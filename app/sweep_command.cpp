@@ -61,9 +61,9 @@ Shard parse_shard(const std::string& text) {
 
 int sweep_command(const SweepRequest& request, std::ostream& out, std::ostream* progress_terminal) {
   const RunRequest& run = request.run;
-  const LoadedSweep sweep = load_sweep(run.scenario_file, run.overrides);
+  const LoadedSweep sweep = load_sweep(run.scenario_file, run.overrides, run.limits);
   // The runs are valid before anything is written: no half-written folder.
-  check_sweep_runs(run.scenario_file, run.overrides, sweep.plan);
+  check_sweep_runs(run.scenario_file, run.overrides, sweep.plan, run.limits);
   const std::filesystem::path dir =
       run.out_dir.value_or(std::filesystem::path("results") / sweep.scenario.name);
   const bool writer = !request.ranks || request.ranks->writes_results();
@@ -113,7 +113,7 @@ int sweep_command(const SweepRequest& request, std::ostream& out, std::ostream* 
         to_run,
         [&](std::size_t k) {
           return sweep_csv_line(run_sweep_row(run.scenario_file, run.overrides, sweep.plan.run(k),
-                                              sweep.columns, runner));
+                                              sweep.columns, runner, run.limits));
         },
         [&](std::size_t k, const std::string& line) {
           row_done(parse_sweep_csv_line(line, sweep.columns, "run " + std::to_string(k)));
@@ -124,6 +124,7 @@ int sweep_command(const SweepRequest& request, std::ostream& out, std::ostream* 
     SweepOptions options;
     options.threads = request.threads;
     options.runner = runner;
+    options.limits = run.limits;
     options.row_done = [&](const SweepRow& row) {
       const std::lock_guard<std::mutex> lock(rows_mutex);
       row_done(row);

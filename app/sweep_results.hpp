@@ -28,8 +28,8 @@ struct LoadedSweep {
 };
 
 // Throws InputError when the scenario has no sweep: section.
-LoadedSweep load_sweep(const std::filesystem::path& file,
-                       const std::vector<std::string>& overrides);
+LoadedSweep load_sweep(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                       const ResourceLimits& limits = ResourceLimits());
 
 // The runs of a shard (index % count == index - 1), or every run.
 std::vector<std::size_t> shard_indices(std::size_t run_count, const std::optional<Shard>& shard);

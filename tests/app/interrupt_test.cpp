@@ -31,7 +31,8 @@ pid_t start_long_run(const std::filesystem::path& out) {
   std::vector<std::string> args{
       COSIM_EXE,       "run",          COSIM_SOURCE_DIR "/scenarios/antenna/state_feedback.yaml",
       "--set",         "duration=2e6", "--set",
-      "log_period=10", "--out",        out.string()};
+      "log_period=10", "--limit",      "controller_ticks=1e8",
+      "--out",         out.string()};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

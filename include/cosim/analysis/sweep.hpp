@@ -15,6 +15,7 @@
 #include "cosim/analysis/run_metrics.hpp"
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/assembly/sweep_plan.hpp"
+#include "cosim/core/resource_limits.hpp"
 
 namespace cosim {
 
@@ -47,6 +48,7 @@ VariantRun run_sweep_run_in_memory(ScenarioRun& run, const SweepRunPlan& plan);
 struct SweepOptions {
   unsigned threads = 0;  // 0: one per core
   SweepRunner runner = run_sweep_run_in_memory;
+  ResourceLimits limits = ResourceLimits();       // each run is loaded within them
   std::function<void(const SweepRow&)> row_done;  // after each run, on its worker
 };
 
@@ -60,13 +62,15 @@ std::vector<std::string> sweep_run_overrides(const std::vector<std::string>& ove
 // validate` checks and `cosim sweep` checks before it writes anything: a wrong key or grid
 // value. A draw the scenario refuses (a negative resistance) is that run's failed row.
 void check_sweep_runs(const std::filesystem::path& scenario_file,
-                      const std::vector<std::string>& overrides, const SweepPlan& plan);
+                      const std::vector<std::string>& overrides, const SweepPlan& plan,
+                      const ResourceLimits& limits = ResourceLimits());
 
 // One run: built, run by `runner` and reduced to its row (failed when it cannot be built
 // or its simulation fails). What each worker of run_sweep, or each MPI rank, does.
 SweepRow run_sweep_row(const std::filesystem::path& scenario_file,
                        const std::vector<std::string>& overrides, const SweepRunPlan& plan,
-                       const SweepColumns& columns, const SweepRunner& runner);
+                       const SweepColumns& columns, const SweepRunner& runner,
+                       const ResourceLimits& limits = ResourceLimits());
 
 // Runs the planned runs of `indices`; the rows come back in the order of `indices`.
 std::vector<SweepRow> run_sweep(const std::filesystem::path& scenario_file,
