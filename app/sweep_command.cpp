@@ -15,6 +15,7 @@
 #include "app/sweep_results.hpp"
 #include "app/sweep_table.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/core/stop_request.hpp"
 
 namespace cosim {
 
@@ -129,7 +130,16 @@ int sweep_command(const SweepRequest& request, std::ostream& out, std::ostream* 
       const std::lock_guard<std::mutex> lock(rows_mutex);
       row_done(row);
     };
-    run_sweep(run.scenario_file, run.overrides, sweep.plan, sweep.columns, to_run, options);
+    try {
+      run_sweep(run.scenario_file, run.overrides, sweep.plan, sweep.columns, to_run, options);
+    } catch (const Interrupted&) {
+      // The workers have stopped: `rows` holds every run that finished, all in the partial file.
+      out << "kept        " << rows.size() << " of " << indices.size() << " runs in "
+          << (dir / "sweep.partial.csv").string() << "; `cosim sweep " << run.scenario_file.string()
+          << " --out " << dir.string() << " --resume` (with the same --set) runs the other "
+          << indices.size() - rows.size() << "\n";
+      throw;
+    }
   }
 
   // In run order from here on: the rows came in the order the runs finished.
