@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <iostream>
+#include <memory>
 #include <new>
 #include <optional>
 #include <string>
@@ -199,10 +200,15 @@ int main(int argc, char** argv) {
 
 #ifdef COSIM_WITH_MPI
   // Under mpirun a sweep's runs go to the ranks; rank 0 alone prints, errors included.
-  std::optional<cosim::MpiRanks> ranks;
+  std::unique_ptr<cosim::SweepRanks> ranks;
   if (sweep->parsed() && cosim::launched_by_mpi()) {
-    ranks.emplace();
-    if (ranks->size() > 1) sweep_request.ranks = &*ranks;
+    try {
+      ranks = cosim::mpi_ranks();
+    } catch (const cosim::Error& e) {
+      std::cerr << "cosim: error: " << e.what() << "\n";
+      return cosim::kExitSimulationFailed;
+    }
+    if (ranks->size() > 1) sweep_request.ranks = ranks.get();
   }
   std::ostream nowhere(nullptr);  // a stream without a buffer writes nothing
   std::ostream& errors = !ranks || ranks->writes_results() ? std::cerr : nowhere;

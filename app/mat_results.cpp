@@ -1,12 +1,11 @@
 #include "app/mat_results.hpp"
 
-#include <matio.h>
-
 #include <cctype>
 #include <limits>
-#include <memory>
 #include <vector>
 
+#include "app/modules/mat_module_api.h"
+#include "app/optional_module.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/engine/atomic_file.hpp"
 
@@ -15,59 +14,61 @@ namespace {
 
 constexpr std::size_t kMatlabNameMax = 63;  // namelengthmax
 
-struct MatFileCloser {
-  void operator()(mat_t* mat) const { Mat_Close(mat); }
-};
-struct MatVarFreer {
-  void operator()(matvar_t* var) const { Mat_VarFree(var); }
-};
-using MatFile = std::unique_ptr<mat_t, MatFileCloser>;
-using MatVar = std::unique_ptr<matvar_t, MatVarFreer>;
-
-// The variables point at data owned by the caller (MAT_F_DONT_COPY_DATA): it must live
-// until the variable is written.
-MatVar column_vector(const std::string& name, const std::vector<double>& column) {
-  std::size_t dims[2] = {column.size(), 1};
-  return MatVar(Mat_VarCreate(name.c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
-                              const_cast<double*>(column.data()), MAT_F_DONT_COPY_DATA));
-}
-
-MatVar scalar(const std::string& name, double* value) {
-  std::size_t dims[2] = {1, 1};
-  return MatVar(Mat_VarCreate(name.c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, value,
-                              MAT_F_DONT_COPY_DATA));
-}
-
-MatVar char_row(const std::string& name, const std::string& text) {
-  std::size_t dims[2] = {1, text.size()};
-  return MatVar(Mat_VarCreate(name.c_str(), MAT_C_CHAR, MAT_T_UINT8, 2, dims,
-                              const_cast<char*>(text.data()), MAT_F_DONT_COPY_DATA));
+// The MAT writer module, loaded on the first results.mat (optional_module.hpp).
+const CosimMatApi& mat_api() {
+  static const CosimMatApi* api = [] {
+    using Entry = const CosimMatApi* (*)();
+    const auto entry = reinterpret_cast<Entry>(optional_module_symbol(
+        "libcosim_mat.so", COSIM_MAT_MODULE, "cosim_mat_api", "results.mat (--format mat)"));
+    return entry();
+  }();
+  return *api;
 }
 
 class MatWriter {
  public:
   MatWriter(const std::filesystem::path& file, const std::filesystem::path& shown)
-      : shown_(shown), mat_(Mat_CreateVer(file.c_str(), "cosim results", MAT_FT_MAT5)) {
+      : api_(mat_api()), shown_(shown), mat_(api_.create(file.c_str())) {
     if (!mat_) fail("matio cannot create the file");
   }
+  ~MatWriter() {
+    if (mat_) api_.close(mat_);
+  }
+  MatWriter(const MatWriter&) = delete;
+  MatWriter& operator=(const MatWriter&) = delete;
 
-  void write(MatVar var, const std::string& name) {
-    if (!var) fail("matio cannot create the variable " + name);
-    if (Mat_VarWrite(mat_.get(), var.get(), MAT_COMPRESSION_NONE) != 0) {
-      fail("matio cannot write the variable " + name);
-    }
+  void column(const std::string& name, const std::vector<double>& values) {
+    check(api_.write_column(mat_, name.c_str(), values.data(), values.size()), name);
+  }
+  void text(const std::string& name, const std::string& text) {
+    check(api_.write_text(mat_, name.c_str(), text.data(), text.size()), name);
+  }
+  void scalar_struct(const std::string& name, const std::vector<std::string>& fields,
+                     const std::vector<double>& values) {
+    std::vector<const char*> field_names;
+    for (const std::string& f : fields) field_names.push_back(f.c_str());
+    check(api_.write_scalar_struct(mat_, name.c_str(), field_names.data(), values.data(),
+                                   values.size()),
+          name);
+  }
+  // Closes the file; only then is it complete.
+  void close() {
+    CosimMatFile* mat = mat_;
+    mat_ = nullptr;
+    if (api_.close(mat) != 0) fail("matio cannot close the file");
   }
 
-  // Closes the file; only then is it complete.
-  void close() { mat_.reset(); }
-
  private:
+  void check(int status, const std::string& name) const {
+    if (status != 0) fail("matio cannot write the variable " + name);
+  }
   [[noreturn]] void fail(const std::string& reason) const {
     throw Error("cannot write " + shown_.string() + ": " + reason);
   }
 
+  const CosimMatApi& api_;
   std::filesystem::path shown_;
-  MatFile mat_;
+  CosimMatFile* mat_;
 };
 
 // matlab_name(raw), refused when an earlier name of the same scope already maps to it.
@@ -117,11 +118,11 @@ void write_results_mat(const std::filesystem::path& file, const std::string& sce
   std::vector<std::string> variable_names = {"metrics", "scenario"};
   for (const auto& [raw, column] : signals) {
     const std::string name = unique_matlab_name(raw, variable_names, file);
-    mat.write(column_vector(name, *column), name);
+    mat.column(name, *column);
   }
   for (std::size_t i = 0; i < trace.states.size(); ++i) {
     const std::string name = unique_matlab_name(trace.state_names[i], variable_names, file);
-    mat.write(column_vector(name, trace.states[i]), name);
+    mat.column(name, trace.states[i]);
   }
 
   std::vector<std::string> field_names;
@@ -131,19 +132,8 @@ void write_results_mat(const std::filesystem::path& file, const std::string& sce
     values.push_back(value.is_number() ? value.get<double>()
                                        : std::numeric_limits<double>::quiet_NaN());
   }
-  std::vector<const char*> fields;
-  for (const std::string& f : field_names) fields.push_back(f.c_str());
-  std::size_t dims[2] = {1, 1};
-  MatVar metrics_struct(
-      Mat_VarCreateStruct("metrics", 2, dims, fields.data(), static_cast<unsigned>(fields.size())));
-  if (!metrics_struct) throw Error("cannot write " + file.string() + ": matio: metrics struct");
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    // The struct owns (and frees) its field variables.
-    Mat_VarSetStructFieldByName(metrics_struct.get(), fields[i], 0,
-                                scalar(fields[i], &values[i]).release());
-  }
-  mat.write(std::move(metrics_struct), "metrics");
-  mat.write(char_row("scenario", scenario_name), "scenario");
+  mat.scalar_struct("metrics", field_names, values);
+  mat.text("scenario", scenario_name);
   mat.close();
   atomic.commit();
 }

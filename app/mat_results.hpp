@@ -1,8 +1,9 @@
 // results.mat (`--format mat`): a run's trace and metrics for MATLAB and Octave, written
-// by matio as a MAT 5 file. Each trace column is a column vector named after it (t, r, y,
-// y_meas, u, then the plant states with every character that a MATLAB name cannot hold
-// replaced by '_': motor.i -> motor_i); `metrics` is a struct of the summary's metrics
-// (NaN where summary.json has null), `scenario` the scenario's name (docs/output-files.md).
+// by matio as a MAT 5 file (in the module libcosim_mat.so, loaded by the first results.mat). Each
+// trace column is a column vector named after it (t, r, y, y_meas, u, then the plant states with
+// every character that a MATLAB name cannot hold replaced by '_': motor.i -> motor_i); `metrics` is
+// a struct of the summary's metrics (NaN where summary.json has null), `scenario` the scenario's
+// name (docs/output-files.md).
 #pragma once
 
 #include <filesystem>

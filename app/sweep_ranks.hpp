@@ -13,6 +13,8 @@ namespace cosim {
 class SweepRanks {
  public:
   virtual ~SweepRanks() = default;
+  // How many ranks the job has.
+  virtual int size() const = 0;
   // Whether this process writes the results and prints (rank 0).
   virtual bool writes_results() const = 0;
   // Runs run_item(item) for every item of `items` on the other ranks; on the writer

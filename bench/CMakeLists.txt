@@ -8,3 +8,14 @@ target_link_libraries(cosim_bench_antenna_loop
 add_executable(cosim_bench_sweep sweep_bench.cpp)
 target_link_libraries(cosim_bench_sweep PRIVATE cosim_analysis cosim_options)
 target_compile_definitions(cosim_bench_sweep PRIVATE COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# What starting `cosim` costs against a trivial program (bench/README.md).
+if(TARGET cosim)
+  add_executable(cosim_bench_trivial_program trivial_program.cpp)
+  add_executable(cosim_bench_startup startup_bench.cpp)
+  target_link_libraries(cosim_bench_startup PRIVATE cosim_options)
+  target_compile_definitions(cosim_bench_startup PRIVATE
+    COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" COSIM_EXE="$<TARGET_FILE:cosim>"
+    COSIM_TRIVIAL_PROGRAM="$<TARGET_FILE:cosim_bench_trivial_program>")
+  add_dependencies(cosim_bench_startup cosim cosim_bench_trivial_program)
+endif()

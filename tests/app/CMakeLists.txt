@@ -2,7 +2,7 @@ cosim_add_test_runner(cosim_tests_app
   SOURCES
     ../cosim_command.cpp scenario_text.cpp
     bad_input_test.cpp overrides_test.cpp run_command_test.cpp executable_test.cpp
-    interrupt_test.cpp
+    interrupt_test.cpp optional_module_test.cpp
     command_line_test.cpp
     analyze_test.cpp compare_command_test.cpp discrete_commands_test.cpp pid_scenario_test.cpp
     plot_test.cpp progress_test.cpp sweep_command_test.cpp figure_checks.cpp analyze_plot_test.cpp report_test.cpp
