@@ -247,9 +247,14 @@ ParameterNode parse(const std::string& text, const Source& source, const Resourc
     std::istringstream syntax_text(text);
     YAML::Parser syntax(syntax_text);
     DocumentStarts documents;
-    while (syntax.HandleNextDocument(documents)) {
+    // Two documents are enough to refuse the text. yaml-cpp reports a text that starts
+    // with a ',' (after comments) as endless empty documents at that same place.
+    while (documents.marks.size() < 2 && syntax.HandleNextDocument(documents)) {
     }
     if (documents.marks.size() > 1) {
+      if (documents.marks[1].pos == documents.marks[0].pos) {
+        source.fail(documents.marks[1], "not valid YAML: nothing can be read from here on");
+      }
       source.fail(documents.marks[1], "a second YAML document: a scenario is one document");
     }
     std::istringstream in(text);

@@ -14,8 +14,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text = cosim::fuzz::as_text(data + 1, size - 1);
   cosim::fuzz::refusing_bad_input([&] {
     const cosim::ParameterNode node = cosim::parse_yaml_text(text, "fuzz.yaml");
-    const cosim::SignalPtr signal = cosim::parse_signal(node, "fuzz.yaml", "setpoint", period_s);
     constexpr double kHorizon_s = 10.0;
+    cosim::SignalReading reading;
+    reading.file = "fuzz.yaml";
+    reading.duration_s = kHorizon_s;
+    reading.discrete_period_s = period_s;
+    const cosim::SignalPtr signal = cosim::parse_signal(node, "setpoint", reading);
     std::vector<cosim::Breakpoint> breakpoints;
     signal->append_breakpoints(kHorizon_s, breakpoints);
     std::vector<cosim::Impulse> impulses;

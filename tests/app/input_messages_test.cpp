@@ -78,6 +78,17 @@ TEST_CASE("a second YAML document is refused, not ignored", "[messages]") {
                     ": a second YAML document: a scenario is one document");
 }
 
+TEST_CASE("a text yaml-cpp cannot read past is refused at its line, not read forever",
+          "[messages]") {
+  // Found by fuzz_scenario: a line that starts with ',' (after comments) made yaml-cpp
+  // report empty documents there without end, and the reader collected them until the
+  // machine ran out of memory (minutes, then exit 2 saying so).
+  const TempDir dir;
+  const auto file = dir.write("comma.yaml", "# a comment\n, zero steady-state\n" + kTinyScenario);
+  check_refused(run_cosim(dir, "validate " + quoted(file)),
+                file.string() + ":2: not valid YAML: nothing can be read from here on");
+}
+
 TEST_CASE("a value of 1e300 is written with %.9g, not with its 300 digits", "[messages]") {
   const TempDir dir;
   const auto pid = std::string(COSIM_SOURCE_DIR) + "/scenarios/antenna/pid_limited.yaml";
