@@ -18,11 +18,6 @@ namespace {
 // model means.
 constexpr double kRelativeZero = 1e-10;
 
-// A loop with limits or other nonlinear parts must act linearly over this last fraction of
-// the run for its linear steady state to be its end: there the tail is the linear loop,
-// which converges to it.
-constexpr double kLinearTail = 0.25;
-
 // The steady state, or why it does not apply.
 struct SteadyOutcome {
   std::optional<double> value;
@@ -225,7 +220,10 @@ SteadyOutcome steady_state(const ScenarioRun& run, const Stability& stability) {
     if (!(loop.u_min < rest->u && rest->u < loop.u_max)) {
       return not_exact("the linear loop's steady state is outside the controller's limits");
     }
-    if (!run.acts_linearly_from(s.duration_s * (1.0 - kLinearTail))) {
+    // A loop with limits or other nonlinear parts must act linearly over the last quarter
+    // (ScenarioRun::kLinearTail) for its linear steady state to be its end: there the
+    // tail is the linear loop, which converges to it.
+    if (!run.acts_linearly_at_end()) {
       return not_exact("the loop is not linear over the last quarter of the run" + parts);
     }
   }
@@ -252,7 +250,7 @@ nlohmann::json FinalValue::to_json() const {
 FinalValue final_value(const ScenarioRun& run, const Stability& stability) {
   const SteadyOutcome steady = steady_state(run, stability);
   if (steady.value) return {*steady.value, true, {}};
-  return {run.trace().y.back(), false, steady.reason};
+  return {run.points().last().y, false, steady.reason};
 }
 
 }  // namespace cosim

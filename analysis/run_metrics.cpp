@@ -19,32 +19,16 @@ bool is_parameterized(const SpecCheck& spec) {
   return spec.band || spec.after_s || spec.from_s || spec.to_s || is_frequency_spec(spec);
 }
 
-// The log points of a run, or of a time window of it.
-struct LogSpans {
-  std::span<const double> t_s, r, y, u;
-
-  // The points with from_s <= t <= to_s.
-  LogSpans window(double from_s, double to_s) const {
-    const auto first =
-        static_cast<std::size_t>(std::lower_bound(t_s.begin(), t_s.end(), from_s) - t_s.begin());
-    const auto end =
-        static_cast<std::size_t>(std::upper_bound(t_s.begin(), t_s.end(), to_s) - t_s.begin());
-    const std::size_t n = end > first ? end - first : 0;
-    return {t_s.subspan(first, n), r.subspan(first, n), y.subspan(first, n), u.subspan(first, n)};
-  }
-};
-
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The step and tracking metrics of the log points, from from_s to to_s of the run; the
 // step metrics NaN when the set-point is not a step there. The run's exact final value
 // applies to a window that reaches the end of the run.
-RunMetrics trace_metrics(const Scenario& scenario, const LogSpans& log, double from_s, double to_s,
-                         std::optional<double> exact_final_value) {
+RunMetrics trace_metrics(const Scenario& scenario, const OutputPoints& log, double from_s,
+                         double to_s, std::optional<double> exact_final_value) {
   if (to_s < scenario.duration_s) exact_final_value.reset();
-  RunMetrics m{compute_step_metrics(log.t_s, log.r, log.y, log.u, exact_final_value),
-               compute_tracking_metrics(log.t_s, log.r, log.y,
-                                        scenario.setpoint->sinusoid_omega_rad_per_s()),
+  RunMetrics m{compute_step_metrics(log, exact_final_value),
+               compute_tracking_metrics(log, scenario.setpoint->sinusoid_omega_rad_per_s()),
                {}};
   // A ramp, a sinusoid or a staircase has no one step to rise to or settle at.
   if (!is_step(*scenario.setpoint, from_s, to_s)) {
@@ -54,17 +38,17 @@ RunMetrics trace_metrics(const Scenario& scenario, const LogSpans& log, double f
   return m;
 }
 
-double parameterized_value(const Scenario& scenario, const SpecCheck& spec, const LogSpans& run,
+double parameterized_value(const Scenario& scenario, const SpecCheck& spec, const OutputPoints& run,
                            const std::optional<TransferFunction>& loop_gain,
                            std::optional<double> exact_final_value) {
   if (is_frequency_spec(spec)) {
     return loop_gain ? evaluate_frequency_spec(spec, *loop_gain).value : kNaN;
   }
   const double from_s = spec.from_s.value_or(0.0), to_s = spec.to_s.value_or(scenario.duration_s);
-  const LogSpans log = run.window(from_s, to_s);
-  if (log.t_s.size() < 2) return kNaN;  // a window between two log points
-  if (spec.band) return time_in_band(log.t_s, log.r, log.y, *spec.band);
-  if (spec.after_s) return peak_deviation_after(log.t_s, log.r, log.y, *spec.after_s);
+  const WindowPoints log(run, from_s, to_s);
+  if (log.size() < 2) return kNaN;  // a window between two log points
+  if (spec.band) return time_in_band(log, *spec.band);
+  if (spec.after_s) return peak_deviation_after(log, *spec.after_s);
   return *find_metric(trace_metrics(scenario, log, from_s, to_s, exact_final_value), spec.metric);
 }
 
@@ -111,7 +95,12 @@ RunMetrics compute_run_metrics(const Scenario& scenario, std::span<const double>
                                std::span<const double> u,
                                const std::optional<TransferFunction>& loop_gain,
                                std::optional<double> exact_final_value) {
-  const LogSpans log{t_s, r, y, u};
+  return compute_run_metrics(scenario, ColumnPoints(t_s, r, y, u), loop_gain, exact_final_value);
+}
+
+RunMetrics compute_run_metrics(const Scenario& scenario, const OutputPoints& log,
+                               const std::optional<TransferFunction>& loop_gain,
+                               std::optional<double> exact_final_value) {
   RunMetrics m = trace_metrics(scenario, log, 0.0, scenario.duration_s, exact_final_value);
   for (const SpecCheck& spec : scenario.specs) {
     const std::string label = metric_label(spec);
@@ -182,12 +171,11 @@ RunStatus RunEvaluation::status() const {
 }
 
 RunEvaluation evaluate_run(const ScenarioRun& run) {
-  const MemoryLog& log = run.trace();
   const std::optional<LoopGain> gain = loop_gain(run);
   RunEvaluation e;
   e.stability = run_stability(run);
   e.final_value = final_value(run, e.stability);
-  e.metrics = compute_run_metrics(run.scenario(), log.t_s, log.r, log.y, log.u,
+  e.metrics = compute_run_metrics(run.scenario(), run.points(),
                                   gain ? std::optional(gain->L) : std::nullopt,
                                   e.final_value.exact_value());
   // An unstable loop's overshoot, settling time or margins describe nothing that will

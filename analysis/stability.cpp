@@ -13,19 +13,18 @@ bool ErrorGrowth::grows() const {
   return !(q[3] <= 2.0 * q[2]) && !(q[2] <= 2.0 * q[1]);
 }
 
-std::optional<ErrorGrowth> error_growth(std::span<const double> t_s, std::span<const double> r,
-                                        std::span<const double> y) {
-  if (t_s.size() < 8) return std::nullopt;
-  const double t0 = t_s.front();
-  const double span = t_s.back() - t0;
+std::optional<ErrorGrowth> error_growth(const OutputPoints& points) {
+  if (points.size() < 8) return std::nullopt;
+  const double t0 = points.first().t_s;
+  const double span = points.last().t_s - t0;
   ErrorGrowth g{{0.0, 0.0, 0.0, 0.0}};
-  for (std::size_t i = 0; i < t_s.size(); ++i) {
+  for_each_point(points, [&](const OutputPoint& p) {
     const auto quarter =
-        std::min<std::size_t>(3, static_cast<std::size_t>(4.0 * (t_s[i] - t0) / span));
-    const double e = std::abs(r[i] - y[i]);
+        std::min<std::size_t>(3, static_cast<std::size_t>(4.0 * (p.t_s - t0) / span));
+    const double e = std::abs(p.r - p.y);
     // NaN propagates: a peak that is NaN stays NaN and counts as growth.
     if (!(e <= g.quarter_peaks[quarter])) g.quarter_peaks[quarter] = e;
-  }
+  });
   return g;
 }
 
@@ -59,8 +58,7 @@ Stability loop_stability(const ScenarioRun& run) {
 
 Stability run_stability(const ScenarioRun& run) {
   Stability s = loop_stability(run);
-  const MemoryLog& log = run.trace();
-  s.trace = error_growth(log.t_s, log.r, log.y);
+  s.trace = error_growth(run.points());
   return s;
 }
 

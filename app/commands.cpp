@@ -17,22 +17,28 @@ int run_command(const RunRequest& request, std::ostream& out) {
   const Scenario& s = run.scenario();
   const std::filesystem::path dir =
       request.out_dir.value_or(std::filesystem::path("results") / s.name);
+  if (!s.write_trace && (request.plot || request.report)) {
+    throw InputError(s.file +
+                     ": log.trace: false writes no trace.csv, which --plot and "
+                     "--report draw the response from");
+  }
   create_output_folder(dir);
   remove_previous_results(dir, ResultsOf::run);
+  const std::string trace = s.write_trace ? (dir / "trace.csv").string() : "";
   RunOutcome outcome;
   try {
     outcome = run_and_write(run, dir, request.overrides, request.mat);
   } catch (const SimulationError& e) {
-    out << "wrote       " << (dir / "trace.csv").string() << " (up to the failure), "
+    out << "wrote       " << (trace.empty() ? "" : trace + " (up to the failure), ")
         << (dir / "summary.json").string() << " (status failed)\n";
     throw;
   } catch (const Interrupted& e) {
-    out << "wrote       " << (dir / "trace.csv").string() << " (up to the interruption), "
+    out << "wrote       " << (trace.empty() ? "" : trace + " (up to the interruption), ")
         << (dir / "summary.json").string() << " (status interrupted)\n";
     throw;
   }
   print_summary(out, s, outcome, controller_report(run), outcome.stats);
-  out << "wrote       " << (dir / "trace.csv").string() << ", " << (dir / "summary.json").string()
+  out << "wrote       " << (trace.empty() ? "" : trace + ", ") << (dir / "summary.json").string()
       << (request.mat ? ", " + (dir / "results.mat").string() : "") << "\n";
   const bool figures = request.report || request.plot;
   if (figures && can_draw_figures(request.report ? "figures and report.html" : "figures")) {

@@ -146,6 +146,11 @@ int compare_command(const RunRequest& request, std::ostream& out, unsigned threa
   if (base.compare.empty()) {
     throw InputError(base.file + ": compare: the scenario has no compare section to run");
   }
+  if (!base.write_trace && (request.plot || request.report)) {
+    throw InputError(base.file +
+                     ": log.trace: false writes no variant's trace.csv, which "
+                     "--plot and --report draw the responses from");
+  }
   const std::vector<CompareVariant> variants =
       compare_variants(base, ScenarioRun(base).has_analog_baseline());
   // Every variant is valid before anything is written: no half-written folder.

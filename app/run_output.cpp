@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <optional>
 
 #include "app/mat_results.hpp"
 #include "app/plant_report.hpp"
@@ -36,18 +37,19 @@ namespace {
 // What an unfinished run leaves: its trace up to where it stopped and the summary that
 // says why.
 void write_unfinished(nlohmann::json summary, const nlohmann::json& provenance,
-                      AtomicFile& trace_file, const std::filesystem::path& dir) {
+                      std::optional<AtomicFile>& trace_file, const std::filesystem::path& dir) {
   summary["provenance"] = provenance;
   AtomicFile summary_file(dir / "summary.json");
   summary_file.stream() << summary.dump(2) << "\n";
-  trace_file.commit();
+  if (trace_file) trace_file->commit();
   summary_file.commit();
 }
 
 // A failed run, then the failure again with the linear loop's verdict when the loop is
 // unstable (which explains a blow-up).
 [[noreturn]] void write_failure(const ScenarioRun& run, const SimulationError& failure,
-                                const nlohmann::json& provenance, AtomicFile& trace_file,
+                                const nlohmann::json& provenance,
+                                std::optional<AtomicFile>& trace_file,
                                 const std::filesystem::path& dir) {
   const Stability loop = loop_stability(run);
   write_unfinished(failed_summary_json(run.scenario(), failure, loop, controller_report(run)),
@@ -64,11 +66,19 @@ RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir,
                          const std::vector<std::string>& overrides, bool mat) {
   const Scenario& s = run.scenario();
   const RunStart start;
-  AtomicFile trace_file(dir / "trace.csv");
-  CsvTraceWriter csv(trace_file.stream());
+  std::optional<AtomicFile> trace_file;
+  std::optional<CsvTraceWriter> csv;
+  std::vector<Observer*> observers;
+  if (s.write_trace) {
+    trace_file.emplace(dir / "trace.csv");
+    observers.push_back(&csv.emplace(trace_file->stream()));
+  }
+  // results.mat holds the trace's rows, which only it keeps in memory.
+  MemoryLog mat_trace(true);
+  if (mat) observers.push_back(&mat_trace);
   RunOutcome outcome;
   try {
-    outcome.stats = run.run({&csv});
+    outcome.stats = run.run(observers);
   } catch (const SimulationError& e) {
     write_failure(run, e, provenance_json(s.file, overrides, start), trace_file, dir);
   } catch (const Interrupted& e) {
@@ -82,8 +92,8 @@ RunOutcome run_and_write(ScenarioRun& run, const std::filesystem::path& dir,
   outcome.summary["plant"] = plant_report(run);
   AtomicFile summary_file(dir / "summary.json");
   summary_file.stream() << outcome.summary.dump(2) << "\n";
-  if (mat) write_results_mat(dir / "results.mat", s.name, run.trace(), outcome.summary["metrics"]);
-  trace_file.commit();
+  if (mat) write_results_mat(dir / "results.mat", s.name, mat_trace, outcome.summary["metrics"]);
+  if (trace_file) trace_file->commit();
   summary_file.commit();
   return outcome;
 }

@@ -1,7 +1,7 @@
 // One scenario run with its outputs: runs it, computes the metrics and spec verdicts, and
-// writes trace.csv and summary.json to a folder, each complete or not at all (a failed
-// simulation's trace is complete up to the failure, as its summary says). Shared by
-// `cosim run` and each variant of `cosim compare`.
+// writes trace.csv (unless log.trace is false) and summary.json to a folder, each complete or not
+// at all (a failed simulation's trace is complete up to the failure, as its summary says). Shared
+// by `cosim run` and each variant of `cosim compare`.
 #pragma once
 
 #include <filesystem>

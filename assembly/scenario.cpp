@@ -271,6 +271,62 @@ std::vector<SpecCheck> parse_specs(ParameterMap& root, double duration_s) {
   return specs;
 }
 
+bool parse_flag(ParameterMap& m, std::string_view key, bool fallback) {
+  const std::optional<std::string> value = m.optional_string(key);
+  if (!value) return fallback;
+  if (*value == "true") return true;
+  if (*value == "false") return false;
+  m.fail(key, "must be true or false, not '" + *value + "'");
+}
+
+// log: {period, ticks, trace}; the top-level log_period: P is the short form of
+// log: {period: P}. A discrete plant logs every sample: only trace applies to it. The
+// trace's rows are within the log_rows limit: the log points, duration / period + 1, and
+// with ticks: true the controller's ticks as well (s.controller is parsed).
+void parse_log(ParameterMap& root, Scenario& s) {
+  root.allow("log_period");
+  root.allow("log");
+  std::optional<ParameterMap> log;
+  if (root.has("log")) log.emplace(root.map("log"));
+  if (log && s.discrete_plant) {
+    for (const char* key : {"period", "ticks"}) {
+      if (log->has(key))
+        log->fail(key, "does not apply to a discrete plant (run sample by sample)");
+    }
+  }
+  const bool short_form = root.has("log_period");
+  if (short_form && log && log->has("period")) {
+    root.fail("log_period", "give log_period or log.period, not both");
+  }
+  s.log_period_s = s.duration_s / 1000.0;
+  if (short_form || (log && log->has("period"))) {
+    ParameterMap& m = short_form ? root : *log;
+    const char* key = short_form ? "log_period" : "period";
+    s.log_period_s = time_span(m, key);
+    m.require_within(key, Limit::log_rows, ticks_over(s.duration_s, s.log_period_s),
+                     "log rows (duration " + time_text(s.duration_s) + " s / " +
+                         (short_form ? "log_period " : "log.period ") + time_text(s.log_period_s) +
+                         " s + 1)");
+  } else if (!s.discrete_plant && seconds_to_simtime(s.log_period_s) <= 0) {
+    root.fail("duration", time_text(s.duration_s) +
+                              " s makes the default log period (duration / 1000) shorter than 1 "
+                              "ns: give log_period");
+  }
+  if (!log) return;
+  s.log_ticks = parse_flag(*log, "ticks", false);
+  s.write_trace = parse_flag(*log, "trace", true);
+  if (s.log_ticks && s.controller) {
+    const ControllerSpec& c = *s.controller;
+    const double ticks =
+        c.offset_s > s.duration_s ? 0.0 : ticks_over(s.duration_s - c.offset_s, c.period_s);
+    log->require_within("ticks", Limit::log_rows, ticks_over(s.duration_s, s.log_period_s) + ticks,
+                        "log rows (the log points, duration " + time_text(s.duration_s) +
+                            " s / log period " + time_text(s.log_period_s) +
+                            " s + 1, and the controller's ticks)");
+  }
+  log->reject_unknown_keys();
+}
+
 // Each key is a --set path; its values are scalars, checked when each variant loads. Every
 // combination is a variant, which validate builds and compare runs.
 std::vector<CompareAxis> parse_compare(ParameterMap m) {
@@ -330,15 +386,6 @@ Scenario load_scenario(const std::filesystem::path& path, const std::vector<std:
   }
   s.description = m.optional_string("description").value_or("");
   s.duration_s = time_span(m, "duration");
-  if (m.has("log_period")) {
-    s.log_period_s = time_span(m, "log_period");
-    m.require_within("log_period", Limit::log_rows, ticks_over(s.duration_s, s.log_period_s),
-                     "log rows (duration " + time_text(s.duration_s) + " s / log_period " +
-                         time_text(s.log_period_s) + " s + 1)");
-  } else {
-    s.log_period_s = s.duration_s / 1000.0;
-  }
-  m.allow("log_period");
   if (m.has("solver")) s.solver = parse_solver(m.map("solver"));
   m.allow("solver");
   ParameterMap plant = m.map("plant");
@@ -353,11 +400,6 @@ Scenario load_scenario(const std::filesystem::path& path, const std::vector<std:
                          time_text(s.duration_s) + " / period " + time_text(period_s) + " + 1)");
   } else {
     s.plant = parse_plant(plant);
-    if (!m.has("log_period") && seconds_to_simtime(s.log_period_s) <= 0) {
-      m.fail("duration", time_text(s.duration_s) +
-                             " s makes the default log period (duration / 1000) shorter than 1 "
-                             "ns: give log_period");
-    }
   }
   if (m.has("sensor")) {
     ParameterMap sensor = m.map("sensor");
@@ -379,6 +421,7 @@ Scenario load_scenario(const std::filesystem::path& path, const std::vector<std:
                        : parse_controller(m.map("controller"), s.plant, s.duration_s);
   }
   m.allow("controller");
+  parse_log(m, s);
   SignalReading signals{
       file, limits, s.duration_s,
       s.discrete_plant ? std::optional(s.discrete_plant->sample_period_s()) : std::nullopt};

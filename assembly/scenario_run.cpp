@@ -278,12 +278,13 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
   SimulationOptions options;
   options.duration = seconds_to_simtime(s.duration_s);
   options.log_period = seconds_to_simtime(s.log_period_s);
+  options.log_ticks = s.log_ticks;
   options.integrator = s.solver;
   simulator_ = std::make_unique<Simulator>(*plant_, initial_state(*plant_, s.plant), options);
   simulator_->set_reference(s.setpoint);
   simulator_->set_output(*plant_->find_output(s.plant.output.value), sensor_.get());
   simulator_->set_measured_output(*plant_->find_output(measured_output(s)));
-  // Every signal the simulator adds to a plant input, kept for acts_linearly_from().
+  // Every signal the simulator adds to a plant input, kept for the linear watch.
   const auto drive = [&](std::size_t input, const SignalPtr& signal) {
     simulator_->add_input_signal(input, signal);
     input_signals_.push_back({input, signal});
@@ -333,30 +334,32 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
   }
 }
 
-bool ScenarioRun::acts_linearly_from(double from_s) const {
-  const LinearLoop& loop = linear_loop_;
-  std::vector<double> inputs(plant_->input_count());
-  std::vector<double> x(plant_->state_count());
-  for (std::size_t k = 0; k < trace_.t_s.size(); ++k) {
-    const double t_s = trace_.t_s[k];
-    if (t_s < from_s) continue;
-    const double u = trace_.u[k];
-    if (held_command_input_ && !(loop.u_min < u && u < loop.u_max)) return false;
-    std::fill(inputs.begin(), inputs.end(), 0.0);
-    if (held_command_input_) inputs[*held_command_input_] = u;
-    for (const auto& [input, signal] : input_signals_) inputs[input] += signal->value(t_s);
-    for (std::size_t i = 0; i < x.size(); ++i) x[i] = trace_.states[i][k];
-    if (!plant_->acts_linearly(t_s, x, inputs)) return false;
+void ScenarioRun::LinearWatch::begin(const std::vector<std::string>&) {
+  from_s = run.scenario_.duration_s * (1.0 - kLinearTail);
+  linear = true;
+  inputs.assign(run.plant_->input_count(), 0.0);
+}
+
+void ScenarioRun::LinearWatch::record(const TraceRow& row) {
+  if (!linear || row.t_s < from_s) return;
+  const LinearLoop& loop = run.linear_loop_;
+  if (run.held_command_input_ && !(loop.u_min < row.u && row.u < loop.u_max)) {
+    linear = false;
+    return;
   }
-  return true;
+  std::fill(inputs.begin(), inputs.end(), 0.0);
+  if (run.held_command_input_) inputs[*run.held_command_input_] = row.u;
+  for (const auto& [input, signal] : run.input_signals_) inputs[input] += signal->value(row.t_s);
+  linear = run.plant_->acts_linearly(row.t_s, row.x, inputs);
 }
 
 RunStats ScenarioRun::run(std::vector<Observer*> observers) {
   if (discrete_) {
-    observers.insert(observers.begin(), &trace_);
+    observers.insert(observers.begin(), &points_);
     return discrete_->run(observers);
   }
-  simulator_->add_observer(trace_);
+  simulator_->add_observer(points_);
+  simulator_->add_observer(linear_watch_);
   for (Observer* o : observers) simulator_->add_observer(*o);
   try {
     return simulator_->run();

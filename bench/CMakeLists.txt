@@ -8,3 +8,10 @@ target_link_libraries(cosim_bench_antenna_loop
 add_executable(cosim_bench_sweep sweep_bench.cpp)
 target_link_libraries(cosim_bench_sweep PRIVATE cosim_analysis cosim_options)
 target_compile_definitions(cosim_bench_sweep PRIVATE COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Peak memory of `cosim run` at 10^5, 10^6 and 10^7 samples, with and without a trace
+# (bench/README.md): the command in a child process, its ru_maxrss.
+add_executable(cosim_bench_memory memory_bench.cpp)
+add_dependencies(cosim_bench_memory cosim)
+target_compile_definitions(cosim_bench_memory PRIVATE COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  COSIM_BINARY="$<TARGET_FILE:cosim>")

@@ -8,7 +8,9 @@ cosim_add_library(engine
   discrete_plant.cpp
   discrete_plant_task.cpp
   memory_log.cpp
+  output_points.cpp
   plant.cpp
+  point_file.cpp
   signal.cpp
   signal_samples.cpp
   sim_time.cpp

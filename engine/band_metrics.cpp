@@ -8,26 +8,40 @@ namespace cosim {
 
 double time_in_band(std::span<const double> t_s, std::span<const double> r,
                     std::span<const double> y, double band) {
-  const double target = r.back();
-  const auto outside = [&](std::size_t k) { return std::abs(y[k] - target) > band; };
-  std::size_t k = y.size();
-  while (k > 0 && !outside(k - 1)) --k;
-  if (k == 0) return t_s.front();
-  if (k == y.size()) return std::numeric_limits<double>::quiet_NaN();
-  // y[k - 1] is outside and y[k] inside: interpolate to the edge y[k - 1] was beyond.
-  const std::size_t last_out = k - 1;
-  const double edge = y[last_out] > target ? target + band : target - band;
-  return t_s[last_out] + (edge - y[last_out]) / (y[k] - y[last_out]) * (t_s[k] - t_s[last_out]);
+  return time_in_band(ColumnPoints(t_s, r, y), band);
+}
+
+double time_in_band(const OutputPoints& points, double band) {
+  const double target = points.last().r;
+  const auto outside = [&](const OutputPoint& p) { return std::abs(p.y - target) > band; };
+  double entry_s = points.first().t_s;  // when no point is outside
+  bool previous_outside = false;
+  OutputPoint previous{};
+  for_each_point(points, [&](const OutputPoint& p) {
+    const bool out = outside(p);
+    if (previous_outside && !out) {
+      // previous is outside and p inside: interpolate to the edge previous was beyond.
+      const double edge = previous.y > target ? target + band : target - band;
+      entry_s = previous.t_s + (edge - previous.y) / (p.y - previous.y) * (p.t_s - previous.t_s);
+    }
+    previous_outside = out;
+    previous = p;
+  });
+  return previous_outside ? std::numeric_limits<double>::quiet_NaN() : entry_s;
 }
 
 double peak_deviation_after(std::span<const double> t_s, std::span<const double> r,
                             std::span<const double> y, double after_s) {
+  return peak_deviation_after(ColumnPoints(t_s, r, y), after_s);
+}
+
+double peak_deviation_after(const OutputPoints& points, double after_s) {
   double peak = std::numeric_limits<double>::quiet_NaN();
-  for (std::size_t k = 0; k < t_s.size(); ++k) {
-    if (t_s[k] < after_s) continue;
-    const double deviation = std::abs(y[k] - r[k]);
+  for_each_point(points, [&](const OutputPoint& p) {
+    if (p.t_s < after_s) return;
+    const double deviation = std::abs(p.y - p.r);
     peak = std::isnan(peak) ? deviation : std::max(peak, deviation);
-  }
+  });
   return peak;
 }
 

@@ -17,6 +17,7 @@ void CsvTraceWriter::write_number(double value) {
 }
 
 void CsvTraceWriter::record(const TraceRow& row) {
+  if (!row.logged) return;
   write_number(row.t_s);
   for (const double v : {row.r, row.y, row.y_meas, row.u}) {
     out_ << ',';

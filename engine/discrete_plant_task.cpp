@@ -59,8 +59,8 @@ std::span<const double> DiscretePlantTask::columns() {
   return columns_;
 }
 
-std::vector<double> DiscretePlantTask::impulses(const Signal& signal) const {
-  return impulse_samples(signal, period_s_, samples_);
+std::vector<SampleImpulse> DiscretePlantTask::impulses(const Signal& signal) const {
+  return sample_impulses(signal, period_s_, samples_);
 }
 
 }  // namespace cosim

@@ -8,6 +8,7 @@ void MemoryLog::begin(const std::vector<std::string>& names) {
 }
 
 void MemoryLog::record(const TraceRow& row) {
+  if (logged_only_ && !row.logged) return;
   t_s.push_back(row.t_s);
   r.push_back(row.r);
   y.push_back(row.y);

@@ -84,7 +84,7 @@ Simulator::Simulator(DiscretePlant& plant, double period_s, std::int64_t samples
 
 void Simulator::set_reference(SignalPtr reference) {
   reference_ = std::move(reference);
-  if (discrete_) reference_impulses_ = discrete_->impulses(*reference_);
+  if (discrete_) reference_impulses_ = SampleImpulseCursor(discrete_->impulses(*reference_));
 }
 
 void Simulator::set_output(std::size_t plant_output, Measurement* sensor) {
@@ -104,8 +104,8 @@ void Simulator::set_command_output(std::size_t plant_output) {
 }
 
 void Simulator::add_input_signal(std::size_t plant_input, SignalPtr signal) {
-  std::vector<double> sample_impulses;
-  if (discrete_) sample_impulses = discrete_->impulses(*signal);
+  SampleImpulseCursor sample_impulses;
+  if (discrete_) sample_impulses = SampleImpulseCursor(discrete_->impulses(*signal));
   input_signals_.push_back({plant_input, std::move(signal), std::move(sample_impulses)});
 }
 
@@ -135,9 +135,8 @@ void Simulator::update_inputs(double t_s, std::optional<std::int64_t> sample) {
   for (const TaskState& ts : tasks_) held_inputs_[ts.hold.plant_input()] += ts.hold.value();
   add_input_signals(t_s);
   if (!sample) return;
-  for (const InputSignal& s : input_signals_) {
-    inputs_[s.plant_input] += s.sample_impulses[static_cast<std::size_t>(*sample)];
-  }
+  for (InputSignal& s : input_signals_)
+    inputs_[s.plant_input] += s.sample_impulses.area_at(*sample);
 }
 
 void Simulator::add_input_signals(double t_s) {
@@ -241,7 +240,7 @@ RunStats Simulator::run() {
 
     // 3-4. Run the controllers that are due and write the holds.
     double r = reference_->value(t_s);
-    if (sample) r += reference_impulses_[static_cast<std::size_t>(*sample)];
+    if (sample) r += reference_impulses_.area_at(*sample);
     bool held_changed = false;
     for (TaskState& ts : tasks_) {
       if (ts.task.schedule.tick(ts.next_tick) != t) continue;
@@ -273,7 +272,8 @@ RunStats Simulator::run() {
     }
     if (sample) discrete_->take_input(inputs_[0]);
     if (log_due || any_task_due || t == end) {
-      record(t_s, r, outputs, plant_ ? states : discrete_->columns());
+      const bool logged = log_due || t == end || (options_.log_ticks && any_task_due);
+      record(t_s, r, outputs, plant_ ? states : discrete_->columns(), logged);
     }
     if (log_due) ++next_log_;
     if (t >= end) break;
@@ -330,16 +330,16 @@ void Simulator::output(double t_s, std::span<const double> x) {
     const double y_true = outputs[measured_output_];
     y_meas_ = sensor_ != nullptr ? sensor_->measure(t_s, y_true) : y_true;
   }
-  record(t_s, reference_->value(t_s), outputs, x);
+  record(t_s, reference_->value(t_s), outputs, x, true);
   ++next_log_;
 }
 
 void Simulator::record(double t_s, double r, std::span<const double> outputs,
-                       std::span<const double> states) {
+                       std::span<const double> states, bool logged) {
   const double u = command_input_    ? inputs_[*command_input_]
                    : command_output_ ? outputs[*command_output_]
                                      : 0.0;
-  const TraceRow row{t_s, r, outputs[output_], y_meas_, u, states};
+  const TraceRow row{t_s, r, outputs[output_], y_meas_, u, states, logged};
   for (Observer* o : observers_) o->record(row);
 }
 

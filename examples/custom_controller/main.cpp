@@ -68,10 +68,9 @@ void compare_with_builtin(const std::filesystem::path& dir) {
       "   against antenna_builtin_pid.yaml (pid, backward_euler, no gearbox)\n");
   cosim::ScenarioRun custom(cosim::load_scenario(dir / "antenna_gearbox_pi.yaml"));
   cosim::ScenarioRun builtin(cosim::load_scenario(dir / "antenna_builtin_pid.yaml"));
-  custom.run();
-  builtin.run();
-  const cosim::MemoryLog& a = custom.trace();
-  const cosim::MemoryLog& b = builtin.trace();
+  cosim::MemoryLog a, b;
+  custom.run({&a});
+  builtin.run({&b});
 
   report(a.t_s == b.t_s, "the same " + std::to_string(b.t_s.size()) + " log times (exactly)");
   report(a.state_names == b.state_names, "the same states, in the same order");
@@ -136,8 +135,8 @@ void check_gearbox_closed_form(const std::filesystem::path& dir) {
       "   against the closed form of the reflected load J / (eta n^2), b / (eta n^2)\n");
   constexpr double n = 3.0, eta = 0.9, T0 = 100.0, J = 20.0, b = 240.0;
   cosim::ScenarioRun run(cosim::load_scenario(dir / "gearbox_step.yaml"));
-  run.run();
-  const cosim::MemoryLog& log = run.trace();
+  cosim::MemoryLog log;
+  run.run({&log});
   const auto index = [&](const std::string& name) {
     return static_cast<std::size_t>(
         std::find(log.state_names.begin(), log.state_names.end(), name) - log.state_names.begin());
@@ -179,8 +178,8 @@ void check_feedforward(const std::filesystem::path& dir) {
   constexpr double kff = 2.0, Kp = 100.0, Ki = 20.0, T = 0.05, r = 1.0;
   cosim::ScenarioRun run(
       cosim::load_scenario(dir / "antenna_gearbox_pi.yaml", {"controller.kff=2.0"}));
-  run.run();
-  const cosim::MemoryLog& log = run.trace();
+  cosim::MemoryLog log;
+  run.run({&log});
   const double expected = kff * r + (Kp + Ki * T) * r;
   report(!log.u.empty() && log.t_s.front() == 0.0 && log.u.front() == expected,
          format("u(0) = %.12g, kff r + (Kp + Ki T) e = %.12g", log.u.front(), expected));

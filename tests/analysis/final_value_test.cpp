@@ -71,8 +71,8 @@ TEST_CASE("with integral action the steady state is the set-point, whatever the 
   CHECK(b.rise_time == Approx(a.rise_time).epsilon(1e-12));
 
   ScenarioRun cut(load_scenario(file, {"duration=0.7"}));
-  cut.run();
-  const MemoryLog& log = cut.trace();
+  MemoryLog log;
+  cut.run({&log});
   const StepMetrics against_last = compute_step_metrics(log.t_s, log.r, log.y, log.u);
   CHECK(against_last.settling_time_2 != Approx(a.settling_time_2).epsilon(1e-3));
 }
@@ -147,10 +147,11 @@ TEST_CASE("where the loop is not linear or does not settle, the last logged y, w
        }) {
     CAPTURE(c.file);
     ScenarioRun run(load_scenario(kScenarios + c.file, c.overrides));
-    run.run();
+    MemoryLog trace;
+    run.run({&trace});
     const RunEvaluation e = evaluate_run(run);
     CHECK_FALSE(e.final_value.exact);
     CHECK_THAT(e.final_value.reason, Catch::Contains(c.reason));
-    CHECK(e.final_value.value == run.trace().y.back());
+    CHECK(e.final_value.value == trace.y.back());
   }
 }

@@ -50,8 +50,8 @@ setpoint: {type: step, value: 1.0}
 )";
 
 RunMetrics run(ScenarioRun& r) {
-  r.run();
-  const MemoryLog& log = r.trace();
+  MemoryLog log;
+  r.run({&log});
   return compute_run_metrics(r.scenario(), log.t_s, log.r, log.y, log.u);
 }
 

@@ -293,15 +293,17 @@ TEST_CASE("a compare section of more variants than compare_variants is refused",
 #if !defined(__SANITIZE_ADDRESS__)  // AddressSanitizer cannot run under a memory limit
 TEST_CASE("running out of memory is a resource error, exit 2, and leaves no temporary file",
           "[limits]") {
-  // The limits raised past what a 300 MB address space holds: the trace of 5e7 rows needs
-  // 2 GB. The limits make this unreachable at their defaults; raised, it must still be
-  // a clear error, not std::bad_alloc.
+  // The limits raised past what a 300 MB address space holds: results.mat's trace of 5e7
+  // rows, the one output kept in memory (trace.csv and the metrics' points are streamed),
+  // needs 2 GB. The limits make this unreachable at their defaults; raised, it must still
+  // be a clear error, not std::bad_alloc.
   const TempDir dir;
   const auto work = dir.path() / "work";
   std::filesystem::create_directories(work);
-  dir.write("work/long.yaml", edited({{"log_period: 0.01", "log_period: 2.0e-8"}}));
-  const auto o =
-      run_cosim_in(dir, work, "run long.yaml --out out --limit log_rows=1e8", "ulimit -v 300000");
+  dir.write("work/long.yaml",
+            edited({{"log_period: 0.01", "log_period: 2.0e-8"}}) + "log: {trace: false}\n");
+  const auto o = run_cosim_in(
+      dir, work, "run long.yaml --out out --format mat --limit log_rows=1e8", "ulimit -v 300000");
   CHECK(o.exit_status == 2);
   CHECK(o.stderr_text ==
         "cosim: error: out of memory: the scenario asks for more than this machine has (see the "

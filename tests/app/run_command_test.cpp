@@ -209,16 +209,11 @@ TEST_CASE("summary.json's controller has the offset and delay when the scenario 
   CHECK(c.at("delay") == 0.02);
 }
 
-TEST_CASE("trace.csv: header, then a row at every log point, every controller tick and the end",
-          "[run][trace]") {
-  // Log period 0.03 s and ticks at 0.05 + 0.1 k s do not nest, so both sets show.
-  const TempDir dir;
-  const auto file =
-      dir.write("trace.yaml",
-                replace_line(replace_line(kTinyScenario, "log_period: 0.01", "log_period: 0.03"),
-                             "  period: 0.1", "  period: 0.1\n  offset: 0.05"));
-  REQUIRE(run(file, dir.path()) == 0);
-  std::ifstream in(dir.path() / "trace.csv");
+namespace {
+
+// trace.csv's times, after checking its header.
+std::vector<double> trace_times(const std::filesystem::path& trace_csv) {
+  std::ifstream in(trace_csv);
   std::string header;
   std::getline(in, header);
   const auto columns = split_csv(header);
@@ -227,24 +222,76 @@ TEST_CASE("trace.csv: header, then a row at every log point, every controller ti
         std::vector<std::string>{"t", "r", "y", "y_meas", "u"});
   CHECK(std::set<std::string>(columns.begin() + 5, columns.end()) ==
         std::set<std::string>{"converter.u", "rotor.theta", "rotor.w"});
-
-  // Expected times in integer nanoseconds, over [0, 1 s].
-  std::set<std::int64_t> expected_ns;
-  for (std::int64_t t = 0; t <= 1'000'000'000; t += 30'000'000) expected_ns.insert(t);
-  for (std::int64_t t = 50'000'000; t <= 1'000'000'000; t += 100'000'000) expected_ns.insert(t);
-  expected_ns.insert(1'000'000'000);  // the end time is always a row (docs/timing.md)
   std::vector<double> times;
   for (std::string line; std::getline(in, line);) {
     const auto fields = split_csv(line);
     REQUIRE(fields.size() == columns.size());
     times.push_back(std::stod(fields[0]));
   }
+  return times;
+}
+
+void check_times(const std::vector<double>& times, const std::set<std::int64_t>& expected_ns) {
   REQUIRE(times.size() == expected_ns.size());
   std::size_t i = 0;
   for (const std::int64_t t_ns : expected_ns) {
     // Times are written shortest-round-trip from whole nanoseconds: 1e-12 s is rounding.
     CHECK(times[i++] == Approx(static_cast<double>(t_ns) * 1e-9).margin(1e-12));
   }
+}
+
+}  // namespace
+
+TEST_CASE(
+    "trace.csv: header, then a row at every log point and the end, and at the ticks when asked",
+    "[run][trace]") {
+  // Log period 0.03 s and ticks at 0.05 + 0.1 k s do not nest, so both sets show.
+  const TempDir dir;
+  const std::string text =
+      replace_line(replace_line(kTinyScenario, "log_period: 0.01", "log_period: 0.03"),
+                   "  period: 0.1", "  period: 0.1\n  offset: 0.05");
+  REQUIRE(run(dir.write("trace.yaml", text), dir.path() / "plain") == 0);
+  REQUIRE(run(dir.write("ticks.yaml", text + "log: {ticks: true}\n"), dir.path() / "ticks") == 0);
+
+  // Expected times in integer nanoseconds, over [0, 1 s].
+  std::set<std::int64_t> log_points_ns;
+  for (std::int64_t t = 0; t <= 1'000'000'000; t += 30'000'000) log_points_ns.insert(t);
+  log_points_ns.insert(1'000'000'000);  // the end time is always a row (docs/timing.md)
+  check_times(trace_times(dir.path() / "plain" / "trace.csv"), log_points_ns);
+  std::set<std::int64_t> with_ticks_ns = log_points_ns;
+  for (std::int64_t t = 50'000'000; t <= 1'000'000'000; t += 100'000'000) with_ticks_ns.insert(t);
+  check_times(trace_times(dir.path() / "ticks" / "trace.csv"), with_ticks_ns);
+  // The metrics are computed on the same points either way.
+  CHECK(read_json(dir.path() / "plain" / "summary.json").at("metrics") ==
+        read_json(dir.path() / "ticks" / "summary.json").at("metrics"));
+}
+
+TEST_CASE("log.trace: false writes no trace.csv and the same summary", "[run][trace]") {
+  const TempDir dir;
+  REQUIRE(run(dir.write("with.yaml", kTinyScenario), dir.path() / "with") == 0);
+  REQUIRE(run(dir.write("without.yaml", kTinyScenario + "log: {trace: false}\n"),
+              dir.path() / "without") == 0);
+  CHECK_FALSE(std::filesystem::exists(dir.path() / "without" / "trace.csv"));
+  CHECK(std::filesystem::exists(dir.path() / "without" / "summary.json"));
+  CHECK(read_json(dir.path() / "with" / "summary.json").at("metrics") ==
+        read_json(dir.path() / "without" / "summary.json").at("metrics"));
+}
+
+TEST_CASE("log: a bad flag, both log_period and log.period, or --plot without a trace is refused",
+          "[run][trace]") {
+  const TempDir dir;
+  CHECK_THROWS_WITH(load_scenario(dir.write("flag.yaml", kTinyScenario + "log: {ticks: yes}\n")),
+                    Catch::Contains("log.ticks: must be true or false, not 'yes'"));
+  CHECK_THROWS_WITH(load_scenario(dir.write("both.yaml", kTinyScenario + "log: {period: 0.02}\n")),
+                    Catch::Contains("log_period: give log_period or log.period, not both"));
+  RunRequest request;
+  request.scenario_file = dir.write("plot.yaml", kTinyScenario + "log: {trace: false}\n");
+  request.out_dir = dir.path() / "plot";
+  request.plot = true;
+  std::ostringstream terminal;
+  CHECK_THROWS_WITH(run_command(request, terminal),
+                    Catch::Contains("log.trace: false writes no trace.csv"));
+  CHECK_FALSE(std::filesystem::exists(dir.path() / "plot"));
 }
 
 namespace {
@@ -366,8 +413,8 @@ TEST_CASE("a spec's time window judges the run before a load step as the run wit
   // short run's own summary measures it against the loop's steady state (where it has not
   // settled yet at 0.5 s), so its trace is judged the window's way here.
   ScenarioRun short_run(load_scenario(alone));
-  short_run.run();
-  const MemoryLog& log = short_run.trace();
+  MemoryLog log;
+  short_run.run({&log});
   CHECK(whole.at("settling_time_5").is_null());
   CHECK(windowed.at("settling_time_5(to=0.5)").get<double>() ==
         Approx(compute_step_metrics(log.t_s, log.r, log.y, log.u).settling_time_5).epsilon(1e-9));

@@ -44,8 +44,8 @@ TEST_CASE("a component type registered by the program runs from a scenario", "[r
   Registries registries = builtin_registries();
   registries.components.add("lag", make_lag);
   ScenarioRun run(load_scenario(dir.write("lag.yaml", kLagScenario)), registries);
-  run.run();
-  const MemoryLog& log = run.trace();
+  MemoryLog log;
+  run.run({&log});
   REQUIRE(log.t_s.size() == 5);
   for (std::size_t i = 0; i < log.t_s.size(); ++i) {
     // Open loop: y = 2 (1 - exp(-t / 0.5)); 1e-6 absolute: CVODE at rtol 1e-8.

@@ -43,8 +43,9 @@ std::string open_loop(const std::string& components, const std::string& input,
 MemoryLog run_text(const std::string& text) {
   const test::TempDir dir;
   ScenarioRun run(load_scenario(dir.write("linear.yaml", text)));
-  run.run();
-  return run.trace();
+  MemoryLog trace;
+  run.run({&trace});
+  return trace;
 }
 
 const std::string kMotorFromParts =

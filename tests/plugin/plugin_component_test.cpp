@@ -16,11 +16,12 @@ TEST_CASE("a lag plugin gives the trace of the built-in converter", "[plugin]") 
   const TempDir dir;
   ScenarioRun builtin(
       load_scenario(dir.write("builtin.yaml", speed_loop(builtin_converter(), builtin_pi()))));
-  builtin.run();
+  MemoryLog builtin_trace, plugin_trace;
+  builtin.run({&builtin_trace});
   ScenarioRun plugin(load_scenario(
       dir.write("plugin.yaml", speed_loop(plugin_converter(test_plugin()), builtin_pi()))));
-  plugin.run();
-  require_same_trace(plugin.trace(), builtin.trace());
+  plugin.run({&plugin_trace});
+  require_same_trace(plugin_trace, builtin_trace);
   // Its linear model is the plugin's, exact: the loop analysis sees the same plant.
   CHECK(plugin.linear_loop().plant.A == builtin.linear_loop().plant.A);
   CHECK(plugin.plant().linearization_notes().empty());
@@ -54,9 +55,11 @@ TEST_CASE("a component plugin that fails in its derivatives stops the run", "[pl
   ScenarioRun run(load_scenario(dir.write(
       "failing.yaml", speed_loop(plugin_converter(test_plugin(), "failing_lag"), builtin_pi()))));
   // The run's error says which component failed and why.
-  CHECK_THROWS_WITH(run.run(), Catch::Contains("(component 'converter': the lag's lookup table "
-                                               "ends at 0.5 s)"));
+  MemoryLog trace;
+  CHECK_THROWS_WITH(run.run({&trace}),
+                    Catch::Contains("(component 'converter': the lag's lookup table "
+                                    "ends at 0.5 s)"));
   // The trace stops before the failure: NaN never reaches it.
-  REQUIRE(!run.trace().t_s.empty());
-  CHECK(run.trace().t_s.back() <= 0.5);
+  REQUIRE(!trace.t_s.empty());
+  CHECK(trace.t_s.back() <= 0.5);
 }

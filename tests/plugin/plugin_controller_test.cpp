@@ -16,8 +16,9 @@ namespace {
 
 MemoryLog run_trace(const TempDir& dir, const std::string& name, const std::string& text) {
   ScenarioRun run(load_scenario(dir.write(name, text)));
-  run.run();
-  return run.trace();
+  MemoryLog trace;
+  run.run({&trace});
+  return trace;
 }
 
 }  // namespace
@@ -65,8 +66,9 @@ TEST_CASE("plugin scenarios build and run on several threads at once", "[plugin]
   for (int i = 0; i < 4; ++i) {
     runs.push_back(std::async(std::launch::async, [&s] {
       ScenarioRun run(s);
-      run.run();
-      return run.trace();
+      MemoryLog trace;
+      run.run({&trace});
+      return trace;
     }));
   }
   const MemoryLog first = runs[0].get();

@@ -98,11 +98,12 @@ TEST_CASE("an exception in a plugin controller's update stops the run with its m
                             "  type: plugin\n  period: 0.1\n  library: '" + test_plugin() +
                                 "'\n  symbol: throws_in_update\n  fail_at_tick: 3\n"));
   ScenarioRun run(load_scenario(w.file));
-  CHECK_THROWS_MATCHES(run.run(), SimulationError,
+  MemoryLog trace;
+  CHECK_THROWS_MATCHES(run.run({&trace}), SimulationError,
                        Catch::Message("controller plugin 'throws_in_update' in '" + kLibrary +
                                       "': update failed: the integrator wound up past 1e6"));
   // Ticks 0, 1 and 2 ran; the run stopped at tick 3 (t = 0.3 s).
-  CHECK(run.trace().t_s.back() == Approx(0.29));
+  CHECK(trace.t_s.back() == Approx(0.29));
 }
 
 TEST_CASE("plugin counts that the scenario's wiring does not match are refused", "[plugin]") {

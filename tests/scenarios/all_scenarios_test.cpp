@@ -1,15 +1,23 @@
 // Every scenario file in the repository loads and builds (what `cosim validate` checks),
-// found at run time so that a new file is covered without editing this test.
+// and its metrics do not depend on where its output points are kept; the files are found
+// at run time so that a new file is covered without editing this test.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
+#include <optional>
+#include <string>
 #include <vector>
 
+#include "cosim/analysis/loop_gain.hpp"
+#include "cosim/analysis/run_metrics.hpp"
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 
 using namespace cosim;
 
-TEST_CASE("every file under scenarios/ validates", "[scenarios]") {
+namespace {
+
+std::vector<std::filesystem::path> scenario_files() {
   std::vector<std::filesystem::path> files;
   for (const auto& entry :
        std::filesystem::recursive_directory_iterator(COSIM_SOURCE_DIR "/scenarios")) {
@@ -18,9 +26,50 @@ TEST_CASE("every file under scenarios/ validates", "[scenarios]") {
   }
   // The seed case 1 files at least; an empty glob would mean a wrong folder.
   REQUIRE(files.size() >= 2);
-  for (const auto& file : files) {
+  return files;
+}
+
+}  // namespace
+
+TEST_CASE("every file under scenarios/ validates", "[scenarios]") {
+  for (const auto& file : scenario_files()) {
     DYNAMIC_SECTION(file.lexically_relative(COSIM_SOURCE_DIR).string()) {
       CHECK_NOTHROW(ScenarioRun(load_scenario(file)));
+    }
+  }
+}
+
+// The metrics of a run are read from its temporary point file after the run; the same
+// metrics from the run's trace kept in memory (every output point) must be the same
+// numbers, for every shipped scenario.
+TEST_CASE("every scenario's metrics from its point file equal those of its trace in memory",
+          "[scenarios]") {
+  for (const auto& file : scenario_files()) {
+    DYNAMIC_SECTION(file.lexically_relative(COSIM_SOURCE_DIR).string()) {
+      ScenarioRun run(load_scenario(file));
+      MemoryLog trace;
+      run.run({&trace});
+      const RunEvaluation e = evaluate_run(run);
+      REQUIRE(run.points().size() == trace.t_s.size());
+      if (!e.final_value.exact) CHECK(e.final_value.value == trace.y.back());
+      const std::optional<LoopGain> gain = loop_gain(run);
+      RunMetrics in_memory = compute_run_metrics(
+          run.scenario(), trace.t_s, trace.r, trace.y, trace.u,
+          gain ? std::optional(gain->L) : std::nullopt, e.final_value.exact_value());
+      const std::optional<ErrorGrowth> growth =
+          error_growth(ColumnPoints(trace.t_s, trace.r, trace.y));
+      REQUIRE(growth.has_value() == e.stability.trace.has_value());
+      if (growth) {
+        for (int q = 0; q < 4; ++q)
+          CHECK(growth->quarter_peaks[q] == e.stability.trace->quarter_peaks[q]);
+      }
+      if (!e.stability.stable()) continue;  // the metrics are reported undefined
+      for (const std::string& name : reported_metric_names(e.metrics)) {
+        INFO(name);
+        const double stream = metric_value(e.metrics, name);
+        const double memory = metric_value(in_memory, name);
+        CHECK(((stream == memory) || (std::isnan(stream) && std::isnan(memory))));
+      }
     }
   }
 }

@@ -155,7 +155,7 @@ TEST_CASE("pole placement with a computation delay: the sampled model predicts t
   CHECK(std::none_of(poles.poles.begin(), poles.poles.end(),
                      [](const auto& q) { return std::abs(q - 0.65) < 1e-3; }));
 
-  const MemoryLog& log = r.run->trace();
+  const MemoryLog& log = r.trace;
   const auto ticks_apart =
       static_cast<std::size_t>(std::lround(0.1 / r.run->scenario().log_period_s));
   Eigen::VectorXd x = Eigen::VectorXd::Zero(4);
@@ -307,7 +307,7 @@ TEST_CASE("steady-state errors: zero for a step, non-zero for a ramp", "[scenari
     x = E.block<3, 3>(0, 0) * x + E.block<3, 1>(0, 3) * u;
   }
   const double error_at_8s = 8.0 - x[0];
-  const MemoryLog& log = ramp.run->trace();
+  const MemoryLog& log = ramp.trace;
   // 1e-6: CVODE at rtol 1e-8 against the exact recursion.
   CHECK(log.r.back() - log.y.back() == Approx(error_at_8s).margin(1e-6));
   CHECK(error_at_8s > 0.1);  // a real, non-zero ramp error

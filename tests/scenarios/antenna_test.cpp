@@ -51,8 +51,8 @@ StepMetrics metrics_of(const MemoryLog& log) {
 
 TEST_CASE("antenna open loop: theta(t) of 2/(s^2 (s+10)(s+12.24))", "[scenarios][antenna]") {
   ScenarioRun run(load_scenario(kScenarios + "open_loop_step.yaml"));
-  run.run();
-  const MemoryLog& log = run.trace();
+  MemoryLog log;
+  run.run({&log});
   REQUIRE(log.t_s.size() > 100);
   const double a = 10.0, b = 12.24, ab = a * b;
   for (std::size_t i = 0; i < log.t_s.size(); ++i) {
@@ -71,8 +71,8 @@ TEST_CASE("antenna open loop: theta(t) of 2/(s^2 (s+10)(s+12.24))", "[scenarios]
 TEST_CASE("antenna state feedback with the exact gains matches the sampled reference",
           "[scenarios][antenna]") {
   ScenarioRun run(load_scenario(kScenarios + "state_feedback.yaml", full_precision_gains()));
-  run.run();
-  const MemoryLog& log = run.trace();
+  MemoryLog log;
+  run.run({&log});
   const auto& ref = pole_placement_reference();
   const auto y_ref = ref.at("y_samples_k0_20").get<std::vector<double>>();
   const auto u_ref = ref.at("u_samples_k0_10").get<std::vector<double>>();
@@ -93,8 +93,9 @@ TEST_CASE("antenna state feedback with the exact gains matches the sampled refer
 TEST_CASE("antenna state feedback with the exact gains: continuous step metrics",
           "[scenarios][antenna]") {
   ScenarioRun run(load_scenario(kScenarios + "state_feedback.yaml", full_precision_gains()));
-  run.run();
-  const StepMetrics m = metrics_of(run.trace());
+  MemoryLog trace;
+  run.run({&trace});
+  const StepMetrics m = metrics_of(trace);
   const auto& ref = pole_placement_reference().at("hybrid_continuous_metrics");
   // The engine interpolates linearly between log points 1 ms apart; the chord's error in
   // a crossing time is at most h^2/8 |y''| / |y'|, about 1e-6 s where the crossings
@@ -111,8 +112,9 @@ TEST_CASE("antenna state feedback with the exact gains: continuous step metrics"
 TEST_CASE("antenna state feedback with the seed's rounded gains settles (5%) near 0.99 s",
           "[scenarios][antenna]") {
   ScenarioRun run(load_scenario(kScenarios + "state_feedback.yaml"));
-  run.run();
+  MemoryLog trace;
+  run.run({&trace});
   // The seed's spec: 5% settling time near 1 s; its design gives 0.99 s. 1% because the
   // file's gains are rounded to 4 decimals.
-  CHECK(metrics_of(run.trace()).settling_time_5 == Approx(0.99).epsilon(0.01));
+  CHECK(metrics_of(trace).settling_time_5 == Approx(0.99).epsilon(0.01));
 }

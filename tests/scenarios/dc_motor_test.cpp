@@ -211,7 +211,7 @@ TEST_CASE("dc motor analog baseline: step metrics of the continuous reference",
         Approx(m.at("settling_time_5pct").get<double>()).margin(1e-6));
   CHECK(r.metrics.step.rise_time == Approx(m.at("rise_time_10_90").get<double>()).margin(1e-6));
   // A log point: only CVODE's error (rtol 1e-9) separates it from the reference.
-  const MemoryLog& log = r.run->trace();
+  const MemoryLog& log = r.trace;
   const auto at_10ms = std::find_if(log.t_s.begin(), log.t_s.end(),
                                     [](double t) { return std::abs(t - 0.01) < 1e-9; });
   REQUIRE(at_10ms != log.t_s.end());
@@ -271,7 +271,7 @@ TEST_CASE("dc motor digital Tustin: stability and specs at 1e-4 s and 1e-3 s fro
 
     // The trace at every log point against the exact sampled loop; 1e-6 of the largest
     // speed: CVODE's rtol 1e-9 and atol 1e-12 with a restart at every tick.
-    const MemoryLog& log = r.run->trace();
+    const MemoryLog& log = r.trace;
     const double h_s = r.run->scenario().log_period_s;
     const int substeps = static_cast<int>(std::lround(c.T_s / h_s));
     const std::vector<double> w =
@@ -354,7 +354,7 @@ TEST_CASE("dc motor computation delay: the sampled model, the loop poles and the
   const StateSpace& d = *a.zoh;
   CHECK(a.zoh_states.back() == "v(k-1)");
   REQUIRE(d.states() == 4);
-  const MemoryLog& log = r.run->trace();
+  const MemoryLog& log = r.trace;
   const auto substeps = static_cast<std::size_t>(std::lround(T / r.run->scenario().log_period_s));
   Eigen::VectorXd x = Eigen::VectorXd::Zero(d.states());
   std::vector<double> e_past(2, 0.0), u_past(2, 0.0);
@@ -644,7 +644,7 @@ namespace {
 // rtol 1e-10 over a smooth decay, restarted at the jump.
 void check_against_closed_form(const FinishedRun& r, const Eigen::Vector2d& x0) {
   const Plant2 plant = reference_plant();
-  const MemoryLog& log = r.run->trace();
+  const MemoryLog& log = r.trace;
   REQUIRE(log.t_s.size() > 100);
   std::vector<double> w;
   for (const double t : log.t_s) w.push_back((Eigen::Matrix2d(plant.A * t).exp() * x0)(1));
@@ -665,7 +665,7 @@ TEST_CASE("dc motor impulse responses of Gv and Gtau: the state jumps by B area"
   SECTION("1 V s on v: x(0+) = B") {
     const FinishedRun r = run_scenario("impulse_response.yaml");
     check_against_closed_form(r, plant.B);
-    const MemoryLog& log = r.run->trace();
+    const MemoryLog& log = r.trace;
     const auto c = std::find(log.state_names.begin(), log.state_names.end(), "motor.i");
     REQUIRE(c != log.state_names.end());
     CHECK(log.states[static_cast<std::size_t>(c - log.state_names.begin())].front() ==
@@ -679,7 +679,7 @@ TEST_CASE("dc motor impulse responses of Gv and Gtau: the state jumps by B area"
   }
   SECTION("an impulse later in the run jumps the state there") {
     const FinishedRun r = run_scenario("impulse_response.yaml", {"setpoint.time=0.005"});
-    const MemoryLog& log = r.run->trace();
+    const MemoryLog& log = r.trace;
     for (std::size_t i = 0; i < log.t_s.size(); ++i) {
       const double t = log.t_s[i];
       const double w =
@@ -714,9 +714,9 @@ TEST_CASE("dc motor seeded Gaussian noise: repeatable, and the speed moves by |T
   const std::string file = "sensor_noise_gaussian.yaml";
   const FinishedRun a = run_scenario(file), b = run_scenario(file);
   const FinishedRun other = run_scenario(file, {"disturbances.sensor_noise.seed=7"});
-  CHECK(a.run->trace().y == b.run->trace().y);
-  CHECK(a.run->trace().y_meas == b.run->trace().y_meas);
-  CHECK(a.run->trace().y != other.run->trace().y);
+  CHECK(a.trace.y == b.trace.y);
+  CHECK(a.trace.y_meas == b.trace.y_meas);
+  CHECK(a.trace.y != other.trace.y);
 
   // White noise of variance std^2 at the ticks reaches the speed at the ticks through
   // -T(z), T = L / (1 + L): var = std^2 (1/pi) int_0^pi |T(exp(j theta))|^2 dtheta
@@ -732,7 +732,7 @@ TEST_CASE("dc motor seeded Gaussian noise: repeatable, and the speed moves by |T
     mean_T2 += std::norm(L / (1.0 + L)) / kSteps;
   }
   const double predicted = std_rad_s * std::sqrt(mean_T2);
-  const MemoryLog& log = a.run->trace();
+  const MemoryLog& log = a.trace;
   double sum2 = 0.0;
   int n = 0;
   for (std::size_t i = 0; i < log.t_s.size(); ++i) {
@@ -758,13 +758,10 @@ TEST_CASE("dc motor sensor anti-aliasing filter: a first-order low-pass state of
   const test::TempDir dir;
   std::ifstream in(kScenarios + "free_response.yaml");
   const std::string text(std::istreambuf_iterator<char>(in), {});
-  const FinishedRun r{
-      std::make_unique<ScenarioRun>(load_scenario(
-          dir.write("filtered.yaml", text + "sensor: {anti_aliasing: {cutoff_hz: 200.0}}\n"))),
-      {},
-      {}};
-  r.run->run();
-  const MemoryLog& log = r.run->trace();
+  ScenarioRun run(load_scenario(
+      dir.write("filtered.yaml", text + "sensor: {anti_aliasing: {cutoff_hz: 200.0}}\n")));
+  MemoryLog log;
+  run.run({&log});
   Eigen::Matrix3d A3 = Eigen::Matrix3d::Zero();
   A3.topLeftCorner<2, 2>() = reference_plant().A;
   A3(2, 1) = wc;
@@ -794,7 +791,7 @@ TEST_CASE("dc motor sensor noise per frequency: each sine reaches the speed by |
   // step) over the steady window; |T| from the reference.
   const FinishedRun r = run_scenario("sensor_noise.yaml");
   const auto& noise = reference().at("noise");
-  const MemoryLog& log = r.run->trace();
+  const MemoryLog& log = r.trace;
   std::vector<std::size_t> rows;
   for (std::size_t i = 0; i < log.t_s.size(); ++i) {
     if (log.t_s[i] >= 0.045) rows.push_back(i);

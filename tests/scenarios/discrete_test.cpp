@@ -12,6 +12,7 @@
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
+#include "tests/scenarios/finished_run.hpp"
 #include "tests/seed_references.hpp"
 #include "tests/temp_dir.hpp"
 
@@ -25,11 +26,9 @@ const std::string kScenarios = COSIM_SOURCE_DIR "/scenarios/discrete/";
 const json& seed() { return test::seed_references().at("discrete"); }
 
 // The scenario run once, its trace kept.
-std::unique_ptr<ScenarioRun> run_scenario(const std::string& file,
-                                          const std::vector<std::string>& overrides = {}) {
-  auto r = std::make_unique<ScenarioRun>(load_scenario(kScenarios + file, overrides));
-  r->run();
-  return r;
+test::FinishedRun run_scenario(const std::string& file,
+                               const std::vector<std::string>& overrides = {}) {
+  return test::run_to_end(kScenarios + file, overrides);
 }
 
 void check_sequence(const std::vector<double>& actual, const json& expected, double tol) {
@@ -65,7 +64,7 @@ std::vector<double> residues_at(const DiscreteResponse& response, double pole) {
 
 TEST_CASE("ramp_response: the recursion of 4 y(k+2) - 3 y(k) = u(k) under u(k) = k", "[discrete]") {
   const auto r = run_scenario("ramp_response.yaml");
-  const MemoryLog& log = r->trace();
+  const MemoryLog& log = r.trace;
   REQUIRE(log.y.size() == 21);  // k = 0..20
   REQUIRE(log.state_names == std::vector<std::string>{"k"});
   const json& c1 = seed().at("C1_ramp");
@@ -120,7 +119,7 @@ TEST_CASE("ramp_response analysis: residues of Y(z)/z, the seed's formula and it
 TEST_CASE("free_and_forced: the trace is the free plus the forced response of the seed",
           "[discrete]") {
   const auto r = run_scenario("free_and_forced.yaml");
-  const MemoryLog& log = r->trace();
+  const MemoryLog& log = r.trace;
   REQUIRE(log.y.size() == 21);
   REQUIRE(log.state_names == std::vector<std::string>{"k", "x1", "x2"});
   for (int k = 0; k <= 20; ++k) {
@@ -187,10 +186,10 @@ TEST_CASE("free_and_forced analysis: both closed forms, G(z), and no split for p
 
 TEST_CASE("deadbeat_first_order: W = 1/z gives (z - 0.9)/(z - 1) and y(k) = r(k-1)", "[discrete]") {
   const auto r = run_scenario("deadbeat_first_order.yaml");
-  const json& c = r->controller_description();
+  const json& c = r.run->controller_description();
   CHECK(numbers(c.at("num")) == std::vector<double>{1.0, -0.9});
   CHECK(numbers(c.at("den")) == std::vector<double>{1.0, -1.0});
-  const MemoryLog& log = r->trace();
+  const MemoryLog& log = r.trace;
   REQUIRE(log.y.size() == 21);  // 2 s at 0.1 s
   check_sequence(log.y, seed().at("C3_deadbeat").at("P1_C_pi").at("y_step_k0_10"), 1e-12);
   CHECK(log.t_s[3] == Approx(0.3));
@@ -199,11 +198,11 @@ TEST_CASE("deadbeat_first_order: W = 1/z gives (z - 0.9)/(z - 1) and y(k) = r(k-
 
 TEST_CASE("deadbeat_first_order: W = 0.9/z gives C = 0.9 and y(k) = 0.9 r(k-1)", "[discrete]") {
   const auto r = run_scenario("deadbeat_first_order.yaml", {"controller.closed_loop.num.0=0.9"});
-  const json& c = r->controller_description();
+  const json& c = r.run->controller_description();
   REQUIRE(numbers(c.at("num")).size() == 1);
   CHECK(c.at("num")[0].get<double>() == Approx(0.9));
   CHECK(numbers(c.at("den")) == std::vector<double>{1.0});
-  check_sequence(r->trace().y, seed().at("C3_deadbeat").at("P1_C_const").at("y_step_k0_10"), 1e-12);
+  check_sequence(r.trace.y, seed().at("C3_deadbeat").at("P1_C_const").at("y_step_k0_10"), 1e-12);
 }
 
 TEST_CASE("deadbeat_first_order compare: both controllers, stable, one meets the specs",
@@ -223,7 +222,7 @@ TEST_CASE("deadbeat_first_order compare: both controllers, stable, one meets the
 TEST_CASE("deadbeat_second_order: y(k) = r(k-2) by C = (z^2 - z + 0.09)/(z^2 - 1)", "[discrete]") {
   const auto r = run_scenario("deadbeat_second_order.yaml");
   const json& ref = seed().at("C3_deadbeat").at("P2");
-  const json& c = r->controller_description();
+  const json& c = r.run->controller_description();
   const std::vector<double> num = numbers(c.at("num")), den = numbers(c.at("den"));
   REQUIRE(num.size() == 3);
   REQUIRE(den.size() == 3);
@@ -231,11 +230,11 @@ TEST_CASE("deadbeat_second_order: y(k) = r(k-2) by C = (z^2 - z + 0.09)/(z^2 - 1
     CHECK(num[i] == Approx(ref.at("C_num")[i].get<double>()).margin(1e-12));
     CHECK(den[i] == Approx(ref.at("C_den")[i].get<double>()).margin(1e-12));
   }
-  check_sequence(r->trace().y, ref.at("y_step_k0_10"), 1e-12);
-  check_sequence(r->trace().u, ref.at("u_step_k0_10"), 1e-12);
-  for (std::size_t k = 2; k <= 20; ++k) CHECK(r->trace().y[k] == Approx(1.0).margin(1e-12));
+  check_sequence(r.trace.y, ref.at("y_step_k0_10"), 1e-12);
+  check_sequence(r.trace.u, ref.at("u_step_k0_10"), 1e-12);
+  for (std::size_t k = 2; k <= 20; ++k) CHECK(r.trace.y[k] == Approx(1.0).margin(1e-12));
 
-  const DiscreteAnalysis a = analyze_discrete(*r);
+  const DiscreteAnalysis a = analyze_discrete(*r.run);
   REQUIRE(a.response);
   REQUIRE(a.control);
   CHECK(a.response->output.max_difference < 1e-12);
@@ -287,7 +286,8 @@ TEST_CASE("geometric and impulse inputs of a discrete run, and their closed form
   };
   // y(k+1) = 0.5 y(k) + u(k) from rest, u = 0.8^k: y(k) = (0.8^k - 0.5^k) / 0.3.
   ScenarioRun geometric(scenario("{type: geometric, ratio: 0.8}"));
-  geometric.run();
+  MemoryLog geometric_trace, impulse_trace;
+  geometric.run({&geometric_trace});
   const DiscreteAnalysis a = analyze_discrete(geometric);
   REQUIRE(a.input);
   CHECK(a.input->input.kind == DiscreteInput::Kind::geometric);
@@ -296,17 +296,17 @@ TEST_CASE("geometric and impulse inputs of a discrete run, and their closed form
   for (int k = 0; k <= 20; ++k) {
     INFO("k = " << k);
     const double exact = (std::pow(0.8, k) - std::pow(0.5, k)) / 0.3;
-    CHECK(geometric.trace().y[k] == Approx(exact).margin(1e-12));
+    CHECK(geometric_trace.y[k] == Approx(exact).margin(1e-12));
     CHECK(a.response->output.closed_form_samples[static_cast<std::size_t>(k)] ==
           Approx(exact).margin(1e-12));
   }
   // A Kronecker delta of area 2 at k = 3: y(k) = 2 * 0.5^(k-4) from k = 4.
   ScenarioRun impulse(scenario("{type: impulse, area: 2, time: 3}"));
-  impulse.run();
+  impulse.run({&impulse_trace});
   for (int k = 0; k <= 20; ++k) {
     INFO("k = " << k);
-    CHECK(impulse.trace().r[k] == (k == 3 ? 2.0 : 0.0));
-    CHECK(impulse.trace().y[k] == Approx(k < 4 ? 0.0 : 2.0 * std::pow(0.5, k - 4)).margin(1e-15));
+    CHECK(impulse_trace.r[k] == (k == 3 ? 2.0 : 0.0));
+    CHECK(impulse_trace.y[k] == Approx(k < 4 ? 0.0 : 2.0 * std::pow(0.5, k - 4)).margin(1e-15));
   }
   CHECK_THROWS_WITH(ScenarioRun(scenario("{type: impulse, time: 2.5}")),
                     Catch::Contains("setpoint") && Catch::Contains("not a sample time"));

@@ -1,5 +1,5 @@
-// A scenario file run to its end, with the metrics and spec verdicts of the run
-// (analysis/run_metrics), as the scenario tests read them.
+// A scenario file run to its end, with its trace in memory, the metrics and spec verdicts of the
+// run (analysis/run_metrics), as the scenario tests read them.
 #pragma once
 
 #include <memory>
@@ -14,14 +14,16 @@ namespace cosim::test {
 
 struct FinishedRun {
   std::unique_ptr<ScenarioRun> run;
+  MemoryLog trace;  // every output point
   RunMetrics metrics;
   std::vector<SpecVerdict> verdicts;
 };
 
 inline FinishedRun run_to_end(const std::string& file,
                               const std::vector<std::string>& overrides = {}) {
-  FinishedRun r{std::make_unique<ScenarioRun>(load_scenario(file, overrides)), {}, {}};
-  r.run->run();
+  FinishedRun r;
+  r.run = std::make_unique<ScenarioRun>(load_scenario(file, overrides));
+  r.run->run({&r.trace});
   RunEvaluation e = evaluate_run(*r.run);
   r.metrics = std::move(e.metrics);
   r.verdicts = std::move(e.verdicts);

@@ -26,7 +26,7 @@ TEST_CASE("pid_second_order: 100/(s^2+4s+100) under a PID meets its specs, exact
   // at a tick is the new command): x(t) = exp([A B; 0 0] (t - t_k)) [x(t_k); u_k].
   Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
   M.topLeftCorner<2, 3>() << 0.0, 1.0, 0.0, -100.0, -4.0, 100.0;
-  const MemoryLog& log = r.run->trace();
+  const MemoryLog& log = r.trace;
   const double period_s = 0.01;
   REQUIRE(log.t_s.size() > 300);
   double peak = 0.0;

@@ -44,6 +44,11 @@ RunMetrics compute_run_metrics(const Scenario& scenario, std::span<const double>
                                std::span<const double> u,
                                const std::optional<TransferFunction>& loop_gain = std::nullopt,
                                std::optional<double> exact_final_value = std::nullopt);
+// The same, read from the points (a run's ScenarioRun::points()) in a few passes, with
+// memory that does not grow with their number.
+RunMetrics compute_run_metrics(const Scenario& scenario, const OutputPoints& points,
+                               const std::optional<TransferFunction>& loop_gain = std::nullopt,
+                               std::optional<double> exact_final_value = std::nullopt);
 
 struct SpecVerdict {
   SpecCheck spec;

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "cosim/analysis/loop_poles.hpp"
+#include "cosim/engine/output_points.hpp"
 
 namespace cosim {
 
@@ -28,8 +29,7 @@ struct ErrorGrowth {
 };
 
 // None for fewer than 8 log points (too few to tell quarters apart).
-std::optional<ErrorGrowth> error_growth(std::span<const double> t_s, std::span<const double> r,
-                                        std::span<const double> y);
+std::optional<ErrorGrowth> error_growth(const OutputPoints& points);
 
 struct Stability {
   bool closed_loop = false;       // false: no controller, so no verdict

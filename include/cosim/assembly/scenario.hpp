@@ -97,7 +97,9 @@ struct Scenario {
   std::string name;
   std::string description;
   double duration_s = 0.0;
-  double log_period_s = 0.0;
+  double log_period_s = 0.0;  // log.period (or log_period)
+  bool log_ticks = false;     // log.ticks: the controller ticks are trace rows too
+  bool write_trace = true;    // log.trace: false writes no trace.csv
   IntegratorOptions solver;
   PlantSpec plant;
   // A plant in discrete time instead of `plant` (then run sample by sample, without CVODE).

@@ -12,6 +12,7 @@
 #include "cosim/assembly/registries.hpp"
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/engine/memory_log.hpp"
+#include "cosim/engine/point_file.hpp"
 #include "cosim/engine/simulator.hpp"
 #include "cosim/lti/state_space.hpp"
 #include "cosim/lti/transfer_function.hpp"
@@ -47,6 +48,8 @@ class ScenarioRun {
  public:
   // Throws InputError (with file, line and key) for anything that cannot be built.
   explicit ScenarioRun(Scenario scenario, const Registries& registries = default_registries());
+  ScenarioRun(const ScenarioRun&) = delete;  // its observers point back at it
+  ScenarioRun& operator=(const ScenarioRun&) = delete;
 
   const Scenario& scenario() const { return scenario_; }
   const Plant& plant() const { return *plant_; }
@@ -61,13 +64,18 @@ class ScenarioRun {
   // continuous time to run it in.
   bool has_analog_baseline() const { return has_analog_baseline_; }
 
-  // Runs once; the observers see every log point (the trace also goes to trace()).
+  // Runs once; the observers see every output point (log points and controller ticks).
+  // The run keeps no trace in memory: its output points go to a temporary file, points(),
+  // that the metrics read after the run (a MemoryLog observer keeps them in memory).
   RunStats run(std::vector<Observer*> observers = {});
-  const MemoryLog& trace() const { return trace_; }
-  // After run(): true when at every log point from from_s on the plant acts linearly
-  // (Plant::acts_linearly) and a digital controller's command is strictly inside its
-  // limits, so that from there on the run is its linear loop. A continuous plant only.
-  bool acts_linearly_from(double from_s) const;
+  const OutputPoints& points() const { return points_; }
+  // The last quarter of the run, where acts_linearly_at_end() looks.
+  static constexpr double kLinearTail = 0.25;
+  // After run(): true when at every output point of the last kLinearTail of the run the
+  // plant acts linearly (Plant::acts_linearly) and a digital controller's command is
+  // strictly inside its limits, so that from there on the run is its linear loop. A
+  // continuous plant only.
+  bool acts_linearly_at_end() const { return linear_watch_.linear; }
 
  private:
   Scenario scenario_;
@@ -77,7 +85,18 @@ class ScenarioRun {
   nlohmann::json controller_description_;
   LinearLoop linear_loop_;
   bool has_analog_baseline_ = false;
-  MemoryLog trace_;
+  // Checks Plant::acts_linearly at the output points of the tail as they pass.
+  struct LinearWatch final : Observer {
+    explicit LinearWatch(const ScenarioRun& of) : run(of) {}
+    void begin(const std::vector<std::string>& state_names) override;
+    void record(const TraceRow& row) override;
+    const ScenarioRun& run;
+    double from_s = 0.0;
+    bool linear = true;
+    std::vector<double> inputs;  // scratch, one per plant input
+  };
+  PointFile points_;
+  LinearWatch linear_watch_{*this};
   std::unique_ptr<DiscreteScenario> discrete_;
   // What drives the plant's inputs: the signals the simulator adds, and a digital
   // controller's held command.

@@ -11,6 +11,8 @@
 
 #include <span>
 
+#include "cosim/engine/output_points.hpp"
+
 namespace cosim {
 
 // Spans of one length >= 1, t_s increasing (as compute_step_metrics checks); band > 0.
@@ -19,5 +21,9 @@ double time_in_band(std::span<const double> t_s, std::span<const double> r,
 
 double peak_deviation_after(std::span<const double> t_s, std::span<const double> r,
                             std::span<const double> y, double after_s);
+
+// The same, read from the points in one pass (after their last point).
+double time_in_band(const OutputPoints& points, double band);
+double peak_deviation_after(const OutputPoints& points, double after_s);
 
 }  // namespace cosim

@@ -1,6 +1,6 @@
 // Writes the trace as CSV: a header row (t, r, y, y_meas, u, then every plant state by
-// its name), then one row per log point, each number in the shortest form that reads
-// back to the same double.
+// its name), then one row per logged output point (TraceRow::logged), each number in the shortest
+// form that reads back to the same double.
 #pragma once
 
 #include <ostream>

@@ -14,6 +14,7 @@
 
 #include "cosim/engine/discrete_plant.hpp"
 #include "cosim/engine/signal.hpp"
+#include "cosim/engine/signal_samples.hpp"
 #include "cosim/engine/sim_time.hpp"
 
 namespace cosim {
@@ -46,7 +47,7 @@ class DiscretePlantTask {
 
   // A signal's impulses as Kronecker deltas, their area per sample; throws InputError
   // for an impulse between two samples.
-  std::vector<double> impulses(const Signal& signal) const;
+  std::vector<SampleImpulse> impulses(const Signal& signal) const;
 
  private:
   DiscretePlant& plant_;

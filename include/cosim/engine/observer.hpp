@@ -1,4 +1,8 @@
-// Read-only observers of a run: they see each log point and cannot change the run.
+// Read-only observers of a run: they see each output point and cannot change the run.
+// The output points are the log points (multiples of the log period, and the end) and
+// the controller ticks; a row at a tick that is not a log point has logged == false, and
+// only the logged rows go to the trace file (unless the scenario asks for ticks), while
+// the metrics see every point.
 #pragma once
 
 #include <span>
@@ -7,7 +11,7 @@
 
 namespace cosim {
 
-// One log point. u is the plant's command input (held value plus any signal added to
+// One output point. u is the plant's command input (held value plus any signal added to
 // it); y_meas is the sensor's last reading of the output (held between sensor ticks).
 struct TraceRow {
   double t_s;
@@ -16,6 +20,7 @@ struct TraceRow {
   double y_meas;
   double u;
   std::span<const double> x;  // every plant state, in Plant::state_names() order
+  bool logged;                // a row of the trace (a log point, or a tick logged on request)
 };
 
 class Observer {

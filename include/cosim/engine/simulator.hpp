@@ -29,13 +29,15 @@
 #include "cosim/engine/plant.hpp"
 #include "cosim/engine/ports.hpp"
 #include "cosim/engine/signal.hpp"
+#include "cosim/engine/signal_samples.hpp"
 #include "cosim/engine/sim_time.hpp"
 
 namespace cosim {
 
 struct SimulationOptions {
   SimTime duration = 0;    // > 0
-  SimTime log_period = 0;  // > 0; log points also fall on every controller tick
+  SimTime log_period = 0;  // > 0
+  bool log_ticks = false;  // the controller ticks are log points too (TraceRow::logged)
   IntegratorOptions integrator;
 };
 
@@ -95,7 +97,7 @@ class Simulator final : private OdeSystem, private DenseOutput {
   struct InputSignal {
     std::size_t plant_input;
     SignalPtr signal;
-    std::vector<double> sample_impulses;  // per sample of a discrete plant, else empty
+    SampleImpulseCursor sample_impulses;  // at a discrete plant's samples, else none
   };
 
   std::size_t size() const override { return initial_state_.size(); }
@@ -109,15 +111,15 @@ class Simulator final : private OdeSystem, private DenseOutput {
   double next_output_s() const override;
   void output(double t_s, std::span<const double> x) override;
   // Hands the observers the row at t_s.
-  void record(double t_s, double r, std::span<const double> outputs,
-              std::span<const double> states);
+  void record(double t_s, double r, std::span<const double> outputs, std::span<const double> states,
+              bool logged);
 
   Plant* plant_ = nullptr;                     // a continuous plant, or
   std::optional<DiscretePlantTask> discrete_;  // a discrete one
   std::vector<double> initial_state_;          // the continuous states (none if discrete)
   SimulationOptions options_;
   SignalPtr reference_;
-  std::vector<double> reference_impulses_;  // per sample of a discrete plant, else empty
+  SampleImpulseCursor reference_impulses_;  // at a discrete plant's samples, else none
   std::size_t output_ = 0;
   std::size_t measured_output_ = 0;
   Measurement* sensor_ = nullptr;

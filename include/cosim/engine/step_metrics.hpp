@@ -27,6 +27,8 @@
 #include <optional>
 #include <span>
 
+#include "cosim/engine/output_points.hpp"
+
 namespace cosim {
 
 // NaN where a metric does not exist (see the definitions above).
@@ -46,6 +48,10 @@ struct StepMetrics {
 // values, and final_value finite. Throws InputError otherwise.
 StepMetrics compute_step_metrics(std::span<const double> t_s, std::span<const double> r,
                                  std::span<const double> y, std::span<const double> u,
+                                 std::optional<double> final_value = std::nullopt);
+// The same, read from the points in one pass (after their first and last point), with
+// memory that does not grow with their number.
+StepMetrics compute_step_metrics(const OutputPoints& points,
                                  std::optional<double> final_value = std::nullopt);
 
 }  // namespace cosim

@@ -8,6 +8,8 @@
 #include <optional>
 #include <span>
 
+#include "cosim/engine/output_points.hpp"
+
 namespace cosim {
 
 struct TrackingMetrics {
@@ -17,6 +19,9 @@ struct TrackingMetrics {
 
 TrackingMetrics compute_tracking_metrics(std::span<const double> t_s, std::span<const double> r,
                                          std::span<const double> y,
+                                         std::optional<double> omega_rad_per_s);
+// The same, read from the points in one pass (after their first and last point).
+TrackingMetrics compute_tracking_metrics(const OutputPoints& points,
                                          std::optional<double> omega_rad_per_s);
 
 }  // namespace cosim

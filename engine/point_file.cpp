@@ -1,0 +1,68 @@
+#include "cosim/engine/point_file.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <string>
+
+#include "cosim/core/error.hpp"
+
+namespace cosim {
+namespace {
+
+constexpr std::size_t kBufferPoints = 8192;  // 256 KiB
+
+[[noreturn]] void fail(const char* what) {
+  throw Error(std::string("the run's temporary point file: ") + what + ": " + std::strerror(errno));
+}
+
+}  // namespace
+
+void PointFile::begin(const std::vector<std::string>&) {
+  if (!file_) {
+    file_.reset(std::tmpfile());
+    if (!file_) fail("cannot create it");
+    buffer_.reserve(kBufferPoints);
+  }
+  buffer_.clear();
+  size_ = 0;
+  if (std::fseek(file_.get(), 0, SEEK_SET) != 0) fail("cannot rewind it");
+}
+
+void PointFile::record(const TraceRow& row) {
+  const OutputPoint p{row.t_s, row.r, row.y, row.u};
+  if (size_ == 0) first_ = p;
+  last_ = p;
+  ++size_;
+  buffer_.push_back(p);
+  if (buffer_.size() == kBufferPoints) write_buffer();
+}
+
+void PointFile::write_buffer() const {
+  if (buffer_.empty()) return;
+  if (std::fwrite(buffer_.data(), sizeof(OutputPoint), buffer_.size(), file_.get()) !=
+      buffer_.size()) {
+    fail("cannot write to it");
+  }
+  buffer_.clear();
+}
+
+void PointFile::scan(const Visit& visit) const {
+  if (!file_) return;  // no run yet
+  write_buffer();
+  std::FILE* f = file_.get();
+  if (std::fflush(f) != 0 || std::fseek(f, 0, SEEK_SET) != 0) fail("cannot read it");
+  buffer_.resize(kBufferPoints);
+  std::size_t left = size_;
+  while (left > 0) {
+    const std::size_t n = std::min(left, kBufferPoints);
+    if (std::fread(buffer_.data(), sizeof(OutputPoint), n, f) != n) fail("cannot read it");
+    visit(std::span<const OutputPoint>(buffer_.data(), n));
+    left -= n;
+  }
+  buffer_.clear();
+  // Appending after a scan (a run recorded in parts) continues at the end.
+  if (std::fseek(f, 0, SEEK_END) != 0) fail("cannot seek in it");
+}
+
+}  // namespace cosim
