@@ -15,3 +15,14 @@ add_executable(cosim_bench_memory memory_bench.cpp)
 add_dependencies(cosim_bench_memory cosim)
 target_compile_definitions(cosim_bench_memory PRIVATE COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   COSIM_BINARY="$<TARGET_FILE:cosim>")
+
+# What starting `cosim` costs against a trivial program (bench/README.md).
+if(TARGET cosim)
+  add_executable(cosim_bench_trivial_program trivial_program.cpp)
+  add_executable(cosim_bench_startup startup_bench.cpp)
+  target_link_libraries(cosim_bench_startup PRIVATE cosim_options)
+  target_compile_definitions(cosim_bench_startup PRIVATE
+    COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" COSIM_EXE="$<TARGET_FILE:cosim>"
+    COSIM_TRIVIAL_PROGRAM="$<TARGET_FILE:cosim_bench_trivial_program>")
+  add_dependencies(cosim_bench_startup cosim cosim_bench_trivial_program)
+endif()
