@@ -27,6 +27,10 @@ find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+# muparser (the `ode` component's expressions) has no CMake package in Debian, only a
+# pkg-config file.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET GLOBAL muparser)
 
 # Compile options shared by every cosim target (build tree only: not exported).
 add_library(cosim_options INTERFACE)

@@ -163,7 +163,7 @@ std::unique_ptr<Plant> build_plant(const Scenario& s, const ComponentRegistry& r
 }
 
 std::vector<double> initial_state(const Plant& plant, const PlantSpec& spec) {
-  std::vector<double> x0(plant.state_count(), 0.0);
+  std::vector<double> x0 = plant.initial_state();
   for (const auto& entry : spec.initial_state) {
     const auto& [name, value] = entry.value;
     const auto index = plant.find_state(name);

@@ -5,6 +5,7 @@ cosim_add_library(engine
   band_metrics.cpp
   csv_trace_writer.cpp
   cvode_integrator.cpp
+  difference_linearization.cpp
   discrete_plant.cpp
   discrete_plant_task.cpp
   memory_log.cpp

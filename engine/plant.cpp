@@ -205,6 +205,15 @@ bool Plant::acts_linearly(double t_s, std::span<const double> x, std::span<const
   return true;
 }
 
+std::vector<double> Plant::initial_state() const {
+  std::vector<double> x0;
+  for (const auto& c : components_) {
+    const std::vector<double> own = c->initial_state();
+    x0.insert(x0.end(), own.begin(), own.end());
+  }
+  return x0;
+}
+
 LinearBlock Plant::linear_model() const {
   if (!finalized_) throw Error("plant: linear_model() needs finalize()");
   const auto n = static_cast<Eigen::Index>(state_count());

@@ -3,6 +3,7 @@
 #include "cosim/models/converter.hpp"
 #include "cosim/models/dc_motor.hpp"
 #include "cosim/models/linear_components.hpp"
+#include "cosim/models/ode_component.hpp"
 #include "cosim/models/rotor.hpp"
 
 namespace cosim {
@@ -10,6 +11,7 @@ namespace cosim {
 void add_builtin_components(ComponentRegistry& registry) {
   registry.add("converter", make_converter);
   registry.add("dc_motor", make_dc_motor);
+  registry.add("ode", make_ode_component);
   registry.add("rotor", make_rotor);
   registry.add("state_space", make_state_space_component);
   registry.add("transfer_function", make_transfer_function_component);

@@ -25,7 +25,7 @@ esac
 
 # What the build and the command need (README, "Dependencies").
 packages=(cmake ninja-build g++ libsundials-dev libeigen3-dev libyaml-cpp-dev
-          libcli11-dev nlohmann-json3-dev libmatio-dev pkg-config libssl-dev gnuplot-nox
+          libcli11-dev nlohmann-json3-dev libmuparser-dev libmatio-dev pkg-config libssl-dev gnuplot-nox
           libopenmpi-dev openmpi-bin)  # mpirun cosim sweep (COSIM_WITH_MPI)
 # What only the tests need.
 test_packages=(catch2

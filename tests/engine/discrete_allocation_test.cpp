@@ -1,41 +1,12 @@
 // A discrete plant's run allocates nothing per sample: the allocations of Simulator::run()
 // do not grow with the number of samples. This file replaces the global operator new of
-// the engine test runner to count them (Eigen allocates through malloc, uncounted; the
-// plants' Eigen products write into buffers sized on construction).
-#include <atomic>
+// the engine test runner to count them (tests/allocation_count.hpp; the plants' Eigen
+// products write into buffers sized on construction).
 #include <catch2/catch.hpp>
-#include <cstdlib>
-#include <new>
 
 #include "cosim/engine/discrete_plant.hpp"
 #include "cosim/engine/simulator.hpp"
-
-namespace {
-
-std::atomic<long> allocations{0};
-
-}  // namespace
-
-// Every form of new that a delete replaced below may release is replaced too (Catch allocates
-// with the nothrow one), so that no pointer from the runtime's allocator reaches free():
-// AddressSanitizer reports exactly that mismatch.
-void* operator new(std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(size == 0 ? 1 : size);
-}
-// GCC takes free() here for the release of a pointer from the standard operator new; both
-// are replaced in this file, so the pairing is malloc/free.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+#include "tests/allocation_count.hpp"
 
 using namespace cosim;
 
@@ -79,9 +50,9 @@ long allocations_of_run(std::int64_t samples, bool closed_loop) {
   }
   RowCount rows;
   sim.add_observer(rows);
-  const long before = allocations.load();
+  const long before = test::allocation_count();
   sim.run();
-  const long during = allocations.load() - before;
+  const long during = test::allocation_count() - before;
   REQUIRE(rows.rows == samples);
   return during;
 }

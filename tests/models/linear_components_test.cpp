@@ -2,88 +2,23 @@
 // outside them: the seed's DC motor built from dc_motor + rotor, the matrix exponential
 // of the motor's equations written here, closed forms of small systems, and polynomials
 // expanded by hand.
-#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <sstream>
 #include <string>
-#include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
-#include "cosim/assembly/component_factory.hpp"
-#include "cosim/assembly/registries.hpp"
-#include "cosim/assembly/scenario.hpp"
-#include "cosim/assembly/scenario_run.hpp"
-#include "tests/temp_dir.hpp"
+#include "tests/models/plant_scenarios.hpp"
 
 using namespace cosim;
+using namespace cosim::test;
 
 namespace {
-
-// The seed's DC motor (scenarios/dc_motor/*.yaml): ohm, H, N m/A, kg m^2, N m s/rad.
-constexpr double R = 10.0, L = 8.0e-3, k = 0.05, J = 3.5e-7, b = 1.0e-4;
-// Its speed per volt, Gv(s) = k / ((L s + R)(J s + b) + k^2) = k / (a2 s^2 + a1 s + a0).
-constexpr double a2 = L * J, a1 = L * b + R * J, a0 = R * b + k * k;
-
-// An open-loop run of a unit step on the plant input `v` (the first), tight enough that
-// two realizations of one model agree far below 1e-9: rtol 1e-13, and an atol below the
-// smallest state's scale (the canonical form's x2 is w / 1.8e7, about 1e-6).
-std::string open_loop(const std::string& components, const std::string& input,
-                      const std::string& output, const std::string& connections = "[]") {
-  return "name: linear\nduration: 0.02\nlog_period: 2.0e-4\n"
-         "solver: {rtol: 1.0e-13, atol: 1.0e-22}\n"
-         "plant:\n  components:\n" +
-         components + "  connections: " + connections + "\n  inputs:\n    v: " + input +
-         "\n  output: " + output + "\nsetpoint: {type: step, value: 1.0}\n";
-}
-
-MemoryLog run_text(const std::string& text) {
-  const test::TempDir dir;
-  ScenarioRun run(load_scenario(dir.write("linear.yaml", text)));
-  run.run();
-  return run.trace();
-}
-
-const std::string kMotorFromParts =
-    "    motor: {type: dc_motor, R: 10.0, L: 8.0e-3, k: 0.05}\n"
-    "    rotor: {type: rotor, J: 3.5e-7, b: 1.0e-4}\n";
-
-// |a - b| <= 1e-9 max|b| at every log point (relative to the response's size: it starts at 0).
-void check_same_trace(const std::vector<double>& actual, const std::vector<double>& expected) {
-  REQUIRE(actual.size() == expected.size());
-  double scale = 0.0;
-  for (const double v : expected) scale = std::max(scale, std::abs(v));
-  REQUIRE(scale > 0.0);
-  for (std::size_t i = 0; i < actual.size(); ++i) {
-    INFO("log point " << i);
-    CHECK(std::abs(actual[i] - expected[i]) <= 1e-9 * scale);
-  }
-}
-
-// w(t) for v = 1 from rest, exactly: exp([A B; 0 0] t) [0; 0; 1] with the motor's own
-// equations L di/dt = v - R i - k w, J dw/dt = k i - b w (states i, w).
-std::vector<double> exact_speed(const std::vector<double>& t_s) {
-  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
-  M.topLeftCorner<2, 2>() << -R / L, -k / L, k / J, -b / J;
-  M(0, 2) = 1.0 / L;
-  std::vector<double> w;
-  for (const double t : t_s)
-    w.push_back((Eigen::Matrix3d(M * t).exp() * Eigen::Vector3d(0, 0, 1))(1));
-  return w;
-}
 
 // The two poles of Gv by the quadratic formula (a complex pair for the seed's motor).
 std::pair<double, double> motor_pole_re_im() {
   const double discriminant = a1 * a1 - 4.0 * a2 * a0;
   REQUIRE(discriminant < 0.0);
   return {-a1 / (2.0 * a2), std::sqrt(-discriminant) / (2.0 * a2)};
-}
-
-std::string number(double v) {
-  std::ostringstream out;
-  out.precision(17);
-  out << v;
-  return out.str();
 }
 
 // Gv as each linear type, written from the motor's parameters.
@@ -113,42 +48,11 @@ std::vector<LinearMotor> linear_motors() {
   };
 }
 
-// The component `name` of a scenario's plant, built by the registry as a run builds it.
-std::unique_ptr<Component> built(const std::string& text, const std::string& name) {
-  const test::TempDir dir;
-  Scenario s = load_scenario(dir.write("linear.yaml", text));
-  for (ComponentSpec& c : s.plant.components) {
-    if (c.name == name) return make_component(c, builtin_registries().components);
-  }
-  FAIL("no component " << name);
-  return nullptr;
-}
-
-// The message of the InputError that building the scenario throws ("" when none).
-std::string error_of(const std::string& text) {
-  const test::TempDir dir;
-  try {
-    ScenarioRun run(load_scenario(dir.write("linear.yaml", text)));
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-// "linear.yaml:N: " for the first line of `text` holding `needle`, counted here.
-std::string location_of(const std::string& text, const std::string& needle) {
-  const std::size_t at = text.find(needle);
-  REQUIRE(at != std::string::npos);
-  return "linear.yaml:" + std::to_string(1 + std::count(text.begin(), text.begin() + at, '\n')) +
-         ": ";
-}
-
 }  // namespace
 
 TEST_CASE("transfer_function, zpk and state_space of Gv run as the motor built from its parts",
           "[models][linear]") {
-  const MemoryLog parts = run_text(open_loop(kMotorFromParts, "motor.v", "rotor.w",
-                                             "[motor.torque -> rotor.torque, rotor.w -> motor.w]"));
+  const MemoryLog parts = run_text(open_loop(kMotorFromParts, "motor.v", "rotor.w", kMotorWires));
   REQUIRE(parts.t_s.size() == 101);
   const std::vector<double> exact = exact_speed(parts.t_s);
   check_same_trace(parts.y, exact);

@@ -30,6 +30,11 @@ class Component {
   virtual std::vector<std::string> state_names() const = 0;
   virtual std::vector<std::string> input_names() const = 0;
   virtual std::vector<std::string> output_names() const = 0;
+  // The state at t = 0 that the scenario's plant.initial_state starts from: zeros, or what
+  // the component's parameters give (an ode's `states`).
+  virtual std::vector<double> initial_state() const {
+    return std::vector<double>(state_names().size(), 0.0);
+  }
   // True when outputs() reads the inputs (the plant orders evaluation by it).
   virtual bool has_direct_feedthrough() const = 0;
 

@@ -35,6 +35,8 @@ class Plant {
   const std::vector<std::string>& state_names() const { return state_names_; }
   const std::vector<std::string>& input_names() const { return input_names_; }
   const std::vector<std::string>& output_names() const { return output_names_; }
+  // The components' initial states (Component::initial_state), in state_names() order.
+  std::vector<double> initial_state() const;
   std::optional<std::size_t> find_state(std::string_view name) const;
   std::optional<std::size_t> find_output(std::string_view name) const;
   std::optional<std::size_t> find_input(std::string_view name) const;
