@@ -7,6 +7,7 @@
 #include "cosim/core/parameter_matrix.hpp"
 #include "cosim/core/text.hpp"
 #include "cosim/lti/cancel_common_roots.hpp"
+#include "cosim/lti/minimal_realization.hpp"
 #include "cosim/lti/parameter_roots.hpp"
 #include "cosim/lti/state_space.hpp"
 #include "cosim/models/lti_component.hpp"
@@ -66,6 +67,31 @@ void require_minimal(ParameterMap& p, std::string_view key, const Roots& zeros,
   p.fail(key, "not minimal: " + joined(texts) + (shared.size() == 1 ? " is" : " are") +
                   " both a zero and a pole; cancel the common factor (the mode it hides "
                   "would not show in the output)");
+}
+
+// The same for a state-space model, by the staircase of lti/minimal_realization.hpp (not
+// by roots): with C = I every state is seen, so what remains is the controllable part;
+// with B = I every state is moved, so what remains is the observable part.
+void require_minimal(ParameterMap& p, const LinearBlock& m) {
+  const Eigen::Index n = m.A.rows();
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+  const auto states_of = [](const StateSpace& ss) { return minimal_realization(ss).states(); };
+  const Eigen::Index controllable =
+      states_of({m.A, m.B, I, Eigen::MatrixXd::Zero(n, m.B.cols()), 0.0});
+  const Eigen::Index observable =
+      states_of({m.A, I, m.C, Eigen::MatrixXd::Zero(m.C.rows(), n), 0.0});
+  if (controllable == n && observable == n) return;
+  std::vector<std::string> what;
+  if (controllable < n) {
+    what.push_back(std::to_string(n - controllable) + " of " + std::to_string(n) +
+                   " states uncontrollable (the inputs do not move them)");
+  }
+  if (observable < n) {
+    what.push_back(std::to_string(n - observable) + " of " + std::to_string(n) +
+                   " states unobservable (the outputs do not see them)");
+  }
+  p.fail("A", "not minimal: " + joined(what, "; ") +
+                  "; remove the modes (a minimal realization has the same transfer matrix)");
 }
 
 std::string shape_text(const Eigen::MatrixXd& M) {
@@ -128,6 +154,7 @@ std::unique_ptr<Component> make_state_space_component(ComponentContext& context)
   LinearPortNames names{port_names(p, "states", n, "state"),
                         port_names(p, "inputs", B.cols(), "input"),
                         port_names(p, "outputs", C.rows(), "output")};
+  require_minimal(p, LinearBlock{A, B, C, D});
   nlohmann::json given = {
       {"A", rows_of(A)}, {"B", rows_of(B)}, {"C", rows_of(C)}, {"D", rows_of(D)}};
   for (const auto& [key, list] :

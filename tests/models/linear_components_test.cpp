@@ -186,6 +186,13 @@ TEST_CASE("a linear model that is not one is refused at its key", "[models][line
       {"    g: {type: state_space, A: [[1, 0], [0, 1]], B: [1, 2], C: [1, 0],\n        states: [p, "
        "p]}\n",
        "states", "'p' is named twice"},
+      // x2' = -2 x2 with no input in it; then x2 in no output.
+      {"    g: {type: state_space,\n        A: [[-1, 0], [0, -2]],\n        B: [1, 0], C: [1, "
+       "1]}\n",
+       "A", "not minimal: 1 of 2 states uncontrollable (the inputs do not move them)"},
+      {"    g: {type: state_space,\n        A: [[-1, 0], [0, -2]],\n        B: [1, 1], C: [1, "
+       "0]}\n",
+       "A", "not minimal: 1 of 2 states unobservable (the outputs do not see them)"},
   };
   for (const Case& c : cases) {
     const std::string text = open_loop(c.component, "g.u", "g.y");
