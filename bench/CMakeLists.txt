@@ -3,8 +3,15 @@
 add_executable(cosim_bench_antenna_loop antenna_loop_bench.cpp)
 target_link_libraries(cosim_bench_antenna_loop
   PRIVATE cosim_engine cosim_models cosim_controllers cosim_options SUNDIALS::cvode_shared)
+target_include_directories(cosim_bench_antenna_loop PRIVATE ${PROJECT_SOURCE_DIR})
 
 # What a sweep costs per run over the run itself, on 1 and 2 workers (bench/README.md).
 add_executable(cosim_bench_sweep sweep_bench.cpp)
 target_link_libraries(cosim_bench_sweep PRIVATE cosim_analysis cosim_options)
 target_compile_definitions(cosim_bench_sweep PRIVATE COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# A plant written as an `ode` (muparser expressions) against the same plant as compiled
+# components, in the DC motor's digital speed loop (bench/README.md).
+add_executable(cosim_bench_ode_plant ode_plant_bench.cpp)
+target_link_libraries(cosim_bench_ode_plant PRIVATE cosim_assembly cosim_options)
+target_include_directories(cosim_bench_ode_plant PRIVATE ${PROJECT_SOURCE_DIR})

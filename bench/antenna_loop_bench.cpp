@@ -40,6 +40,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
+#include "bench/bench_support.hpp"
 #include "cosim/controllers/state_feedback.hpp"
 #include "cosim/engine/memory_log.hpp"
 #include "cosim/engine/simulator.hpp"
@@ -302,20 +303,9 @@ struct Timing {
   std::vector<double> wall_s, cpu_s;  // one per repetition
   RouteResult result;
 
-  static double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-  }
-  double wall() const { return median(wall_s); }
-  double cpu() const { return median(cpu_s); }
+  double wall() const { return cosim::bench::median(wall_s); }
+  double cpu() const { return cosim::bench::median(cpu_s); }
 };
-
-double process_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 // Runs every route `repetitions` times, interleaved so that a slow spell of the machine
 // hits them alike, and keeps each one's wall and CPU time per repetition.
@@ -323,12 +313,12 @@ std::vector<Timing> time_routes(const std::vector<Route>& routes, int repetition
   std::vector<Timing> timings(routes.size());
   for (int rep = 0; rep < repetitions; ++rep) {
     for (std::size_t i = 0; i < routes.size(); ++i) {
-      const double cpu_start = process_cpu_s();
+      const double cpu_start = cosim::bench::process_cpu_s();
       const auto start = std::chrono::steady_clock::now();
       timings[i].result = routes[i].run();
       const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
       timings[i].wall_s.push_back(elapsed.count());
-      timings[i].cpu_s.push_back(process_cpu_s() - cpu_start);
+      timings[i].cpu_s.push_back(cosim::bench::process_cpu_s() - cpu_start);
     }
   }
   return timings;
@@ -341,15 +331,9 @@ bool agrees(double value, double reference) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false;
-  for (int i = 1; i < argc; ++i) {
-    if (std::string_view(argv[i]) == "--quick") {
-      quick = true;
-    } else {
-      std::fprintf(stderr, "usage: %s [--quick]\n", argv[0]);
-      return 2;
-    }
-  }
+  const std::optional<bool> quick_run = cosim::bench::quick_option(argc, argv);
+  if (!quick_run) return 2;
+  const bool quick = *quick_run;
   const long samples = quick ? 10'000 : 100'000;
   const int repetitions = quick ? 3 : 5;
   constexpr int kFineLog = 100;  // log points per tick: every 1 ms, as state_feedback.yaml
