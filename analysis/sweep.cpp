@@ -17,8 +17,9 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 ScenarioRun build_run(const std::filesystem::path& scenario_file,
-                      const std::vector<std::string>& overrides, const SweepRunPlan& plan) {
-  return ScenarioRun(load_scenario(scenario_file, sweep_run_overrides(overrides, plan)));
+                      const std::vector<std::string>& overrides, const SweepRunPlan& plan,
+                      const ResourceLimits& limits) {
+  return ScenarioRun(load_scenario(scenario_file, sweep_run_overrides(overrides, plan), limits));
 }
 
 std::string one_line(std::string text) {
@@ -61,11 +62,12 @@ std::vector<std::string> sweep_run_overrides(const std::vector<std::string>& ove
 }
 
 void check_sweep_runs(const std::filesystem::path& scenario_file,
-                      const std::vector<std::string>& overrides, const SweepPlan& plan) {
+                      const std::vector<std::string>& overrides, const SweepPlan& plan,
+                      const ResourceLimits& limits) {
   for (std::size_t g = 0; g < plan.grid_points(); ++g) {
     const SweepRunPlan run = plan.centre_run(g);
     try {
-      build_run(scenario_file, overrides, run);
+      build_run(scenario_file, overrides, run, limits);
     } catch (const InputError& e) {
       throw InputError(scenario_file.string() + ": sweep: grid point " + std::to_string(g) + " (" +
                        joined(run.assignments(), " ") + "): " + e.what());
@@ -75,13 +77,14 @@ void check_sweep_runs(const std::filesystem::path& scenario_file,
 
 SweepRow run_sweep_row(const std::filesystem::path& scenario_file,
                        const std::vector<std::string>& overrides, const SweepRunPlan& plan,
-                       const SweepColumns& columns, const SweepRunner& runner) {
+                       const SweepColumns& columns, const SweepRunner& runner,
+                       const ResourceLimits& limits) {
   SweepRow row;
   row.index = plan.index;
   for (const SweptValue& v : plan.values) row.values.push_back(v.text);
   VariantRun result;
   try {
-    ScenarioRun run = build_run(scenario_file, overrides, plan);
+    ScenarioRun run = build_run(scenario_file, overrides, plan, limits);
     result = runner(run, plan);
   } catch (const Interrupted&) {
     throw;  // not the run's outcome: the sweep stops, and --resume reruns it
@@ -106,8 +109,8 @@ std::vector<SweepRow> run_sweep(const std::filesystem::path& scenario_file,
                                 const SweepOptions& options) {
   std::vector<SweepRow> rows(indices.size());
   run_work_queue(indices.size(), options.threads, [&](std::size_t i) {
-    rows[i] =
-        run_sweep_row(scenario_file, overrides, plan.run(indices[i]), columns, options.runner);
+    rows[i] = run_sweep_row(scenario_file, overrides, plan.run(indices[i]), columns, options.runner,
+                            options.limits);
     if (options.row_done) options.row_done(rows[i]);
   });
   return rows;

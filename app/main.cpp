@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <iostream>
+#include <new>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #endif
 #include "cosim/core/error.hpp"
 #include "cosim/core/name_suggestion.hpp"
+#include "cosim/core/resource_limits.hpp"
 #include "cosim/core/stop_request.hpp"
 #include "cosim/core/text.hpp"
 #include "cosim/version.hpp"
@@ -79,6 +81,12 @@ int main(int argc, char** argv) {
   });
   cosim::RunRequest request;
   std::string out_dir;
+  std::vector<std::string> limits;  // NAME=N, applied to the defaults in order
+  const auto add_limit = [&limits](CLI::App* command) {
+    command->add_option("--limit", limits,
+                        "raise a resource limit: NAME=N (" + cosim::joined(cosim::limit_names()) +
+                            "; docs/scenario-format.md, Limits)");
+  };
 
   CLI::App* run = app.add_subcommand("run", "run a scenario and write trace.csv and summary.json");
   run->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
@@ -93,6 +101,7 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"csv", "mat"}));
   };
   add_format(run);
+  add_limit(run);
 
   CLI::App* compare =
       app.add_subcommand("compare", "run every variant of the scenario's compare: section");
@@ -109,6 +118,7 @@ int main(int argc, char** argv) {
                    "run the variants on N threads (default: one per core); the files do "
                    "not depend on it")
       ->check(CLI::Range(1u, 1024u));
+  add_limit(compare);
 
   cosim::SweepRequest sweep_request;
   std::string shard;
@@ -123,6 +133,7 @@ int main(int argc, char** argv) {
                   "also draw sweep_histograms and sweep_scatter .png/.svg with gnuplot");
   sweep->add_flag("--resume", sweep_request.resume,
                   "keep the runs the folder already holds (an interrupted sweep), run the rest");
+  add_limit(sweep);
 
   std::vector<std::filesystem::path> merge_dirs;
   CLI::App* merge =
@@ -140,6 +151,7 @@ int main(int argc, char** argv) {
   CLI::App* validate = app.add_subcommand("validate", "check a scenario without running it");
   validate->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
   validate->add_option("--set", request.overrides, "override a value of the file: key.path=value");
+  add_limit(validate);
 
   cosim::AnalyzeRequest analysis;
   std::string analysis_out_dir;
@@ -152,6 +164,7 @@ int main(int argc, char** argv) {
                     "also draw pole_zero, bode and root_locus .png/.svg (writes bode.csv)");
   analyze->add_option("--out", analysis_out_dir, "bode.csv folder (default: results/<name>)");
   analyze->add_option("--set", analysis.overrides, "override a value of the file: key.path=value");
+  add_limit(analyze);
 
   std::string help_topic;
   CLI::App* help = app.add_subcommand("help", "print the help of cosim or of one command");
@@ -198,6 +211,8 @@ int main(int argc, char** argv) {
 #endif
   stop_on_signals();
   try {
+    for (const std::string& limit : limits) cosim::apply_limit(request.limits, limit);
+    analysis.limits = request.limits;
     const int status = [&] {
       if (run->parsed()) return cosim::run_command(request, std::cout);
       if (analyze->parsed()) return cosim::analyze_command(analysis, std::cout);
@@ -230,6 +245,12 @@ int main(int argc, char** argv) {
   } catch (const cosim::SimulationError& e) {
     errors << "cosim: simulation failed: " << e.what() << "\n";
     return cosim::kExitSimulationFailed;
+  } catch (const std::bad_alloc&) {
+    // The limits keep every known way there out of reach; whatever is left asked for more
+    // memory than the machine has, which is the input's doing, not the simulation's.
+    errors << "cosim: error: out of memory: the scenario asks for more than this machine "
+              "has (see the limits in docs/scenario-format.md)\n";
+    return cosim::kExitBadInput;
   } catch (const std::exception& e) {
     errors << "cosim: error: " << e.what() << "\n";
     return cosim::kExitSimulationFailed;

@@ -15,6 +15,7 @@
 #include "app/sweep_results.hpp"
 #include "app/sweep_table.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/core/stop_request.hpp"
 
 namespace cosim {
 
@@ -61,9 +62,9 @@ Shard parse_shard(const std::string& text) {
 
 int sweep_command(const SweepRequest& request, std::ostream& out, std::ostream* progress_terminal) {
   const RunRequest& run = request.run;
-  const LoadedSweep sweep = load_sweep(run.scenario_file, run.overrides);
+  const LoadedSweep sweep = load_sweep(run.scenario_file, run.overrides, run.limits);
   // The runs are valid before anything is written: no half-written folder.
-  check_sweep_runs(run.scenario_file, run.overrides, sweep.plan);
+  check_sweep_runs(run.scenario_file, run.overrides, sweep.plan, run.limits);
   const std::filesystem::path dir =
       run.out_dir.value_or(std::filesystem::path("results") / sweep.scenario.name);
   const bool writer = !request.ranks || request.ranks->writes_results();
@@ -113,7 +114,7 @@ int sweep_command(const SweepRequest& request, std::ostream& out, std::ostream* 
         to_run,
         [&](std::size_t k) {
           return sweep_csv_line(run_sweep_row(run.scenario_file, run.overrides, sweep.plan.run(k),
-                                              sweep.columns, runner));
+                                              sweep.columns, runner, run.limits));
         },
         [&](std::size_t k, const std::string& line) {
           row_done(parse_sweep_csv_line(line, sweep.columns, "run " + std::to_string(k)));
@@ -124,11 +125,21 @@ int sweep_command(const SweepRequest& request, std::ostream& out, std::ostream* 
     SweepOptions options;
     options.threads = request.threads;
     options.runner = runner;
+    options.limits = run.limits;
     options.row_done = [&](const SweepRow& row) {
       const std::lock_guard<std::mutex> lock(rows_mutex);
       row_done(row);
     };
-    run_sweep(run.scenario_file, run.overrides, sweep.plan, sweep.columns, to_run, options);
+    try {
+      run_sweep(run.scenario_file, run.overrides, sweep.plan, sweep.columns, to_run, options);
+    } catch (const Interrupted&) {
+      // The workers have stopped: `rows` holds every run that finished, all in the partial file.
+      out << "kept        " << rows.size() << " of " << indices.size() << " runs in "
+          << (dir / "sweep.partial.csv").string() << "; `cosim sweep " << run.scenario_file.string()
+          << " --out " << dir.string() << " --resume` (with the same --set) runs the other "
+          << indices.size() - rows.size() << "\n";
+      throw;
+    }
   }
 
   // In run order from here on: the rows came in the order the runs finished.

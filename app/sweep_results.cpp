@@ -36,9 +36,9 @@ std::string strongest_key(const SweepStatistics& statistics, const std::string& 
 
 }  // namespace
 
-LoadedSweep load_sweep(const std::filesystem::path& file,
-                       const std::vector<std::string>& overrides) {
-  Scenario scenario = load_scenario(file, overrides);
+LoadedSweep load_sweep(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                       const ResourceLimits& limits) {
+  Scenario scenario = load_scenario(file, overrides, limits);
   if (!scenario.sweep) {
     throw InputError(scenario.file + ": sweep: the scenario has no sweep section to run");
   }

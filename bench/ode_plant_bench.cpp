@@ -34,7 +34,7 @@ const char* const kCompiled =
     "    motor: {type: dc_motor, R: 10.0, L: 8.0e-3, k: 0.05}\n"
     "    rotor: {type: rotor, J: 3.5e-7, b: 1.0e-4}\n"
     "  connections: [motor.torque -> rotor.torque, rotor.w -> motor.w]\n"
-    "  inputs: {v: motor.v}\n  output: rotor.w\n";
+    "  inputs: {v: motor.v, tau_load: rotor.tau_load}\n  output: rotor.w\n";  // no load
 const char* const kOde =
     "    motor:\n      type: ode\n      states: {i: 0, theta: 0, w: 0}\n      inputs: [v]\n"
     "      parameters: {R: 10.0, L: 8.0e-3, k: 0.05, J: 3.5e-7, b: 1.0e-4}\n"

@@ -8,6 +8,7 @@ cosim_add_library(core
   parameter_map.cpp
   parameter_matrix.cpp
   parameter_node.cpp
+  resource_limits.cpp
   stop_request.cpp
   text.cpp
 )

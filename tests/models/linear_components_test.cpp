@@ -52,7 +52,8 @@ std::vector<LinearMotor> linear_motors() {
 
 TEST_CASE("transfer_function, zpk and state_space of Gv run as the motor built from its parts",
           "[models][linear]") {
-  const MemoryLog parts = run_text(open_loop(kMotorFromParts, "motor.v", "rotor.w", kMotorWires));
+  const MemoryLog parts = run_text(open_loop(kMotorFromParts, "motor.v", "rotor.w", kMotorWires,
+                                             "    tau_load: rotor.tau_load\n"));  // no load
   REQUIRE(parts.t_s.size() == 101);
   const std::vector<double> exact = exact_speed(parts.t_s);
   check_same_trace(parts.y, exact);

@@ -80,7 +80,8 @@ void check_close(const LinearBlock& actual, const LinearBlock& expected, double 
 
 TEST_CASE("the DC motor as an ode runs as the matrix exponential and as dc_motor + rotor",
           "[models][ode]") {
-  const MemoryLog parts = run_text(open_loop(kMotorFromParts, "motor.v", "rotor.w", kMotorWires));
+  const MemoryLog parts = run_text(open_loop(kMotorFromParts, "motor.v", "rotor.w", kMotorWires,
+                                             "    tau_load: rotor.tau_load\n"));  // no load
   const MemoryLog ode = run_text(open_loop(kMotorOde, "motor.v", "motor.w"));
   REQUIRE(ode.t_s.size() == 101);
   check_same_trace(ode.y, exact_speed(ode.t_s));

@@ -20,12 +20,13 @@ const std::string kMotorFromParts =
 const std::string kMotorWires = "[motor.torque -> rotor.torque, rotor.w -> motor.w]";
 
 std::string open_loop(const std::string& components, const std::string& input,
-                      const std::string& output, const std::string& connections) {
+                      const std::string& output, const std::string& connections,
+                      const std::string& more_inputs) {
   return "name: linear\nduration: 0.02\nlog_period: 2.0e-4\n"
          "solver: {rtol: 1.0e-13, atol: 1.0e-22}\n"
          "plant:\n  components:\n" +
-         components + "  connections: " + connections + "\n  inputs:\n    v: " + input +
-         "\n  output: " + output + "\nsetpoint: {type: step, value: 1.0}\n";
+         components + "  connections: " + connections + "\n  inputs:\n    v: " + input + "\n" +
+         more_inputs + "  output: " + output + "\nsetpoint: {type: step, value: 1.0}\n";
 }
 
 MemoryLog run_text(const std::string& text, const std::vector<std::string>& overrides) {

@@ -23,8 +23,11 @@ extern const std::string kMotorWires;
 // An open-loop run of a unit step on the plant input `v` (the first), tight enough that
 // two realizations of one model agree far below 1e-9: rtol 1e-13, and an atol below the
 // smallest state's scale (the canonical form's x2 is w / 1.8e7, about 1e-6).
+// `more_inputs`: further plant inputs (lines "    name: component.input"), driven by no
+// signal, for component inputs that nothing else drives.
 std::string open_loop(const std::string& components, const std::string& input,
-                      const std::string& output, const std::string& connections = "[]");
+                      const std::string& output, const std::string& connections = "[]",
+                      const std::string& more_inputs = "");
 
 // The trace of a run of the scenario `text` (written to plant.yaml), with --set overrides.
 MemoryLog run_text(const std::string& text, const std::vector<std::string>& overrides = {});
