@@ -58,7 +58,7 @@ TEST_CASE("an unregistered type names the types there are", "[registry]") {
   const Scenario s = load_scenario(dir.write("lag.yaml", kLagScenario));
   CHECK_THROWS_WITH(ScenarioRun(s, builtin_registries()),
                     Catch::Contains("lag.yaml:6: plant.components.lag.type: unknown component "
-                                    "type 'lag' (known: converter, dc_motor, plugin, rotor, "
+                                    "type 'lag' (known: converter, dc_motor, ode, plugin, rotor, "
                                     "state_space, transfer_function, zpk)"));
   Registries registries = builtin_registries();
   registries.components.add("lag", make_lag);
