@@ -8,6 +8,7 @@ target_include_directories(cosim_bench_antenna_loop PRIVATE ${PROJECT_SOURCE_DIR
 # What a sweep costs per run over the run itself, on 1 and 2 workers (bench/README.md).
 add_executable(cosim_bench_sweep sweep_bench.cpp)
 target_link_libraries(cosim_bench_sweep PRIVATE cosim_analysis cosim_options)
+target_include_directories(cosim_bench_sweep PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cosim_bench_sweep PRIVATE COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Peak memory of `cosim run` at 10^5, 10^6 and 10^7 samples, with and without a trace
@@ -28,6 +29,7 @@ if(TARGET cosim)
   add_executable(cosim_bench_trivial_program trivial_program.cpp)
   add_executable(cosim_bench_startup startup_bench.cpp)
   target_link_libraries(cosim_bench_startup PRIVATE cosim_options)
+  target_include_directories(cosim_bench_startup PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(cosim_bench_startup PRIVATE
     COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" COSIM_EXE="$<TARGET_FILE:cosim>"
     COSIM_TRIVIAL_PROGRAM="$<TARGET_FILE:cosim_bench_trivial_program>")

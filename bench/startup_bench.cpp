@@ -11,13 +11,14 @@
 #include <sys/wait.h>
 
 #include <fcntl.h>
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
+
+#include "bench/bench_support.hpp"
 
 extern char** environ;
 
@@ -50,17 +51,12 @@ double child_cpu_ms(std::vector<std::string> args) {
   return ms(usage.ru_utime) + ms(usage.ru_stime);
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::string_view(argv[1]) == "--quick";
-  const int repetitions = quick ? 10 : 40;
+  const std::optional<bool> quick = cosim::bench::quick_option(argc, argv);
+  if (!quick) return 2;
+  const int repetitions = *quick ? 10 : 40;
   const std::string out = (std::filesystem::temp_directory_path() / "cosim_bench_startup").string();
   struct Route {
     const char* name;
@@ -81,12 +77,14 @@ int main(int argc, char** argv) {
     for (Route& route : routes) route.ms.push_back(child_cpu_ms(route.args));
   }
   std::filesystem::remove_all(out);
-  const double trivial = median(routes.front().ms);
+  const double trivial = cosim::bench::median(routes.front().ms);
   for (const Route& route : routes) {
-    std::printf("%-10s %7.2f ms CPU (median of %d)\n", route.name, median(route.ms), repetitions);
+    std::printf("%-10s %7.2f ms CPU (median of %d)\n", route.name, cosim::bench::median(route.ms),
+                repetitions);
   }
   for (std::size_t i = 1; i < routes.size(); ++i) {
-    std::printf("ratio startup_%s %.3f\n", routes[i].name, median(routes[i].ms) / trivial);
+    std::printf("ratio startup_%s %.3f\n", routes[i].name,
+                cosim::bench::median(routes[i].ms) / trivial);
   }
   return 0;
 }

@@ -14,10 +14,11 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
 
+#include "bench/bench_support.hpp"
 #include "cosim/analysis/sweep.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 
@@ -31,24 +32,13 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// This process's CPU time [s]: on one worker, less disturbed by other processes than wall.
-double cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::string_view(argv[1]) == "--quick";
-  const int repetitions = quick ? 1 : 3;
-  const std::vector<std::string> overrides{"sweep.samples=" + std::string(quick ? "5" : "20"),
+  const std::optional<bool> quick = bench::quick_option(argc, argv);
+  if (!quick) return 2;
+  const int repetitions = *quick ? 1 : 3;
+  const std::vector<std::string> overrides{"sweep.samples=" + std::string(*quick ? "5" : "20"),
                                            "sweep.keep_traces=none"};
   const Scenario scenario = load_scenario(kScenario, overrides);
   const SweepPlan plan(*scenario.sweep);
@@ -64,11 +54,11 @@ int main(int argc, char** argv) {
     for (const std::size_t k : all) {
       ScenarioRun run(load_scenario(kScenario, sweep_run_overrides(overrides, plan.run(k))));
       const auto start = std::chrono::steady_clock::now();
-      const double start_cpu = cpu_s();
+      const double start_cpu = bench::process_cpu_s();
       run.run({});
       const RunEvaluation evaluation = evaluate_run(run);
       alone += seconds_since(start);
-      alone_cpu += cpu_s() - start_cpu;
+      alone_cpu += bench::process_cpu_s() - start_cpu;
       if (evaluation.verdicts.empty()) return 1;
     }
     alone_s.push_back(alone / static_cast<double>(all.size()));
@@ -77,16 +67,17 @@ int main(int argc, char** argv) {
       SweepOptions options;
       options.threads = threads;
       const auto start = std::chrono::steady_clock::now();
-      const double start_cpu = cpu_s();
+      const double start_cpu = bench::process_cpu_s();
       const std::vector<SweepRow> rows =
           run_sweep(kScenario, overrides, plan, columns, all, options);
       const auto n = static_cast<double>(rows.size());
       (threads == 1 ? one_s : two_s).push_back(seconds_since(start) / n);
-      if (threads == 1) one_cpu_s.push_back((cpu_s() - start_cpu) / n);
+      if (threads == 1) one_cpu_s.push_back((bench::process_cpu_s() - start_cpu) / n);
     }
   }
-  const double alone = median(alone_s), one = median(one_s), two = median(two_s);
-  const double alone_cpu = median(alone_cpu_s), one_cpu = median(one_cpu_s);
+  const double alone = bench::median(alone_s), one = bench::median(one_s),
+               two = bench::median(two_s);
+  const double alone_cpu = bench::median(alone_cpu_s), one_cpu = bench::median(one_cpu_s);
   std::printf("%zu runs of %s, medians of %d\n", plan.run_count(), scenario.name.c_str(),
               repetitions);
   std::printf("(a) each run alone    %8.2f ms/run  %8.1f runs/s  cpu %8.2f ms/run\n", 1e3 * alone,

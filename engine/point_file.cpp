@@ -19,14 +19,10 @@ constexpr std::size_t kBufferPoints = 8192;  // 256 KiB
 }  // namespace
 
 void PointFile::begin(const std::vector<std::string>&) {
-  if (!file_) {
-    file_.reset(std::tmpfile());
-    if (!file_) fail("cannot create it");
-    buffer_.reserve(kBufferPoints);
-  }
+  buffer_.reserve(kBufferPoints);
   buffer_.clear();
   size_ = 0;
-  if (std::fseek(file_.get(), 0, SEEK_SET) != 0) fail("cannot rewind it");
+  if (file_ && std::fseek(file_.get(), 0, SEEK_SET) != 0) fail("cannot rewind it");
 }
 
 void PointFile::record(const TraceRow& row) {
@@ -40,6 +36,11 @@ void PointFile::record(const TraceRow& row) {
 
 void PointFile::write_buffer() const {
   if (buffer_.empty()) return;
+  if (!file_) {
+    // Made when the first buffer is full: a run of fewer points never touches the disk.
+    file_.reset(std::tmpfile());
+    if (!file_) fail("cannot create it");
+  }
   if (std::fwrite(buffer_.data(), sizeof(OutputPoint), buffer_.size(), file_.get()) !=
       buffer_.size()) {
     fail("cannot write to it");
@@ -48,7 +49,10 @@ void PointFile::write_buffer() const {
 }
 
 void PointFile::scan(const Visit& visit) const {
-  if (!file_) return;  // no run yet
+  if (size_ == buffer_.size()) {
+    visit(std::span<const OutputPoint>(buffer_.data(), buffer_.size()));  // none in the file
+    return;
+  }
   write_buffer();
   std::FILE* f = file_.get();
   if (std::fflush(f) != 0 || std::fseek(f, 0, SEEK_SET) != 0) fail("cannot read it");

@@ -15,10 +15,10 @@ constexpr std::size_t kPoints = 20'000;  // two buffers of 8192 and a part
 
 double t_of(std::size_t k) { return 1e-3 * static_cast<double>(k); }
 
-void record_points(PointFile& file, double scale) {
+void record_points(PointFile& file, double scale, std::size_t count = kPoints) {
   file.begin({"x"});
   const double x[1] = {0.0};
-  for (std::size_t k = 0; k < kPoints; ++k) {
+  for (std::size_t k = 0; k < count; ++k) {
     const double t = t_of(k);
     TraceRow row{t, scale * std::sin(t), scale * std::cos(t), 0.0, scale * t, x, k % 3 == 0};
     file.record(row);
@@ -55,6 +55,15 @@ TEST_CASE("a point file gives back every point it recorded, logged or not", "[po
   const std::vector<OutputPoint> again = read_all(file);
   REQUIRE(again.size() == kPoints);
   CHECK(again[kPoints - 1].y == 2.0 * std::cos(t_of(kPoints - 1)));
+  // A run shorter than a buffer is read from the buffer, the longer run's file still there.
+  constexpr std::size_t kShort = 100;
+  for (int pass = 0; pass < 2; ++pass) {
+    record_points(file, 3.0, kShort);
+    const std::vector<OutputPoint> short_run = read_all(file);
+    REQUIRE(short_run.size() == kShort);
+    CHECK(short_run[kShort - 1].y == 3.0 * std::cos(t_of(kShort - 1)));
+    CHECK(read_all(file).size() == kShort);  // a second scan too
+  }
 }
 
 TEST_CASE("a window of points is the points between its times, ends included", "[point_file]") {

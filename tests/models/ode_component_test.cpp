@@ -136,7 +136,7 @@ TEST_CASE("the frictionless pendulum conserves its energy to the integrator's to
   CHECK(worst <= 1e-6 * E0);
 }
 
-TEST_CASE("--set on an ode parameter changes the run", "[models][ode]") {
+TEST_CASE("an ode parameter set by --set changes the run", "[models][ode]") {
   // The pendulum from 0.01 rad: small swings, period 2 pi sqrt(l / g). With g = 9.81 it is
   // 1.4185 s; --set g = 1.62 (the Moon) makes it 3.4907 s. The first pass through zero, a
   // quarter period in, tells them apart.
