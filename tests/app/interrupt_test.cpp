@@ -85,7 +85,13 @@ TEST_CASE("a run stopped by SIGTERM or SIGINT exits 143 or 130 and keeps its tra
     const TempDir dir;
     const auto out = dir.path() / "out";
     const pid_t pid = start_long_run(out);
-    std::this_thread::sleep_for(std::chrono::seconds(1));
+    // Signalled once its trace is being written: the handlers are in place by then, however
+    // slowly a loaded machine or a sanitizer build starts the process (a fixed second was
+    // too short for the ASan build under load, and the default action killed it).
+    for (int i = 0; i < 1200 && !(std::filesystem::exists(out) && any_temporary(out)); ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
     REQUIRE(kill(pid, signal_number) == 0);
     CHECK(exit_status(pid) == status);
     CHECK_THAT(read_text(out.string() + ".stderr"),
