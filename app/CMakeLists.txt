@@ -43,25 +43,24 @@ target_include_directories(cosim_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cosim_app PUBLIC cosim_analysis cosim_options Threads::Threads
                       PRIVATE PkgConfig::NETTLE ${CMAKE_DL_LIBS})
 
-# The optional dependencies' modules (optional_module.hpp), next to the command.
-add_library(cosim_mat MODULE modules/mat_module.cpp)
-target_include_directories(cosim_mat PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(cosim_mat PRIVATE PkgConfig::MATIO cosim_options)
-set_target_properties(cosim_mat PROPERTIES PREFIX lib CXX_VISIBILITY_PRESET hidden
-                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-target_compile_definitions(cosim_app PRIVATE COSIM_MAT_MODULE="$<TARGET_FILE:cosim_mat>")
-add_dependencies(cosim_app cosim_mat)
+# cosim_add_module(NAME SOURCE DEFINE LIBS...): an optional dependency's module, libNAME.so
+# next to the command (optional_module.hpp), its path in cosim_app's DEFINE.
+function(cosim_add_module name source define)
+  add_library(${name} MODULE ${source})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARGN} cosim_options)
+  set_target_properties(${name} PROPERTIES PREFIX lib CXX_VISIBILITY_PRESET hidden
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  target_compile_definitions(cosim_app PRIVATE ${define}="$<TARGET_FILE:${name}>")
+  add_dependencies(cosim_app ${name})
+endfunction()
+
+cosim_add_module(cosim_mat modules/mat_module.cpp COSIM_MAT_MODULE PkgConfig::MATIO)
 
 if(COSIM_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
   target_sources(cosim_app PRIVATE mpi_ranks.cpp)
-  add_library(cosim_mpi MODULE modules/mpi_module.cpp)
-  target_include_directories(cosim_mpi PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(cosim_mpi PRIVATE MPI::MPI_CXX cosim_options)
-  set_target_properties(cosim_mpi PROPERTIES PREFIX lib CXX_VISIBILITY_PRESET hidden
-                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  target_compile_definitions(cosim_app PRIVATE COSIM_MPI_MODULE="$<TARGET_FILE:cosim_mpi>")
-  add_dependencies(cosim_app cosim_mpi)
+  cosim_add_module(cosim_mpi modules/mpi_module.cpp COSIM_MPI_MODULE MPI::MPI_CXX)
   target_compile_definitions(cosim_app PUBLIC COSIM_WITH_MPI)
 endif()
 

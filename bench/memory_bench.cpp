@@ -74,8 +74,10 @@ int main(int argc, char** argv) {
   }
   const std::vector<long> lengths = quick ? std::vector<long>{1'000, 10'000, 100'000}
                                           : std::vector<long>{100'000, 1'000'000, 10'000'000};
-  char folder_template[] = "/tmp/cosim_bench_memory_XXXXXX";
-  if (::mkdtemp(folder_template) == nullptr) {
+  // In the temporary folder ($TMPDIR, else /tmp).
+  std::string folder_template =
+      (std::filesystem::temp_directory_path() / "cosim_bench_memory_XXXXXX").string();
+  if (::mkdtemp(folder_template.data()) == nullptr) {
     std::perror("mkdtemp");
     return 1;
   }
