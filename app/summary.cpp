@@ -36,9 +36,15 @@ nlohmann::json specs_json(const std::vector<SpecVerdict>& verdicts) {
 }
 
 nlohmann::json integrator_json(const RunStats& stats) {
-  return {{"steps", stats.integrator.steps},
-          {"rhs_evals", stats.integrator.rhs_evals},
-          {"reinits", stats.integrator.reinits}};
+  nlohmann::json j{{"steps", stats.integrator.steps},
+                   {"rhs_evals", stats.integrator.rhs_evals},
+                   {"reinits", stats.integrator.reinits}};
+  // Only for a plant with events inside it, so that other summaries read as before.
+  if (stats.integrator.crossings > 0 || stats.mode_changes > 0) {
+    j["crossings"] = stats.integrator.crossings;
+    j["mode_changes"] = stats.mode_changes;
+  }
+  return j;
 }
 
 nlohmann::json summary_json(const Scenario& scenario, const RunEvaluation& evaluation,
@@ -111,6 +117,10 @@ void print_summary(std::ostream& out, const Scenario& scenario, const RunEvaluat
     out << "integrator  " << stats.integrator.steps << " steps, " << stats.integrator.rhs_evals
         << " rhs evaluations, " << stats.integrator.reinits << " reinits, "
         << stats.controller_ticks << " controller ticks\n";
+    if (stats.integrator.crossings > 0 || stats.mode_changes > 0) {
+      out << "events      " << stats.integrator.crossings << " crossings located, "
+          << stats.mode_changes << " mode changes in the plant\n";
+    }
   }
   if (const std::string verdict = evaluation.stability.verdict(); !verdict.empty()) {
     out << "stability   " << verdict << "\n";

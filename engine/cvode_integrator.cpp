@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "cosim/core/error.hpp"
 #include "cosim/core/text.hpp"
@@ -59,6 +60,9 @@ struct CvodeIntegrator::Sundials {
   std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter> linear_solver;
   std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinearSolverDeleter> fixed_point;
   std::unique_ptr<void, CvodeDeleter> cvode;
+  std::size_t crossing_count = 0;
+  std::vector<int> crossed;  // CVodeGetRootInfo's, after a crossing
+  long crossings_located = 0;
 
   void check(int flag, const char* call, double t_s) const {
     if (flag >= 0) return;
@@ -80,6 +84,21 @@ struct CvodeIntegrator::Sundials {
       return -1;
     } catch (...) {
       self->last_error = "right-hand side threw an unknown exception";
+      return -1;
+    }
+  }
+
+  static int crossings(sunrealtype t, N_Vector x, sunrealtype* g, void* user_data) {
+    auto* self = static_cast<Sundials*>(user_data);
+    try {
+      self->system->crossings(t, std::span<const double>(N_VGetArrayPointer(x), self->size),
+                              std::span<double>(g, self->crossing_count));
+      return 0;
+    } catch (const std::exception& e) {
+      self->last_error = std::string("crossing functions threw: ") + e.what();
+      return -1;
+    } catch (...) {
+      self->last_error = "crossing functions threw an unknown exception";
       return -1;
     }
   }
@@ -124,6 +143,12 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorOptions& opt
   if (options.max_step_s > 0.0) {
     s.check(CVodeSetMaxStep(mem, options.max_step_s), "CVodeSetMaxStep", t0_s);
   }
+  s.crossing_count = system.crossing_count();
+  if (s.crossing_count > 0) {
+    s.crossed.assign(s.crossing_count, 0);
+    s.check(CVodeRootInit(mem, static_cast<int>(s.crossing_count), &Sundials::crossings),
+            "CVodeRootInit", t0_s);
+  }
   if (options.method == IntegratorOptions::Method::bdf) {
     s.matrix.reset(SUNDenseMatrix(n, n, ctx));
     s.linear_solver.reset(SUNLinSol_Dense(s.state.get(), s.matrix.get(), ctx));
@@ -139,7 +164,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorOptions& opt
 
 CvodeIntegrator::~CvodeIntegrator() = default;
 
-void CvodeIntegrator::advance_to(double t_stop_s, DenseOutput* output) {
+CvodeIntegrator::Advance CvodeIntegrator::advance_to(double t_stop_s, DenseOutput* output) {
   if (!(t_stop_s > t_s_)) {
     throw Error("integrator: advance_to(" + time_text(t_stop_s) +
                 ") is not after the current time " + time_text(t_s_));
@@ -160,16 +185,28 @@ void CvodeIntegrator::advance_to(double t_stop_s, DenseOutput* output) {
                                 " steps without reaching the next log point or event",
                             t_reached);
     }
-    s.check(CVode(mem, t_stop_s, s.state.get(), &t_reached, CV_ONE_STEP), "CVode", t_reached);
+    const int flag = CVode(mem, t_stop_s, s.state.get(), &t_reached, CV_ONE_STEP);
+    s.check(flag, "CVode", t_reached);
+    // At a crossing, t_reached is the crossing and the step went past it: log points up
+    // to the crossing only, for the path beyond it changes with the mode.
     while (output != nullptr && output->next_output_s() <= t_reached) {
       const double t_out_s = output->next_output_s();
       s.check(CVodeGetDky(mem, t_out_s, 0, s.interpolated.get()), "CVodeGetDky", t_out_s);
       output->output(t_out_s, {N_VGetArrayPointer(s.interpolated.get()), s.size});
       steps = 0;
     }
+    if (flag == CV_ROOT_RETURN) {
+      s.check(CVodeGetRootInfo(mem, s.crossed.data()), "CVodeGetRootInfo", t_reached);
+      ++s.crossings_located;
+      t_s_ = t_reached;
+      return Advance::crossing;
+    }
   }
   t_s_ = t_stop_s;  // CV_TSTOP_RETURN: the solver stopped on t_stop_s
+  return Advance::reached;
 }
+
+std::span<const int> CvodeIntegrator::crossed() const { return s_->crossed; }
 
 void CvodeIntegrator::reinitialize() {
   Sundials& s = *s_;
@@ -194,7 +231,7 @@ IntegratorStats CvodeIntegrator::stats() const {
   s_->check(CVodeGetNumSteps(s_->cvode.get(), &steps), "CVodeGetNumSteps", t_s_);
   s_->check(CVodeGetNumRhsEvals(s_->cvode.get(), &rhs_evals), "CVodeGetNumRhsEvals", t_s_);
   return {before_reinit_.steps + steps, before_reinit_.rhs_evals + rhs_evals,
-          before_reinit_.reinits};
+          before_reinit_.reinits, s_->crossings_located};
 }
 
 }  // namespace cosim

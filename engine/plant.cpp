@@ -62,6 +62,10 @@ void Plant::finalize() {
     s.input_count = component_input_names_.size() - s.input_offset;
     s.output_count = output_names_.size() - s.output_offset;
     s.feedthrough = c->has_direct_feedthrough();
+    s.crossing_offset = crossing_count_;
+    s.crossing_count = c->crossing_count();
+    crossing_count_ += s.crossing_count;
+    if (s.crossing_count > 0) with_crossings_.push_back(slices_.size());
     slices_.push_back(s);
   }
   for (const auto& w : pending_wires_) {
@@ -98,6 +102,8 @@ void Plant::finalize() {
   evaluation_order();
   component_inputs_.assign(component_input_names_.size(), 0.0);
   outputs_.assign(output_names_.size(), 0.0);
+  mode_changes_.reserve(with_crossings_.size() * (with_crossings_.size() + 1));
+  no_crossing_.assign(crossing_count_, 0);
   pending_wires_.clear();
   finalized_ = true;
 }
@@ -166,6 +172,11 @@ void Plant::gather_inputs(std::size_t c, std::span<const double> inputs) {
   }
 }
 
+std::span<const double> Plant::inputs_of(std::size_t c) const {
+  return std::span<const double>(component_inputs_)
+      .subspan(slices_[c].input_offset, slices_[c].input_count);
+}
+
 void Plant::evaluate(double t_s, std::span<const double> x, std::span<const double> inputs) {
   for (const std::size_t c : order_) {
     const Slice& s = slices_[c];
@@ -189,6 +200,49 @@ void Plant::derivatives(double t_s, std::span<const double> x, std::span<const d
         std::span<const double>(component_inputs_).subspan(s.input_offset, s.input_count),
         dxdt.subspan(s.state_offset, s.state_count));
   }
+}
+
+void Plant::crossings(double t_s, std::span<const double> x, std::span<const double> inputs,
+                      std::span<double> g) {
+  evaluate(t_s, x, inputs);
+  for (const std::size_t c : with_crossings_) {
+    const Slice& s = slices_[c];
+    if (!s.feedthrough) gather_inputs(c, inputs);
+    components_[c]->crossings(t_s, state_of(c, x), inputs_of(c),
+                              g.subspan(s.crossing_offset, s.crossing_count));
+  }
+}
+
+std::span<const Plant::ModeChange> Plant::update_modes(double t_s, std::span<double> x,
+                                                       std::span<const double> inputs,
+                                                       std::span<const int> crossed) {
+  mode_changes_.clear();
+  if (with_crossings_.empty()) return {};
+  if (crossed.empty()) crossed = no_crossing_;
+  // A mode that changed changes outputs that other components with modes may read, so
+  // the pass repeats (with no crossing flagged) until no mode moves. A chain of modes
+  // settles within one pass per component with modes; the cap stops a mode that switches
+  // itself back at once (a relay whose output reaches its own input past the hysteresis).
+  for (std::size_t pass = 0; pass <= with_crossings_.size(); ++pass) {
+    bool changed = false;
+    evaluate(t_s, x, inputs);
+    for (const std::size_t c : with_crossings_) {
+      const Slice& s = slices_[c];
+      if (!s.feedthrough) gather_inputs(c, inputs);
+      const auto flags = (pass == 0 ? crossed : std::span<const int>(no_crossing_))
+                             .subspan(s.crossing_offset, s.crossing_count);
+      if (const char* what =
+              components_[c]->update_mode(t_s, state_of(c, x), inputs_of(c), flags)) {
+        if (mode_changes_.size() < mode_changes_.capacity()) {
+          mode_changes_.push_back({components_[c].get(), what});
+        }
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  evaluate(t_s, x, inputs);
+  return mode_changes_;
 }
 
 bool Plant::acts_linearly(double t_s, std::span<const double> x, std::span<const double> inputs) {

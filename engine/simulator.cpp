@@ -150,6 +150,21 @@ void Simulator::rhs(double t_s, std::span<const double> x, std::span<double> dxd
   plant_->derivatives(t_s, x, inputs_, dxdt);
 }
 
+void Simulator::crossings(double t_s, std::span<const double> x, std::span<double> g) {
+  add_input_signals(t_s);
+  plant_->crossings(t_s, x, inputs_, g);
+}
+
+bool Simulator::update_modes(double t_s, std::span<double> x, std::span<const int> crossed,
+                             RunStats& stats) {
+  const auto changes = plant_->update_modes(t_s, x, inputs_, crossed);
+  for (const Plant::ModeChange& change : changes) {
+    for (Observer* o : observers_) o->mode_change(t_s, change.component->name(), change.what);
+  }
+  stats.mode_changes += static_cast<long>(changes.size());
+  return !changes.empty();
+}
+
 RunStats Simulator::run() {
   if (ran_) throw Error("simulator: run() may be called once");
   ran_ = true;
@@ -224,6 +239,8 @@ RunStats Simulator::run() {
     // 2. Sample the plant with the holds as they were just before t.
     update_inputs(t_s, sample);
     if (plant_) {
+      // An input that jumped at t may have passed a component's threshold.
+      state_jumped |= update_modes(t_s, x, {}, stats);
       plant_->evaluate(t_s, x, inputs_);
     } else if (sample) {
       discrete_->evaluate(inputs_[0]);  // between its ticks y(k) is held
@@ -268,7 +285,10 @@ RunStats Simulator::run() {
     // feedthrough.
     if (held_changed) {
       update_inputs(t_s, sample);
-      if (plant_) plant_->evaluate(t_s, x, inputs_);
+      if (plant_) {
+        state_jumped |= update_modes(t_s, x, {}, stats);
+        plant_->evaluate(t_s, x, inputs_);
+      }
     }
     if (sample) discrete_->take_input(inputs_[0]);
     if (log_due || any_task_due || t == end) {
@@ -299,7 +319,18 @@ RunStats Simulator::run() {
         integrator->reinitialize();
       }
       advance_end_ = next;
-      integrator->advance_to(simtime_to_seconds(next), this);
+      // An event inside the plant stops the advance where it happens: the modes change
+      // and the integrator restarts there, as it would at a held input's jump.
+      const double next_s = simtime_to_seconds(next);
+      while (integrator->advance_to(next_s, this) == CvodeIntegrator::Advance::crossing) {
+        const double t_crossing_s = integrator->time();
+        const auto state = integrator->state();
+        std::copy(state.begin(), state.end(), x.begin());
+        add_input_signals(t_crossing_s);
+        update_modes(t_crossing_s, x, integrator->crossed(), stats);
+        integrator->reinitialize(x);
+        if (t_crossing_s >= next_s) break;
+      }
       const auto state = integrator->state();
       std::copy(state.begin(), state.end(), x.begin());
       if (!std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); })) {

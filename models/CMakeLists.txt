@@ -1,13 +1,17 @@
 # Plant components: converter, DC motor, rotor, sensor, linear blocks (transfer function,
-# zpk, state space), the user-written ODE.
+# zpk, state space), the user-written ODE, nonlinear blocks (saturation, dead zone,
+# quantizer, relay).
 cosim_add_library(models
   builtin_components.cpp
   converter.cpp
+  corner_block.cpp
   dc_motor.cpp
   linear_components.cpp
   ode_component.cpp
   ode_expression.cpp
   lti_component.cpp
+  quantizer_block.cpp
+  relay.cpp
   builtin_units.cpp
   rotor.cpp
   sensor.cpp

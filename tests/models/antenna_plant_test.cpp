@@ -46,7 +46,7 @@ TEST_CASE("a DC motor with inductance adds the current state (seed case 3 model)
           "[models][dc_motor]") {
   Plant plant;
   plant.add(std::make_unique<DcMotor>("motor", DcMotorParameters{10.0, 8e-3, 0.05}));
-  plant.add(std::make_unique<Rotor>("rotor", RotorParameters{3.5e-7, 1e-4}));
+  plant.add(std::make_unique<Rotor>("rotor", RotorParameters{3.5e-7, 1e-4, 0.0, 0.0}));
   plant.connect("motor.torque", "rotor.torque");
   plant.connect("rotor.w", "motor.w");
   plant.connect_input("v", "motor.v");
@@ -87,15 +87,16 @@ TEST_CASE("converter voltage limits clamp the command and are named in the linea
 TEST_CASE("plant wiring errors name what is wrong", "[models][plant]") {
   SECTION("unknown input") {
     Plant plant;
-    plant.add(std::make_unique<Rotor>("rotor", RotorParameters{1.0, 0.0}));
+    plant.add(std::make_unique<Rotor>("rotor", RotorParameters{1.0, 0.0, 0.0, 0.0}));
     plant.connect("rotor.w", "rotor.speed");
     CHECK_THROWS_WITH(plant.finalize(), Catch::Contains("no component input 'rotor.speed'"));
   }
   SECTION("duplicate names") {
     Plant plant;
-    plant.add(std::make_unique<Rotor>("rotor", RotorParameters{1.0, 0.0}));
-    CHECK_THROWS_WITH(plant.add(std::make_unique<Rotor>("rotor", RotorParameters{1.0, 0.0})),
-                      Catch::Contains("two components are named 'rotor'"));
+    plant.add(std::make_unique<Rotor>("rotor", RotorParameters{1.0, 0.0, 0.0, 0.0}));
+    CHECK_THROWS_WITH(
+        plant.add(std::make_unique<Rotor>("rotor", RotorParameters{1.0, 0.0, 0.0, 0.0})),
+        Catch::Contains("two components are named 'rotor'"));
   }
   SECTION("algebraic loop") {
     Plant plant;

@@ -54,6 +54,27 @@ class Component {
     (void)u;
     return true;
   }
+  // Events inside the plant (docs/timing.md). A component with a discontinuity (a relay's
+  // switching, a quantizer's step, a saturation's corner) gives functions g(t, x, u) that
+  // cross zero there; CVODE locates each crossing, the integrator stops and restarts there,
+  // and update_mode() sets the mode the component runs in from then on. The mode is the
+  // only thing a component may keep: it changes at events only, never inside the
+  // right-hand side, and outputs() and derivatives() read it.
+  virtual std::size_t crossing_count() const { return 0; }
+  virtual void crossings(double t_s, std::span<const double> x, std::span<const double> u,
+                         std::span<double> g) const {
+    (void)t_s, (void)x, (void)u, (void)g;
+  }
+  // At a located crossing (crossed[i] is +1 where g[i] rose through zero, -1 where it fell,
+  // 0 elsewhere) and at every event of the run (crossed all zero: the inputs may have
+  // jumped past a threshold): moves to the mode that (x, u) calls for, and may set its
+  // own state there (a stop: the speed). Returns what changed ("on", "above upper"...; a
+  // string literal) or nullptr when nothing did.
+  virtual const char* update_mode(double t_s, std::span<double> x, std::span<const double> u,
+                                  std::span<const int> crossed) {
+    (void)t_s, (void)x, (void)u, (void)crossed;
+    return nullptr;
+  }
   // The parameters as given, for reports.
   virtual nlohmann::json parameters() const = 0;
   // Why outputs() or derivatives() failed, for a component that can fail there (it cannot

@@ -27,6 +27,7 @@ struct IntegratorStats {
   long steps = 0;
   long rhs_evals = 0;
   long reinits = 0;
+  long crossings = 0;  // zero crossings located
 };
 
 class CvodeIntegrator {
@@ -41,8 +42,13 @@ class CvodeIntegrator {
   // Integrates to exactly t_stop_s (> time()), one internal step at a time; after each
   // step, every time output asks for that the step covered gets the state there. output's
   // times must lie before t_stop_s. More than max_steps_per_advance steps without reaching
-  // one of those times or t_stop_s is a failure.
-  void advance_to(double t_stop_s, DenseOutput* output = nullptr);
+  // one of those times or t_stop_s is a failure. With crossing functions, it stops early
+  // where one crosses zero (CVODE's root finding): time() and state() are then there, and
+  // crossed() says which; the caller reinitializes before advancing on.
+  enum class Advance { reached, crossing };
+  Advance advance_to(double t_stop_s, DenseOutput* output = nullptr);
+  // After Advance::crossing: per crossing function, +1 rose through zero, -1 fell, 0 not.
+  std::span<const int> crossed() const;
   // Restarts the solver's history at the current time and state: the right-hand side
   // jumped there (a held input changed), so the old step history is no longer valid.
   void reinitialize();

@@ -28,6 +28,11 @@ class Observer {
   virtual ~Observer() = default;
   virtual void begin(const std::vector<std::string>& state_names) = 0;
   virtual void record(const TraceRow& row) = 0;
+  // A plant component changed its mode at t_s (an event inside the plant: a relay
+  // switched, a saturation reached a limit); what is the component's word for it.
+  virtual void mode_change(double t_s, const std::string& component, const char* what) {
+    (void)t_s, (void)component, (void)what;
+  }
 };
 
 }  // namespace cosim

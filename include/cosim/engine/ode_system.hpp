@@ -12,6 +12,12 @@ class OdeSystem {
   virtual ~OdeSystem() = default;
   virtual std::size_t size() const = 0;
   virtual void rhs(double t_s, std::span<const double> x, std::span<double> dxdt) = 0;
+  // Functions g(t, x) whose zero crossings the integrator locates and stops at (events
+  // inside the plant); none by default. Runs inside CVODE like rhs().
+  virtual std::size_t crossing_count() const { return 0; }
+  virtual void crossings(double t_s, std::span<const double> x, std::span<double> g) {
+    (void)t_s, (void)x, (void)g;
+  }
 };
 
 // What wants the state at times inside an advance (log points) without stopping the

@@ -50,6 +50,23 @@ class Plant {
   void derivatives(double t_s, std::span<const double> x, std::span<const double> inputs,
                    std::span<double> dxdt);
 
+  // Events inside the plant: every component's crossing functions (Component::crossings),
+  // stacked in component order. crossings() leaves outputs() evaluated at (t, x, inputs).
+  std::size_t crossing_count() const { return crossing_count_; }
+  void crossings(double t_s, std::span<const double> x, std::span<const double> inputs,
+                 std::span<double> g);
+  // Moves every component with crossings to the mode (t, x, inputs) calls for, given which
+  // functions crossed (crossing_count() values; empty: none, at an event of the run); a
+  // component may set its states in x there. Returns the modes that changed (x is
+  // unchanged when none did); it allocates nothing.
+  struct ModeChange {
+    const Component* component;
+    const char* what;  // Component::update_mode's text
+  };
+  std::span<const ModeChange> update_modes(double t_s, std::span<double> x,
+                                           std::span<const double> inputs,
+                                           std::span<const int> crossed);
+
   // The exact linear model from the components' own: dx = A x + B u, y = C x + D u over
   // all states, plant inputs and outputs (in the names' order). Components that are
   // nonlinear contribute their linear region; linearization_notes() says which.
@@ -64,6 +81,7 @@ class Plant {
     std::size_t state_offset = 0, state_count = 0;
     std::size_t input_offset = 0, input_count = 0;
     std::size_t output_offset = 0, output_count = 0;
+    std::size_t crossing_offset = 0, crossing_count = 0;
     bool feedthrough = false;  // cached: the hot path makes no virtual call to ask
   };
   struct Wire {
@@ -81,6 +99,12 @@ class Plant {
 
   void require_open(std::string_view what) const;
   void gather_inputs(std::size_t component, std::span<const double> inputs);
+  // The slices of component c: its state, its inputs (gathered), its crossing functions.
+  template <typename T>
+  std::span<T> state_of(std::size_t c, std::span<T> x) const {
+    return x.subspan(slices_[c].state_offset, slices_[c].state_count);
+  }
+  std::span<const double> inputs_of(std::size_t c) const;
   void evaluation_order();
 
   std::vector<std::unique_ptr<Component>> components_;
@@ -95,6 +119,10 @@ class Plant {
   std::vector<std::string> component_input_names_;
   std::vector<double> component_inputs_;  // scratch, one per component input
   std::vector<double> outputs_;           // scratch, one per component output
+  std::size_t crossing_count_ = 0;
+  std::vector<std::size_t> with_crossings_;  // the components that have crossing functions
+  std::vector<ModeChange> mode_changes_;     // update_modes()'s result, reserved once
+  std::vector<int> no_crossing_;             // all zero: update_modes at an event
 };
 
 }  // namespace cosim

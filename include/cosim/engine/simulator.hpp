@@ -52,6 +52,7 @@ struct ControlTask {
 struct RunStats {
   IntegratorStats integrator;
   long controller_ticks = 0;
+  long mode_changes = 0;  // plant components' mode changes (Observer::mode_change)
 };
 
 class Simulator final : private OdeSystem, private DenseOutput {
@@ -102,6 +103,12 @@ class Simulator final : private OdeSystem, private DenseOutput {
 
   std::size_t size() const override { return initial_state_.size(); }
   void rhs(double t_s, std::span<const double> x, std::span<double> dxdt) override;
+  std::size_t crossing_count() const override { return plant_->crossing_count(); }
+  void crossings(double t_s, std::span<const double> x, std::span<double> g) override;
+  // Moves the plant's components to the modes (t, x, inputs_) call for and tells the
+  // observers; crossed as Plant::update_modes. True when a mode changed (x may then have
+  // changed too).
+  bool update_modes(double t_s, std::span<double> x, std::span<const int> crossed, RunStats& stats);
   // At an event: collects the holds' values, then adds the signals at t, with their
   // Kronecker deltas when t is a discrete plant's sample.
   void update_inputs(double t_s, std::optional<std::int64_t> sample);

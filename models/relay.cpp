@@ -1,0 +1,98 @@
+// The relay with hysteresis: on where u rises through on_point, off where it falls
+// through off_point.
+#include <algorithm>
+#include <cmath>
+
+#include "cosim/core/error.hpp"
+#include "cosim/models/nonlinear_blocks.hpp"
+
+namespace cosim {
+
+namespace {
+
+struct RelayParameters {
+  double on_point = 0.0, off_point = 0.0;
+  double on_value = 1.0, off_value = -1.0;
+};
+
+class Relay final : public Component {
+ public:
+  Relay(std::string name, const RelayParameters& p) : Component(std::move(name)), p_(p) {
+    if (!(p.off_point < p.on_point)) {
+      throw InputError("relay '" + this->name() + "': off_point must be below on_point");
+    }
+    band_ = kThresholdBand *
+            (p.on_point - p.off_point + std::max(std::abs(p.on_point), std::abs(p.off_point)));
+  }
+
+  std::vector<std::string> state_names() const override { return {}; }
+  std::vector<std::string> input_names() const override { return {"u"}; }
+  std::vector<std::string> output_names() const override { return {"y"}; }
+  // The output is the mode's value: the input moves it only at an event.
+  bool has_direct_feedthrough() const override { return false; }
+
+  void outputs(double, std::span<const double>, std::span<const double>,
+               std::span<double> y) const override {
+    y[0] = on_ ? p_.on_value : p_.off_value;
+  }
+  void derivatives(double, std::span<const double>, std::span<const double>,
+                   std::span<double>) const override {}
+
+  // No linear region: the model holds the output at the value it has (zero gain).
+  LinearBlock linearization() const override {
+    return {Eigen::MatrixXd(0, 0), Eigen::MatrixXd(0, 1), Eigen::MatrixXd(1, 0),
+            Eigen::MatrixXd::Zero(1, 1)};
+  }
+  std::string linearization_note() const override {
+    return "relay '" + name() + "': no linear model (zero gain taken)";
+  }
+  bool acts_linearly(std::span<const double>, std::span<const double>) const override {
+    return false;
+  }
+
+  std::size_t crossing_count() const override { return 2; }
+  // Only the switching point of the present mode; the other is held at 1.
+  void crossings(double, std::span<const double>, std::span<const double> u,
+                 std::span<double> g) const override {
+    g[0] = on_ ? 1.0 : u[0] - p_.on_point;
+    g[1] = on_ ? u[0] - p_.off_point : 1.0;
+  }
+  const char* update_mode(double, std::span<double>, std::span<const double> u,
+                          std::span<const int> crossed) override {
+    if (!on_ && (crossed[0] > 0 || u[0] > p_.on_point + band_)) {
+      on_ = true;
+      return "on";
+    }
+    if (on_ && (crossed[1] < 0 || u[0] < p_.off_point - band_)) {
+      on_ = false;
+      return "off";
+    }
+    return nullptr;
+  }
+
+  nlohmann::json parameters() const override {
+    return {{"on_point", p_.on_point},
+            {"off_point", p_.off_point},
+            {"on_value", p_.on_value},
+            {"off_value", p_.off_value}};
+  }
+
+ private:
+  RelayParameters p_;
+  double band_ = 0.0;
+  bool on_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Component> make_relay(ComponentContext& context) {
+  ParameterMap& p = context.parameters;
+  RelayParameters r;
+  r.on_point = p.number("on_point");
+  r.off_point = p.number("off_point");
+  r.on_value = p.number_or("on_value", 1.0);
+  r.off_value = p.number_or("off_value", -1.0);
+  return std::make_unique<Relay>(context.name, r);
+}
+
+}  // namespace cosim
