@@ -8,6 +8,8 @@
 
 namespace cosim {
 
+const char* solver_name(const SolverChoice& choice) { return choice.exact ? "exact" : "cvode"; }
+
 nlohmann::json metrics_json(const RunMetrics& metrics) {
   nlohmann::json metric_map = nlohmann::json::object();
   for (const std::string& name : reported_metric_names(metrics)) {
@@ -36,9 +38,14 @@ nlohmann::json specs_json(const std::vector<SpecVerdict>& verdicts) {
 }
 
 nlohmann::json integrator_json(const RunStats& stats) {
-  return {{"steps", stats.integrator.steps},
-          {"rhs_evals", stats.integrator.rhs_evals},
-          {"reinits", stats.integrator.reinits}};
+  nlohmann::json j{{"steps", stats.integrator.steps},
+                   {"rhs_evals", stats.integrator.rhs_evals},
+                   {"reinits", stats.integrator.reinits}};
+  if (stats.solver) {
+    j["method"] = solver_name(*stats.solver);
+    j["reason"] = stats.solver->reason;
+  }
+  return j;
 }
 
 nlohmann::json summary_json(const Scenario& scenario, const RunEvaluation& evaluation,
@@ -108,6 +115,9 @@ void print_summary(std::ostream& out, const Scenario& scenario, const RunEvaluat
     out << "integrator  none: a discrete plant, run sample by sample; " << stats.controller_ticks
         << " controller ticks\n";
   } else {
+    if (stats.solver) {
+      out << "solver      " << solver_name(*stats.solver) << " (" << stats.solver->reason << ")\n";
+    }
     out << "integrator  " << stats.integrator.steps << " steps, " << stats.integrator.rhs_evals
         << " rhs evaluations, " << stats.integrator.reinits << " reinits, "
         << stats.controller_ticks << " controller ticks\n";

@@ -18,6 +18,9 @@ namespace cosim {
 // Every metric the run reports, by name; null when it does not exist for this run.
 nlohmann::json metrics_json(const RunMetrics& metrics);
 nlohmann::json specs_json(const std::vector<SpecVerdict>& verdicts);
+// "exact" or "cvode": the path that advanced the plant.
+const char* solver_name(const SolverChoice& choice);
+// The stepper's counts, and for a continuous plant its method and why it was chosen.
 nlohmann::json integrator_json(const RunStats& stats);
 
 nlohmann::json summary_json(const Scenario& scenario, const RunEvaluation& evaluation,

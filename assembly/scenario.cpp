@@ -99,13 +99,21 @@ double number_in(ParameterMap& m, std::string_view key, double low, double high)
 
 IntegratorOptions parse_solver(ParameterMap m) {
   IntegratorOptions o;
-  const std::string method = m.optional_string("method").value_or("bdf");
-  if (method == "bdf") {
-    o.method = IntegratorOptions::Method::bdf;
+  // auto: the exact path where it applies, else CVODE with BDF; cvode and bdf: CVODE with
+  // BDF always; adams: CVODE with Adams-Moulton; exact: the exact path or an error.
+  using Solver = IntegratorOptions::Solver;
+  const std::string method = m.optional_string("method").value_or("auto");
+  if (method == "auto") {
+    o.solver = Solver::automatic;
+  } else if (method == "exact") {
+    o.solver = Solver::exact;
+  } else if (method == "cvode" || method == "bdf") {
+    o.solver = Solver::cvode;
   } else if (method == "adams") {
+    o.solver = Solver::cvode;
     o.method = IntegratorOptions::Method::adams;
   } else {
-    m.fail("method", "unknown method '" + method + "' (known: bdf, adams)");
+    m.fail("method", "unknown method '" + method + "' (known: auto, exact, cvode, bdf, adams)");
   }
   // CVODE needs rtol above its unit roundoff (2.2e-16) to make progress, and a looser one
   // than 10% is no accuracy at all. Below 1e-100 atol gives error weights 1 / atol whose

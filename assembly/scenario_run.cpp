@@ -332,6 +332,12 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
     drive(command_input, s.setpoint);
     simulator_->set_command_input(command_input);
   }
+  // solver.method: exact where it does not apply fails here, before anything runs.
+  try {
+    simulator_->stepper_choice();
+  } catch (const InputError& e) {
+    throw InputError(s.file + ": " + e.what());
+  }
 }
 
 void ScenarioRun::LinearWatch::begin(const std::vector<std::string>&) {

@@ -11,10 +11,15 @@
 //   (b100), (c100): (b) and (c) logging 100 points per tick (every 1 ms, the log period
 //       state_feedback.yaml ships with): direct CVODE the usual way, CVode to each log
 //       point in CV_NORMAL mode with the tick as stop time; the engine from its dense
-//       output.
+//       output;
+//   (a1), (d1): the exact path (solver.method exact, what auto picks for this linear
+//       loop) against the exact recursion (a) keeping a row per tick as a program would:
+//       what the engine's loop costs over the floor when neither integrates. (c) is the
+//       engine on CVODE (solver.method cvode).
 // It prints microseconds per sample (medians of wall and CPU time over the repetitions),
 // each ratio on its own line as `ratio NAME VALUE` (engine / direct CVODE: target at most
-// 1.3 at any log period), and CVODE's step and rhs counts. It exits with 1 when the routes
+// 1.3 at any log period; exact path / exact recursion: at most 3), and CVODE's step and
+// rhs counts. It exits with 1 when the routes
 // disagree on the final theta, or when logging changed the engine's integration, so that
 // nobody benchmarks a broken loop.
 #include <cvode/cvode.h>
@@ -105,12 +110,28 @@ ExactModel discretize() {
   return {E.topLeftCorner<3, 3>(), E.topRightCorner<3, 1>()};
 }
 
-RouteResult run_exact(const ExactModel& model, const cosim::Signal& set_point, long samples) {
+// Log rows as a program would keep them: time and the three states.
+struct DirectLog {
+  std::vector<double> t_s, theta_rad, w_rad_s, u_V;
+  void record(double t, const double* x) {
+    t_s.push_back(t);
+    theta_rad.push_back(x[0]);
+    w_rad_s.push_back(x[1]);
+    u_V.push_back(x[2]);
+  }
+};
+
+// with_log: a row per tick.
+RouteResult run_exact(const ExactModel& model, const cosim::Signal& set_point, long samples,
+                      bool with_log) {
   Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  DirectLog log;
   RouteResult result;
   for (long k = 0;; ++k) {
-    const double u_V = command_V(x.data(), set_point.value(tick_s(k)));
+    const double t_s = tick_s(k);
+    const double u_V = command_V(x.data(), set_point.value(t_s));
     ++result.ticks;
+    if (with_log) log.record(t_s, x.data());
     if (k + 1 == samples) break;
     x = model.Ad * x + model.Bd * u_V;
   }
@@ -143,6 +164,15 @@ int antenna_rhs(sunrealtype, N_Vector x, N_Vector dxdt, void* user_data) {
   return 0;
 }
 
+// J = A, as the engine gives CVODE a linear plant's Jacobian.
+int antenna_jacobian(sunrealtype, N_Vector, N_Vector, SUNMatrix J, void*, N_Vector, N_Vector,
+                     N_Vector) {
+  for (int i = 0; i < kStates; ++i) {
+    for (int j = 0; j < kStates; ++j) SM_ELEMENT_D(J, i, j) = kA[i][j];
+  }
+  return 0;
+}
+
 struct SundialsDeleter {
   void operator()(SUNContext context) const { SUNContext_Free(&context); }
   void operator()(N_Vector vector) const { N_VDestroy(vector); }
@@ -153,7 +183,7 @@ struct SundialsDeleter {
 template <class Handle>
 using Owned = std::unique_ptr<std::remove_pointer_t<Handle>, SundialsDeleter>;
 
-// BDF with the dense solver and a difference-quotient Jacobian, as the engine sets it up.
+// BDF with the dense solver and the analytic Jacobian A, as the engine sets it up.
 class DirectCvode {
  public:
   // held_voltage_V is read by the right-hand side; it must outlive this object.
@@ -172,6 +202,7 @@ class DirectCvode {
     solver_.reset(
         require(SUNLinSol_Dense(state_.get(), matrix_.get(), context), "SUNLinSol_Dense"));
     check(CVodeSetLinearSolver(mem, solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
+    check(CVodeSetJacFn(mem, &antenna_jacobian), "CVodeSetJacFn");
   }
 
   double* state() { return N_VGetArrayPointer(state_.get()); }
@@ -211,17 +242,6 @@ class DirectCvode {
   SolverWork before_reinit_;
 };
 
-// Log rows as a program would keep them: time and the three states.
-struct DirectLog {
-  std::vector<double> t_s, theta_rad, w_rad_s, u_V;
-  void record(double t, const double* x) {
-    t_s.push_back(t);
-    theta_rad.push_back(x[0]);
-    w_rad_s.push_back(x[1]);
-    u_V.push_back(x[2]);
-  }
-};
-
 // log_points_per_tick 0: no log; n: a row at every tick and n - 1 in between.
 RouteResult run_direct_cvode(const cosim::Signal& set_point, long samples,
                              int log_points_per_tick) {
@@ -255,8 +275,9 @@ RouteResult run_direct_cvode(const cosim::Signal& set_point, long samples,
 
 // (c) The engine. With a log, the final theta is its last row; without one the run
 // reports only its work, which must equal the logged run's (the same trajectory).
-// log_points_per_tick as for run_direct_cvode.
-RouteResult run_engine(const cosim::SignalPtr& set_point, long samples, int log_points_per_tick) {
+// log_points_per_tick as for run_direct_cvode; solver: CVODE or the exact path.
+RouteResult run_engine(const cosim::SignalPtr& set_point, long samples, int log_points_per_tick,
+                       cosim::IntegratorOptions::Solver solver) {
   const bool with_log = log_points_per_tick > 0;
   cosim::Plant plant;
   cosim::assemble_antenna_plant(plant);
@@ -268,6 +289,7 @@ RouteResult run_engine(const cosim::SignalPtr& set_point, long samples, int log_
   options.log_period = kPeriod / std::max(1, log_points_per_tick);
   options.integrator.rtol = kRtol;
   options.integrator.atol = kAtol;
+  options.integrator.solver = solver;
   cosim::Simulator sim(plant, std::vector<double>(plant.state_count(), 0.0), options);
   sim.set_reference(set_point);
   sim.set_output(*plant.find_output("rotor.theta"), nullptr);
@@ -341,14 +363,20 @@ int main(int argc, char** argv) {
   try {
     const cosim::SignalPtr set_point = make_set_point();
     const ExactModel model = discretize();
+    using Solver = cosim::IntegratorOptions::Solver;
     const std::vector<Route> routes{
-        {"(a) exact recursion", [&] { return run_exact(model, *set_point, samples); }},
+        {"(a) exact recursion", [&] { return run_exact(model, *set_point, samples, false); }},
         {"(b) direct CVODE", [&] { return run_direct_cvode(*set_point, samples, 0); }},
-        {"(c) engine", [&] { return run_engine(set_point, samples, 0); }},
-        {"(c) engine + MemoryLog", [&] { return run_engine(set_point, samples, 1); }},
+        {"(c) engine", [&] { return run_engine(set_point, samples, 0, Solver::cvode); }},
+        {"(c) engine + MemoryLog",
+         [&] { return run_engine(set_point, samples, 1, Solver::cvode); }},
         {"(b100) direct CVODE, log",
          [&] { return run_direct_cvode(*set_point, samples, kFineLog); }},
-        {"(c100) engine, log", [&] { return run_engine(set_point, samples, kFineLog); }},
+        {"(c100) engine, log",
+         [&] { return run_engine(set_point, samples, kFineLog, Solver::cvode); }},
+        {"(a1) exact recursion, log", [&] { return run_exact(model, *set_point, samples, true); }},
+        {"(d1) engine exact, log",
+         [&] { return run_engine(set_point, samples, 1, Solver::exact); }},
     };
     const std::vector<Timing> timings = time_routes(routes, repetitions);
     const Timing& exact = timings[0];
@@ -357,6 +385,8 @@ int main(int argc, char** argv) {
     const Timing& logged = timings[3];
     const Timing& direct_fine = timings[4];
     const Timing& engine_fine = timings[5];
+    const Timing& exact_logged = timings[6];
+    const Timing& exact_path = timings[7];
     const auto us_per_sample = [&](double s) { return s * 1e6 / static_cast<double>(samples); };
 
     std::printf("antenna state-feedback loop: %ld ticks of T = %.1f s, medians of %d runs\n",
@@ -376,6 +406,8 @@ int main(int argc, char** argv) {
     ratio("engine_log100/direct_cvode_log100", engine_fine, direct_fine);  // target <= 1.3
     ratio("engine_log100/engine_log_per_tick", engine_fine, logged);
     ratio("direct_cvode/exact_recursion", direct, exact);
+    ratio("exact_path_vs_recursion", exact_path, exact_logged);  // target <= 3
+    ratio("cvode_vs_exact_path", logged, exact_path);
 
     const double theta_exact = exact.result.final_theta_rad;
     const double theta_direct = direct.result.final_theta_rad;
@@ -387,9 +419,12 @@ int main(int argc, char** argv) {
         engine.result.work == logged.result.work && engine.result.work == engine_fine.result.work;
     const bool ok = ticks_ok && same_engine_work && agrees(theta_direct, theta_exact) &&
                     agrees(theta_engine, theta_exact) &&
-                    agrees(engine_fine.result.final_theta_rad, theta_exact);
-    std::printf("sanity: final theta (rad) exact %.10f, direct CVODE %.10f, engine %.10f\n",
-                theta_exact, theta_direct, theta_engine);
+                    agrees(engine_fine.result.final_theta_rad, theta_exact) &&
+                    agrees(exact_path.result.final_theta_rad, theta_exact);
+    std::printf(
+        "sanity: final theta (rad) exact %.10f, direct CVODE %.10f, engine %.10f, engine exact "
+        "path %.10f\n",
+        theta_exact, theta_direct, theta_engine, exact_path.result.final_theta_rad);
     std::printf(
         "sanity: every route ran %ld ticks: %s; the engine did the same work without a log, "
         "with a row per tick and with 100 per tick: %s; final theta agrees to %.0e relative: "

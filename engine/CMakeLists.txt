@@ -8,6 +8,7 @@ cosim_add_library(engine
   difference_linearization.cpp
   discrete_plant.cpp
   discrete_plant_task.cpp
+  exact_stepper.cpp
   memory_log.cpp
   output_points.cpp
   plant.cpp

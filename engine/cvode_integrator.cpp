@@ -50,7 +50,8 @@ struct CvodeDeleter {
 struct CvodeIntegrator::Sundials {
   OdeSystem* system = nullptr;
   std::size_t size = 0;
-  std::string last_error;  // CVODE's own message for the last failure
+  const Eigen::MatrixXd* jacobian = nullptr;  // df/dx when constant (OdeSystem)
+  std::string last_error;                     // CVODE's own message for the last failure
   std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> context;
   std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> state;
   std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> interpolated;  // dense output
@@ -82,6 +83,14 @@ struct CvodeIntegrator::Sundials {
       self->last_error = "right-hand side threw an unknown exception";
       return -1;
     }
+  }
+
+  // J = df/dx, the system's constant matrix (column-major both).
+  static int dense_jacobian(sunrealtype, N_Vector, N_Vector, SUNMatrix J, void* user_data, N_Vector,
+                            N_Vector, N_Vector) {
+    const Eigen::MatrixXd& A = *static_cast<Sundials*>(user_data)->jacobian;
+    std::copy(A.data(), A.data() + A.size(), SUNDenseMatrix_Data(J));
+    return 0;
   }
 
   static void error_handler(int, const char* module, const char* function, char* msg,
@@ -130,6 +139,14 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorOptions& opt
     if (!s.matrix || !s.linear_solver) throw SimulationError("dense linear solver creation failed");
     s.check(CVodeSetLinearSolver(mem, s.linear_solver.get(), s.matrix.get()),
             "CVodeSetLinearSolver", t0_s);
+    s.jacobian = system.constant_jacobian();
+    if (s.jacobian != nullptr) {
+      const auto rows = static_cast<Eigen::Index>(s.size);
+      if (s.jacobian->rows() != rows || s.jacobian->cols() != rows) {
+        throw Error("integrator: the system's Jacobian has the wrong size");
+      }
+      s.check(CVodeSetJacFn(mem, &Sundials::dense_jacobian), "CVodeSetJacFn", t0_s);
+    }
   } else {
     s.fixed_point.reset(SUNNonlinSol_FixedPoint(s.state.get(), 0, ctx));
     if (!s.fixed_point) throw SimulationError("fixed-point solver creation failed");
@@ -193,8 +210,13 @@ IntegratorStats CvodeIntegrator::stats() const {
   long rhs_evals = 0;
   s_->check(CVodeGetNumSteps(s_->cvode.get(), &steps), "CVodeGetNumSteps", t_s_);
   s_->check(CVodeGetNumRhsEvals(s_->cvode.get(), &rhs_evals), "CVodeGetNumRhsEvals", t_s_);
+  long lin_rhs_evals = 0;  // Adams-Moulton with functional iteration has no linear solver
+  if (s_->linear_solver) {
+    s_->check(CVodeGetNumLinRhsEvals(s_->cvode.get(), &lin_rhs_evals), "CVodeGetNumLinRhsEvals",
+              t_s_);
+  }
   return {before_reinit_.steps + steps, before_reinit_.rhs_evals + rhs_evals,
-          before_reinit_.reinits};
+          before_reinit_.lin_rhs_evals + lin_rhs_evals, before_reinit_.reinits};
 }
 
 }  // namespace cosim

@@ -8,6 +8,7 @@
 #include "cosim/core/error.hpp"
 #include "cosim/core/stop_request.hpp"
 #include "cosim/core/text.hpp"
+#include "cosim/engine/exact_stepper.hpp"
 
 namespace cosim {
 
@@ -150,14 +151,51 @@ void Simulator::rhs(double t_s, std::span<const double> x, std::span<double> dxd
   plant_->derivatives(t_s, x, inputs_, dxdt);
 }
 
+SolverChoice Simulator::stepper_choice() const {
+  if (!plant_) throw Error("simulator: a discrete plant has no stepper to choose");
+  using Solver = IntegratorOptions::Solver;
+  const Solver requested = options_.integrator.solver;
+  if (requested == Solver::cvode) return {false, "solver.method asks for CVODE"};
+  std::string why_not;
+  if (const std::vector<std::string> notes = plant_->linearization_notes(); !notes.empty()) {
+    why_not = "plant not linear: " + notes.front();
+  }
+  for (const InputSignal& s : input_signals_) {
+    if (why_not.empty() && !s.signal->is_piecewise_constant()) {
+      why_not = "plant input '" + plant_->input_names()[s.plant_input] +
+                "' has a signal that is not piecewise constant";
+    }
+  }
+  if (why_not.empty()) return {true, "linear plant, piecewise-constant inputs"};
+  if (requested == Solver::exact) {
+    throw InputError("solver.method: exact does not apply: " + why_not);
+  }
+  return {false, why_not};
+}
+
+std::unique_ptr<PlantStepper> Simulator::make_stepper(const SolverChoice& choice, double t_s,
+                                                      std::span<const double> x) {
+  OdeSystem& system = *this;
+  if (choice.exact) return std::make_unique<ExactLinearStepper>(system, linear_A_, t_s, x);
+  return std::make_unique<CvodeIntegrator>(system, options_.integrator, t_s, x);
+}
+
 RunStats Simulator::run() {
   if (ran_) throw Error("simulator: run() may be called once");
   ran_ = true;
+  RunStats stats;
+  if (plant_) {
+    stats.solver = stepper_choice();
+    // A linear plant's Jacobian is its A: CVODE takes it instead of difference quotients.
+    linear_ = plant_->linearization_notes().empty();
+    if (linear_) linear_A_ = plant_->linear_model().A;
+  }
   const SimTime end = options_.duration;
   const double end_s = simtime_to_seconds(end);
 
-  // Where CVODE must stop: the signals' breakpoints and the state jumps of their impulses
-  // (a discrete plant reads the impulses at its samples instead, and integrates nothing).
+  // Where the stepper must stop: the signals' breakpoints and the state jumps of their
+  // impulses (a discrete plant reads the impulses at its samples instead, and integrates
+  // nothing).
   std::vector<EventBreakpoint> breakpoints;
   std::vector<StateJump> jumps;
   if (plant_) {
@@ -181,7 +219,7 @@ RunStats Simulator::run() {
 
   log_task_ = PeriodicTask(options_.log_period, 0);
   next_log_ = 0;
-  // With continuous states, log points are not events: CVODE interpolates them.
+  // With continuous states, log points are not events: the stepper serves them.
   const bool integrates = plant_ != nullptr && !initial_state_.empty();
   for (TaskState& ts : tasks_) ts.next_tick = ts.task.schedule.first_tick_at_or_after(0);
 
@@ -189,10 +227,9 @@ RunStats Simulator::run() {
       plant_ ? plant_->state_names() : discrete_->column_names();
   for (Observer* o : observers_) o->begin(column_names);
 
-  std::unique_ptr<CvodeIntegrator> integrator;
+  std::unique_ptr<PlantStepper> stepper;
   std::vector<double> x = initial_state_;
   y_meas_ = std::numeric_limits<double>::quiet_NaN();
-  RunStats stats;
   SimTime t = 0;
   while (true) {
     const double t_s = simtime_to_seconds(t);
@@ -290,17 +327,16 @@ RunStats Simulator::run() {
     if (next_jump < jumps.size()) next = std::min(next, jumps[next_jump].time);
     if (discrete_) next = std::min(next, discrete_->next_tick());
     if (!x.empty()) {
-      if (!integrator) {
-        OdeSystem& system = *this;
-        integrator = std::make_unique<CvodeIntegrator>(system, options_.integrator, t_s, x);
+      if (!stepper) {
+        stepper = make_stepper(*stats.solver, t_s, x);
       } else if (state_jumped) {
-        integrator->reinitialize(x);
+        stepper->reinitialize(x);
       } else if (jumped) {
-        integrator->reinitialize();
+        stepper->reinitialize();
       }
       advance_end_ = next;
-      integrator->advance_to(simtime_to_seconds(next), this);
-      const auto state = integrator->state();
+      stepper->advance_to(simtime_to_seconds(next), this);
+      const auto state = stepper->state();
       std::copy(state.begin(), state.end(), x.begin());
       if (!std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); })) {
         throw SimulationError("the plant state became non-finite at t = " +
@@ -310,7 +346,7 @@ RunStats Simulator::run() {
     }
     t = next;
   }
-  if (integrator) stats.integrator = integrator->stats();
+  if (stepper) stats.integrator = stepper->stats();
   return stats;
 }
 

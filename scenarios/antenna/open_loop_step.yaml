@@ -7,7 +7,7 @@ description: 1 V step into the converter of the antenna elevation plant, open lo
 duration: 3.0            # s
 log_period: 0.01         # s
 solver:
-  method: bdf            # bdf (stiff, default) or adams
+  method: auto           # auto (default): exact for this linear plant; cvode, bdf, adams, exact
   rtol: 1.0e-8
   atol: 1.0e-10
 

@@ -301,6 +301,10 @@ TEST_CASE("noise std and solver tolerances outside their ranges are refused", "[
                       std::string("must be in ") + range});
     }
   }
+  check_rejected({{{"  method: bdf", "  method: rk4"}},
+                  "method: rk4",
+                  "solver.method",
+                  "unknown method 'rk4' (known: auto, exact, cvode, bdf, adams)"});
 }
 
 TEST_CASE("text that is not UTF-8 is refused at its line when the file is read", "[bad_input]") {

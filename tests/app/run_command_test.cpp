@@ -189,8 +189,24 @@ TEST_CASE("summary.json has exactly the documented keys", "[run][summary]") {
         std::set<std::string>{"metric", "min", "value", "pass"});
   CHECK(summary.at("controller").at("type") == "state_feedback");
   CHECK(keys_of(summary.at("integrator")) ==
-        std::set<std::string>{"steps", "rhs_evals", "reinits"});
+        std::set<std::string>{"steps", "rhs_evals", "reinits", "method", "reason"});
+  // The tiny scenario asks for method bdf, which is CVODE whatever the plant.
+  CHECK(summary.at("integrator").at("method") == "cvode");
+  CHECK(summary.at("integrator").at("reason") == "solver.method asks for CVODE");
   CHECK(summary.at("integrator").at("steps").get<long>() > 0);
+}
+
+TEST_CASE("the run says which solver advanced the plant and why", "[run][summary]") {
+  const TempDir dir;
+  const auto file = dir.write("tiny.yaml", kTinyScenario);
+  for (const auto& [method, line] :
+       {std::pair{"auto", "solver      exact (linear plant, piecewise-constant inputs)"},
+        std::pair{"cvode", "solver      cvode (solver.method asks for CVODE)"}}) {
+    std::ostringstream terminal;
+    REQUIRE(run_command({file, dir.path() / method, {std::string("solver.method=") + method}},
+                        terminal) == 0);
+    CHECK_THAT(terminal.str(), Catch::Contains(line));
+  }
 }
 
 TEST_CASE("summary.json's controller has the offset and delay when the scenario sets them",

@@ -15,6 +15,7 @@ namespace cosim::test {
 struct FinishedRun {
   std::unique_ptr<ScenarioRun> run;
   MemoryLog trace;  // every output point
+  RunStats stats;
   RunMetrics metrics;
   std::vector<SpecVerdict> verdicts;
 };
@@ -23,7 +24,7 @@ inline FinishedRun run_to_end(const std::string& file,
                               const std::vector<std::string>& overrides = {}) {
   FinishedRun r;
   r.run = std::make_unique<ScenarioRun>(load_scenario(file, overrides));
-  r.run->run({&r.trace});
+  r.stats = r.run->run({&r.trace});
   RunEvaluation e = evaluate_run(*r.run);
   r.metrics = std::move(e.metrics);
   r.verdicts = std::move(e.verdicts);

@@ -10,12 +10,16 @@
 #include <memory>
 #include <span>
 
-#include "cosim/engine/ode_system.hpp"
+#include "cosim/engine/plant_stepper.hpp"
 
 namespace cosim {
 
 struct IntegratorOptions {
-  enum class Method { bdf, adams };
+  // What advances the plant: the exact path where it applies (Simulator::stepper_choice),
+  // else CVODE; or always CVODE; or the exact path, refused where it does not apply.
+  enum class Solver { automatic, cvode, exact };
+  Solver solver = Solver::automatic;
+  enum class Method { bdf, adams };  // CVODE's linear multistep method
   Method method = Method::bdf;
   double rtol = 1e-8;
   double atol = 1e-10;
@@ -23,18 +27,12 @@ struct IntegratorOptions {
   long max_steps_per_advance = 100000;  // between two log points or events
 };
 
-struct IntegratorStats {
-  long steps = 0;
-  long rhs_evals = 0;
-  long reinits = 0;
-};
-
-class CvodeIntegrator {
+class CvodeIntegrator final : public PlantStepper {
  public:
   // Throws InputError for bad options, SimulationError when SUNDIALS refuses them.
   CvodeIntegrator(OdeSystem& system, const IntegratorOptions& options, double t0_s,
                   std::span<const double> x0);
-  ~CvodeIntegrator();
+  ~CvodeIntegrator() override;
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
@@ -42,16 +40,16 @@ class CvodeIntegrator {
   // step, every time output asks for that the step covered gets the state there. output's
   // times must lie before t_stop_s. More than max_steps_per_advance steps without reaching
   // one of those times or t_stop_s is a failure.
-  void advance_to(double t_stop_s, DenseOutput* output = nullptr);
+  void advance_to(double t_stop_s, DenseOutput* output = nullptr) override;
   // Restarts the solver's history at the current time and state: the right-hand side
   // jumped there (a held input changed), so the old step history is no longer valid.
-  void reinitialize();
+  void reinitialize() override;
   // The same from state x: the state itself jumped (an impulse input).
-  void reinitialize(std::span<const double> x);
+  void reinitialize(std::span<const double> x) override;
 
   double time() const { return t_s_; }
-  std::span<const double> state() const;
-  IntegratorStats stats() const;
+  std::span<const double> state() const override;
+  IntegratorStats stats() const override;
 
  private:
   struct Sundials;  // the SUNDIALS objects and their deleters

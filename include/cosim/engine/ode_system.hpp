@@ -2,6 +2,7 @@
 // implementation allocates nothing; an exception it throws is caught at the C boundary.
 #pragma once
 
+#include <Eigen/Dense>
 #include <cstddef>
 #include <span>
 
@@ -12,6 +13,10 @@ class OdeSystem {
   virtual ~OdeSystem() = default;
   virtual std::size_t size() const = 0;
   virtual void rhs(double t_s, std::span<const double> x, std::span<double> dxdt) = 0;
+  // df/dx (size() x size()) when it is one constant matrix, f = A x + g(t) (a linear plant):
+  // CVODE then takes it instead of forming difference quotients. nullptr otherwise. The
+  // matrix must outlive the integrator.
+  virtual const Eigen::MatrixXd* constant_jacobian() const { return nullptr; }
 };
 
 // What wants the state at times inside an advance (log points) without stopping the

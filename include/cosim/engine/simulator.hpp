@@ -5,10 +5,12 @@
 // just before t; the state is continuous but for impulses); run the controllers that are
 // due; write their commands to the holds (at t, or at t + delay); notify the observers;
 // move the plant on to the next event. The plant is of one of two kinds:
-//  - continuous (Plant): CVODE integrates it to the next event with the stop time set
-//    there, re-initialised only when a held value, an input signal or the state jumped;
-//    log points in between are not events: their rows come from CVODE's interpolating
-//    polynomial, so the log period never changes the path or what the controllers see;
+//  - continuous (Plant): a PlantStepper moves it to the next event, re-initialised only
+//    when a held value, an input signal or the state jumped; log points in between are not
+//    events, so the log period never changes the path or what the controllers see. The
+//    stepper is CVODE (the stop time set at the event, log rows from its interpolating
+//    polynomial) or, for a linear time-invariant plant whose inputs are all piecewise
+//    constant between events, the exact matrix exponential (stepper_choice());
 //  - discrete (DiscretePlant, run as a DiscretePlantTask): it has no continuous states, so
 //    no CVODE is created. At each of its ticks k T, each a log point, it moves to sample k
 //    with the input it took at the tick before, gives y(k) for its input at t, and takes
@@ -19,6 +21,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "cosim/engine/cvode_integrator.hpp"
@@ -27,6 +30,7 @@
 #include "cosim/engine/discrete_plant_task.hpp"
 #include "cosim/engine/observer.hpp"
 #include "cosim/engine/plant.hpp"
+#include "cosim/engine/plant_stepper.hpp"
 #include "cosim/engine/ports.hpp"
 #include "cosim/engine/signal.hpp"
 #include "cosim/engine/signal_samples.hpp"
@@ -49,9 +53,16 @@ struct ControlTask {
   std::size_t command_input;      // the plant input the hold drives
 };
 
+// Which path advances a continuous plant, and why (for the run's summary).
+struct SolverChoice {
+  bool exact = false;  // else CVODE
+  std::string reason;
+};
+
 struct RunStats {
   IntegratorStats integrator;
   long controller_ticks = 0;
+  std::optional<SolverChoice> solver;  // none for a discrete plant
 };
 
 class Simulator final : private OdeSystem, private DenseOutput {
@@ -82,6 +93,13 @@ class Simulator final : private OdeSystem, private DenseOutput {
   void add_control_task(ControlTask task);
   void add_observer(Observer& observer);
 
+  // The exact path applies when the plant is linear time-invariant (no linearization
+  // notes) and every signal added to a plant input is piecewise constant between its
+  // breakpoints, where the run restarts the stepper anyway. Under solver automatic the
+  // exact path is chosen then; under exact, a plant or input it does not apply to throws
+  // InputError naming solver.method and why.
+  SolverChoice stepper_choice() const;
+
   // Runs once; throws SimulationError when the integration fails or a command, a state or
   // a discrete plant's y or u is not finite.
   RunStats run();
@@ -102,17 +120,22 @@ class Simulator final : private OdeSystem, private DenseOutput {
 
   std::size_t size() const override { return initial_state_.size(); }
   void rhs(double t_s, std::span<const double> x, std::span<double> dxdt) override;
+  const Eigen::MatrixXd* constant_jacobian() const override {
+    return linear_ ? &linear_A_ : nullptr;
+  }
   // At an event: collects the holds' values, then adds the signals at t, with their
   // Kronecker deltas when t is a discrete plant's sample.
   void update_inputs(double t_s, std::optional<std::int64_t> sample);
   // Between events: the collected holds plus the signals at t.
   void add_input_signals(double t_s);
-  // A log point between two events, while CVODE advances (DenseOutput).
+  // A log point between two events, while the stepper advances (DenseOutput).
   double next_output_s() const override;
   void output(double t_s, std::span<const double> x) override;
   // Hands the observers the row at t_s.
   void record(double t_s, double r, std::span<const double> outputs, std::span<const double> states,
               bool logged);
+  std::unique_ptr<PlantStepper> make_stepper(const SolverChoice& choice, double t_s,
+                                             std::span<const double> x);
 
   Plant* plant_ = nullptr;                     // a continuous plant, or
   std::optional<DiscretePlantTask> discrete_;  // a discrete one
@@ -134,6 +157,8 @@ class Simulator final : private OdeSystem, private DenseOutput {
   std::int64_t next_log_ = 0;        // the next log point's index
   SimTime advance_end_ = 0;          // the event the integrator is advancing to
   double y_meas_ = 0.0;              // the sensor's last reading (NaN before the first)
+  bool linear_ = false;              // the plant is its linear model (no linearization notes)
+  Eigen::MatrixXd linear_A_;         // its A: df/dx, the same at every (t, x)
   bool ran_ = false;
 };
 

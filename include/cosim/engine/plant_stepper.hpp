@@ -1,0 +1,34 @@
+// What moves a continuous plant's state from event to event for the simulator: CVODE
+// (CvodeIntegrator) for any plant, or the exact matrix exponential (ExactLinearStepper)
+// for a linear time-invariant plant whose inputs are constant between events. The
+// simulator's event logic is the same for both.
+#pragma once
+
+#include <span>
+
+#include "cosim/engine/ode_system.hpp"
+
+namespace cosim {
+
+struct IntegratorStats {
+  long steps = 0;          // CVODE's internal steps; the exact path's intervals
+  long rhs_evals = 0;      // right-hand side evaluations (the exact path: one per restart)
+  long lin_rhs_evals = 0;  // CVODE's, for difference-quotient Jacobians: 0 when analytic
+  long reinits = 0;
+};
+
+class PlantStepper {
+ public:
+  virtual ~PlantStepper() = default;
+  // Moves the state to exactly t_stop_s (> the current time); on the way, every time
+  // output asks for (before t_stop_s) gets the state there, without changing the path.
+  virtual void advance_to(double t_stop_s, DenseOutput* output) = 0;
+  // The right-hand side jumped at the current time (a held input or a signal changed).
+  virtual void reinitialize() = 0;
+  // The same, and the state itself jumped to x (an impulse input).
+  virtual void reinitialize(std::span<const double> x) = 0;
+  virtual std::span<const double> state() const = 0;
+  virtual IntegratorStats stats() const = 0;
+};
+
+}  // namespace cosim
