@@ -125,7 +125,8 @@ void Simulator::add_control_task(ControlTask task) {
   }
   HeldInput hold(task.command_input);
   const std::size_t n = task.samplers.size();
-  tasks_.push_back({std::move(task), hold, 0, std::vector<double>(n, 0.0), std::nullopt});
+  tasks_.push_back(
+      {std::move(task), hold, 0, std::vector<double>(n, 0.0), std::nullopt, nullptr, 0.0});
 }
 
 void Simulator::add_observer(Observer& observer) { observers_.push_back(&observer); }
@@ -183,7 +184,12 @@ RunStats Simulator::run() {
   next_log_ = 0;
   // With continuous states, log points are not events: CVODE interpolates them.
   const bool integrates = plant_ != nullptr && !initial_state_.empty();
-  for (TaskState& ts : tasks_) ts.next_tick = ts.task.schedule.first_tick_at_or_after(0);
+  for (std::size_t i = 0; i < tasks_.size(); ++i) {
+    TaskState& ts = tasks_[i];
+    ts.next_tick = ts.task.schedule.first_tick_at_or_after(0);
+    ts.sensor = sensor_ != nullptr ? sensor_->path_for_task(i) : nullptr;
+    ts.y_meas = std::numeric_limits<double>::quiet_NaN();
+  }
 
   const std::vector<std::string> column_names =
       plant_ ? plant_->state_names() : discrete_->column_names();
@@ -234,7 +240,7 @@ RunStats Simulator::run() {
     bool any_task_due = false;
     for (const TaskState& ts : tasks_) any_task_due |= ts.task.schedule.tick(ts.next_tick) == t;
     const double y_true = outputs[measured_output_];
-    if (any_task_due || (tasks_.empty() && log_due)) {
+    if (tasks_.empty() && log_due) {
       y_meas_ = sensor_ != nullptr ? sensor_->measure(t_s, y_true) : y_true;
     }
 
@@ -244,8 +250,11 @@ RunStats Simulator::run() {
     bool held_changed = false;
     for (TaskState& ts : tasks_) {
       if (ts.task.schedule.tick(ts.next_tick) != t) continue;
+      // Read once per tick whether or not a sampler uses it, so the path's stream
+      // depends on the task's ticks alone.
+      ts.y_meas = ts.sensor != nullptr ? ts.sensor->measure(t_s, y_true) : y_true;
       for (std::size_t i = 0; i < ts.task.samplers.size(); ++i) {
-        ts.measurements[i] = ts.task.samplers[i].sample(states, outputs, y_meas_);
+        ts.measurements[i] = ts.task.samplers[i].sample(states, outputs, ts.y_meas);
       }
       const double command = ts.task.controller->update(r, ts.measurements);
       if (!std::isfinite(command)) {
@@ -261,6 +270,7 @@ RunStats Simulator::run() {
       ++stats.controller_ticks;
     }
     jumped |= held_changed;
+    if (!tasks_.empty()) y_meas_ = tasks_.front().y_meas;
 
     // 5. Notify the observers, with the holds as they are from t on (the end time is
     // always a log point, so the trace ends where the run does). A discrete plant takes

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "cosim/core/counter_random.hpp"
 #include "cosim/core/error.hpp"
 
 namespace cosim {
@@ -20,6 +21,12 @@ LinearBlock anti_aliasing_filter(double cutoff_hz) {
   const double wc = 2.0 * std::numbers::pi * cutoff_hz;
   return {Eigen::MatrixXd::Constant(1, 1, -wc), Eigen::MatrixXd::Constant(1, 1, wc),
           Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Zero(1, 1)};
+}
+
+std::unique_ptr<Measurement> Sensor::path_for_task(std::size_t task) const {
+  SensorParameters p = p_;
+  if (task > 0) p.noise_seed = counter_bits(p_.noise_seed, task, "sensor path");
+  return std::make_unique<Sensor>(std::move(p));
 }
 
 double Sensor::measure(double t_s, double true_value) {

@@ -33,3 +33,19 @@ TEST_CASE("Gaussian sensor noise is reproducible from its seed and has its std",
   CHECK(std::abs(sum / n) < 3.5e-3);
   CHECK(std::sqrt(sum_sq / n) == Approx(0.1).margin(2.5e-3));
 }
+
+TEST_CASE("a task's measurement path starts from the first draw, task 0's from the seed",
+          "[models][sensor]") {
+  Sensor sensor(SensorParameters{nullptr, 0.1, 42, 0.0});
+  sensor.measure(0.0, 1.0);  // a path does not continue the sensor's own stream
+  const auto first = sensor.path_for_task(0);
+  const auto second = sensor.path_for_task(1);
+  Sensor fresh(SensorParameters{nullptr, 0.1, 42, 0.0});
+  bool paths_differ = false;
+  for (int i = 0; i < 100; ++i) {
+    const double y = first->measure(0.0, 1.0);
+    CHECK(y == fresh.measure(0.0, 1.0));
+    paths_differ |= y != second->measure(0.0, 1.0);
+  }
+  CHECK(paths_differ);
+}

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <span>
 
 namespace cosim {
@@ -33,6 +34,10 @@ class Measurement {
  public:
   virtual ~Measurement() = default;
   virtual double measure(double t_s, double true_value) = 0;
+  // The measurement path of control task `task`, from its first reading: the same model
+  // with a stream of its own, so that what one task reads never depends on when another
+  // one reads. Task 0's path draws as this one would, so a single loop reads as before.
+  virtual std::unique_ptr<Measurement> path_for_task(std::size_t task) const = 0;
 };
 
 class Sampler {

@@ -67,7 +67,10 @@ class Simulator final : private OdeSystem, private DenseOutput {
   // r. With a discrete plant, this and add_input_signal throw InputError for an impulse
   // between two samples.
   void set_reference(SignalPtr reference);
-  // y: the plant output that the trace, the metrics and the sensor read.
+  // y: the plant output that the trace, the metrics and the sensor read. Each control
+  // task reads the sensor through its own path (Measurement::path_for_task) at its own
+  // ticks; the trace's y_meas is the first task's reading (the sensor's at the log points
+  // in open loop).
   void set_output(std::size_t plant_output, Measurement* sensor);
   // The plant output the sensor reads instead of y (an anti-aliasing filter's).
   void set_measured_output(std::size_t plant_output) { measured_output_ = plant_output; }
@@ -93,6 +96,8 @@ class Simulator final : private OdeSystem, private DenseOutput {
     std::int64_t next_tick = 0;
     std::vector<double> measurements;                   // scratch, one per sampler
     std::optional<std::pair<SimTime, double>> pending;  // a delayed hold write
+    std::unique_ptr<Measurement> sensor;                // its own measurement path; null: exact
+    double y_meas = 0.0;                                // its last reading (NaN before the first)
   };
   struct InputSignal {
     std::size_t plant_input;
@@ -133,7 +138,7 @@ class Simulator final : private OdeSystem, private DenseOutput {
   PeriodicTask log_task_{1, 0};      // the log points, from the options' period
   std::int64_t next_log_ = 0;        // the next log point's index
   SimTime advance_end_ = 0;          // the event the integrator is advancing to
-  double y_meas_ = 0.0;              // the sensor's last reading (NaN before the first)
+  double y_meas_ = 0.0;              // the trace's y_meas (NaN before the first reading)
   bool ran_ = false;
 };
 

@@ -2,6 +2,9 @@
 // noise signal n(t) and seeded Gaussian noise, then quantizes to a step. It runs only at
 // sensor ticks, so a run draws exactly one random number per tick and the same seed
 // gives the same measurements on any machine built with the same standard library.
+// Each control task reads through a path of its own (path_for_task): task 0's generator
+// is seeded with the seed itself, task i > 0's with counter_bits(seed, i, ...), so the
+// tasks' noise streams are independent and none depends on another's ticks.
 // An optional anti-aliasing filter in front of it is continuous, so it is not part of
 // this class but a state of the plant (anti_aliasing_filter(), wired by the scenario).
 #pragma once
@@ -30,6 +33,7 @@ class Sensor final : public Measurement {
  public:
   explicit Sensor(SensorParameters p);  // throws InputError for negative std or step
   double measure(double t_s, double true_value) override;
+  std::unique_ptr<Measurement> path_for_task(std::size_t task) const override;
 
  private:
   SensorParameters p_;
