@@ -109,7 +109,7 @@ void Simulator::add_input_signal(std::size_t plant_input, SignalPtr signal) {
   input_signals_.push_back({plant_input, std::move(signal), std::move(sample_impulses)});
 }
 
-void Simulator::add_control_task(ControlTask task) {
+std::size_t Simulator::add_control_task(ControlTask task) {
   if (task.computation_delay < 0 || task.computation_delay >= task.schedule.period()) {
     throw InputError("controller computation delay must be >= 0 and below its period");
   }
@@ -123,17 +123,34 @@ void Simulator::add_control_task(ControlTask task) {
         "a feedback loop around a discrete plant with direct feedthrough (b_0 or D not 0): "
         "y(k) would depend on u(k), which depends on y(k)");
   }
-  HeldInput hold(task.command_input);
   const std::size_t n = task.samplers.size();
-  tasks_.push_back(
-      {std::move(task), hold, 0, std::vector<double>(n, 0.0), std::nullopt, nullptr, 0.0});
+  tasks_.push_back({std::move(task), HeldInput(), 0, std::vector<double>(n, 0.0), std::nullopt,
+                    nullptr, 0.0, std::nullopt});
+  return tasks_.size() - 1;
+}
+
+void Simulator::set_task_reference(std::size_t task, std::size_t source) {
+  if (task >= tasks_.size() || source >= task) {
+    throw InputError("a task's reference must be the command of a task added before it");
+  }
+  tasks_[task].reference_task = source;
+}
+
+void Simulator::add_command_columns(std::vector<std::string> names) {
+  if (names.size() != tasks_.size()) {
+    throw InputError(std::to_string(names.size()) + " command column names for " +
+                     std::to_string(tasks_.size()) + " tasks");
+  }
+  command_columns_ = std::move(names);
 }
 
 void Simulator::add_observer(Observer& observer) { observers_.push_back(&observer); }
 
 void Simulator::update_inputs(double t_s, std::optional<std::int64_t> sample) {
   std::fill(held_inputs_.begin(), held_inputs_.end(), 0.0);
-  for (const TaskState& ts : tasks_) held_inputs_[ts.hold.plant_input()] += ts.hold.value();
+  for (const TaskState& ts : tasks_) {
+    if (ts.task.command_input) held_inputs_[*ts.task.command_input] += ts.hold.value();
+  }
   add_input_signals(t_s);
   if (!sample) return;
   for (InputSignal& s : input_signals_)
@@ -191,8 +208,10 @@ RunStats Simulator::run() {
     ts.y_meas = std::numeric_limits<double>::quiet_NaN();
   }
 
-  const std::vector<std::string> column_names =
+  std::vector<std::string> column_names =
       plant_ ? plant_->state_names() : discrete_->column_names();
+  column_names.insert(column_names.end(), command_columns_.begin(), command_columns_.end());
+  columns_.assign(column_names.size(), 0.0);
   for (Observer* o : observers_) o->begin(column_names);
 
   std::unique_ptr<CvodeIntegrator> integrator;
@@ -208,7 +227,8 @@ RunStats Simulator::run() {
     // 1. Scenario events due at t.
     for (TaskState& ts : tasks_) {
       if (ts.pending && ts.pending->first == t) {
-        jumped |= ts.hold.hold(ts.pending->second);
+        // A command that only sets a reference changes no plant input.
+        jumped |= ts.hold.hold(ts.pending->second) && ts.task.command_input;
         ts.pending.reset();
       }
     }
@@ -256,13 +276,14 @@ RunStats Simulator::run() {
       for (std::size_t i = 0; i < ts.task.samplers.size(); ++i) {
         ts.measurements[i] = ts.task.samplers[i].sample(states, outputs, ts.y_meas);
       }
-      const double command = ts.task.controller->update(r, ts.measurements);
+      const double reference = ts.reference_task ? tasks_[*ts.reference_task].hold.value() : r;
+      const double command = ts.task.controller->update(reference, ts.measurements);
       if (!std::isfinite(command)) {
         throw SimulationError(
             "controller produced a non-finite command at t = " + time_text(t_s) + " s", t_s);
       }
       if (ts.task.computation_delay == 0) {
-        held_changed |= ts.hold.hold(command);
+        held_changed |= ts.hold.hold(command) && ts.task.command_input;
       } else {
         ts.pending.emplace(t + ts.task.computation_delay, command);
       }
@@ -349,7 +370,16 @@ void Simulator::record(double t_s, double r, std::span<const double> outputs,
   const double u = command_input_    ? inputs_[*command_input_]
                    : command_output_ ? outputs[*command_output_]
                                      : 0.0;
-  const TraceRow row{t_s, r, outputs[output_], y_meas_, u, states, logged};
+  std::span<const double> columns = states;
+  if (!command_columns_.empty()) {
+    // Copied into the scratch row allocated before the run.
+    std::copy(states.begin(), states.end(), columns_.begin());
+    for (std::size_t i = 0; i < tasks_.size(); ++i) {
+      columns_[states.size() + i] = tasks_[i].hold.value();
+    }
+    columns = columns_;
+  }
+  const TraceRow row{t_s, r, outputs[output_], y_meas_, u, columns, logged};
   for (Observer* o : observers_) o->record(row);
 }
 

@@ -1,6 +1,7 @@
 // The sample-and-hold ports between the continuous plant and the discrete controllers.
-// HeldInput is a zero-order hold on a plant input: it changes only at event times, and
-// reports whether it changed so the integrator is re-initialised only then. Sampler
+// HeldInput is a controller's zero-order hold (on a plant input, or on another
+// controller's reference): it changes only at event times, and reports whether it
+// changed so the integrator is re-initialised only then. Sampler
 // reads one plant signal at a tick; the measured output goes through a Measurement
 // (the sensor model) exactly once per sensor tick.
 #pragma once
@@ -13,9 +14,7 @@ namespace cosim {
 
 class HeldInput {
  public:
-  explicit HeldInput(std::size_t plant_input, double initial_value = 0.0)
-      : plant_input_(plant_input), value_(initial_value) {}
-  std::size_t plant_input() const { return plant_input_; }
+  explicit HeldInput(double initial_value = 0.0) : value_(initial_value) {}
   double value() const { return value_; }
   // Returns true when the held value changed (a jump of the right-hand side).
   bool hold(double value) {
@@ -25,7 +24,6 @@ class HeldInput {
   }
 
  private:
-  std::size_t plant_input_;
   double value_;
 };
 

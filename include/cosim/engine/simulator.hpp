@@ -46,7 +46,9 @@ struct ControlTask {
   SimTime computation_delay = 0;  // 0 <= delay < period: the hold is written at t + delay
   std::unique_ptr<DiscreteController> controller;
   std::vector<Sampler> samplers;  // one per measurement, in the controller's order
-  std::size_t command_input;      // the plant input the hold drives
+  // The plant input the hold drives; none when the command only sets other tasks'
+  // references (the outer loop of a cascade, Simulator::set_task_reference).
+  std::optional<std::size_t> command_input;
 };
 
 struct RunStats {
@@ -80,9 +82,20 @@ class Simulator final : private OdeSystem, private DenseOutput {
   void set_command_output(std::size_t plant_output);
   // Adds signal(t) to a plant input (a load torque, or the set-point in open loop).
   void add_input_signal(std::size_t plant_input, SignalPtr signal);
-  // Throws InputError for a bad delay or wiring, and for a controller around a discrete
-  // plant with direct feedthrough (y(k) would need u(k), which is computed from it).
-  void add_control_task(ControlTask task);
+  // Returns the task's index. Throws InputError for a bad delay or wiring, and for a
+  // controller around a discrete plant with direct feedthrough (y(k) would need u(k),
+  // which is computed from it).
+  std::size_t add_control_task(ControlTask task);
+  // The reference of `task` is the held command of task `source` instead of the
+  // set-point (a cascade: the outer loop's output is the inner loop's set-point). Tasks
+  // due at the same instant run in the order they were added, so the source must have
+  // been added before the task: the reference the task reads at t is the source's
+  // command at t (or, with the source's computation delay, the command it holds then).
+  // Throws InputError for an unknown index or a source not added before the task.
+  void set_task_reference(std::size_t task, std::size_t source);
+  // Every task's held command as a column after the plant's, named names[i] for task i
+  // (the trace's u.NAME columns); one name per task, given once every task is added.
+  void add_command_columns(std::vector<std::string> names);
   void add_observer(Observer& observer);
 
   // Runs once; throws SimulationError when the integration fails or a command, a state or
@@ -98,6 +111,7 @@ class Simulator final : private OdeSystem, private DenseOutput {
     std::optional<std::pair<SimTime, double>> pending;  // a delayed hold write
     std::unique_ptr<Measurement> sensor;                // its own measurement path; null: exact
     double y_meas = 0.0;                                // its last reading (NaN before the first)
+    std::optional<std::size_t> reference_task;          // whose command is its reference
   };
   struct InputSignal {
     std::size_t plant_input;
@@ -133,6 +147,8 @@ class Simulator final : private OdeSystem, private DenseOutput {
   std::vector<InputSignal> input_signals_;
   std::vector<TaskState> tasks_;
   std::vector<Observer*> observers_;
+  std::vector<std::string> command_columns_;  // the names of the tasks' command columns
+  std::vector<double> columns_;      // scratch: a row's plant columns and the tasks' commands
   std::vector<double> held_inputs_;  // the holds' part of the plant inputs, per event
   std::vector<double> inputs_;       // plant input values, rebuilt at every evaluation
   PeriodicTask log_task_{1, 0};      // the log points, from the options' period
