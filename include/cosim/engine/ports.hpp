@@ -1,20 +1,20 @@
 // The sample-and-hold ports between the continuous plant and the discrete controllers.
-// HeldInput is a zero-order hold on a plant input: it changes only at event times, and
-// reports whether it changed so the integrator is re-initialised only then. Sampler
+// HeldInput is a controller's zero-order hold (on a plant input, or on another
+// controller's reference): it changes only at event times, and reports whether it
+// changed so the integrator is re-initialised only then. Sampler
 // reads one plant signal at a tick; the measured output goes through a Measurement
 // (the sensor model) exactly once per sensor tick.
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <span>
 
 namespace cosim {
 
 class HeldInput {
  public:
-  explicit HeldInput(std::size_t plant_input, double initial_value = 0.0)
-      : plant_input_(plant_input), value_(initial_value) {}
-  std::size_t plant_input() const { return plant_input_; }
+  explicit HeldInput(double initial_value = 0.0) : value_(initial_value) {}
   double value() const { return value_; }
   // Returns true when the held value changed (a jump of the right-hand side).
   bool hold(double value) {
@@ -24,7 +24,6 @@ class HeldInput {
   }
 
  private:
-  std::size_t plant_input_;
   double value_;
 };
 
@@ -33,6 +32,10 @@ class Measurement {
  public:
   virtual ~Measurement() = default;
   virtual double measure(double t_s, double true_value) = 0;
+  // The measurement path of control task `task`, from its first reading: the same model
+  // with a stream of its own, so that what one task reads never depends on when another
+  // one reads. Task 0's path draws as this one would, so a single loop reads as before.
+  virtual std::unique_ptr<Measurement> path_for_task(std::size_t task) const = 0;
 };
 
 class Sampler {

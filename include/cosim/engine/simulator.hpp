@@ -50,7 +50,9 @@ struct ControlTask {
   SimTime computation_delay = 0;  // 0 <= delay < period: the hold is written at t + delay
   std::unique_ptr<DiscreteController> controller;
   std::vector<Sampler> samplers;  // one per measurement, in the controller's order
-  std::size_t command_input;      // the plant input the hold drives
+  // The plant input the hold drives; none when the command only sets other tasks'
+  // references (the outer loop of a cascade, Simulator::set_task_reference).
+  std::optional<std::size_t> command_input;
 };
 
 // Which path advances a continuous plant, and why (for the run's summary).
@@ -62,7 +64,7 @@ struct SolverChoice {
 struct RunStats {
   IntegratorStats integrator;
   long controller_ticks = 0;
-  long mode_changes = 0;  // plant components' mode changes (Observer::mode_change)
+  long mode_changes = 0;               // plant components' mode changes (Observer::mode_change)
   std::optional<SolverChoice> solver;  // none for a discrete plant
 };
 
@@ -79,7 +81,10 @@ class Simulator final : private OdeSystem, private DenseOutput {
   // r. With a discrete plant, this and add_input_signal throw InputError for an impulse
   // between two samples.
   void set_reference(SignalPtr reference);
-  // y: the plant output that the trace, the metrics and the sensor read.
+  // y: the plant output that the trace, the metrics and the sensor read. Each control
+  // task reads the sensor through its own path (Measurement::path_for_task) at its own
+  // ticks; the trace's y_meas is the first task's reading (the sensor's at the log points
+  // in open loop).
   void set_output(std::size_t plant_output, Measurement* sensor);
   // The plant output the sensor reads instead of y (an anti-aliasing filter's).
   void set_measured_output(std::size_t plant_output) { measured_output_ = plant_output; }
@@ -89,9 +94,20 @@ class Simulator final : private OdeSystem, private DenseOutput {
   void set_command_output(std::size_t plant_output);
   // Adds signal(t) to a plant input (a load torque, or the set-point in open loop).
   void add_input_signal(std::size_t plant_input, SignalPtr signal);
-  // Throws InputError for a bad delay or wiring, and for a controller around a discrete
-  // plant with direct feedthrough (y(k) would need u(k), which is computed from it).
-  void add_control_task(ControlTask task);
+  // Returns the task's index. Throws InputError for a bad delay or wiring, and for a
+  // controller around a discrete plant with direct feedthrough (y(k) would need u(k),
+  // which is computed from it).
+  std::size_t add_control_task(ControlTask task);
+  // The reference of `task` is the held command of task `source` instead of the
+  // set-point (a cascade: the outer loop's output is the inner loop's set-point). Tasks
+  // due at the same instant run in the order they were added, so the source must have
+  // been added before the task: the reference the task reads at t is the source's
+  // command at t (or, with the source's computation delay, the command it holds then).
+  // Throws InputError for an unknown index or a source not added before the task.
+  void set_task_reference(std::size_t task, std::size_t source);
+  // Every task's held command as a column after the plant's, named names[i] for task i
+  // (the trace's u.NAME columns); one name per task, given once every task is added.
+  void add_command_columns(std::vector<std::string> names);
   void add_observer(Observer& observer);
 
   // The exact path applies when the plant is linear time-invariant (no linearization
@@ -112,6 +128,9 @@ class Simulator final : private OdeSystem, private DenseOutput {
     std::int64_t next_tick = 0;
     std::vector<double> measurements;                   // scratch, one per sampler
     std::optional<std::pair<SimTime, double>> pending;  // a delayed hold write
+    std::unique_ptr<Measurement> sensor;                // its own measurement path; null: exact
+    double y_meas = 0.0;                                // its last reading (NaN before the first)
+    std::optional<std::size_t> reference_task;          // whose command is its reference
   };
   struct InputSignal {
     std::size_t plant_input;
@@ -158,12 +177,14 @@ class Simulator final : private OdeSystem, private DenseOutput {
   std::vector<InputSignal> input_signals_;
   std::vector<TaskState> tasks_;
   std::vector<Observer*> observers_;
+  std::vector<std::string> command_columns_;  // the names of the tasks' command columns
+  std::vector<double> columns_;      // scratch: a row's plant columns and the tasks' commands
   std::vector<double> held_inputs_;  // the holds' part of the plant inputs, per event
   std::vector<double> inputs_;       // plant input values, rebuilt at every evaluation
   PeriodicTask log_task_{1, 0};      // the log points, from the options' period
   std::int64_t next_log_ = 0;        // the next log point's index
   SimTime advance_end_ = 0;          // the event the integrator is advancing to
-  double y_meas_ = 0.0;              // the sensor's last reading (NaN before the first)
+  double y_meas_ = 0.0;              // the trace's y_meas (NaN before the first reading)
   bool linear_ = false;              // the plant is its linear model (no linearization notes)
   Eigen::MatrixXd linear_A_;         // its A: df/dx, the same at every (t, x)
   bool ran_ = false;
