@@ -4,28 +4,26 @@
 
 #include "cosim/core/error.hpp"
 #include "cosim/models/nonlinear_blocks.hpp"
+#include "models/static_block.hpp"
 
 namespace cosim {
 
 namespace {
 
-class CornerBlock final : public Component {
+// The model is the piece of slope 1: inside the limits of a saturation (where it holds
+// exactly), outside a dead zone (where the offset of the nearer end is dropped).
+class CornerBlock final : public StaticBlock {
  public:
   enum class Kind { saturation, dead_zone };
 
   CornerBlock(std::string name, Kind kind, double lower, double upper)
-      : Component(std::move(name)), kind_(kind), lower_(lower), upper_(upper) {
+      : StaticBlock(std::move(name), 1.0, true), kind_(kind), lower_(lower), upper_(upper) {
     if (!(lower < upper)) {
       throw InputError(std::string(kind_name()) + " '" + this->name() +
                        "': lower must be below upper");
     }
     band_ = kThresholdBand * (upper - lower + std::max(std::abs(lower), std::abs(upper)));
   }
-
-  std::vector<std::string> state_names() const override { return {}; }
-  std::vector<std::string> input_names() const override { return {"u"}; }
-  std::vector<std::string> output_names() const override { return {"y"}; }
-  bool has_direct_feedthrough() const override { return true; }
 
   void outputs(double, std::span<const double>, std::span<const double> u,
                std::span<double> y) const override {
@@ -41,15 +39,6 @@ class CornerBlock final : public Component {
         y[0] = saturates ? upper_ : u[0] - upper_;
         break;
     }
-  }
-  void derivatives(double, std::span<const double>, std::span<const double>,
-                   std::span<double>) const override {}
-
-  // The piece of slope 1: inside the limits of a saturation, outside a dead zone (where
-  // the offset of the nearer end is dropped).
-  LinearBlock linearization() const override {
-    return {Eigen::MatrixXd(0, 0), Eigen::MatrixXd(0, 1), Eigen::MatrixXd(1, 0),
-            Eigen::MatrixXd::Identity(1, 1)};
   }
   std::string linearization_note() const override {
     return std::string(kind_name()) + " '" + name() +

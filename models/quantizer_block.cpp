@@ -3,39 +3,25 @@
 
 #include "cosim/core/error.hpp"
 #include "cosim/models/nonlinear_blocks.hpp"
+#include "models/static_block.hpp"
 
 namespace cosim {
 
 namespace {
 
-class Quantizer final : public Component {
+// On average the staircase follows its input: its model is unit gain, and it counts as a
+// feedthrough like that model (an instantaneous quantizer in a loop is an algebraic loop),
+// though outputs() reads the level, which the input moves at events only.
+class Quantizer final : public StaticBlock {
  public:
-  Quantizer(std::string name, double step) : Component(std::move(name)), step_(step) {}
-
-  std::vector<std::string> state_names() const override { return {}; }
-  std::vector<std::string> input_names() const override { return {"u"}; }
-  std::vector<std::string> output_names() const override { return {"y"}; }
-  // Like its unit-gain model (an instantaneous quantizer in a loop is an algebraic loop),
-  // though outputs() reads the level, which the input moves at events only.
-  bool has_direct_feedthrough() const override { return true; }
+  Quantizer(std::string name, double step) : StaticBlock(std::move(name), 1.0, true), step_(step) {}
 
   void outputs(double, std::span<const double>, std::span<const double>,
                std::span<double> y) const override {
     y[0] = level_ * step_;
   }
-  void derivatives(double, std::span<const double>, std::span<const double>,
-                   std::span<double>) const override {}
-
-  // On average the staircase follows its input: unit gain.
-  LinearBlock linearization() const override {
-    return {Eigen::MatrixXd(0, 0), Eigen::MatrixXd(0, 1), Eigen::MatrixXd(1, 0),
-            Eigen::MatrixXd::Identity(1, 1)};
-  }
   std::string linearization_note() const override {
     return "quantizer '" + name() + "': the steps ignored (unit gain)";
-  }
-  bool acts_linearly(std::span<const double>, std::span<const double>) const override {
-    return false;
   }
 
   std::size_t crossing_count() const override { return 2; }

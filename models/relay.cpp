@@ -5,6 +5,7 @@
 
 #include "cosim/core/error.hpp"
 #include "cosim/models/nonlinear_blocks.hpp"
+#include "models/static_block.hpp"
 
 namespace cosim {
 
@@ -15,9 +16,12 @@ struct RelayParameters {
   double on_value = 1.0, off_value = -1.0;
 };
 
-class Relay final : public Component {
+// No linear region: its model holds the output at the value it has (zero gain), and the
+// output is the mode's value, which the input moves at events only (no feedthrough).
+class Relay final : public StaticBlock {
  public:
-  Relay(std::string name, const RelayParameters& p) : Component(std::move(name)), p_(p) {
+  Relay(std::string name, const RelayParameters& p)
+      : StaticBlock(std::move(name), 0.0, false), p_(p) {
     if (!(p.off_point < p.on_point)) {
       throw InputError("relay '" + this->name() + "': off_point must be below on_point");
     }
@@ -25,29 +29,12 @@ class Relay final : public Component {
             (p.on_point - p.off_point + std::max(std::abs(p.on_point), std::abs(p.off_point)));
   }
 
-  std::vector<std::string> state_names() const override { return {}; }
-  std::vector<std::string> input_names() const override { return {"u"}; }
-  std::vector<std::string> output_names() const override { return {"y"}; }
-  // The output is the mode's value: the input moves it only at an event.
-  bool has_direct_feedthrough() const override { return false; }
-
   void outputs(double, std::span<const double>, std::span<const double>,
                std::span<double> y) const override {
     y[0] = on_ ? p_.on_value : p_.off_value;
   }
-  void derivatives(double, std::span<const double>, std::span<const double>,
-                   std::span<double>) const override {}
-
-  // No linear region: the model holds the output at the value it has (zero gain).
-  LinearBlock linearization() const override {
-    return {Eigen::MatrixXd(0, 0), Eigen::MatrixXd(0, 1), Eigen::MatrixXd(1, 0),
-            Eigen::MatrixXd::Zero(1, 1)};
-  }
   std::string linearization_note() const override {
     return "relay '" + name() + "': no linear model (zero gain taken)";
-  }
-  bool acts_linearly(std::span<const double>, std::span<const double>) const override {
-    return false;
   }
 
   std::size_t crossing_count() const override { return 2; }
