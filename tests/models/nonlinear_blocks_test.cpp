@@ -112,13 +112,17 @@ TEST_CASE(
 }
 
 TEST_CASE("A quantizer and a dead zone on a ramp change at the closed-form times") {
-  SECTION("quantizer: a level at each half step (k + 1/2) q") {
+  // The block named b between the ramp u = t and an integrator x' = b.y.
+  const auto on_ramp = [](const std::string& block) {
     const std::string components =
-        "    q: {type: quantizer, step: 0.25}\n"
-        "    lag:\n      type: ode\n      states: {x: 0.0}\n      inputs: [u]\n"
+        "    b: " + block +
+        "\n    lag:\n      type: ode\n      states: {x: 0.0}\n      inputs: [u]\n"
         "      derivatives: {x: u}\n      outputs: {x: x}\n";
-    const Run run = run_scenario(open_loop(1.0, components, "[q.y -> lag.u]", "    v: q.u\n",
-                                           "lag.x", "{type: ramp, slope: 1.0}"));
+    return run_scenario(open_loop(1.0, components, "[b.y -> lag.u]", "    v: b.u\n", "lag.x",
+                                  "{type: ramp, slope: 1.0}"));
+  };
+  SECTION("quantizer: a level at each half step (k + 1/2) q") {
+    const Run run = on_ramp("{type: quantizer, step: 0.25}");
     // u = t crosses 0.125, 0.375, 0.625, 0.875 in 1 s.
     REQUIRE(run.modes.changes.size() == 4);
     for (std::size_t k = 0; k < 4; ++k) {
@@ -128,12 +132,7 @@ TEST_CASE("A quantizer and a dead zone on a ramp change at the closed-form times
     CHECK(run.trace.y.back() == Approx(0.25 * (0.875 + 0.625 + 0.375 + 0.125)).epsilon(1e-10));
   }
   SECTION("dead zone: zero output until the ramp leaves the zone") {
-    const std::string components =
-        "    zone: {type: dead_zone, lower: -0.4, upper: 0.4}\n"
-        "    lag:\n      type: ode\n      states: {x: 0.0}\n      inputs: [u]\n"
-        "      derivatives: {x: u}\n      outputs: {x: x}\n";
-    const Run run = run_scenario(open_loop(1.0, components, "[zone.y -> lag.u]", "    v: zone.u\n",
-                                           "lag.x", "{type: ramp, slope: 1.0}"));
+    const Run run = on_ramp("{type: dead_zone, lower: -0.4, upper: 0.4}");
     REQUIRE(run.modes.changes.size() == 1);
     CHECK(std::abs(run.modes.changes[0].t_s - 0.4) <= 1e-9);
     // x = (t - 0.4)^2 / 2 from t = 0.4.
