@@ -73,35 +73,36 @@ struct CvodeIntegrator::Sundials {
     throw SimulationError(message, t_s);
   }
 
-  // Exceptions must not cross into C: report a failure as CVODE documents it.
-  static int rhs(sunrealtype t, N_Vector x, N_Vector dxdt, void* user_data) {
-    auto* self = static_cast<Sundials*>(user_data);
+  // Exceptions must not cross into C: a callback reports a failure as CVODE documents it
+  // (-1), keeping what went wrong for the error message.
+  template <typename Call>
+  int guarded(const char* what, Call call) {
     try {
-      self->system->rhs(t, std::span<const double>(N_VGetArrayPointer(x), self->size),
-                        std::span<double>(N_VGetArrayPointer(dxdt), self->size));
+      call();
       return 0;
     } catch (const std::exception& e) {
-      self->last_error = std::string("right-hand side threw: ") + e.what();
+      last_error = std::string(what) + " threw: " + e.what();
       return -1;
     } catch (...) {
-      self->last_error = "right-hand side threw an unknown exception";
+      last_error = std::string(what) + " threw an unknown exception";
       return -1;
     }
   }
 
+  static int rhs(sunrealtype t, N_Vector x, N_Vector dxdt, void* user_data) {
+    auto* self = static_cast<Sundials*>(user_data);
+    return self->guarded("right-hand side", [&] {
+      self->system->rhs(t, std::span<const double>(N_VGetArrayPointer(x), self->size),
+                        std::span<double>(N_VGetArrayPointer(dxdt), self->size));
+    });
+  }
+
   static int crossings(sunrealtype t, N_Vector x, sunrealtype* g, void* user_data) {
     auto* self = static_cast<Sundials*>(user_data);
-    try {
+    return self->guarded("crossing functions", [&] {
       self->system->crossings(t, std::span<const double>(N_VGetArrayPointer(x), self->size),
                               std::span<double>(g, self->crossing_count));
-      return 0;
-    } catch (const std::exception& e) {
-      self->last_error = std::string("crossing functions threw: ") + e.what();
-      return -1;
-    } catch (...) {
-      self->last_error = "crossing functions threw an unknown exception";
-      return -1;
-    }
+    });
   }
 
   // J = df/dx, the system's constant matrix (column-major both).

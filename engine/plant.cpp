@@ -241,7 +241,6 @@ std::span<const Plant::ModeChange> Plant::update_modes(double t_s, std::span<dou
     }
     if (!changed) break;
   }
-  evaluate(t_s, x, inputs);
   return mode_changes_;
 }
 

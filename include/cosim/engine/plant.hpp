@@ -58,7 +58,8 @@ class Plant {
   // Moves every component with crossings to the mode (t, x, inputs) calls for, given which
   // functions crossed (crossing_count() values; empty: none, at an event of the run); a
   // component may set its states in x there. Returns the modes that changed (x is
-  // unchanged when none did); it allocates nothing.
+  // unchanged when none did); it allocates nothing. outputs() are then not evaluated in
+  // the new modes: the caller evaluates when it reads them.
   struct ModeChange {
     const Component* component;
     const char* what;  // Component::update_mode's text
