@@ -27,11 +27,14 @@ target_include_directories(cosim_bench_ode_plant PRIVATE ${PROJECT_SOURCE_DIR})
 # What starting `cosim` costs against a trivial program (bench/README.md).
 if(TARGET cosim)
   add_executable(cosim_bench_trivial_program trivial_program.cpp)
+  add_executable(cosim_bench_cxx_runtime_program cxx_runtime_program.cpp)
   add_executable(cosim_bench_startup startup_bench.cpp)
   target_link_libraries(cosim_bench_startup PRIVATE cosim_options)
   target_include_directories(cosim_bench_startup PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(cosim_bench_startup PRIVATE
     COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" COSIM_EXE="$<TARGET_FILE:cosim>"
-    COSIM_TRIVIAL_PROGRAM="$<TARGET_FILE:cosim_bench_trivial_program>")
-  add_dependencies(cosim_bench_startup cosim cosim_bench_trivial_program)
+    COSIM_TRIVIAL_PROGRAM="$<TARGET_FILE:cosim_bench_trivial_program>"
+    COSIM_CXX_RUNTIME_PROGRAM="$<TARGET_FILE:cosim_bench_cxx_runtime_program>")
+  add_dependencies(cosim_bench_startup cosim cosim_bench_trivial_program
+    cosim_bench_cxx_runtime_program)
 endif()

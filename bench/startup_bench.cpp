@@ -1,11 +1,13 @@
 // What starting the command costs (issue 13's start-up): `cosim --help`, `cosim validate`
 // and a small `cosim run` (the first-order deadbeat exercise, 20 samples) against a
-// trivial C++ program (bench/trivial_program.cpp: main returns 0), each started as a
-// child process. The figure is each child's CPU time (user + system, from wait4), steadier
-// than wall time on a loaded machine; the routes are interleaved, medians of the
+// trivial C++ program (bench/trivial_program.cpp: main returns 0) and against the C++
+// runtime's own start-up (bench/cxx_runtime_program.cpp: one line through std::cout), each
+// started as a child process. The figure is each child's CPU time (user + system, from wait4),
+// steadier than wall time on a loaded machine; the routes are interleaved, medians of the
 // repetitions (40, or 10 with --quick). Prints the milliseconds of each and
 // `ratio startup_help VALUE`, `ratio startup_validate VALUE`, `ratio startup_small_run VALUE`
-// (each over the trivial program; the target is 2 for --help and the small run).
+// (each over the trivial program; the target is 2 for --help and the small run), and
+// `ratio startup_NAME_over_cxx_runtime VALUE` (each over the C++ runtime's start-up).
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -65,6 +67,7 @@ int main(int argc, char** argv) {
   };
   std::vector<Route> routes{
       {"trivial", {COSIM_TRIVIAL_PROGRAM}, {}},
+      {"cxx_runtime", {COSIM_CXX_RUNTIME_PROGRAM}, {}},
       {"help", {COSIM_EXE, "--help"}, {}},
       {"validate",
        {COSIM_EXE, "validate", COSIM_SOURCE_DIR "/scenarios/antenna/state_feedback.yaml"},
@@ -77,7 +80,8 @@ int main(int argc, char** argv) {
     for (Route& route : routes) route.ms.push_back(child_cpu_ms(route.args));
   }
   std::filesystem::remove_all(out);
-  const double trivial = cosim::bench::median(routes.front().ms);
+  const double trivial = cosim::bench::median(routes[0].ms);
+  const double cxx_runtime = cosim::bench::median(routes[1].ms);
   for (const Route& route : routes) {
     std::printf("%-10s %7.2f ms CPU (median of %d)\n", route.name, cosim::bench::median(route.ms),
                 repetitions);
@@ -85,6 +89,10 @@ int main(int argc, char** argv) {
   for (std::size_t i = 1; i < routes.size(); ++i) {
     std::printf("ratio startup_%s %.3f\n", routes[i].name,
                 cosim::bench::median(routes[i].ms) / trivial);
+  }
+  for (std::size_t i = 2; i < routes.size(); ++i) {
+    std::printf("ratio startup_%s_over_cxx_runtime %.3f\n", routes[i].name,
+                cosim::bench::median(routes[i].ms) / cxx_runtime);
   }
   return 0;
 }
