@@ -1,8 +1,12 @@
 #include "cosim/engine/point_file.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <string>
 
 #include "cosim/core/error.hpp"
@@ -14,6 +18,28 @@ constexpr std::size_t kBufferPoints = 8192;  // 256 KiB
 
 [[noreturn]] void fail(const char* what) {
   throw Error(std::string("the run's temporary point file: ") + what + ": " + std::strerror(errno));
+}
+
+// An unnamed file, gone when closed, in the temporary directory the user chose (TMPDIR,
+// which std::tmpfile ignores): O_TMPFILE where the file system has it, else a named file
+// unlinked at once. nullptr, with errno set, when it cannot be made.
+std::FILE* unnamed_temporary_file() {
+  std::error_code error;
+  const std::string dir = std::filesystem::temp_directory_path(error).string();
+  if (error) {
+    errno = error.value();
+    return nullptr;
+  }
+  int fd = ::open(dir.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0600);
+  if (fd < 0) {
+    std::string name = dir + "/cosim-points-XXXXXX";
+    fd = ::mkostemp(name.data(), O_CLOEXEC);
+    if (fd < 0) return nullptr;
+    ::unlink(name.c_str());
+  }
+  std::FILE* f = ::fdopen(fd, "w+b");
+  if (f == nullptr) ::close(fd);
+  return f;
 }
 
 }  // namespace
@@ -38,8 +64,8 @@ void PointFile::write_buffer() const {
   if (buffer_.empty()) return;
   if (!file_) {
     // Made when the first buffer is full: a run of fewer points never touches the disk.
-    file_.reset(std::tmpfile());
-    if (!file_) fail("cannot create it");
+    file_.reset(unnamed_temporary_file());
+    if (!file_) fail("cannot create it in the temporary directory (TMPDIR)");
   }
   if (std::fwrite(buffer_.data(), sizeof(OutputPoint), buffer_.size(), file_.get()) !=
       buffer_.size()) {

@@ -5,7 +5,11 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
+#include <string>
 #include <vector>
+
+#include "tests/temp_dir.hpp"
 
 using namespace cosim;
 
@@ -88,4 +92,25 @@ TEST_CASE("a window of points is the points between its times, ends included", "
     CHECK(inside[i].u == u[100 + i]);
   }
   CHECK(WindowPoints(columns, 0.10005, 0.10095).size() == 0);  // between two points
+}
+
+// The file goes where TMPDIR says, as every temporary file of the run does: a folder that
+// does not exist is an error that names it, and an existing one works.
+TEST_CASE("the point file is made in the directory TMPDIR names", "[point_file]") {
+  const char* before = std::getenv("TMPDIR");
+  const std::string saved = before != nullptr ? before : "";
+  const test::TempDir dir;
+  const std::string missing = (dir.path() / "missing").string();
+  ::setenv("TMPDIR", missing.c_str(), 1);
+  PointFile file;
+  CHECK_THROWS_WITH(record_points(file, 1.0), Catch::Contains("TMPDIR"));
+  ::setenv("TMPDIR", dir.path().c_str(), 1);
+  PointFile elsewhere;
+  record_points(elsewhere, 1.0);
+  CHECK(read_all(elsewhere).size() == kPoints);
+  if (before != nullptr) {
+    ::setenv("TMPDIR", saved.c_str(), 1);
+  } else {
+    ::unsetenv("TMPDIR");
+  }
 }
