@@ -91,12 +91,16 @@ typedef struct cosim_plugin_component {
   /* dxdt = f(t, x, u), dxdt of state_count entries. Required when state_count > 0. */
   int32_t (*derivatives)(void* instance, double t_s, const double* x, const double* u, double* dxdt,
                          char* error, uint32_t error_size);
-  /* The linear model dx/dt = A x + B u, y = C x + D u (exact for a linear component, of
-   * its linear region for a nonlinear one), for the loop's analysis and the controller
-   * designs. A (state x state), B (state x input), C (output x state), D (output x input)
-   * are host-owned, zero-filled, row-major arrays. Called when the scenario is built,
-   * not during the run. Optional: NULL, and the host differentiates outputs and
-   * derivatives numerically at x = 0, u = 0, t = 0. */
+  /* The exact linear model dx/dt = A x + B u, y = C x + D u of a linear time-invariant
+   * component, for the loop's analysis and the controller designs. The host takes it as
+   * exact at every x, u and t: it may advance the plant by the model's matrix exponential
+   * instead of integrating (solver.method auto) and gives CVODE its Jacobian. So a
+   * nonlinear or time-varying component must leave it NULL. A (state x state),
+   * B (state x input), C (output x state), D (output x input) are host-owned,
+   * zero-filled, row-major arrays. Called when the scenario is built, not during the run.
+   * Optional: NULL, and the host differentiates outputs and derivatives numerically at
+   * x = 0, u = 0, t = 0, notes that the plant is not known to be linear, and integrates
+   * the equations. */
   int32_t (*linearization)(void* instance, double* A, double* B, double* C, double* D, char* error,
                            uint32_t error_size);
   void (*destroy)(void* instance); /* frees the instance. Required. */

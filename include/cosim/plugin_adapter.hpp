@@ -16,7 +16,8 @@
 //     bool direct_feedthrough() const;
 //     void outputs(double t_s, const double* x, const double* u, double* y) const;
 //     void derivatives(double t_s, const double* x, const double* u, double* dxdt) const;
-//     // Optional: the linear model, row-major (plugin.h: linearization).
+//     // Optional, only for a linear time-invariant component: its exact linear model,
+//     // row-major (plugin.h: linearization).
 //     void linearization(double* A, double* B, double* C, double* D) const;
 //   };
 //   COSIM_PLUGIN_COMPONENT(my_lag, MyLag)

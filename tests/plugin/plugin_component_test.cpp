@@ -52,9 +52,10 @@ TEST_CASE("a component plugin without a linear model is differentiated numerical
 
 TEST_CASE("a component plugin that fails in its derivatives stops the run", "[plugin]") {
   const TempDir dir;
-  // On CVODE, which evaluates the derivatives throughout: the plugin gives a linear model,
-  // so auto would take the exact path, which evaluates them only at restarts and would
-  // see the failure (a table in time, so not time-invariant) at the first one after it.
+  // On CVODE, which evaluates the derivatives throughout. The plugin inherits the lag's
+  // linear model although its derivatives depend on t (a table in time), which plugin.h
+  // forbids: auto would take the exact path, which evaluates them only at restarts and
+  // would see the failure only at the first one after it.
   ScenarioRun run(load_scenario(
       dir.write("failing.yaml",
                 speed_loop(plugin_converter(test_plugin(), "failing_lag"), builtin_pi())),
