@@ -13,7 +13,7 @@ ControllerBuild make_controller(const ControllerSpec& spec, const ControlledPlan
     p.fail("type", "unknown " + registry.what() + " '" + spec.type +
                        "' (known: " + joined(registry.names()) + ")");
   }
-  ControllerContext context{spec.type, spec.period_s, p, plant};
+  ControllerContext context{spec.type, spec.period_s, spec.delay_s, p, plant};
   ControllerBuild b = (*factory)(context);
   p.reject_unknown_keys();
   if (!b.controller && !b.analog_c_of_s) {

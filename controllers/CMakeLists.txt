@@ -4,6 +4,7 @@ cosim_add_library(controllers
   continuous_controller.cpp
   deadbeat_controller.cpp
   discretize_key.cpp
+  observer_feedback.cpp
   pid_controller.cpp
   state_feedback.cpp
   state_samplers.cpp

@@ -1,7 +1,9 @@
 #include "cosim/controllers/state_feedback.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "cosim/controllers/observer_feedback.hpp"
 #include "cosim/core/eigen_conversions.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/lti/pole_placement.hpp"
@@ -25,11 +27,18 @@ nlohmann::json StateFeedback::describe() const {
 
 namespace {
 
+// Fails unless exactly one of `gains` (the key that gives them: "K", "L"), poles and
+// poles_s is written.
+void require_one_of(ParameterMap& p, const std::string& gains) {
+  if (int{p.has(gains)} + int{p.has("poles")} + int{p.has("poles_s")} != 1) {
+    p.fail_here("give exactly one of " + gains + ", poles (z) and poles_s (s)");
+  }
+}
+
 // The z-plane poles of a design: `poles` as given, or `poles_s` mapped by z = exp(s T) so
 // that the loop keeps its speed when the period changes.
 Roots desired_poles(ParameterMap& p, double period_s) {
   const bool in_z = p.has("poles");
-  if (in_z == p.has("poles_s")) p.fail_here("give exactly one of K, poles (z) and poles_s (s)");
   Roots poles;
   for (const std::complex<double> v : p.complex_numbers(in_z ? "poles" : "poles_s")) {
     poles.push_back(in_z ? v : std::exp(v * period_s));
@@ -38,29 +47,42 @@ Roots desired_poles(ParameterMap& p, double period_s) {
   return poles;
 }
 
-}  // namespace
+// A list of z-plane poles as {re: [...], im: [...]}.
+nlohmann::json pole_json(const Roots& poles) {
+  nlohmann::json re = nlohmann::json::array(), im = nlohmann::json::array();
+  for (const auto& z : poles) {
+    re.push_back(z.real());
+    im.push_back(z.imag());
+  }
+  return {{"re", re}, {"im", im}};
+}
 
-ControllerBuild make_state_feedback(ControllerContext& context) {
-  ParameterMap& p = context.parameters;
+// K in the order of `states` and kr, given or designed, with the design for reports.
+struct Gains {
+  Eigen::RowVectorXd K;
+  double kr = 0.0;
+  nlohmann::json design;
+};
+
+Gains state_feedback_gains(ParameterMap& p, const ControllerContext& context,
+                           const std::vector<Sampler>& samplers) {
   const std::vector<std::string>& plant_states = context.plant.state_names;
   const std::vector<std::string> states = p.strings("states");
-  ControllerBuild b;
-  b.samplers = state_samplers(p, "states", plant_states);
   const ParameterNode& kr_node = p.node("kr");
   const bool kr_auto = kr_node.is_scalar() && kr_node.text() == "auto";
-  const std::optional<double> kr = kr_auto ? std::nullopt : std::optional(p.number("kr"));
+  const double kr = kr_auto ? 0.0 : p.number("kr");  // 0 until designed
 
+  require_one_of(p, "K");
   if (p.has("K")) {
     const std::vector<double> K = p.numbers("K");
     if (K.size() != states.size()) {
       p.fail("K", "has " + std::to_string(K.size()) + " gains for " +
                       std::to_string(states.size()) + " states");
     }
-    if (!kr) p.fail("kr", "auto needs a design (poles or poles_s), not given gains K");
+    if (kr_auto) p.fail("kr", "auto needs a design (poles or poles_s), not given gains K");
     p.allow("poles");
     p.allow("poles_s");
-    b.controller = std::make_unique<StateFeedback>(to_eigen(K).transpose(), *kr);
-    return b;
+    return {to_eigen(K).transpose(), kr, nullptr};
   }
   p.allow("K");
   if (states.size() != plant_states.size()) {
@@ -74,7 +96,7 @@ ControllerBuild make_state_feedback(ControllerContext& context) {
   try {
     requested = desired_poles(p, context.period_s);
     K_plant = place(zoh.A, zoh.B, requested);
-    reference_gain_value = kr ? *kr : reference_gain(zoh, K_plant);
+    reference_gain_value = kr_auto ? reference_gain(zoh, K_plant) : kr;
   } catch (const InputError& e) {
     if (std::string(e.what()).rfind(p.file(), 0) == 0) throw;
     p.fail_here(e.what());
@@ -82,19 +104,117 @@ ControllerBuild make_state_feedback(ControllerContext& context) {
   // The design is in the plant's state order; the controller samples in the listed order.
   Eigen::RowVectorXd K(static_cast<Eigen::Index>(states.size()));
   for (std::size_t i = 0; i < states.size(); ++i) {
-    K[static_cast<Eigen::Index>(i)] = K_plant[static_cast<Eigen::Index>(b.samplers[i].index())];
+    K[static_cast<Eigen::Index>(i)] = K_plant[static_cast<Eigen::Index>(samplers[i].index())];
   }
-  b.controller = std::make_unique<StateFeedback>(K, reference_gain_value);
   // The requested z-plane poles, for the figures that mark them next to the achieved ones.
-  nlohmann::json re = nlohmann::json::array(), im = nlohmann::json::array();
-  for (const auto& z : requested) {
-    re.push_back(z.real());
-    im.push_back(z.imag());
+  return {K,
+          reference_gain_value,
+          {{"method", "pole placement on the ZOH model"},
+           {"states", states},
+           {"requested_poles", pole_json(requested)}}};
+}
+
+// The entries of a row given in the order of `listed` (samplers of plant states), in the
+// plant's state order.
+Eigen::VectorXd in_plant_order(const Eigen::VectorXd& listed_values,
+                               const std::vector<Sampler>& listed) {
+  Eigen::VectorXd v(listed_values.size());
+  for (std::size_t i = 0; i < listed.size(); ++i) {
+    v[static_cast<Eigen::Index>(listed[i].index())] = listed_values[static_cast<Eigen::Index>(i)];
   }
-  b.design = {{"method", "pole placement on the ZOH model"},
-              {"states", states},
-              {"requested_poles", {{"re", re}, {"im", im}}}};
+  return v;
+}
+
+// observer.initial_estimate: a mapping state -> value; the states not named start at 0.
+Eigen::VectorXd initial_estimate(ParameterMap& m, const std::vector<std::string>& plant_states) {
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(plant_states.size()));
+  if (!m.has("initial_estimate")) {
+    m.allow("initial_estimate");
+    return x0;
+  }
+  ParameterMap given = m.map("initial_estimate");
+  for (const std::string& name : given.keys()) {
+    const auto it = std::find(plant_states.begin(), plant_states.end(), name);
+    if (it == plant_states.end()) given.fail(name, "'" + name + "' is not a plant state");
+    x0[it - plant_states.begin()] = given.number(name);
+  }
+  return x0;
+}
+
+// state_feedback with an `observer`: the gains act on the estimates of every plant state,
+// and the controller samples the measured output alone.
+ControllerBuild with_observer(ControllerContext& context, const std::vector<Sampler>& listed,
+                              const Gains& gains, ControllerBuild b) {
+  ParameterMap& p = context.parameters;
+  const std::vector<std::string>& plant_states = context.plant.state_names;
+  if (listed.size() != plant_states.size()) {
+    p.fail("states", "with an observer, K acts on the estimates of every plant state: list all " +
+                         std::to_string(plant_states.size()));
+  }
+  if (context.delay_s != 0.0) {
+    p.fail("observer", "needs delay 0: its model holds each command from its tick on");
+  }
+  ParameterMap m = p.map("observer");
+  const std::string form_name = m.optional_string("form").value_or("current");
+  if (form_name != "current" && form_name != "predictive") {
+    m.fail("form", "unknown form '" + form_name + "' (known: current, predictive)");
+  }
+  const ObserverForm form =
+      form_name == "current" ? ObserverForm::current : ObserverForm::predictive;
+  const StateSpace& zoh = context.plant.discrete;
+  Eigen::VectorXd L;
+  nlohmann::json observer_design{{"form", form_name}};
+  require_one_of(m, "L");
+  if (m.has("L")) {
+    const std::vector<double> given = m.numbers("L");
+    if (given.size() != listed.size()) {
+      m.fail("L", "has " + std::to_string(given.size()) + " gains for " +
+                      std::to_string(listed.size()) + " states");
+    }
+    L = in_plant_order(to_eigen(given), listed);
+    m.allow("poles");
+    m.allow("poles_s");
+  } else {
+    m.allow("L");
+    try {
+      const Roots requested = desired_poles(m, context.period_s);
+      L = observer_gain(zoh, form, requested);
+      observer_design["method"] = "pole placement on the ZOH model, by duality";
+      observer_design["requested_poles"] = pole_json(requested);
+    } catch (const InputError& e) {
+      if (std::string(e.what()).rfind(m.file(), 0) == 0) throw;
+      m.fail_here(e.what());
+    }
+  }
+  const Eigen::VectorXd x0 = initial_estimate(m, plant_states);
+  m.reject_unknown_keys();
+  const Eigen::RowVectorXd K = in_plant_order(gains.K.transpose(), listed).transpose();
+  try {
+    b.controller = std::make_unique<ObserverFeedback>(zoh, form, L, K, gains.kr, x0);
+  } catch (const InputError& e) {
+    p.fail("observer", e.what());
+  }
+  b.samplers = {Sampler(Sampler::Source::measured_output, 0)};
+  b.design["observer"] = observer_design;
   return b;
+}
+
+}  // namespace
+
+ControllerBuild make_state_feedback(ControllerContext& context) {
+  ParameterMap& p = context.parameters;
+  const std::vector<Sampler> state_samplers_listed =
+      state_samplers(p, "states", context.plant.state_names);
+  Gains gains = state_feedback_gains(p, context, state_samplers_listed);
+  ControllerBuild b;
+  b.design = std::move(gains.design);
+  if (!p.has("observer")) {
+    p.allow("observer");
+    b.samplers = state_samplers_listed;
+    b.controller = std::make_unique<StateFeedback>(gains.K, gains.kr);
+    return b;
+  }
+  return with_observer(context, state_samplers_listed, gains, std::move(b));
 }
 
 }  // namespace cosim

@@ -360,3 +360,68 @@ TEST_CASE("a continuous controller takes complex zeros and poles as conjugate pa
                         "lone.yaml", "  poles: [\"-10+10j\", -80]\n  gain: 2000.0"))),
                     Catch::Contains("controller.poles: -10+10j has no conjugate -10-10j"));
 }
+
+namespace {
+
+// `file` of scenarios/antenna with `from` replaced by `to` (once, required), written to dir.
+std::string variant(const test::TempDir& dir, const std::string& file, const std::string& from,
+                    const std::string& to) {
+  std::string text = test::read_text(kScenarios + file);
+  const std::size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+  return dir.write(file, text).string();
+}
+
+}  // namespace
+
+TEST_CASE("observer feedback from the angle alone is full-state feedback once it knows the start",
+          "[scenarios][design][observer]") {
+  const test::TempDir dir;
+  // The shipped file starts the antenna at 0.2 rad and the observer at 0.
+  const std::string knowing =
+      variant(dir, "observer_feedback.yaml", "initial_estimate: {rotor.theta: 0.0}",
+              "initial_estimate: {rotor.theta: 0.2}");
+  const std::string full_state =
+      variant(dir, "pole_placement.yaml", "initial_state: {rotor.theta: 0.0,",
+              "initial_state: {rotor.theta: 0.2,");
+  const FinishedRun observed = test::run_to_end(knowing);
+  const FinishedRun full = test::run_to_end(full_state);
+  // The same K, and the estimation error stays 0: the same trace at every log point.
+  REQUIRE(observed.trace.t_s == full.trace.t_s);
+  for (std::size_t i = 0; i < full.trace.t_s.size(); ++i) {
+    CHECK(observed.trace.y[i] == Approx(full.trace.y[i]).epsilon(1e-9).margin(1e-12));
+    CHECK(observed.trace.u[i] == Approx(full.trace.u[i]).epsilon(1e-9).margin(1e-9));
+  }
+  // The design: the observer's error poles are the ones asked for.
+  const nlohmann::json controller = controller_report(*observed.run);
+  const nlohmann::json& poles = controller.at("observer").at("poles");
+  std::vector<double> re = poles.at("re").get<std::vector<double>>();
+  std::sort(re.begin(), re.end());
+  CHECK(re[0] == Approx(0.1).margin(1e-9));
+  CHECK(re[1] == Approx(0.15).margin(1e-9));
+  CHECK(re[2] == Approx(0.2).margin(1e-9));
+
+  // Starting from a wrong estimate the response differs at first and joins full-state
+  // feedback's once the estimation error (poles 0.1 to 0.2) has died out.
+  const FinishedRun shipped = run_scenario("observer_feedback.yaml");
+  REQUIRE(shipped.trace.t_s == full.trace.t_s);
+  double early = 0.0, late = 0.0;
+  for (std::size_t i = 0; i < full.trace.t_s.size(); ++i) {
+    double& worst = full.trace.t_s[i] < 1.0 ? early : late;  // the first second, the rest
+    worst = std::max(worst, std::abs(shipped.trace.y[i] - full.trace.y[i]));
+  }
+  CHECK(early > 1e-3);
+  CHECK(late < 1e-2 * early);
+}
+
+TEST_CASE("an observer is refused with a computation delay, and names its keys",
+          "[scenarios][design][observer]") {
+  CHECK_THROWS_WITH(run_scenario("observer_feedback.yaml", {"controller.delay=0.01"}),
+                    Catch::Contains("observer_feedback.yaml:") &&
+                        Catch::Contains("controller.observer: needs delay 0"));
+  CHECK_THROWS_WITH(run_scenario("observer_feedback.yaml", {"controller.observer.form=late"}),
+                    Catch::Contains("controller.observer.form: unknown form 'late'"));
+  CHECK_THROWS_WITH(run_scenario("observer_feedback.yaml", {"controller.observer.L=[1, 2]"}),
+                    Catch::Contains("give exactly one of L, poles (z) and poles_s (s)"));
+}

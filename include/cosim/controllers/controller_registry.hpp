@@ -38,6 +38,7 @@ struct ControlledPlant {
 struct ControllerContext {
   std::string type;
   double period_s;           // the controller's sample period T
+  double delay_s;            // its computation delay: the hold is written delay_s after a tick
   ParameterMap& parameters;  // its keys; type, period, offset, delay and command already read
   const ControlledPlant& plant;
 };

@@ -1,0 +1,110 @@
+#include "cosim/controllers/observer_feedback.hpp"
+
+#include <cmath>
+
+#include "cosim/core/eigen_conversions.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/lti/pole_placement.hpp"
+
+namespace cosim {
+
+namespace {
+
+// The output map the form corrects with: C, or C Ad for the current form (its error is
+// e(k+1) = (I - L C) Ad e(k), whose eigenvalues are those of Ad - L C Ad).
+Eigen::RowVectorXd corrected_output(const StateSpace& zoh, ObserverForm form) {
+  const Eigen::RowVectorXd C = zoh.C.row(0);
+  return form == ObserverForm::current ? Eigen::RowVectorXd(C * zoh.A) : C;
+}
+
+}  // namespace
+
+Eigen::VectorXd observer_gain(const StateSpace& zoh, ObserverForm form, const Roots& poles) {
+  if (zoh.C.rows() != 1) throw InputError("observer: the plant must have one measured output");
+  // Duality: eig(A - L c) = eig(A' - c' L'), a state-feedback placement on (A', c').
+  const Eigen::RowVectorXd c = corrected_output(zoh, form);
+  try {
+    return place(zoh.A.transpose(), c.transpose(), poles).transpose();
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.find("not controllable") == std::string::npos) throw;
+    throw InputError(
+        std::string("observer: the plant's states are not observable from the measured "
+                    "output through the ZOH model") +
+        (form == ObserverForm::current ? " (for the current form: from C Ad)" : ""));
+  }
+}
+
+Eigen::MatrixXd observer_error_matrix(const StateSpace& zoh, ObserverForm form,
+                                      const Eigen::VectorXd& L) {
+  return zoh.A - L * corrected_output(zoh, form);
+}
+
+ObserverFeedback::ObserverFeedback(StateSpace zoh, ObserverForm form, Eigen::VectorXd L,
+                                   Eigen::RowVectorXd K, double kr,
+                                   Eigen::VectorXd initial_estimate)
+    : zoh_(std::move(zoh)),
+      form_(form),
+      L_(std::move(L)),
+      K_(std::move(K)),
+      kr_(kr),
+      x_hat_(std::move(initial_estimate)),
+      x_bar_(x_hat_.size()) {
+  const Eigen::Index n = zoh_.A.rows();
+  if (zoh_.B.cols() != 1 || zoh_.C.rows() != 1) {
+    throw InputError("observer: the plant model must have one input and one output");
+  }
+  if (!zoh_.D.isZero()) {
+    throw InputError(
+        "observer: the measured output depends on the command directly (feedthrough D), "
+        "which the observer's model x(k+1) = Ad x + Bd u, y = C x leaves out");
+  }
+  if (L_.size() != n || K_.size() != n || x_hat_.size() != n) {
+    throw InputError("observer: L, K and the initial estimate need one entry per state (" +
+                     std::to_string(n) + ")");
+  }
+  if (!L_.allFinite() || !K_.allFinite() || !x_hat_.allFinite() || !std::isfinite(kr_)) {
+    throw InputError("observer: L, K, kr and the initial estimate must be finite");
+  }
+}
+
+double ObserverFeedback::update(double reference, std::span<const double> measured_output) {
+  const double y = measured_output[0];
+  const auto C = zoh_.C.row(0);
+  if (form_ == ObserverForm::current) {
+    // x_bar(0) is the initial estimate itself: there is no command before the first tick.
+    if (started_) {
+      x_bar_.noalias() = zoh_.A * x_hat_;
+      x_bar_ += zoh_.B.col(0) * u_previous_;
+    } else {
+      x_bar_ = x_hat_;
+    }
+    x_hat_ = x_bar_ + L_ * (y - C.dot(x_bar_));
+    u_previous_ = -K_.dot(x_hat_) + kr_ * reference;
+    started_ = true;
+    return u_previous_;
+  }
+  const double u = -K_.dot(x_hat_) + kr_ * reference;
+  const double innovation = y - C.dot(x_hat_);
+  x_bar_.noalias() = zoh_.A * x_hat_;
+  x_hat_ = x_bar_ + zoh_.B.col(0) * u + L_ * innovation;
+  return u;
+}
+
+nlohmann::json ObserverFeedback::describe() const {
+  const Eigen::VectorXcd poles = observer_error_matrix(zoh_, form_, L_).eigenvalues();
+  nlohmann::json re = nlohmann::json::array(), im = nlohmann::json::array();
+  for (const std::complex<double>& z : poles) {
+    re.push_back(z.real());
+    im.push_back(z.imag());
+  }
+  return {{"type", "state_feedback"},
+          {"K", to_vector(K_.transpose())},
+          {"kr", kr_},
+          {"observer",
+           {{"form", form_ == ObserverForm::current ? "current" : "predictive"},
+            {"L", to_vector(L_)},
+            {"poles", {{"re", re}, {"im", im}}}}}};
+}
+
+}  // namespace cosim
