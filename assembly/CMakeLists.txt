@@ -14,6 +14,7 @@ cosim_add_library(assembly
   scenario_overrides.cpp
   scenario_run.cpp
   scenario_time.cpp
+  tick_jitter_spec.cpp
   signal_parser.cpp
   sweep_plan.cpp
   sweep_section.cpp

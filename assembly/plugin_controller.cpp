@@ -46,7 +46,7 @@ ControllerBuild make_plugin_controller(ControllerContext& context) {
   ControllerBuild b;
   b.samplers = plugin_samplers(p, context.plant);
   const nlohmann::json parameters = plugin_parameters(
-      p, {"type", "library", "symbol", "period", "offset", "delay", "command", "states"});
+      p, {"type", "library", "symbol", "period", "offset", "delay", "jitter", "command", "states"});
 
   cosim_plugin_controller plugin{};
   std::array<char, 1024> error{};

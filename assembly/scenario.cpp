@@ -4,6 +4,7 @@
 #include <map>
 
 #include "assembly/scenario_time.hpp"
+#include "assembly/tick_jitter_spec.hpp"
 #include "assembly/yaml_document.hpp"
 #include "cosim/assembly/scenario_overrides.hpp"
 #include "cosim/assembly/signal_parser.hpp"
@@ -134,12 +135,14 @@ bool is_plant_input(const PlantSpec& plant, const std::string& name) {
 }
 
 ControllerSpec parse_controller(ParameterMap m, const PlantSpec& plant, double duration_s) {
-  ControllerSpec c{m.string("type"), time_span(m, "period"), 0.0, 0.0, {}, m};
+  ControllerSpec c{m.string("type"), time_span(m, "period"), 0.0, 0.0, {}, m, {}};
   if (m.has("offset")) c.offset_s = time_point(m, "offset");
   if (m.has("delay")) c.delay_s = time_point(m, "delay");
   m.allow("offset");
   m.allow("delay");
   if (c.delay_s >= c.period_s) m.fail("delay", "the computation delay must be below the period");
+  if (m.has("jitter")) c.jitter = parse_tick_jitter(m.map("jitter"), c.period_s, c.delay_s);
+  m.allow("jitter");
   m.require_within("period", Limit::controller_ticks,
                    c.offset_s > duration_s ? 0.0 : ticks_over(duration_s - c.offset_s, c.period_s),
                    "controller ticks (duration " + time_text(duration_s) + " s / period " +
@@ -160,11 +163,7 @@ SensorNoiseSpec parse_sensor_noise(ParameterMap m, SignalReading& signals) {
   // would overflow into an infinite measurement.
   if (m.has("std")) noise.std = number_in(m, "std", 0.0, 1e9);
   m.allow("std");
-  const double seed = m.number_or("seed", 0.0);
-  if (seed < 0.0 || seed != static_cast<double>(static_cast<std::uint64_t>(seed))) {
-    m.fail("seed", "must be a whole number >= 0");
-  }
-  noise.seed = static_cast<std::uint64_t>(seed);
+  noise.seed = m.whole_number_or("seed", 0);
   m.reject_unknown_keys();
   return noise;
 }
@@ -394,7 +393,11 @@ Scenario load_scenario(const std::filesystem::path& path, const std::vector<std:
   }
   s.description = m.optional_string("description").value_or("");
   s.duration_s = time_span(m, "duration");
-  if (m.has("solver")) s.solver = parse_solver(m.map("solver"));
+  if (m.has("solver")) {
+    ParameterMap solver = m.map("solver");
+    if (solver.has("method")) s.solver_method_location = solver.location(solver.node("method"));
+    s.solver = parse_solver(solver);
+  }
   m.allow("solver");
   ParameterMap plant = m.map("plant");
   if (plant.has("discrete")) {

@@ -1,5 +1,7 @@
 #include "cosim/assembly/scenario_run.hpp"
 
+#include "assembly/tick_jitter_spec.hpp"
+
 #include <algorithm>
 
 #include "cosim/assembly/component_factory.hpp"
@@ -296,6 +298,10 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
     drive(*plant_->find_input(input), signal);
   }
   if (analog) {
+    if (s.controller->jitter.active()) {
+      s.controller->parameters.fail("jitter",
+                                    "an analog controller (discretize: none) has no ticks");
+    }
     drive(*plant_->find_input(kAnalogReference), s.setpoint);
     simulator_->set_command_output(*plant_->find_output(std::string(kAnalogController) + ".y"));
     controller_description_ = {
@@ -311,6 +317,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
     // places its tick markers at offset + k period.
     if (c.offset_s != 0.0) controller_description_["offset"] = c.offset_s;
     if (c.delay_s != 0.0) controller_description_["delay"] = c.delay_s;
+    if (c.jitter.active()) controller_description_["jitter"] = describe(c.jitter);
     if (!controller->design.is_null()) controller_description_["design"] = controller->design;
     if (const std::optional<ControlLaw> law = controller->controller->control_law()) {
       linear_loop_.controller = law->error_feedback;
@@ -322,7 +329,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
       linear_loop_.u_max = law->u_max;
     }
     simulator_->add_control_task(
-        {PeriodicTask(seconds_to_simtime(c.period_s), seconds_to_simtime(c.offset_s)),
+        {PeriodicTask(seconds_to_simtime(c.period_s), seconds_to_simtime(c.offset_s), c.jitter),
          seconds_to_simtime(c.delay_s), std::move(controller->controller),
          std::move(controller->samplers), command_input});
     simulator_->set_command_input(command_input);
@@ -332,11 +339,13 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
     drive(command_input, s.setpoint);
     simulator_->set_command_input(command_input);
   }
-  // solver.method: exact where it does not apply fails here, before anything runs.
+  // solver.method: exact where it does not apply fails here, before anything runs, at the
+  // line that asks for it.
   try {
     simulator_->stepper_choice();
   } catch (const InputError& e) {
-    throw InputError(s.file + ": " + e.what());
+    throw InputError((s.solver_method_location.empty() ? s.file : s.solver_method_location) + ": " +
+                     e.what());
   }
 }
 

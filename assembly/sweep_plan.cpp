@@ -11,27 +11,6 @@
 
 namespace cosim {
 
-namespace {
-
-// A truncated normal by inversion: u mapped onto [Phi(a), Phi(b)] of the standardized
-// bounds. A window above the mean is drawn as its mirror below it, where Phi is small
-// and keeps its digits.
-double truncated_normal(const SweepDraw& d, double u) {
-  double a = (d.min - d.mean) / d.std, b = (d.max - d.mean) / d.std;
-  const bool mirrored = a > 0.0;
-  if (mirrored) {
-    std::swap(a, b);
-    a = -a;
-    b = -b;
-  }
-  const double pa = normal_cdf(a), pb = normal_cdf(b);
-  const double z = normal_quantile(pa + u * (pb - pa));
-  const double x = d.mean + d.std * (mirrored ? -z : z);
-  return std::clamp(x, d.min, d.max);  // rounding at a far bound stays inside
-}
-
-}  // namespace
-
 std::vector<std::string> SweepRunPlan::assignments() const {
   std::vector<std::string> a;
   for (const SweptValue& v : values) a.push_back(v.key + "=" + v.text);
@@ -48,7 +27,7 @@ double draw_value(const SweepDraw& d, std::uint64_t seed, std::uint64_t sample) 
     case DrawDistribution::log_normal:
       return d.median * std::exp(d.sigma * normal_quantile(u));
     case DrawDistribution::truncated_normal:
-      return truncated_normal(d, u);
+      return truncated_normal_quantile(d.mean, d.std, d.min, d.max, u);
   }
   return d.min;
 }

@@ -1,7 +1,9 @@
 #include "cosim/core/normal_distribution.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace cosim {
 
@@ -36,6 +38,22 @@ double normal_quantile(double p) {
   const double e = normal_cdf(x) - p;
   const double u = e * std::sqrt(2.0 * std::numbers::pi) * std::exp(x * x / 2.0);
   return x - u / (1.0 + x * u / 2.0);
+}
+
+// A window above the mean is drawn as its mirror below it, where Phi is small and keeps
+// its digits.
+double truncated_normal_quantile(double mean, double std, double lo, double hi, double u) {
+  double a = (lo - mean) / std, b = (hi - mean) / std;
+  const bool mirrored = a > 0.0;
+  if (mirrored) {
+    std::swap(a, b);
+    a = -a;
+    b = -b;
+  }
+  const double pa = normal_cdf(a), pb = normal_cdf(b);
+  const double z = normal_quantile(pa + u * (pb - pa));
+  const double x = mean + std * (mirrored ? -z : z);
+  return std::clamp(x, lo, hi);  // rounding at a far bound stays inside
 }
 
 }  // namespace cosim

@@ -118,6 +118,16 @@ double ParameterMap::number_or(std::string_view key, double fallback) {
   return optional_number(key).value_or(fallback);
 }
 
+std::uint64_t ParameterMap::whole_number_or(std::string_view key, std::uint64_t fallback) {
+  const std::optional<double> v = optional_number(key);
+  if (!v) return fallback;
+  // 2^64 and beyond do not convert; below it a double that is whole converts exactly.
+  if (!(*v >= 0.0 && *v < 18446744073709551616.0) || *v != std::floor(*v)) {
+    fail(key, "must be a whole number >= 0");
+  }
+  return static_cast<std::uint64_t>(*v);
+}
+
 std::string ParameterMap::string(std::string_view key) {
   const ParameterNode& n = required(key);
   if (!n.is_scalar()) fail(key, "expected a string");

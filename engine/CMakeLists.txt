@@ -16,6 +16,7 @@ cosim_add_library(engine
   signal.cpp
   signal_samples.cpp
   sim_time.cpp
+  tick_jitter.cpp
   simulator.cpp
   step_metrics.cpp
   tracking_metrics.cpp

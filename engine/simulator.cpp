@@ -114,6 +114,15 @@ std::size_t Simulator::add_control_task(ControlTask task) {
   if (task.computation_delay < 0 || task.computation_delay >= task.schedule.period()) {
     throw InputError("controller computation delay must be >= 0 and below its period");
   }
+  // The hold of a late tick must still come before the next tick can.
+  if (task.computation_delay + task.schedule.jitter().max_late >= task.schedule.period()) {
+    throw InputError(
+        "controller computation delay plus its largest jitter must be below its "
+        "period");
+  }
+  if (discrete_ && task.schedule.jitter().active()) {
+    throw InputError("a controller of a discrete plant ticks at its samples: no jitter");
+  }
   if (task.samplers.size() != task.controller->measurement_count()) {
     throw InputError("controller expects " + std::to_string(task.controller->measurement_count()) +
                      " measurements, " + std::to_string(task.samplers.size()) + " are wired");
@@ -257,6 +266,7 @@ RunStats Simulator::run() {
   for (std::size_t i = 0; i < tasks_.size(); ++i) {
     TaskState& ts = tasks_[i];
     ts.next_tick = ts.task.schedule.first_tick_at_or_after(0);
+    ts.due = ts.task.schedule.tick(ts.next_tick);
     ts.sensor = sensor_ != nullptr ? sensor_->path_for_task(i) : nullptr;
     ts.y_meas = std::numeric_limits<double>::quiet_NaN();
   }
@@ -312,7 +322,7 @@ RunStats Simulator::run() {
     const std::span<const double> states = plant_ ? std::span<const double>(x) : discrete_->state();
     const bool log_due = log_task_.tick(next_log_) == t;
     bool any_task_due = false;
-    for (const TaskState& ts : tasks_) any_task_due |= ts.task.schedule.tick(ts.next_tick) == t;
+    for (const TaskState& ts : tasks_) any_task_due |= ts.due == t;
     const double y_true = outputs[measured_output_];
     if (tasks_.empty() && log_due) {
       y_meas_ = sensor_ != nullptr ? sensor_->measure(t_s, y_true) : y_true;
@@ -323,7 +333,7 @@ RunStats Simulator::run() {
     if (sample) r += reference_impulses_.area_at(*sample);
     bool held_changed = false;
     for (TaskState& ts : tasks_) {
-      if (ts.task.schedule.tick(ts.next_tick) != t) continue;
+      if (ts.due != t) continue;
       // Read once per tick whether or not a sampler uses it, so the path's stream
       // depends on the task's ticks alone.
       ts.y_meas = ts.sensor != nullptr ? ts.sensor->measure(t_s, y_true) : y_true;
@@ -341,7 +351,7 @@ RunStats Simulator::run() {
       } else {
         ts.pending.emplace(t + ts.task.computation_delay, command);
       }
-      ++ts.next_tick;
+      ts.due = ts.task.schedule.tick(++ts.next_tick);
       ++stats.controller_ticks;
     }
     jumped |= held_changed;
@@ -369,7 +379,7 @@ RunStats Simulator::run() {
     // 6. Move the plant to the next event: integrate, when it has continuous states.
     SimTime next = integrates ? end : std::min(end, log_task_.tick(next_log_));
     for (const TaskState& ts : tasks_) {
-      next = std::min(next, ts.task.schedule.tick(ts.next_tick));
+      next = std::min(next, ts.due);
       if (ts.pending) next = std::min(next, ts.pending->first);
     }
     if (next_breakpoint < breakpoints.size()) {

@@ -94,9 +94,10 @@ TEST_CASE("a sine set-point in open loop runs on CVODE under auto and is refused
   CHECK_FALSE(r.stats.solver->exact);
   CHECK(r.stats.solver->reason == "plant input 'v' has a signal that is not piecewise constant");
   const std::filesystem::path exact = dir.write("exact.yaml", lag_scenario("exact", sine));
+  // At the line of solver.method (line 4 of lag_scenario).
   CHECK_THROWS_WITH(ScenarioRun(load_scenario(exact)),
                     exact.string() +
-                        ": solver.method: exact does not apply: plant input 'v' has a signal "
+                        ":4: solver.method: exact does not apply: plant input 'v' has a signal "
                         "that is not piecewise constant");
   const std::string step = "{type: step, value: 0.5, time: 0.3}";
   CHECK(test::run_to_end(dir.write("step.yaml", lag_scenario("exact", step))).stats.solver->exact);

@@ -16,6 +16,7 @@
 #include "cosim/core/resource_limits.hpp"
 #include "cosim/engine/cvode_integrator.hpp"
 #include "cosim/engine/signal.hpp"
+#include "cosim/engine/tick_jitter.hpp"
 
 namespace cosim {
 
@@ -60,6 +61,7 @@ struct ControllerSpec {
   double delay_s = 0.0;
   std::string command;      // the plant input the hold drives
   ParameterMap parameters;  // the controller's map; the keys above already read
+  TickJitter jitter;        // how late each tick is; none by default
 };
 
 struct SensorNoiseSpec {
@@ -101,6 +103,7 @@ struct Scenario {
   bool log_ticks = false;     // log.ticks: the controller ticks are trace rows too
   bool write_trace = true;    // log.trace: false writes no trace.csv
   IntegratorOptions solver;
+  std::string solver_method_location;  // "file:line" of solver.method; "" when not written
   PlantSpec plant;
   // A plant in discrete time instead of `plant` (then run sample by sample, without CVODE).
   std::optional<DiscretePlantSpec> discrete_plant;

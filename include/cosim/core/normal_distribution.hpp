@@ -12,4 +12,8 @@ double normal_cdf(double x);
 // on normal_cdf, to about 1e-15 relative.
 double normal_quantile(double p);
 
+// The normal N(mean, std^2) truncated to [lo, hi] (lo < hi, std > 0) at the uniform draw
+// u in (0, 1), by inversion: u mapped onto [Phi(a), Phi(b)] of the standardized bounds.
+double truncated_normal_quantile(double mean, double std, double lo, double hi, double u);
+
 }  // namespace cosim

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <complex>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <set>
@@ -37,6 +38,8 @@ class ParameterMap {
   double non_negative_number(std::string_view key);
   std::optional<double> optional_number(std::string_view key);
   double number_or(std::string_view key, double fallback);
+  // A whole number >= 0 that a double holds exactly (a seed), or fallback when absent.
+  std::uint64_t whole_number_or(std::string_view key, std::uint64_t fallback);
   std::string string(std::string_view key);
   std::optional<std::string> optional_string(std::string_view key);
   std::vector<double> numbers(std::string_view key);

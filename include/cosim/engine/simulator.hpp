@@ -126,7 +126,8 @@ class Simulator final : private OdeSystem, private DenseOutput {
     ControlTask task;
     HeldInput hold;
     std::int64_t next_tick = 0;
-    std::vector<double> measurements;                   // scratch, one per sampler
+    SimTime due = 0;                   // the time of next_tick (with its jitter), computed once
+    std::vector<double> measurements;  // scratch, one per sampler
     std::optional<std::pair<SimTime, double>> pending;  // a delayed hold write
     std::unique_ptr<Measurement> sensor;                // its own measurement path; null: exact
     double y_meas = 0.0;                                // its last reading (NaN before the first)
