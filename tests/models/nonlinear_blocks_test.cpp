@@ -6,44 +6,12 @@
 #include <utility>
 #include <vector>
 
-#include "cosim/assembly/scenario.hpp"
-#include "cosim/assembly/scenario_run.hpp"
-#include "cosim/engine/memory_log.hpp"
+#include "tests/models/mode_runs.hpp"
 #include "tests/models/plant_scenarios.hpp"
-#include "tests/temp_dir.hpp"
 
 using namespace cosim;
 
 namespace {
-
-struct ModeChangeRecord {
-  double t_s;
-  std::string component, what;
-};
-
-class ModeChanges final : public Observer {
- public:
-  void begin(const std::vector<std::string>&) override {}
-  void record(const TraceRow&) override {}
-  void mode_change(double t_s, const std::string& component, const char* what) override {
-    changes.push_back({t_s, component, what});
-  }
-  std::vector<ModeChangeRecord> changes;
-};
-
-struct Run {
-  MemoryLog trace;
-  ModeChanges modes;
-  RunStats stats;
-};
-
-Run run_scenario(const std::string& text) {
-  const test::TempDir dir;
-  ScenarioRun run(load_scenario(dir.write("plant.yaml", text)));
-  Run out;
-  out.stats = run.run({&out.trace, &out.modes});
-  return out;
-}
 
 // An open-loop run: the set-point drives plant input `v`, tight tolerances.
 std::string open_loop(double duration_s, const std::string& components,
@@ -68,15 +36,16 @@ TEST_CASE("A relay around a first-order lag switches at the closed-form times of
       "      parameters: {tau: 0.5}\n      derivatives: {p: (u - p) / tau}\n"
       "      outputs: {e: r - p}\n"
       "    relay: {type: relay, on_point: 0.1, off_point: -0.1}\n";
-  const Run run = run_scenario(open_loop(1.0, components, "[lag.e -> relay.u, relay.y -> lag.u]",
-                                         "    r: lag.r\n", "lag.e", "{type: step, value: 0.0}"));
+  const test::ModeRun run =
+      test::run_with_modes(open_loop(1.0, components, "[lag.e -> relay.u, relay.y -> lag.u]",
+                                     "    r: lag.r\n", "lag.e", "{type: step, value: 0.0}"));
   const double first_s = tau * std::log(1.0 / (1.0 - h));
   const double half_period_s = tau * std::log((1.0 + h) / (1.0 - h));
   const auto expected_count = static_cast<std::size_t>((1.0 - first_s) / half_period_s) + 1;
   REQUIRE(run.modes.changes.size() == expected_count);
   for (std::size_t k = 0; k < run.modes.changes.size(); ++k) {
     INFO("switch " << k);
-    const ModeChangeRecord& change = run.modes.changes[k];
+    const test::ModeChangeRecord& change = run.modes.changes[k];
     CHECK(change.component == "relay");
     CHECK(change.what == std::string(k % 2 == 0 ? "on" : "off"));
     CHECK(std::abs(change.t_s - (first_s + static_cast<double>(k) * half_period_s)) <= 1e-9);
@@ -96,8 +65,9 @@ TEST_CASE(
       "    lag:\n      type: ode\n      states: {x: 0.0}\n      inputs: [u]\n"
       "      parameters: {tau: 0.2}\n      derivatives: {x: (u - x) / tau}\n"
       "      outputs: {x: x}\n";
-  const Run run = run_scenario(open_loop(1.0, components, "[limit.y -> lag.u]", "    v: limit.u\n",
-                                         "lag.x", "{type: ramp, slope: 1.0}"));
+  const test::ModeRun run =
+      test::run_with_modes(open_loop(1.0, components, "[limit.y -> lag.u]", "    v: limit.u\n",
+                                     "lag.x", "{type: ramp, slope: 1.0}"));
   REQUIRE(run.modes.changes.size() == 1);
   CHECK(run.modes.changes[0].what == std::string("above upper"));
   CHECK(std::abs(run.modes.changes[0].t_s - limit) <= 1e-9);
@@ -118,11 +88,11 @@ TEST_CASE("A quantizer and a dead zone on a ramp change at the closed-form times
         "    b: " + block +
         "\n    lag:\n      type: ode\n      states: {x: 0.0}\n      inputs: [u]\n"
         "      derivatives: {x: u}\n      outputs: {x: x}\n";
-    return run_scenario(open_loop(1.0, components, "[b.y -> lag.u]", "    v: b.u\n", "lag.x",
-                                  "{type: ramp, slope: 1.0}"));
+    return test::run_with_modes(open_loop(1.0, components, "[b.y -> lag.u]", "    v: b.u\n",
+                                          "lag.x", "{type: ramp, slope: 1.0}"));
   };
   SECTION("quantizer: a level at each half step (k + 1/2) q") {
-    const Run run = on_ramp("{type: quantizer, step: 0.25}");
+    const test::ModeRun run = on_ramp("{type: quantizer, step: 0.25}");
     // u = t crosses 0.125, 0.375, 0.625, 0.875 in 1 s.
     REQUIRE(run.modes.changes.size() == 4);
     for (std::size_t k = 0; k < 4; ++k) {
@@ -132,7 +102,7 @@ TEST_CASE("A quantizer and a dead zone on a ramp change at the closed-form times
     CHECK(run.trace.y.back() == Approx(0.25 * (0.875 + 0.625 + 0.375 + 0.125)).epsilon(1e-10));
   }
   SECTION("dead zone: zero output until the ramp leaves the zone") {
-    const Run run = on_ramp("{type: dead_zone, lower: -0.4, upper: 0.4}");
+    const test::ModeRun run = on_ramp("{type: dead_zone, lower: -0.4, upper: 0.4}");
     REQUIRE(run.modes.changes.size() == 1);
     CHECK(std::abs(run.modes.changes[0].t_s - 0.4) <= 1e-9);
     // x = (t - 0.4)^2 / 2 from t = 0.4.
@@ -148,7 +118,7 @@ TEST_CASE("A rotor with Coulomb friction stops at the closed-form time and then 
   const std::string components =
       "    rotor: {type: rotor, J: 0.01, b: 0.1, coulomb: 0.5, static: 0.8}\n";
   const std::string inputs = "    torque: rotor.torque\n    tau_load: rotor.tau_load\n";
-  const Run run = run_scenario(
+  const test::ModeRun run = test::run_with_modes(
       open_loop(1.0, components, "[]", inputs, "rotor.w", "{type: step, value: 1.0}",
                 "disturbances:\n  inputs:\n    tau_load: {type: step, value: 1.0, time: 0.5}\n"));
   const double w1 = (T - Fc) / b * (1.0 - std::exp(-b * t1 / J));
@@ -171,9 +141,9 @@ TEST_CASE("A rotor with Coulomb friction stops at the closed-form time and then 
 TEST_CASE("A rotor driven below its static friction does not move") {
   const std::string components =
       "    rotor: {type: rotor, J: 0.01, b: 0.1, coulomb: 0.5, static: 0.8}\n";
-  const Run run = run_scenario(open_loop(1.0, components, "[]",
-                                         "    torque: rotor.torque\n    tau_load: rotor.tau_load\n",
-                                         "rotor.w", "{type: step, value: 0.7}"));
+  const test::ModeRun run = test::run_with_modes(
+      open_loop(1.0, components, "[]", "    torque: rotor.torque\n    tau_load: rotor.tau_load\n",
+                "rotor.w", "{type: step, value: 0.7}"));
   REQUIRE(run.modes.changes.size() == 1);
   CHECK(run.modes.changes[0].what == std::string("stuck"));
   for (const double w : run.trace.y) CHECK(w == 0.0);
