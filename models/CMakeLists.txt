@@ -1,11 +1,12 @@
 # Plant components: converter, DC motor, rotor, sensor, linear blocks (transfer function,
 # zpk, state space), the user-written ODE, nonlinear blocks (saturation, dead zone,
-# quantizer, relay).
+# quantizer, relay, rate limiter, backlash).
 cosim_add_library(models
   builtin_components.cpp
   converter.cpp
   corner_block.cpp
   dc_motor.cpp
+  lagged_corner_block.cpp
   linear_components.cpp
   ode_component.cpp
   ode_expression.cpp

@@ -10,11 +10,13 @@
 namespace cosim {
 
 void add_builtin_components(ComponentRegistry& registry) {
+  registry.add("backlash", make_backlash);
   registry.add("converter", make_converter);
   registry.add("dc_motor", make_dc_motor);
   registry.add("dead_zone", make_dead_zone);
   registry.add("ode", make_ode_component);
   registry.add("quantizer", make_quantizer);
+  registry.add("rate_limiter", make_rate_limiter);
   registry.add("relay", make_relay);
   registry.add("rotor", make_rotor);
   registry.add("saturation", make_saturation);

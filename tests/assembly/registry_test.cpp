@@ -58,9 +58,9 @@ TEST_CASE("an unregistered type names the types there are", "[registry]") {
   const Scenario s = load_scenario(dir.write("lag.yaml", kLagScenario));
   CHECK_THROWS_WITH(ScenarioRun(s, builtin_registries()),
                     Catch::Contains("lag.yaml:6: plant.components.lag.type: unknown component "
-                                    "type 'lag' (known: converter, dc_motor, dead_zone, ode, "
-                                    "plugin, quantizer, relay, rotor, saturation, state_space, "
-                                    "transfer_function, zpk)"));
+                                    "type 'lag' (known: backlash, converter, dc_motor, "
+                                    "dead_zone, ode, plugin, quantizer, rate_limiter, relay, "
+                                    "rotor, saturation, state_space, transfer_function, zpk)"));
   Registries registries = builtin_registries();
   registries.components.add("lag", make_lag);
   CHECK_THROWS_AS(registries.components.add("lag", make_lag), Error);

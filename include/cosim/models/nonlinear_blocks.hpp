@@ -34,4 +34,16 @@ std::unique_ptr<Component> make_quantizer(ComponentContext& context);
 // it falls through off_point (hysteresis of on_point - off_point).
 std::unique_ptr<Component> make_relay(ComponentContext& context);
 
+// The blocks with memory: one state y (the output, starting at y0, default 0) that
+// follows u through a lag of time constant Td (s, > 0, default 1 ms), the modes being the
+// corners of e = u - y.
+//
+// type "rate_limiter": rising (> 0), falling (< 0, default -rising), in units of u per s.
+// dy/dt = clamp((u - y) / Td, falling, rising), Modelica.Blocks.Nonlinear.SlewRateLimiter.
+std::unique_ptr<Component> make_rate_limiter(ComponentContext& context);
+
+// type "backlash": width (>= 0, units of u), the total gap. dy/dt = 0 while
+// |u - y| <= width / 2 (y held), else (u - y -+ width / 2) / Td (pushed up or down).
+std::unique_ptr<Component> make_backlash(ComponentContext& context);
+
 }  // namespace cosim
