@@ -16,7 +16,7 @@ namespace {
 constexpr double kDefaultTd_s = 1.0e-3;
 
 // The model both blocks share: one state y = the output, no feedthrough, the corners of
-// e = u - y as modes. Its linear model is the lag 1 / (Td s + 1) of e / Td.
+// e = u - y as modes. Its linear model is the lag y' = (u - y) / Td, 1 / (Td s + 1).
 class LaggedCornerBlock : public Component {
  public:
   using Piece = CornerPieces::Piece;

@@ -1,9 +1,10 @@
 // Nonlinear blocks that any component's port can pass through: a block reads input u
 // and gives output y, wired like any component (`motor.torque -> limit.u`,
 // `limit.y -> rotor.torque`). Each has modes (the piece of its curve in force, a relay's
-// on or off, a quantizer's level): within an integration step its output is the smooth
-// function of its mode, and the step ends where the input crosses a threshold (CVODE's
-// root finding, docs/timing.md), so the integrator never steps over a corner or a jump.
+// on or off, a quantizer's level): within an integration step its output (for a block with
+// memory, its rate) is the smooth function of its mode, and the step ends where the input
+// (or u - y) crosses a threshold (CVODE's root finding, docs/timing.md), so the integrator
+// never steps over a corner or a jump.
 //
 // A threshold is passed at a located crossing, or, at an event of the run where the
 // input jumped (a held command), when the input lies beyond it by more than
