@@ -42,8 +42,10 @@ Eigen::MatrixXd observer_error_matrix(const StateSpace& zoh, ObserverForm form,
 
 ObserverFeedback::ObserverFeedback(StateSpace zoh, ObserverForm form, Eigen::VectorXd L,
                                    Eigen::RowVectorXd K, double kr,
-                                   Eigen::VectorXd initial_estimate)
+                                   Eigen::VectorXd initial_estimate,
+                                   std::vector<std::string> state_names)
     : zoh_(std::move(zoh)),
+      state_names_(std::move(state_names)),
       form_(form),
       L_(std::move(L)),
       K_(std::move(K)),
@@ -59,9 +61,11 @@ ObserverFeedback::ObserverFeedback(StateSpace zoh, ObserverForm form, Eigen::Vec
         "observer: the measured output depends on the command directly (feedthrough D), "
         "which the observer's model x(k+1) = Ad x + Bd u, y = C x leaves out");
   }
-  if (L_.size() != n || K_.size() != n || x_hat_.size() != n) {
-    throw InputError("observer: L, K and the initial estimate need one entry per state (" +
-                     std::to_string(n) + ")");
+  if (L_.size() != n || K_.size() != n || x_hat_.size() != n ||
+      state_names_.size() != static_cast<std::size_t>(n)) {
+    throw InputError(
+        "observer: L, K, the initial estimate and the state names need one entry per state (" +
+        std::to_string(n) + ")");
   }
   if (!L_.allFinite() || !K_.allFinite() || !x_hat_.allFinite() || !std::isfinite(kr_)) {
     throw InputError("observer: L, K, kr and the initial estimate must be finite");
@@ -98,7 +102,9 @@ nlohmann::json ObserverFeedback::describe() const {
     re.push_back(z.real());
     im.push_back(z.imag());
   }
+  // K and L in the model's state order, which `states` names (the listed order may differ).
   return {{"type", "state_feedback"},
+          {"states", state_names_},
           {"K", to_vector(K_.transpose())},
           {"kr", kr_},
           {"observer",

@@ -190,7 +190,7 @@ ControllerBuild with_observer(ControllerContext& context, const std::vector<Samp
   m.reject_unknown_keys();
   const Eigen::RowVectorXd K = in_plant_order(gains.K.transpose(), listed).transpose();
   try {
-    b.controller = std::make_unique<ObserverFeedback>(zoh, form, L, K, gains.kr, x0);
+    b.controller = std::make_unique<ObserverFeedback>(zoh, form, L, K, gains.kr, x0, plant_states);
   } catch (const InputError& e) {
     p.fail("observer", e.what());
   }

@@ -134,7 +134,7 @@ std::size_t Simulator::add_control_task(ControlTask task) {
         "y(k) would depend on u(k), which depends on y(k)");
   }
   const std::size_t n = task.samplers.size();
-  tasks_.push_back({std::move(task), HeldInput(), 0, std::vector<double>(n, 0.0), std::nullopt,
+  tasks_.push_back({std::move(task), HeldInput(), 0, 0, std::vector<double>(n, 0.0), std::nullopt,
                     nullptr, 0.0, std::nullopt});
   return tasks_.size() - 1;
 }

@@ -18,6 +18,7 @@ using namespace cosim;
 namespace {
 
 constexpr double kPeriod_s = 0.1;
+const std::vector<std::string> kStateNames{"theta", "w", "u"};
 
 // The antenna's Ad, Bd at T, y = theta.
 StateSpace antenna_zoh() {
@@ -82,7 +83,8 @@ TEST_CASE("the estimation error of a running loop follows the error matrix's pow
     const Eigen::MatrixXd Phi = form == ObserverForm::predictive
                                     ? Eigen::MatrixXd(zoh.A - L * zoh.C)
                                     : Eigen::MatrixXd(zoh.A - L * zoh.C * zoh.A);
-    ObserverFeedback controller(zoh, form, L, seed_K(), 171.6021, Eigen::Vector3d::Zero());
+    ObserverFeedback controller(zoh, form, L, seed_K(), 171.6021, Eigen::Vector3d::Zero(),
+                                kStateNames);
     Eigen::VectorXd x = x0;
     Eigen::VectorXd e0;
     Eigen::MatrixXd Phi_k = Eigen::MatrixXd::Identity(3, 3);
@@ -117,6 +119,6 @@ TEST_CASE("an unobservable plant or a model with feedthrough is refused", "[obse
   StateSpace through = antenna_zoh();
   through.D(0, 0) = 0.5;
   CHECK_THROWS_WITH(ObserverFeedback(through, ObserverForm::current, Eigen::Vector3d::Zero(),
-                                     seed_K(), 1.0, Eigen::Vector3d::Zero()),
+                                     seed_K(), 1.0, Eigen::Vector3d::Zero(), kStateNames),
                     Catch::Contains("feedthrough D"));
 }

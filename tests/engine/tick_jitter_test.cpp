@@ -60,6 +60,16 @@ class RecordingController final : public DiscreteController {
 
 constexpr SimTime kPeriod = 1'000'000;  // 1 ms
 
+// A frictionless rotor of J = 1, whose load the run sets to -1 N m so that w(t) = t.
+// Returns its input `torque`.
+std::size_t assemble_clock(Plant& plant) {
+  plant.add(std::make_unique<Rotor>("rotor", RotorParameters{1.0, 0.0, 0.0, 0.0}));
+  const std::size_t torque = plant.connect_input("torque", "rotor.torque");
+  plant.connect_input("tau_load", "rotor.tau_load");
+  plant.finalize();
+  return torque;
+}
+
 struct TickTimes {
   std::vector<double> jittered, second;  // s
 };
@@ -67,10 +77,7 @@ struct TickTimes {
 // Task 0 at kPeriod with `jitter`; with_second, task 1 every 0.7 ms with its own jitter.
 TickTimes run_clock(const TickJitter& jitter, bool with_second) {
   Plant plant;
-  plant.add(std::make_unique<Rotor>("rotor", RotorParameters{1.0, 0.0, 0.0, 0.0}));
-  const std::size_t torque = plant.connect_input("torque", "rotor.torque");
-  plant.connect_input("tau_load", "rotor.tau_load");
-  plant.finalize();
+  const std::size_t torque = assemble_clock(plant);
   Simulator sim(plant, {0.0, 0.0}, test::run_options(0.5, 0.01));
   sim.set_reference(constant_signal(0.0));
   sim.set_output(*plant.find_output("rotor.w"), nullptr);
@@ -159,10 +166,7 @@ TEST_CASE("jitter must stay below the period, with the delay", "[jitter]") {
   CHECK_THROWS_AS(PeriodicTask(kPeriod, 0, late), InputError);
   // 0.6 ms late plus a 0.5 ms delay would write the hold after the next tick.
   Plant plant;
-  plant.add(std::make_unique<Rotor>("rotor", RotorParameters{1.0, 0.0, 0.0, 0.0}));
-  const std::size_t torque = plant.connect_input("torque", "rotor.torque");
-  plant.connect_input("tau_load", "rotor.tau_load");
-  plant.finalize();
+  const std::size_t torque = assemble_clock(plant);
   Simulator sim(plant, {0.0, 0.0}, test::run_options(0.1, 0.01));
   std::vector<double> seen;
   const TickJitter j{TickJitter::Distribution::uniform, 600'000, 0.0, 0.0, 0};

@@ -14,6 +14,7 @@
 
 #include <Eigen/Dense>
 #include <string>
+#include <vector>
 
 #include "cosim/engine/discrete_controller.hpp"
 #include "cosim/lti/state_space.hpp"
@@ -38,8 +39,11 @@ class ObserverFeedback final : public DiscreteController {
   // output before the hold changes, and the model would need u(k-1) there). K and L and
   // initial_estimate have one entry per state of zoh, in its state order. Throws
   // InputError when the sizes disagree or a value is not finite.
+  // state_names (one per state, in the model's order) label K, L and the estimate in
+  // describe().
   ObserverFeedback(StateSpace zoh, ObserverForm form, Eigen::VectorXd L, Eigen::RowVectorXd K,
-                   double kr, Eigen::VectorXd initial_estimate);
+                   double kr, Eigen::VectorXd initial_estimate,
+                   std::vector<std::string> state_names);
 
   std::size_t measurement_count() const override { return 1; }
   double update(double reference, std::span<const double> measured_output) override;
@@ -51,6 +55,7 @@ class ObserverFeedback final : public DiscreteController {
 
  private:
   StateSpace zoh_;
+  std::vector<std::string> state_names_;
   ObserverForm form_;
   Eigen::VectorXd L_;
   Eigen::RowVectorXd K_;
