@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "cosim/core/text.hpp"
 #include "cosim/version.hpp"
 
 namespace cosim {
@@ -53,17 +54,44 @@ nlohmann::json integrator_json(const RunStats& stats) {
   return j;
 }
 
+namespace {
+
+const char* action_name(const EventSpec& e) { return e.stops ? "stop" : "record"; }
+
+// The scenario's threshold events (stats.events, in the same order) with their crossing
+// times, and the one that ended the run (null when it ran to its duration).
+void add_events_json(nlohmann::json& summary, const Scenario& scenario, const RunStats& stats) {
+  nlohmann::json events = nlohmann::json::array();
+  for (std::size_t i = 0; i < scenario.events.size(); ++i) {
+    const EventSpec& e = scenario.events[i];
+    events.push_back({{"name", e.name},
+                      {"signal", e.signal},
+                      {e.upward ? "above" : "below", e.level},
+                      {"action", action_name(e)},
+                      {"crossings_s", stats.events.at(i).times_s}});
+  }
+  summary["events"] = std::move(events);
+  summary["stopped_by"] = stats.stopped_by ? nlohmann::json{{"event", stats.stopped_by->name},
+                                                            {"time_s", stats.stopped_by->time_s}}
+                                           : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
 nlohmann::json summary_json(const Scenario& scenario, const RunEvaluation& evaluation,
                             const nlohmann::json& controller, const RunStats& stats) {
-  return {{"cosim_version", kVersion},
-          {"scenario", scenario.name},
-          {"status", status_name(evaluation.status())},
-          {"stability", evaluation.stability.to_json()},
-          {"final_value", evaluation.final_value.to_json()},
-          {"metrics", metrics_json(evaluation.metrics)},
-          {"specs", specs_json(evaluation.verdicts)},
-          {"controller", controller},
-          {"integrator", integrator_json(stats)}};
+  nlohmann::json summary = {{"cosim_version", kVersion},
+                            {"scenario", scenario.name},
+                            {"status", status_name(evaluation.status())},
+                            {"stability", evaluation.stability.to_json()},
+                            {"final_value", evaluation.final_value.to_json()},
+                            {"metrics", metrics_json(evaluation.metrics)},
+                            {"specs", specs_json(evaluation.verdicts)},
+                            {"controller", controller},
+                            {"integrator", integrator_json(stats)}};
+  // Only for a scenario with events, so that other summaries read as before.
+  if (!scenario.events.empty()) add_events_json(summary, scenario, stats);
+  return summary;
 }
 
 namespace {
@@ -129,6 +157,22 @@ void print_summary(std::ostream& out, const Scenario& scenario, const RunEvaluat
     if (stats.integrator.crossings > 0 || stats.mode_changes > 0) {
       out << "events      " << stats.integrator.crossings << " crossings located, "
           << stats.mode_changes << " mode changes in the plant\n";
+    }
+    for (std::size_t i = 0; i < scenario.events.size(); ++i) {
+      const EventSpec& e = scenario.events[i];
+      const std::vector<double>& times = stats.events.at(i).times_s;
+      out << "event       " << e.name << " (" << e.signal << (e.upward ? " above " : " below ")
+          << number_text(e.level) << ", " << action_name(e) << "): " << times.size()
+          << (times.size() == 1 ? " crossing" : " crossings");
+      for (std::size_t k = 0; k < times.size(); ++k) {
+        out << (k == 0 ? " at t = " : ", ") << time_text(times[k]);
+      }
+      out << (times.empty() ? "\n" : " s\n");
+    }
+    if (stats.stopped_by) {
+      out << "stopped     by event '" << stats.stopped_by->name
+          << "' at t = " << time_text(stats.stopped_by->time_s) << " s (duration "
+          << time_text(scenario.duration_s) << " s)\n";
     }
   }
   if (const std::string verdict = evaluation.stability.verdict(); !verdict.empty()) {

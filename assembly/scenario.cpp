@@ -244,6 +244,38 @@ void parse_metric_parameters(ParameterMap& m, SpecCheck& spec, double duration_s
   }
 }
 
+// events: each a threshold on a plant output; whether the output exists is checked
+// against the assembled plant (ScenarioRun), at the signal key's line.
+std::vector<EventSpec> parse_events(ParameterMap& root) {
+  std::vector<EventSpec> events;
+  const auto items = root.sequence("events");
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    ParameterMap m(items[i], root.file(), "events." + std::to_string(i));
+    EventSpec e;
+    e.name = m.string("name");
+    if (e.name.empty()) m.fail("name", "must be a non-empty name");
+    for (const EventSpec& before : events) {
+      if (before.name == e.name) m.fail("name", "'" + e.name + "' names an event already");
+    }
+    e.signal = m.string("signal");
+    e.signal_location = m.location(m.node("signal")) + ": " + m.key_path("signal");
+    const auto above = m.optional_number("above");
+    const auto below = m.optional_number("below");
+    if (above && below) m.fail("below", "give one of above and below, not both");
+    if (!above && !below) m.fail_here("an event needs one of above and below");
+    e.upward = above.has_value();
+    e.level = above ? *above : *below;
+    const std::string action = m.string("action");
+    if (action != "stop" && action != "record") {
+      m.fail("action", "unknown action '" + action + "' (known: stop, record)");
+    }
+    e.stops = action == "stop";
+    m.reject_unknown_keys();
+    events.push_back(std::move(e));
+  }
+  return events;
+}
+
 std::vector<SpecCheck> parse_specs(ParameterMap& root, double duration_s) {
   std::vector<SpecCheck> specs;
   const auto items = root.sequence("specs");
@@ -438,6 +470,11 @@ Scenario load_scenario(const std::filesystem::path& path, const std::vector<std:
   m.allow("disturbances");
   if (m.has("specs")) s.specs = parse_specs(m, s.duration_s);
   m.allow("specs");
+  if (m.has("events")) {
+    if (s.discrete_plant) m.fail("events", "does not apply to a discrete plant (no root finding)");
+    s.events = parse_events(m);
+  }
+  m.allow("events");
   if (m.has("compare")) s.compare = parse_compare(m.map("compare"));
   m.allow("compare");
   if (m.has("sweep")) s.sweep = parse_sweep_section(m.map("sweep"));

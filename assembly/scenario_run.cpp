@@ -332,6 +332,18 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
     drive(command_input, s.setpoint);
     simulator_->set_command_input(command_input);
   }
+  for (const EventSpec& e : s.events) {
+    const std::optional<std::size_t> output = plant_->find_output(e.signal);
+    if (!output) {
+      throw InputError(e.signal_location + ": '" + e.signal +
+                       "' is not a plant output (outputs: " + joined(plant_->output_names()) + ")");
+    }
+    if (plant_->state_count() == 0) {
+      throw InputError(e.signal_location +
+                       ": events need a plant with continuous states (root finding)");
+    }
+    simulator_->add_threshold_event({e.name, *output, e.level, e.upward, e.stops});
+  }
   // solver.method: exact where it does not apply fails here, before anything runs.
   try {
     simulator_->stepper_choice();

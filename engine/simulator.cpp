@@ -26,6 +26,30 @@ struct StateJump {
   std::vector<double> dx;
 };
 
+// Records at t_s the threshold events whose monitor crossed zero in their direction
+// (crossed(i): +1 rose, -1 fell, 0 not, as CVODE's root flags); returns the first stop
+// event among them, if any.
+template <typename Crossed>
+const ThresholdEvent* note_events(const std::vector<ThresholdEvent>& events, double t_s,
+                                  RunStats& stats, const Crossed& crossed) {
+  const ThresholdEvent* stop = nullptr;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const ThresholdEvent& e = events[i];
+    if (crossed(i) != (e.upward ? 1 : -1)) continue;
+    stats.events[i].times_s.push_back(t_s);
+    if (e.stops && stop == nullptr) stop = &e;
+  }
+  return stop;
+}
+
+// A monitor that a held command's jump moved from one side of zero to the other (or onto
+// zero), in CVODE's words: +1 rose through zero, -1 fell, 0 not.
+int jump_direction(double before, double after) {
+  if (before < 0.0 && after >= 0.0) return 1;
+  if (before > 0.0 && after <= 0.0) return -1;
+  return 0;
+}
+
 // Refuses an impulse where the jump would not be exact or the Dirac would reach an output.
 std::vector<StateJump> state_jumps(const Plant& plant, std::size_t plant_input,
                                    const std::vector<Impulse>& impulses) {
@@ -147,6 +171,19 @@ void Simulator::add_command_columns(std::vector<std::string> names) {
 
 void Simulator::add_observer(Observer& observer) { observers_.push_back(&observer); }
 
+void Simulator::add_threshold_event(ThresholdEvent event) {
+  if (!plant_) {
+    throw InputError("event '" + event.name +
+                     "': threshold events need a continuous plant (a discrete one is run sample "
+                     "by sample, with no root finding)");
+  }
+  if (event.plant_output >= plant_->output_names().size()) {
+    throw InputError("event '" + event.name + "': no plant output " +
+                     std::to_string(event.plant_output));
+  }
+  threshold_events_.push_back(std::move(event));
+}
+
 void Simulator::update_inputs(double t_s, std::optional<std::int64_t> sample) {
   std::fill(held_inputs_.begin(), held_inputs_.end(), 0.0);
   for (const TaskState& ts : tasks_) {
@@ -169,9 +206,23 @@ void Simulator::rhs(double t_s, std::span<const double> x, std::span<double> dxd
   plant_->derivatives(t_s, x, inputs_, dxdt);
 }
 
+// The plant's own crossing functions, then the threshold events' monitors g = y - level.
 void Simulator::crossings(double t_s, std::span<const double> x, std::span<double> g) {
   add_input_signals(t_s);
-  plant_->crossings(t_s, x, inputs_, g);
+  const std::size_t own = plant_->crossing_count();
+  plant_->crossings(t_s, x, inputs_, g.first(own));  // leaves the outputs evaluated
+  monitor_values(plant_->outputs(), g.subspan(own));
+}
+
+void Simulator::monitor_values(std::span<const double> outputs, std::span<double> g) const {
+  for (std::size_t i = 0; i < threshold_events_.size(); ++i) {
+    g[i] = outputs[threshold_events_[i].plant_output] - threshold_events_[i].level;
+  }
+}
+
+const ThresholdEvent* Simulator::note_crossings(double t_s, std::span<const int> crossed,
+                                                RunStats& stats) const {
+  return note_events(threshold_events_, t_s, stats, [&](std::size_t i) { return crossed[i]; });
 }
 
 bool Simulator::update_modes(double t_s, std::span<double> x, std::span<const int> crossed,
@@ -190,7 +241,9 @@ SolverChoice Simulator::stepper_choice() const {
   const Solver requested = options_.integrator.solver;
   if (requested == Solver::cvode) return {false, "solver.method asks for CVODE"};
   std::string why_not;
-  if (const std::vector<std::string> notes = plant_->linearization_notes(); !notes.empty()) {
+  if (!threshold_events_.empty()) why_not = "scenario events need root finding";
+  if (const std::vector<std::string> notes = plant_->linearization_notes();
+      why_not.empty() && !notes.empty()) {
     why_not = "plant not linear: " + notes.front();
   }
   for (const InputSignal& s : input_signals_) {
@@ -254,6 +307,12 @@ RunStats Simulator::run() {
   next_log_ = 0;
   // With continuous states, log points are not events: the stepper serves them.
   const bool integrates = plant_ != nullptr && !initial_state_.empty();
+  if (!threshold_events_.empty() && !integrates) {
+    throw InputError("threshold events need a plant with continuous states (root finding)");
+  }
+  for (const ThresholdEvent& e : threshold_events_) stats.events.push_back({e.name, {}});
+  monitors_before_.assign(threshold_events_.size(), 0.0);
+  monitors_after_.assign(threshold_events_.size(), 0.0);
   for (std::size_t i = 0; i < tasks_.size(); ++i) {
     TaskState& ts = tasks_[i];
     ts.next_tick = ts.task.schedule.first_tick_at_or_after(0);
@@ -305,6 +364,7 @@ RunStats Simulator::run() {
       // An input that jumped at t may have passed a component's threshold.
       state_jumped |= update_modes(t_s, x, {}, stats);
       plant_->evaluate(t_s, x, inputs_);
+      monitor_values(plant_->outputs(), monitors_before_);
     } else if (sample) {
       discrete_->evaluate(inputs_[0]);  // between its ticks y(k) is held
     }
@@ -351,19 +411,30 @@ RunStats Simulator::run() {
     // always a log point, so the trace ends where the run does). A discrete plant takes
     // its input u(k) from them; its y(k) stands, for under a controller it has no
     // feedthrough.
+    const ThresholdEvent* stop = nullptr;
     if (held_changed) {
       update_inputs(t_s, sample);
       if (plant_) {
         state_jumped |= update_modes(t_s, x, {}, stats);
         plant_->evaluate(t_s, x, inputs_);
+        // A held command that jumps an output (feedthrough) may cross a level at t,
+        // where CVODE, restarted after the jump, cannot see it.
+        monitor_values(plant_->outputs(), monitors_after_);
+        stop = note_events(threshold_events_, t_s, stats, [&](std::size_t i) {
+          return jump_direction(monitors_before_[i], monitors_after_[i]);
+        });
       }
     }
     if (sample) discrete_->take_input(inputs_[0]);
-    if (log_due || any_task_due || t == end) {
-      const bool logged = log_due || t == end || (options_.log_ticks && any_task_due);
+    if (log_due || any_task_due || t == end || stop) {
+      const bool logged = log_due || t == end || stop || (options_.log_ticks && any_task_due);
       record(t_s, r, outputs, plant_ ? states : discrete_->columns(), logged);
     }
     if (log_due) ++next_log_;
+    if (stop) {
+      stats.stopped_by = EventStop{stop->name, t_s};
+      break;
+    }
     if (t >= end) break;
 
     // 6. Move the plant to the next event: integrate, when it has continuous states.
@@ -389,12 +460,22 @@ RunStats Simulator::run() {
       // An event inside the plant stops the advance where it happens: the modes change
       // and the stepper restarts there, as it would at a held input's jump.
       const double next_s = simtime_to_seconds(next);
+      const std::size_t own = plant_->crossing_count();
       while (stepper->advance_to(next_s, this) == PlantStepper::Advance::crossing) {
         const double t_crossing_s = stepper->time();
         const auto state = stepper->state();
         std::copy(state.begin(), state.end(), x.begin());
         add_input_signals(t_crossing_s);
-        update_modes(t_crossing_s, x, stepper->crossed(), stats);
+        const std::span<const int> crossed = stepper->crossed();
+        update_modes(t_crossing_s, x, crossed.first(own), stats);
+        if (const ThresholdEvent* crossed_stop =
+                note_crossings(t_crossing_s, crossed.subspan(own), stats)) {
+          // The run ends here: the crossing is the trace's last row.
+          output(t_crossing_s, x);
+          stats.stopped_by = EventStop{crossed_stop->name, t_crossing_s};
+          stats.integrator = stepper->stats();
+          return stats;
+        }
         stepper->reinitialize(x);
         if (t_crossing_s >= next_s) break;
       }

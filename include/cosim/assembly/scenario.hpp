@@ -84,6 +84,16 @@ struct SpecCheck {
   bool passes(double value) const { return is_upper_bound ? value <= bound : value >= bound; }
 };
 
+// events: a threshold event on a plant output, by its name ("rotor.w").
+struct EventSpec {
+  std::string name;
+  std::string signal;
+  std::string signal_location;  // "file:line: events.N.signal", for an unknown output
+  double level = 0.0;
+  bool upward = true;  // above (else below)
+  bool stops = false;  // action stop (else record)
+};
+
 // One key of the compare section and the values `cosim compare` gives it.
 struct CompareAxis {
   std::string key;  // a --set path
@@ -111,6 +121,7 @@ struct Scenario {
   std::vector<std::pair<std::string, SignalPtr>> input_disturbances;  // plant input, signal
   SensorNoiseSpec sensor_noise;
   std::vector<SpecCheck> specs;
+  std::vector<EventSpec> events;
   // compare: the key paths and the values `cosim compare` runs (every combination).
   std::vector<CompareAxis> compare;
   // sweep: the grids and draws `cosim sweep` runs (docs/sweeps.md).

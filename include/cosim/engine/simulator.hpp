@@ -35,6 +35,7 @@
 #include "cosim/engine/signal.hpp"
 #include "cosim/engine/signal_samples.hpp"
 #include "cosim/engine/sim_time.hpp"
+#include "cosim/engine/threshold_event.hpp"
 
 namespace cosim {
 
@@ -64,8 +65,10 @@ struct SolverChoice {
 struct RunStats {
   IntegratorStats integrator;
   long controller_ticks = 0;
-  long mode_changes = 0;               // plant components' mode changes (Observer::mode_change)
-  std::optional<SolverChoice> solver;  // none for a discrete plant
+  long mode_changes = 0;                // plant components' mode changes (Observer::mode_change)
+  std::optional<SolverChoice> solver;   // none for a discrete plant
+  std::vector<EventCrossings> events;   // one per threshold event, in the order added
+  std::optional<EventStop> stopped_by;  // a stop event ended the run before its duration
 };
 
 class Simulator final : private OdeSystem, private DenseOutput {
@@ -109,10 +112,15 @@ class Simulator final : private OdeSystem, private DenseOutput {
   // (the trace's u.NAME columns); one name per task, given once every task is added.
   void add_command_columns(std::vector<std::string> names);
   void add_observer(Observer& observer);
+  // A threshold event on a plant output (a continuous plant only, with states): its
+  // monitor g = y - level follows the plant's crossing functions. Throws InputError for
+  // a discrete plant or an output index out of range.
+  void add_threshold_event(ThresholdEvent event);
 
   // The exact path applies when the plant is linear time-invariant (no linearization
   // notes) and every signal added to a plant input is piecewise constant between its
-  // breakpoints, where the run restarts the stepper anyway. Under solver automatic the
+  // breakpoints, where the run restarts the stepper anyway, and there are no threshold
+  // events (the exact path locates no crossings). Under solver automatic the
   // exact path is chosen then; under exact, a plant or input it does not apply to throws
   // InputError naming solver.method and why.
   SolverChoice stepper_choice() const;
@@ -140,7 +148,9 @@ class Simulator final : private OdeSystem, private DenseOutput {
 
   std::size_t size() const override { return initial_state_.size(); }
   void rhs(double t_s, std::span<const double> x, std::span<double> dxdt) override;
-  std::size_t crossing_count() const override { return plant_->crossing_count(); }
+  std::size_t crossing_count() const override {
+    return plant_->crossing_count() + threshold_events_.size();
+  }
   void crossings(double t_s, std::span<const double> x, std::span<double> g) override;
   // Moves the plant's components to the modes (t, x, inputs_) call for and tells the
   // observers; crossed as Plant::update_modes. True when a mode changed (x may then have
@@ -160,6 +170,12 @@ class Simulator final : private OdeSystem, private DenseOutput {
   // Hands the observers the row at t_s.
   void record(double t_s, double r, std::span<const double> outputs, std::span<const double> states,
               bool logged);
+  // At a located crossing: records the threshold events that crossed in their direction
+  // (crossed: the monitors' flags). Returns the first stop event among them, if any.
+  const ThresholdEvent* note_crossings(double t_s, std::span<const int> crossed,
+                                       RunStats& stats) const;
+  // At an event time: the monitors' values g = y - level for the outputs evaluated now.
+  void monitor_values(std::span<const double> outputs, std::span<double> g) const;
   std::unique_ptr<PlantStepper> make_stepper(const SolverChoice& choice, double t_s,
                                              std::span<const double> x);
 
@@ -177,6 +193,9 @@ class Simulator final : private OdeSystem, private DenseOutput {
   std::vector<InputSignal> input_signals_;
   std::vector<TaskState> tasks_;
   std::vector<Observer*> observers_;
+  std::vector<ThresholdEvent> threshold_events_;
+  std::vector<double> monitors_before_;       // scratch: the monitors just before an event time
+  std::vector<double> monitors_after_;        // and with the holds written there
   std::vector<std::string> command_columns_;  // the names of the tasks' command columns
   std::vector<double> columns_;      // scratch: a row's plant columns and the tasks' commands
   std::vector<double> held_inputs_;  // the holds' part of the plant inputs, per event
