@@ -152,7 +152,11 @@ TEST_CASE("a jittered task samples the plant at its late ticks, and only its own
   }
   // A second task with its own jitter changes none of the first task's ticks.
   const TickTimes both = run_clock(jitter, true);
-  CHECK(both.jittered == alone.jittered);
+  // (The same times: the clock's rounding differs with the other stops, far below 1 ns.)
+  REQUIRE(both.jittered.size() == alone.jittered.size());
+  for (std::size_t k = 0; k < alone.jittered.size(); ++k) {
+    CHECK(both.jittered[k] == Approx(alone.jittered[k]).margin(1e-12));
+  }
   REQUIRE(!both.second.empty());
   // Without jitter the ticks are on time.
   const TickTimes punctual = run_clock(TickJitter{}, false);

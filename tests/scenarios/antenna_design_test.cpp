@@ -402,17 +402,22 @@ TEST_CASE("observer feedback from the angle alone is full-state feedback once it
   CHECK(re[1] == Approx(0.15).margin(1e-9));
   CHECK(re[2] == Approx(0.2).margin(1e-9));
 
-  // Starting from a wrong estimate the response differs at first and joins full-state
-  // feedback's once the estimation error (poles 0.1 to 0.2) has died out.
+  // Starting from a wrong estimate the response differs at first. Once the estimation
+  // error (poles 0.1 to 0.2) has died out, what is left of the difference decays with the
+  // loop's slowest pole, 0.65 per tick: from 2 s to 3 s by 0.65^10.
   const FinishedRun shipped = run_scenario("observer_feedback.yaml");
   REQUIRE(shipped.trace.t_s == full.trace.t_s);
-  double early = 0.0, late = 0.0;
-  for (std::size_t i = 0; i < full.trace.t_s.size(); ++i) {
-    double& worst = full.trace.t_s[i] < 1.0 ? early : late;  // the first second, the rest
-    worst = std::max(worst, std::abs(shipped.trace.y[i] - full.trace.y[i]));
-  }
-  CHECK(early > 1e-3);
-  CHECK(late < 1e-2 * early);
+  const auto largest_gap_from = [&](double from_s) {
+    double gap = 0.0;
+    for (std::size_t i = 0; i < full.trace.t_s.size(); ++i) {
+      if (full.trace.t_s[i] >= from_s) {
+        gap = std::max(gap, std::abs(shipped.trace.y[i] - full.trace.y[i]));
+      }
+    }
+    return gap;
+  };
+  CHECK(largest_gap_from(0.0) > 1e-2);  // rad
+  CHECK(largest_gap_from(3.0) / largest_gap_from(2.0) == Approx(std::pow(0.65, 10)).epsilon(0.02));
 }
 
 TEST_CASE("an observer is refused with a computation delay, and names its keys",
