@@ -9,7 +9,7 @@
 // It prints microseconds per tick (medians of wall and CPU time over the repetitions,
 // interleaved), CVODE's step and rhs counts, and `ratio ode/compiled VALUE` (target: at
 // most 2). It exits with 1 when the two routes disagree on the final speed by more than
-// 1e-6 relative, so that nobody benchmarks a broken loop.
+// 1e-6 relative or did not do the same CVODE work, so that nobody benchmarks a broken loop.
 #include <unistd.h>
 #include <algorithm>
 #include <chrono>
@@ -47,7 +47,7 @@ std::string scenario(const char* components, long ticks) {
   char duration[64];
   std::snprintf(duration, sizeof duration, "%.17g", static_cast<double>(ticks - 1) * kPeriod_s);
   return std::string("name: ode_bench\nduration: ") + duration +
-         "\nlog_period: 1.0e-4\nsolver: {rtol: 1.0e-9, atol: 1.0e-12}\n"
+         "\nlog_period: 1.0e-4\nsolver: {method: cvode, rtol: 1.0e-9, atol: 1.0e-12}\n"
          "plant:\n  components:\n" +
          components +
          "controller:\n  type: continuous\n  period: 1.0e-4\n"
@@ -121,9 +121,15 @@ int main(int argc, char** argv) {
         cosim::bench::median(ode.cpu_s) / cosim::bench::median(compiled.cpu_s));  // target <= 2
     const double w_a = compiled.result.final_w_rad_per_s, w_b = ode.result.final_w_rad_per_s;
     const bool agree = std::abs(w_b - w_a) <= kAgreement * std::max(1.0, std::abs(w_a));
-    std::printf("sanity: final w (rad/s) compiled %.10f, ode %.10f; agree to %.0e: %s\n", w_a, w_b,
-                kAgreement, agree ? "PASS" : "FAIL");
-    return agree ? 0 : 1;
+    // The same integration, so that the ratio is the plants' cost alone (both on CVODE:
+    // under solver.method auto the compiled linear plant would take the exact path).
+    const bool same_work = compiled.result.steps == ode.result.steps &&
+                           compiled.result.rhs_evals == ode.result.rhs_evals;
+    std::printf(
+        "sanity: final w (rad/s) compiled %.10f, ode %.10f; agree to %.0e: %s; the same CVODE "
+        "work: %s\n",
+        w_a, w_b, kAgreement, agree ? "PASS" : "FAIL", same_work ? "yes" : "NO");
+    return agree && same_work ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "benchmark failed: %s\n", e.what());
     return 1;
