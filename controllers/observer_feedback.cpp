@@ -5,6 +5,7 @@
 #include "cosim/core/eigen_conversions.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/lti/pole_placement.hpp"
+#include "roots_json.hpp"
 
 namespace cosim {
 
@@ -97,11 +98,6 @@ double ObserverFeedback::update(double reference, std::span<const double> measur
 
 nlohmann::json ObserverFeedback::describe() const {
   const Eigen::VectorXcd poles = observer_error_matrix(zoh_, form_, L_).eigenvalues();
-  nlohmann::json re = nlohmann::json::array(), im = nlohmann::json::array();
-  for (const std::complex<double>& z : poles) {
-    re.push_back(z.real());
-    im.push_back(z.imag());
-  }
   // K and L in the model's state order, which `states` names (the listed order may differ).
   return {{"type", "state_feedback"},
           {"states", state_names_},
@@ -110,7 +106,7 @@ nlohmann::json ObserverFeedback::describe() const {
           {"observer",
            {{"form", form_ == ObserverForm::current ? "current" : "predictive"},
             {"L", to_vector(L_)},
-            {"poles", {{"re", re}, {"im", im}}}}}};
+            {"poles", roots_json(Roots(poles.begin(), poles.end()))}}}};
 }
 
 }  // namespace cosim

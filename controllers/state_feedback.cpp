@@ -7,6 +7,7 @@
 #include "cosim/core/eigen_conversions.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/lti/pole_placement.hpp"
+#include "roots_json.hpp"
 
 namespace cosim {
 
@@ -35,6 +36,16 @@ void require_one_of(ParameterMap& p, const std::string& gains) {
   }
 }
 
+// The gains `key` gives, one per listed state.
+std::vector<double> gains_for(ParameterMap& p, const char* key, std::size_t states) {
+  std::vector<double> gains = p.numbers(key);
+  if (gains.size() != states) {
+    p.fail(key, "has " + std::to_string(gains.size()) + " gains for " + std::to_string(states) +
+                    " states");
+  }
+  return gains;
+}
+
 // The z-plane poles of a design: `poles` as given, or `poles_s` mapped by z = exp(s T) so
 // that the loop keeps its speed when the period changes.
 Roots desired_poles(ParameterMap& p, double period_s) {
@@ -45,16 +56,6 @@ Roots desired_poles(ParameterMap& p, double period_s) {
   }
   p.allow(in_z ? "poles_s" : "poles");
   return poles;
-}
-
-// A list of z-plane poles as {re: [...], im: [...]}.
-nlohmann::json pole_json(const Roots& poles) {
-  nlohmann::json re = nlohmann::json::array(), im = nlohmann::json::array();
-  for (const auto& z : poles) {
-    re.push_back(z.real());
-    im.push_back(z.imag());
-  }
-  return {{"re", re}, {"im", im}};
 }
 
 // K in the order of `states` and kr, given or designed, with the design for reports.
@@ -74,11 +75,7 @@ Gains state_feedback_gains(ParameterMap& p, const ControllerContext& context,
 
   require_one_of(p, "K");
   if (p.has("K")) {
-    const std::vector<double> K = p.numbers("K");
-    if (K.size() != states.size()) {
-      p.fail("K", "has " + std::to_string(K.size()) + " gains for " +
-                      std::to_string(states.size()) + " states");
-    }
+    const std::vector<double> K = gains_for(p, "K", states.size());
     if (kr_auto) p.fail("kr", "auto needs a design (poles or poles_s), not given gains K");
     p.allow("poles");
     p.allow("poles_s");
@@ -111,7 +108,7 @@ Gains state_feedback_gains(ParameterMap& p, const ControllerContext& context,
           reference_gain_value,
           {{"method", "pole placement on the ZOH model"},
            {"states", states},
-           {"requested_poles", pole_json(requested)}}};
+           {"requested_poles", roots_json(requested)}}};
 }
 
 // The entries of a row given in the order of `listed` (samplers of plant states), in the
@@ -166,11 +163,7 @@ ControllerBuild with_observer(ControllerContext& context, const std::vector<Samp
   nlohmann::json observer_design{{"form", form_name}};
   require_one_of(m, "L");
   if (m.has("L")) {
-    const std::vector<double> given = m.numbers("L");
-    if (given.size() != listed.size()) {
-      m.fail("L", "has " + std::to_string(given.size()) + " gains for " +
-                      std::to_string(listed.size()) + " states");
-    }
+    const std::vector<double> given = gains_for(m, "L", listed.size());
     L = in_plant_order(to_eigen(given), listed);
     m.allow("poles");
     m.allow("poles_s");
@@ -180,7 +173,7 @@ ControllerBuild with_observer(ControllerContext& context, const std::vector<Samp
       const Roots requested = desired_poles(m, context.period_s);
       L = observer_gain(zoh, form, requested);
       observer_design["method"] = "pole placement on the ZOH model, by duality";
-      observer_design["requested_poles"] = pole_json(requested);
+      observer_design["requested_poles"] = roots_json(requested);
     } catch (const InputError& e) {
       if (std::string(e.what()).rfind(m.file(), 0) == 0) throw;
       m.fail_here(e.what());
