@@ -24,6 +24,7 @@ add_library(cosim_app
   report_tables.cpp
   results_folder.cpp
   run_output.cpp
+  scenario_warnings.cpp
   summary.cpp
   sweep_command.cpp
   sweep_json.cpp

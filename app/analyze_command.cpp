@@ -1,4 +1,5 @@
 #include "app/analyze_command.hpp"
+#include "app/scenario_warnings.hpp"
 
 #include <cmath>
 #include <iomanip>
@@ -82,6 +83,7 @@ int analyze_discrete_plant(const AnalyzeRequest& request, const ScenarioRun& run
 
 int analyze_command(const AnalyzeRequest& request, std::ostream& out) {
   const ScenarioRun run(load_scenario(request.scenario_file, request.overrides, request.limits));
+  print_warnings(run.scenario());
   if (run.discrete()) return analyze_discrete_plant(request, run, out);
   const LoopAnalysis analysis = analyze_loop(run);
   std::optional<std::filesystem::path> bode;

@@ -4,6 +4,7 @@
 #include "app/report.hpp"
 #include "app/results_folder.hpp"
 #include "app/run_output.hpp"
+#include "app/scenario_warnings.hpp"
 #include "cosim/analysis/comparison.hpp"
 #include "cosim/analysis/loop_poles.hpp"
 #include "cosim/analysis/sweep.hpp"
@@ -15,6 +16,7 @@ namespace cosim {
 int run_command(const RunRequest& request, std::ostream& out) {
   ScenarioRun run(load_scenario(request.scenario_file, request.overrides, request.limits));
   const Scenario& s = run.scenario();
+  print_warnings(s);
   const std::filesystem::path dir =
       request.out_dir.value_or(std::filesystem::path("results") / s.name);
   if (!s.write_trace && (request.plot || request.report)) {
@@ -54,6 +56,7 @@ int run_command(const RunRequest& request, std::ostream& out) {
 int validate_command(const RunRequest& request, std::ostream& out) {
   const ScenarioRun run(load_scenario(request.scenario_file, request.overrides, request.limits));
   const Scenario& s = run.scenario();
+  print_warnings(s);
   const std::vector<CompareVariant> variants = s.compare.empty()
                                                    ? std::vector<CompareVariant>{}
                                                    : compare_variants(s, run.has_analog_baseline());

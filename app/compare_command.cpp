@@ -1,4 +1,5 @@
 #include "app/compare_command.hpp"
+#include "app/scenario_warnings.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -143,6 +144,7 @@ std::string compare_csv(const Scenario& scenario, const std::vector<CompareVaria
 int compare_command(const RunRequest& request, std::ostream& out, unsigned threads,
                     std::ostream* progress_terminal) {
   const Scenario base = load_scenario(request.scenario_file, request.overrides, request.limits);
+  print_warnings(base);
   if (base.compare.empty()) {
     throw InputError(base.file + ": compare: the scenario has no compare section to run");
   }

@@ -2,6 +2,7 @@
 cosim_add_library(assembly
   component_factory.cpp
   controller_factory.cpp
+  controller_section.cpp
   discrete_plant_spec.cpp
   discrete_scenario.cpp
   plant_model.cpp

@@ -73,7 +73,7 @@ DiscreteScenario::DiscreteScenario(const Scenario& s, const ControllerRegistry& 
     const StateSpace model =
         plant_ss_ ? *plant_ss_
                   : located(s.discrete_plant->location, [&] { return to_state_space(plant_tf_); });
-    const ControlledPlant controlled{plant_->state_names(), std::nullopt, model, plant_tf_};
+    const ControlledPlant controlled{plant_->state_names(), std::nullopt, model, plant_tf_, ""};
     ControllerBuild b = make_controller(*s.controller, controlled, controllers);
     ParameterMap p = s.controller->parameters;
     if (b.analog_c_of_s) {

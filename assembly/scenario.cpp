@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "assembly/controller_section.hpp"
 #include "assembly/scenario_time.hpp"
 #include "assembly/tick_jitter_spec.hpp"
 #include "assembly/yaml_document.hpp"
@@ -129,32 +130,6 @@ IntegratorOptions parse_solver(ParameterMap m) {
   return o;
 }
 
-bool is_plant_input(const PlantSpec& plant, const std::string& name) {
-  return std::any_of(plant.inputs.begin(), plant.inputs.end(),
-                     [&](const PlantInput& in) { return in.name == name; });
-}
-
-ControllerSpec parse_controller(ParameterMap m, const PlantSpec& plant, double duration_s) {
-  ControllerSpec c{m.string("type"), time_span(m, "period"), 0.0, 0.0, {}, m, {}};
-  if (m.has("offset")) c.offset_s = time_point(m, "offset");
-  if (m.has("delay")) c.delay_s = time_point(m, "delay");
-  m.allow("offset");
-  m.allow("delay");
-  if (c.delay_s >= c.period_s) m.fail("delay", "the computation delay must be below the period");
-  if (m.has("jitter")) c.jitter = parse_tick_jitter(m.map("jitter"), c.period_s, c.delay_s);
-  m.allow("jitter");
-  m.require_within("period", Limit::controller_ticks,
-                   c.offset_s > duration_s ? 0.0 : ticks_over(duration_s - c.offset_s, c.period_s),
-                   "controller ticks (duration " + time_text(duration_s) + " s / period " +
-                       time_text(c.period_s) + " s + 1)");
-  c.command =
-      m.optional_string("command").value_or(plant.inputs.empty() ? "" : plant.inputs[0].name);
-  const bool known = is_plant_input(plant, c.command);
-  if (!known) m.fail("command", "'" + c.command + "' is not one of plant.inputs");
-  c.parameters = m;  // keeps the marks: the controller factory checks the rest
-  return c;
-}
-
 SensorNoiseSpec parse_sensor_noise(ParameterMap m, SignalReading& signals) {
   SensorNoiseSpec noise;
   if (m.has("signal")) noise.signal = parse_signal(m.node("signal"), m.key_path("signal"), signals);
@@ -172,7 +147,7 @@ void parse_disturbances(ParameterMap m, Scenario& s, SignalReading& signals) {
   if (m.has("inputs")) {
     ParameterMap inputs = m.map("inputs");
     for (const std::string& name : inputs.keys()) {
-      if (!is_plant_input(s.plant, name)) {
+      if (!s.plant.has_input(name)) {
         inputs.fail(name, "'" + name + "' is not one of plant.inputs");
       }
       s.input_disturbances.emplace_back(
@@ -275,7 +250,8 @@ std::vector<EventSpec> parse_events(ParameterMap& root) {
   return events;
 }
 
-std::vector<SpecCheck> parse_specs(ParameterMap& root, double duration_s) {
+std::vector<SpecCheck> parse_specs(ParameterMap& root, const Scenario& s) {
+  const double duration_s = s.duration_s;
   std::vector<SpecCheck> specs;
   const auto items = root.sequence("specs");
   for (std::size_t i = 0; i < items.size(); ++i) {
@@ -291,6 +267,11 @@ std::vector<SpecCheck> parse_specs(ParameterMap& root, double duration_s) {
         for (const auto& n : *names) list += (list.empty() ? "" : ", ") + n;
       }
       m.fail("metric", "unknown metric '" + spec.metric + "' (known: " + list + ")");
+    }
+    if (is_one_of(frequency_metric_names(), spec.metric) && !s.outer_controllers.empty()) {
+      m.fail("metric", spec.metric +
+                           " is read from the loop gain of one loop; the loop analysis of "
+                           "several controllers is not available yet");
     }
     parse_metric_parameters(m, spec, duration_s);
     const auto max = m.optional_number("max");
@@ -355,13 +336,10 @@ void parse_log(ParameterMap& root, Scenario& s) {
   s.log_ticks = parse_flag(*log, "ticks", false);
   s.write_trace = parse_flag(*log, "trace", true);
   if (s.log_ticks && s.controller) {
-    const ControllerSpec& c = *s.controller;
-    const double ticks =
-        c.offset_s > s.duration_s ? 0.0 : ticks_over(s.duration_s - c.offset_s, c.period_s);
-    log->require_within("ticks", Limit::log_rows, ticks_over(s.duration_s, s.log_period_s) + ticks,
-                        "log rows (the log points, duration " + time_text(s.duration_s) +
-                            " s / log period " + time_text(s.log_period_s) +
-                            " s + 1, and the controller's ticks)");
+    log->require_within(
+        "ticks", Limit::log_rows, ticks_over(s.duration_s, s.log_period_s) + controller_ticks(s),
+        "log rows (the log points, duration " + time_text(s.duration_s) + " s / log period " +
+            time_text(s.log_period_s) + " s + 1, and the controllers' ticks)");
   }
   log->reject_unknown_keys();
 }
@@ -389,6 +367,11 @@ std::vector<CompareAxis> parse_compare(ParameterMap m) {
 }
 
 }  // namespace
+
+bool PlantSpec::has_input(const std::string& name) const {
+  return std::any_of(inputs.begin(), inputs.end(),
+                     [&](const PlantInput& in) { return in.name == name; });
+}
 
 const std::vector<std::string>& spec_metric_names() {
   static const std::vector<std::string> names{
@@ -458,12 +441,21 @@ Scenario load_scenario(const std::filesystem::path& path, const std::vector<std:
     sensor.reject_unknown_keys();
   }
   m.allow("sensor");
+  if (m.has("controller") && m.has("controllers")) {
+    m.fail("controllers", "give controller (one) or controllers (a list), not both");
+  }
   if (m.has("controller")) {
     s.controller = s.discrete_plant
                        ? parse_discrete_controller(m.map("controller"), *s.discrete_plant)
-                       : parse_controller(m.map("controller"), s.plant, s.duration_s);
+                       : parse_controller(m.map("controller"), s);
   }
   m.allow("controller");
+  if (m.has("controllers")) {
+    if (s.discrete_plant)
+      m.fail("controllers", "a discrete plant runs one controller (controller:)");
+    parse_controller_list(m, s);
+  }
+  m.allow("controllers");
   parse_log(m, s);
   SignalReading signals{
       file, limits, s.duration_s,
@@ -471,7 +463,7 @@ Scenario load_scenario(const std::filesystem::path& path, const std::vector<std:
   s.setpoint = parse_signal(m.node("setpoint"), "setpoint", signals);
   if (m.has("disturbances")) parse_disturbances(m.map("disturbances"), s, signals);
   m.allow("disturbances");
-  if (m.has("specs")) s.specs = parse_specs(m, s.duration_s);
+  if (m.has("specs")) s.specs = parse_specs(m, s);
   m.allow("specs");
   if (m.has("events")) {
     if (s.discrete_plant) m.fail("events", "does not apply to a discrete plant (no root finding)");

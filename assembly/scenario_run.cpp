@@ -222,6 +222,90 @@ std::optional<Eigen::RowVectorXd> feedback_gain(const Plant& plant, const Contro
   return K_plant;
 }
 
+// The plant output a controller samples exactly: its feedback, unless that is the
+// scenario's output, which is read through the sensor as when no feedback is given.
+std::optional<std::size_t> exact_feedback(const Scenario& s, const ControllerSpec& c,
+                                          const Plant& plant) {
+  if (c.feedback.empty() || c.feedback == s.plant.output.value) return std::nullopt;
+  const std::optional<std::size_t> output = plant.find_output(c.feedback);
+  if (!output) {
+    c.parameters.fail("feedback", "'" + c.feedback + "' is not a plant output (outputs: " +
+                                      joined(plant.output_names()) + ")");
+  }
+  return output;
+}
+
+// A controller of s built for the plant from its command input to the output it feeds
+// back. An outer loop of a cascade acts on the closed inner loops instead, which no model
+// here is: a design from the plant's model is refused for it (ControllerContext).
+ControllerBuild build_controller(const Scenario& s, const ControllerSpec& c, const Plant& plant,
+                                 std::size_t command_input, const ControllerRegistry& registry,
+                                 bool outer_loop) {
+  const std::optional<std::size_t> exact = exact_feedback(s, c, plant);
+  const std::size_t fed_back = exact ? *exact : *plant.find_output(measured_output(s));
+  const StateSpace continuous = siso_plant_model(plant, command_input, fed_back);
+  const StateSpace zoh = c2d(continuous, c.period_s, DiscretizationMethod::zoh);
+  const ControlledPlant controlled{
+      plant.state_names(), continuous, zoh, minimal_transfer_function(zoh),
+      outer_loop ? "an outer loop of a cascade acts on the closed inner loops; give its gains"
+                 : ""};
+  ControllerBuild b = make_controller(c, controlled, registry);
+  if (b.analog_c_of_s) {
+    if (!c.feedback.empty()) {
+      c.parameters.fail("feedback",
+                        "an analog controller (discretize: none) closes the loop on the "
+                        "scenario's output");
+    }
+    if (!s.outer_controllers.empty()) {
+      c.parameters.fail_here(
+          "an analog controller (discretize: none) runs inside the plant, and cannot be one of "
+          "several controllers");
+    }
+    return b;
+  }
+  if (exact) {
+    bool reads_output = false;
+    for (Sampler& sampler : b.samplers) {
+      if (sampler.source() != Sampler::Source::measured_output) continue;
+      sampler = Sampler(Sampler::Source::output, *exact);
+      reads_output = true;
+    }
+    if (!reads_output) {
+      c.parameters.fail("feedback", "a '" + c.type +
+                                        "' controller reads plant states, not one output: "
+                                        "feedback does not apply");
+    }
+  }
+  return b;
+}
+
+// The controller as summary.json describes it: its own description, its timing and its
+// design; in a controllers: list also its name and wiring.
+nlohmann::json describe_controller(const ControllerSpec& c, const ControllerBuild& b) {
+  nlohmann::json d = b.controller->describe();
+  if (!c.name.empty()) {
+    d["name"] = c.name;
+    d["reference"] = c.reference.empty() ? "setpoint" : c.reference;
+    if (!c.command.empty()) d["command"] = c.command;
+  }
+  if (!c.feedback.empty()) d["feedback"] = c.feedback;
+  d["period"] = c.period_s;
+  // Only when set, so that the common case reads as before; the response figure
+  // places its tick markers at offset + k period.
+  if (c.offset_s != 0.0) d["offset"] = c.offset_s;
+  if (c.delay_s != 0.0) d["delay"] = c.delay_s;
+  if (c.jitter.active()) d["jitter"] = describe(c.jitter);
+  if (!b.design.is_null()) d["design"] = b.design;
+  return d;
+}
+
+ControlTask control_task(const ControllerSpec& c, ControllerBuild b,
+                         std::optional<std::size_t> command_input) {
+  return {PeriodicTask(seconds_to_simtime(c.period_s), seconds_to_simtime(c.offset_s), c.jitter),
+          seconds_to_simtime(c.delay_s), std::move(b.controller), std::move(b.samplers),
+          command_input};
+}
+
 }  // namespace
 
 ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
@@ -257,17 +341,19 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
   }
 
   std::optional<ControllerBuild> controller;
+  std::vector<ControllerBuild> outer;  // s.outer_controllers'
   if (s.controller) {
-    const StateSpace zoh =
-        c2d(linear_loop_.plant, s.controller->period_s, DiscretizationMethod::zoh);
-    const ControlledPlant controlled{bare_plant->state_names(), linear_loop_.plant, zoh,
-                                     minimal_transfer_function(zoh)};
-    controller = make_controller(*s.controller, controlled, registries.controllers);
+    controller = build_controller(s, *s.controller, *bare_plant, command_input,
+                                  registries.controllers, false);
     if (!controller->analog_c_of_s) {
       linear_loop_.zoh =
           delayed_zoh(linear_loop_.plant, s.controller->period_s, s.controller->delay_s);
     }
-    has_analog_baseline_ = controller->has_analog_baseline;
+    has_analog_baseline_ = controller->has_analog_baseline && s.outer_controllers.empty();
+    for (const ControllerSpec& c : s.outer_controllers) {
+      outer.push_back(
+          build_controller(s, c, *bare_plant, command_input, registries.controllers, true));
+    }
   }
   const std::optional<TransferFunction> analog =
       controller ? controller->analog_c_of_s : std::nullopt;
@@ -310,16 +396,33 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
         {"c_of_s", {{"num", to_vector(analog->num)}, {"den", to_vector(analog->den)}}}};
     linear_loop_.controller = analog;
   } else if (controller) {
+    // The outer loops first, in file order: a controller's reference is added before it,
+    // so at a common tick it reads the command computed there (docs/timing.md).
+    const auto task_of = [&](const std::string& name) {
+      return static_cast<std::size_t>(
+          std::find_if(s.outer_controllers.begin(), s.outer_controllers.end(),
+                       [&](const ControllerSpec& c) { return c.name == name; }) -
+          s.outer_controllers.begin());
+    };
+    const auto add_task = [&](const ControllerSpec& c, ControllerBuild b,
+                              std::optional<std::size_t> drives) {
+      const std::size_t task = simulator_->add_control_task(control_task(c, std::move(b), drives));
+      if (!c.reference.empty()) simulator_->set_task_reference(task, task_of(c.reference));
+    };
+    nlohmann::json loops = nlohmann::json::array();
+    std::vector<std::string> command_columns;
+    for (std::size_t i = 0; i < outer.size(); ++i) {
+      const ControllerSpec& c = s.outer_controllers[i];
+      loops.push_back(describe_controller(c, outer[i]));
+      command_columns.push_back("u." + c.name);
+      add_task(c, std::move(outer[i]), std::nullopt);
+    }
     const ControllerSpec& c = *s.controller;
-    controller_description_ = controller->controller->describe();
-    controller_description_["period"] = c.period_s;
-    // Only when set, so that the common case reads as before; the response figure
-    // places its tick markers at offset + k period.
-    if (c.offset_s != 0.0) controller_description_["offset"] = c.offset_s;
-    if (c.delay_s != 0.0) controller_description_["delay"] = c.delay_s;
-    if (c.jitter.active()) controller_description_["jitter"] = describe(c.jitter);
-    if (!controller->design.is_null()) controller_description_["design"] = controller->design;
-    if (const std::optional<ControlLaw> law = controller->controller->control_law()) {
+    controller_description_ = describe_controller(c, *controller);
+    // The loop's linear law is one controller's: a cascade's loop has no model here yet.
+    const std::optional<ControlLaw> law =
+        outer.empty() ? controller->controller->control_law() : std::nullopt;
+    if (law) {
       linear_loop_.controller = law->error_feedback;
       if (law->state_gain) {
         linear_loop_.feedback_gain = feedback_gain(*plant_, *law, controller->samplers);
@@ -328,10 +431,13 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
       linear_loop_.u_min = law->u_min;
       linear_loop_.u_max = law->u_max;
     }
-    simulator_->add_control_task(
-        {PeriodicTask(seconds_to_simtime(c.period_s), seconds_to_simtime(c.offset_s), c.jitter),
-         seconds_to_simtime(c.delay_s), std::move(controller->controller),
-         std::move(controller->samplers), command_input});
+    add_task(c, std::move(*controller), command_input);
+    if (!outer.empty()) {
+      loops.push_back(std::move(controller_description_));
+      controller_description_ = {{"loops", std::move(loops)}};
+      command_columns.push_back("u." + c.name);
+      simulator_->add_command_columns(std::move(command_columns));
+    }
     simulator_->set_command_input(command_input);
     held_command_input_ = command_input;
   } else {

@@ -3,6 +3,7 @@ cosim_add_library(controllers
   builtin_controllers.cpp
   continuous_controller.cpp
   deadbeat_controller.cpp
+  design_plant.cpp
   discretize_key.cpp
   observer_feedback.cpp
   pid_controller.cpp

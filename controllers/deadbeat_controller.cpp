@@ -16,7 +16,7 @@ ControllerBuild make_deadbeat_controller(ControllerContext& context) {
   w.reject_unknown_keys();
   TransferFunction c_of_z;
   try {
-    c_of_z = design_deadbeat(context.plant.discrete_loop, desired).controller;
+    c_of_z = design_deadbeat(context.design_plant().discrete_loop, desired).controller;
   } catch (const InputError& e) {
     p.fail("closed_loop", e.what());
   }

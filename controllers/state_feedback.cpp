@@ -86,7 +86,7 @@ Gains state_feedback_gains(ParameterMap& p, const ControllerContext& context,
     p.fail("states", "a pole-placement design feeds back every plant state: list all " +
                          std::to_string(plant_states.size()));
   }
-  const StateSpace& zoh = context.plant.discrete;
+  const StateSpace& zoh = context.design_plant().discrete;
   Roots requested;
   Eigen::RowVectorXd K_plant;
   double reference_gain_value = 0.0;
@@ -158,7 +158,7 @@ ControllerBuild with_observer(ControllerContext& context, const std::vector<Samp
   }
   const ObserverForm form =
       form_name == "current" ? ObserverForm::current : ObserverForm::predictive;
-  const StateSpace& zoh = context.plant.discrete;
+  const StateSpace& zoh = context.design_plant().discrete;
   Eigen::VectorXd L;
   nlohmann::json observer_design{{"form", form_name}};
   require_one_of(m, "L");

@@ -52,6 +52,8 @@ struct PlantSpec {
   std::vector<PlantInput> inputs;  // in file order: the first is the default command
   Located<std::string> output;     // "component.output"
   std::vector<Located<std::pair<std::string, double>>> initial_state;  // state, value
+
+  bool has_input(const std::string& name) const;  // one of inputs
 };
 
 struct ControllerSpec {
@@ -62,6 +64,15 @@ struct ControllerSpec {
   std::string command;      // the plant input the hold drives
   ParameterMap parameters;  // the controller's map; the keys above already read
   TickJitter jitter;        // how late each tick is; none by default
+  // In a controllers: list, its name: its held output is the signal "NAME" that a later
+  // controller may take as its reference, and the trace's column u.NAME. "" for the
+  // single controller: section.
+  std::string name;
+  // The controller whose held output is its set-point; "" for the scenario's setpoint.
+  std::string reference;
+  // The plant output it samples, exactly; "" for the scenario's output through the sensor
+  // (noise, quantization, anti-aliasing filter).
+  std::string feedback;
 };
 
 struct SensorNoiseSpec {
@@ -119,7 +130,12 @@ struct Scenario {
   std::optional<DiscretePlantSpec> discrete_plant;
   double quantization_step = 0.0;
   std::optional<double> anti_aliasing_cutoff_hz;  // sensor.anti_aliasing.cutoff_hz
+  // The controller that drives the plant: the single `controller:`, or the last of a
+  // `controllers:` list.
   std::optional<ControllerSpec> controller;
+  // The controllers of a `controllers:` list before the last, in file order: the outer
+  // loops of a cascade, each driving the reference of a later one, none a plant input.
+  std::vector<ControllerSpec> outer_controllers;
   SignalPtr setpoint;
   std::vector<std::pair<std::string, SignalPtr>> input_disturbances;  // plant input, signal
   SensorNoiseSpec sensor_noise;
@@ -129,6 +145,8 @@ struct Scenario {
   std::vector<CompareAxis> compare;
   // sweep: the grids and draws `cosim sweep` runs (docs/sweeps.md).
   std::optional<SweepSpec> sweep;
+  // What is odd but not wrong in the file ("file:line: key: why"), for the commands to print.
+  std::vector<std::string> warnings;
 };
 
 // The metric names a spec may name, in report order: the ones every run reports, and

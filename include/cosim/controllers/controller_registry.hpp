@@ -33,6 +33,9 @@ struct ControlledPlant {
   // Its transfer function from the minimal realization (without the modes the output does
   // not see), as the loop sees the plant (lti/minimal_realization.hpp).
   TransferFunction discrete_loop;
+  // Why these models are not what the controller acts on, when they are not: an outer
+  // loop of a cascade acts on the closed inner loops. "" when they are.
+  std::string not_acted_on;
 };
 
 struct ControllerContext {
@@ -41,6 +44,11 @@ struct ControllerContext {
   double delay_s;            // its computation delay: the hold is written delay_s after a tick
   ParameterMap& parameters;  // its keys; type, period, offset, delay and command already read
   const ControlledPlant& plant;
+
+  // The plant models for a design from them (pole placement, deadbeat, an observer's
+  // model); throws InputError at the controller's section when they are not what it acts
+  // on (ControlledPlant::not_acted_on).
+  const ControlledPlant& design_plant() const;
 };
 
 struct ControllerBuild {

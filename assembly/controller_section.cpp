@@ -1,0 +1,117 @@
+#include "assembly/controller_section.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+#include "assembly/scenario_time.hpp"
+#include "assembly/tick_jitter_spec.hpp"
+#include "cosim/core/error.hpp"
+#include "cosim/core/text.hpp"
+
+namespace cosim {
+
+namespace {
+
+double ticks_of(const ControllerSpec& c, double duration_s) {
+  return c.offset_s > duration_s ? 0.0 : ticks_over(duration_s - c.offset_s, c.period_s);
+}
+
+// The keys every controller has. drives_plant: it writes the plant input `command` (by
+// default the first of plant.inputs); else its output is another controller's reference.
+ControllerSpec parse_common(ParameterMap m, const Scenario& s, bool drives_plant) {
+  ControllerSpec c{m.string("type"), time_span(m, "period"), 0.0, 0.0, {}, m, {}, {}, {}, {}};
+  if (m.has("offset")) c.offset_s = time_point(m, "offset");
+  if (m.has("delay")) c.delay_s = time_point(m, "delay");
+  m.allow("offset");
+  m.allow("delay");
+  if (c.delay_s >= c.period_s) m.fail("delay", "the computation delay must be below the period");
+  if (m.has("jitter")) c.jitter = parse_tick_jitter(m.map("jitter"), c.period_s, c.delay_s);
+  m.allow("jitter");
+  m.require_within("period", Limit::controller_ticks, ticks_of(c, s.duration_s),
+                   "controller ticks (duration " + time_text(s.duration_s) + " s / period " +
+                       time_text(c.period_s) + " s + 1)");
+  if (drives_plant) {
+    const std::vector<PlantInput>& inputs = s.plant.inputs;
+    c.command = m.optional_string("command").value_or(inputs.empty() ? "" : inputs[0].name);
+    if (!s.plant.has_input(c.command)) {
+      m.fail("command", "'" + c.command + "' is not one of plant.inputs");
+    }
+  } else if (m.has("command")) {
+    m.fail("command",
+           "only the last controller of the list drives a plant input; the output of this one "
+           "is the reference of a later controller");
+  }
+  // A plant output; the assembly, which knows the components' outputs, checks the name.
+  c.feedback = m.optional_string("feedback").value_or("");
+  c.parameters = m;  // keeps the marks: the controller factory checks the rest
+  return c;
+}
+
+// A controller's name is a signal's ("u.NAME" in the trace), so a word.
+void check_name(ParameterMap& m, const std::string& name,
+                const std::vector<ControllerSpec>& before) {
+  const bool word = !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '_';
+  });
+  if (!word) m.fail("name", "'" + name + "': a controller's name is letters, digits and '_'");
+  if (name == "setpoint") m.fail("name", "'setpoint' names the scenario's set-point");
+  for (const ControllerSpec& c : before) {
+    if (c.name == name) m.fail("name", "'" + name + "' names a controller already");
+  }
+}
+
+}  // namespace
+
+ControllerSpec parse_controller(ParameterMap m, const Scenario& s) {
+  return parse_common(std::move(m), s, true);
+}
+
+void parse_controller_list(ParameterMap& root, Scenario& s) {
+  const std::vector<ParameterNode> items = root.sequence("controllers");
+  if (items.empty()) root.fail("controllers", "expected a non-empty list of controllers");
+  std::vector<ControllerSpec> list;
+  std::vector<bool> read;  // per controller: a later one takes its output as reference
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    ParameterMap item(items[i], root.file(), "controllers." + std::to_string(i), s.limits);
+    ControllerSpec c = parse_common(item, s, i + 1 == items.size());
+    ParameterMap& m = c.parameters;
+    c.name = m.string("name");
+    check_name(m, c.name, list);
+    const std::string reference = m.optional_string("reference").value_or("setpoint");
+    if (reference != "setpoint") {
+      const auto source = std::find_if(
+          list.begin(), list.end(), [&](const ControllerSpec& b) { return b.name == reference; });
+      if (source == list.end()) {
+        std::vector<std::string> known{"setpoint"};
+        for (const ControllerSpec& b : list) known.push_back(b.name);
+        m.fail("reference", "'" + reference +
+                                "' is not the set-point or a controller listed before this one "
+                                "(outer loops come first; known: " +
+                                joined(known) + ")");
+      }
+      c.reference = reference;
+      read[static_cast<std::size_t>(source - list.begin())] = true;
+    }
+    list.push_back(std::move(c));
+    read.push_back(false);
+  }
+  for (std::size_t i = 0; i + 1 < list.size(); ++i) {
+    if (read[i]) continue;
+    const ParameterMap& m = list[i].parameters;
+    s.warnings.push_back(m.location(m.root()) + ": controllers." + std::to_string(i) + " ('" +
+                         list[i].name +
+                         "'): no later controller takes its output as reference, so it "
+                         "drives nothing");
+  }
+  s.controller = std::move(list.back());
+  list.pop_back();
+  s.outer_controllers = std::move(list);
+}
+
+double controller_ticks(const Scenario& s) {
+  double ticks = s.controller ? ticks_of(*s.controller, s.duration_s) : 0.0;
+  for (const ControllerSpec& c : s.outer_controllers) ticks += ticks_of(c, s.duration_s);
+  return ticks;
+}
+
+}  // namespace cosim

@@ -1,0 +1,196 @@
+// scenarios/dc_motor/cascade.yaml, three controllers at three rates wired by name, against
+// the lifted discrete-time model of the whole loop worked out here: the motor over each
+// 50 us current-loop period by Eigen's matrix exponential of [[A, B], [0, 0]] h, the three
+// Tustin PI laws written out as difference equations, the position loop ticking every 100
+// periods and the speed loop every 10, each outer loop's new output read by the inner one
+// at the same instant.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <unsupported/Eigen/MatrixFunctions>
+#include <vector>
+
+#include "cosim/analysis/loop_poles.hpp"
+#include "cosim/core/error.hpp"
+#include "tests/scenarios/finished_run.hpp"
+
+using namespace cosim;
+
+namespace {
+
+const std::string kCascade = COSIM_SOURCE_DIR "/scenarios/dc_motor/cascade.yaml";
+
+// The scenario's numbers: motor, rotor, gains, periods, load.
+constexpr double R = 10.0, L = 8.0e-3, k = 0.05, J = 3.5e-7, b = 1.0e-4;
+constexpr double h = 5.0e-5;         // current loop period [s]
+constexpr int speed_every = 10;      // 2 kHz
+constexpr int position_every = 100;  // 200 Hz
+constexpr double load_Nm = 2.0e-3;   // from 0.25 s, 5000 current periods in
+constexpr long load_from = 5000;
+
+// A PI controller Kp + Ki / s by Tustin at period T: u_k = u_{k-1} + b0 e_k + b1 e_{k-1}.
+struct TustinPi {
+  double b0, b1;
+  double u = 0.0, e = 0.0;
+  TustinPi(double Kp, double Ki, double T) : b0(Kp + Ki * T / 2.0), b1(-Kp + Ki * T / 2.0) {}
+  double update(double error) {
+    u += b0 * error + b1 * e;
+    e = error;
+    return u;
+  }
+};
+
+struct LiftedRun {
+  std::vector<Eigen::Vector3d> x;  // [i, theta, w] at each current-loop tick
+  std::vector<double> speed_reference, current_reference, voltage;  // held from each tick on
+};
+
+LiftedRun lifted_run(long ticks) {
+  Eigen::Matrix<double, 5, 5> M = Eigen::Matrix<double, 5, 5>::Zero();
+  M.block<3, 3>(0, 0) << -R / L, 0.0, -k / L, 0.0, 0.0, 1.0, k / J, 0.0, -b / J;
+  M.block<3, 2>(0, 3) << 1.0 / L, 0.0, 0.0, 0.0, 0.0, -1.0 / J;  // inputs v, tau_load
+  const Eigen::Matrix<double, 5, 5> E = (M * h).exp();
+  const Eigen::Matrix3d Ad = E.block<3, 3>(0, 0);
+  const Eigen::Matrix<double, 3, 2> Bd = E.block<3, 2>(0, 3);
+  TustinPi speed(4.2e-3, 1.2, speed_every * h);
+  TustinPi current(50.0, 62500.0, h);
+  const double position_gain = 30.0;
+  LiftedRun run;
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  double w_ref = 0.0, i_ref = 0.0;
+  for (long n = 0; n <= ticks; ++n) {
+    run.x.push_back(x);
+    if (n % position_every == 0) w_ref = position_gain * (1.0 - x(1));
+    if (n % speed_every == 0) i_ref = speed.update(w_ref - x(2));
+    const double v = current.update(i_ref - x(0));
+    run.speed_reference.push_back(w_ref);
+    run.current_reference.push_back(i_ref);
+    run.voltage.push_back(v);
+    x = Ad * x + Bd * Eigen::Vector2d(v, n >= load_from ? load_Nm : 0.0);
+  }
+  return run;
+}
+
+std::size_t column(const MemoryLog& log, const std::string& name) {
+  for (std::size_t i = 0; i < log.state_names.size(); ++i) {
+    if (log.state_names[i] == name) return i;
+  }
+  FAIL("no column " << name);
+  return 0;
+}
+
+}  // namespace
+
+TEST_CASE("the cascade's three loops at three rates follow the lifted discrete model to 1e-9",
+          "[scenarios][cascade]") {
+  // Without the encoder's noise the loop is linear with piecewise-constant inputs.
+  const test::FinishedRun r = test::run_to_end(kCascade, {"disturbances.sensor_noise.std=0"});
+  const MemoryLog& log = r.trace;
+  const LiftedRun lifted = lifted_run(std::lround(0.4 / h));
+  const std::size_t i = column(log, "motor.i"), w = column(log, "rotor.w");
+  const std::size_t u_position = column(log, "u.position"), u_speed = column(log, "u.speed");
+  const std::size_t u_current = column(log, "u.current");
+  // The observers see the log points (every 1e-4 s) and the ticks: every current-loop tick.
+  REQUIRE(log.t_s.size() == lifted.x.size());
+  for (std::size_t n = 0; n < log.t_s.size(); ++n) {
+    REQUIRE(log.t_s[n] == Approx(static_cast<double>(n) * h).margin(1e-12));
+    const Eigen::Vector3d& x = lifted.x[n];
+    CHECK(log.y[n] == Approx(x(1)).epsilon(1e-9).margin(1e-12));
+    CHECK(log.states[i][n] == Approx(x(0)).epsilon(1e-9).margin(1e-12));
+    CHECK(log.states[w][n] == Approx(x(2)).epsilon(1e-9).margin(1e-9));
+    // A log point at a tick shows the holds written there.
+    CHECK(log.states[u_position][n] ==
+          Approx(lifted.speed_reference[n]).epsilon(1e-9).margin(1e-9));
+    CHECK(log.states[u_speed][n] ==
+          Approx(lifted.current_reference[n]).epsilon(1e-9).margin(1e-12));
+    CHECK(log.states[u_current][n] == Approx(lifted.voltage[n]).epsilon(1e-9).margin(1e-9));
+    CHECK(log.u[n] == log.states[u_current][n]);  // the plant's command is the current loop's
+  }
+  CHECK(r.stats.controller_ticks == 81 + 801 + 8001);
+}
+
+TEST_CASE("the shipped cascade meets its specs with the encoder's noise, and says how it is wired",
+          "[scenarios][cascade]") {
+  const test::FinishedRun r = test::run_to_end(kCascade);
+  for (const SpecVerdict& v : r.verdicts) {
+    INFO(v.spec.metric << " = " << v.value);
+    CHECK(v.pass);
+  }
+  const nlohmann::json loops = controller_report(*r.run).at("loops");
+  REQUIRE(loops.size() == 3);
+  CHECK(loops[0].at("name") == "position");
+  CHECK(loops[0].at("reference") == "setpoint");
+  CHECK(!loops[0].contains("command"));
+  CHECK(loops[1].at("reference") == "position");
+  CHECK(loops[1].at("feedback") == "rotor.w");
+  CHECK(loops[2].at("reference") == "speed");
+  CHECK(loops[2].at("command") == "v");
+  CHECK(loops[2].at("period") == 5.0e-5);
+  // The position loop (the first controller) reads the encoder through the sensor: its
+  // reading differs from the angle by the noise, std 1e-4 rad.
+  const MemoryLog& log = r.trace;
+  double sum_squares = 0.0;
+  std::size_t n = 0;
+  for (std::size_t j = 0; j < log.t_s.size(); ++j) {
+    if (std::abs(std::remainder(log.t_s[j], 5.0e-3)) > 1e-9) continue;  // position ticks only
+    sum_squares += (log.y_meas[j] - log.y[j]) * (log.y_meas[j] - log.y[j]);
+    ++n;
+  }
+  CHECK(std::sqrt(sum_squares / static_cast<double>(n)) == Approx(1.0e-4).epsilon(0.2));
+}
+
+TEST_CASE("a controllers list's wiring errors name the file, the line and the key",
+          "[scenarios][cascade]") {
+  const auto fails = [](const std::vector<std::string>& overrides) {
+    return test::run_to_end(kCascade, overrides);
+  };
+  CHECK_THROWS_WITH(fails({"controllers.1.reference=current"}),
+                    Catch::Contains("cascade.yaml") &&
+                        Catch::Contains("controllers.1.reference: 'current' is not the set-point "
+                                        "or a controller listed before this one") &&
+                        Catch::Contains("known: setpoint, position"));
+  CHECK_THROWS_WITH(fails({"controllers.1.command=v"}),
+                    Catch::Contains("controllers.1.command: only the last controller of the list "
+                                    "drives a plant input"));
+  CHECK_THROWS_WITH(fails({"controllers.2.feedback=motor.q"}),
+                    Catch::Contains("controllers.2.feedback: 'motor.q' is not a plant output"));
+  CHECK_THROWS_WITH(fails({"controllers.1.name=position"}),
+                    Catch::Contains("controllers.1.name: 'position' names a controller already"));
+  CHECK_THROWS_WITH(
+      fails({"controllers.0.name=setpoint"}),
+      Catch::Contains("controllers.0.name: 'setpoint' names the scenario's set-point"));
+  CHECK_THROWS_WITH(fails({"controllers.0.name=u.position"}),
+                    Catch::Contains("a controller's name is letters, digits and '_'"));
+  CHECK_THROWS_WITH(fails({"controllers.0={name: position, type: continuous, period: 0.005, num: [30], "
+                           "den: [1], discretize: none}"}),
+                    Catch::Contains("controllers.0: an analog controller (discretize: none) runs "
+                                    "inside the plant"));
+  CHECK_THROWS_WITH(fails({"controller={type: pid, period: 0.001, Kp: 1}"}),
+                    Catch::Contains("give controller (one) or controllers (a list), not both"));
+  CHECK_THROWS_WITH(fails({"specs.0={metric: phase_margin_min, min: 45}"}),
+                    Catch::Contains("specs.0.metric: phase_margin_min is read from the loop gain "
+                                    "of one loop"));
+}
+
+TEST_CASE("an outer loop's design from the plant model is refused; its gains are not",
+          "[scenarios][cascade]") {
+  // A deadbeat position loop would be designed on the motor from v to theta, which is not
+  // what it drives (the speed loop's set-point).
+  CHECK_THROWS_WITH(
+      test::run_to_end(kCascade, {"controllers.0={name: position, type: deadbeat, period: 0.005, "
+                                  "closed_loop: {num: [1], den: [1, 0]}}"}),
+      Catch::Contains("controllers.0: a 'deadbeat' design needs the plant it acts on: an outer "
+                      "loop of a cascade acts on the closed inner loops"));
+}
+
+TEST_CASE("an outer controller whose output no later one reads is a warning",
+          "[scenarios][cascade]") {
+  const Scenario s = load_scenario(kCascade, {"controllers.1.reference=setpoint"});
+  REQUIRE(s.warnings.size() == 1);
+  CHECK_THAT(s.warnings[0], Catch::Contains("cascade.yaml:") &&
+                                Catch::Contains("controllers.0 ('position'): no later controller "
+                                                "takes its output as reference"));
+  CHECK(s.outer_controllers.size() == 2);
+  CHECK(s.controller->name == "current");
+}
