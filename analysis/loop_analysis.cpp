@@ -49,6 +49,7 @@ LoopAnalysis analyze_loop(const ScenarioRun& run) {
   a.zoh = zoh_model(run);
   if (a.zoh) {
     a.delay_s = run.scenario().controller->delay_s;
+    a.hold = run.scenario().controller->hold;
     a.zoh_states = loop.state_names;
     if (a.zoh->states() > static_cast<Eigen::Index>(a.zoh_states.size()))
       a.zoh_states.push_back(loop.command + "(k-1)");

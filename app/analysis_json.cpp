@@ -74,6 +74,7 @@ json zoh_json(const LoopAnalysis& a) {
   j["period"] = a.zoh->period_s;
   j["delay"] = a.delay_s;
   j["states"] = a.zoh_states;
+  j["hold"] = hold_name(a.hold);
   return j;
 }
 

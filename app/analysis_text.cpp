@@ -249,8 +249,11 @@ void print_analysis(std::ostream& out, const LoopAnalysis& a) {
   if (a.operating_point) print_operating_point(out, *a.operating_point);
   if (a.zoh) {
     title(out, "zoh model",
-          "the plant sampled through a zero-order hold, T = " + number_text(a.zoh->period_s) +
-              " s" +
+          std::string("the plant sampled through a ") +
+              (a.hold == HoldKind::zero_order ? "zero-order"
+               : a.hold == HoldKind::triangle ? "triangle"
+                                              : "first-order") +
+              " hold, T = " + number_text(a.zoh->period_s) + " s" +
               (a.delay_s > 0.0 ? ", computation delay " + number_text(a.delay_s) + " s" : ""));
     line(out, "states", joined(a.zoh_states));
     print_state_space(out, *a.zoh, "d");

@@ -16,10 +16,19 @@ double ticks_of(const ControllerSpec& c, double duration_s) {
   return c.offset_s > duration_s ? 0.0 : ticks_over(duration_s - c.offset_s, c.period_s);
 }
 
+HoldKind parse_hold(ParameterMap& m) {
+  const std::string name = m.optional_string("hold").value_or("zoh");
+  for (const HoldKind kind : {HoldKind::zero_order, HoldKind::first_order, HoldKind::triangle}) {
+    if (name == hold_name(kind)) return kind;
+  }
+  m.fail("hold", "unknown hold '" + name + "' (known: zoh, foh, triangle)");
+}
+
 // The keys every controller has. drives_plant: it writes the plant input `command` (by
 // default the first of plant.inputs); else its output is another controller's reference.
 ControllerSpec parse_common(ParameterMap m, const Scenario& s, bool drives_plant) {
-  ControllerSpec c{m.string("type"), time_span(m, "period"), 0.0, 0.0, {}, m, {}, {}, {}, {}};
+  ControllerSpec c{m.string("type"),    time_span(m, "period"), 0.0, 0.0, {}, m, {}, {}, {}, {},
+                   HoldKind::zero_order};
   if (m.has("offset")) c.offset_s = time_point(m, "offset");
   if (m.has("delay")) c.delay_s = time_point(m, "delay");
   m.allow("offset");
@@ -40,6 +49,11 @@ ControllerSpec parse_common(ParameterMap m, const Scenario& s, bool drives_plant
     m.fail("command",
            "only the last controller of the list drives a plant input; the output of this one "
            "is the reference of a later controller");
+  }
+  c.hold = parse_hold(m);
+  if (c.hold != HoldKind::zero_order && c.delay_s != 0.0) {
+    m.fail("hold", "a " + std::string(hold_name(c.hold)) +
+                       " hold with a computation delay is not modelled yet: give delay 0");
   }
   // A plant output; the assembly, which knows the components' outputs, checks the name.
   c.feedback = m.optional_string("feedback").value_or("");

@@ -13,6 +13,7 @@
 #include "cosim/lti/delayed_zoh.hpp"
 #include "cosim/lti/discretize.hpp"
 #include "cosim/lti/minimal_realization.hpp"
+#include "cosim/lti/sample_hold.hpp"
 #include "cosim/models/lti_component.hpp"
 
 namespace cosim {
@@ -251,6 +252,9 @@ ControllerBuild build_controller(const Scenario& s, const ControllerSpec& c, con
                  : ""};
   ControllerBuild b = make_controller(c, controlled, registry);
   if (b.analog_c_of_s) {
+    if (c.hold != HoldKind::zero_order) {
+      c.parameters.fail("hold", "an analog controller (discretize: none) has no hold");
+    }
     if (!c.feedback.empty()) {
       c.parameters.fail("feedback",
                         "an analog controller (discretize: none) closes the loop on the "
@@ -295,6 +299,7 @@ nlohmann::json describe_controller(const ControllerSpec& c, const ControllerBuil
   if (c.offset_s != 0.0) d["offset"] = c.offset_s;
   if (c.delay_s != 0.0) d["delay"] = c.delay_s;
   if (c.jitter.active()) d["jitter"] = describe(c.jitter);
+  if (c.hold != HoldKind::zero_order) d["hold"] = hold_name(c.hold);
   if (!b.design.is_null()) d["design"] = b.design;
   return d;
 }
@@ -345,9 +350,12 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
   if (s.controller) {
     controller = build_controller(s, *s.controller, *bare_plant, command_input,
                                   registries.controllers, false);
+    const ControllerSpec& driver = *s.controller;
     if (!controller->analog_c_of_s) {
       linear_loop_.zoh =
-          delayed_zoh(linear_loop_.plant, s.controller->period_s, s.controller->delay_s);
+          driver.hold == HoldKind::zero_order
+              ? delayed_zoh(linear_loop_.plant, driver.period_s, driver.delay_s)
+              : sampled_through_hold(linear_loop_.plant, driver.period_s, driver.hold);
     }
     has_analog_baseline_ = controller->has_analog_baseline && s.outer_controllers.empty();
     for (const ControllerSpec& c : s.outer_controllers) {
@@ -408,6 +416,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
                               std::optional<std::size_t> drives) {
       const std::size_t task = simulator_->add_control_task(control_task(c, std::move(b), drives));
       if (!c.reference.empty()) simulator_->set_task_reference(task, task_of(c.reference));
+      if (c.hold != HoldKind::zero_order) simulator_->set_task_hold(task, c.hold);
     };
     nlohmann::json loops = nlohmann::json::array();
     std::vector<std::string> command_columns;

@@ -87,6 +87,7 @@ Simulator::Simulator(Plant& plant, std::vector<double> initial_state, Simulation
       options_(options),
       reference_(constant_signal(0.0)),
       held_inputs_(plant.input_count(), 0.0),
+      held_slopes_(plant.input_count(), 0.0),
       inputs_(plant.input_count(), 0.0) {
   if (initial_state_.size() != plant.state_count()) {
     throw InputError("initial state has " + std::to_string(initial_state_.size()) +
@@ -101,6 +102,7 @@ Simulator::Simulator(DiscretePlant& plant, double period_s, std::int64_t samples
       reference_(constant_signal(0.0)),
       reference_impulses_(discrete_->impulses(*reference_)),
       held_inputs_(1, 0.0),
+      held_slopes_(1, 0.0),
       inputs_(1, 0.0) {
   // The run ends at the last sample, and every sample is a log point.
   options_.duration = discrete_->last_tick();
@@ -158,7 +160,7 @@ std::size_t Simulator::add_control_task(ControlTask task) {
         "y(k) would depend on u(k), which depends on y(k)");
   }
   const std::size_t n = task.samplers.size();
-  tasks_.push_back({std::move(task), HeldInput(), 0, 0, std::vector<double>(n, 0.0), std::nullopt,
+  tasks_.push_back({std::move(task), Hold(), 0, 0, std::vector<double>(n, 0.0), std::nullopt,
                     nullptr, 0.0, std::nullopt});
   return tasks_.size() - 1;
 }
@@ -168,6 +170,16 @@ void Simulator::set_task_reference(std::size_t task, std::size_t source) {
     throw InputError("a task's reference must be the command of a task added before it");
   }
   tasks_[task].reference_task = source;
+}
+
+void Simulator::set_task_hold(std::size_t task, HoldKind kind) {
+  if (task >= tasks_.size()) throw InputError("a hold for a task that was not added");
+  if (discrete_ && kind != HoldKind::zero_order) {
+    throw InputError("a discrete plant takes its input at its samples: only a zero-order hold");
+  }
+  TaskState& ts = tasks_[task];
+  ts.hold = Hold(kind, simtime_to_seconds(ts.task.schedule.period()));
+  ramped_holds_ |= kind != HoldKind::zero_order && ts.task.command_input.has_value();
 }
 
 void Simulator::add_command_columns(std::vector<std::string> names) {
@@ -195,9 +207,13 @@ void Simulator::add_threshold_event(ThresholdEvent event) {
 
 void Simulator::update_inputs(double t_s, std::optional<std::int64_t> sample) {
   std::fill(held_inputs_.begin(), held_inputs_.end(), 0.0);
+  std::fill(held_slopes_.begin(), held_slopes_.end(), 0.0);
   for (const TaskState& ts : tasks_) {
-    if (ts.task.command_input) held_inputs_[*ts.task.command_input] += ts.hold.value();
+    if (!ts.task.command_input) continue;
+    held_inputs_[*ts.task.command_input] += ts.hold.value_at(t_s);
+    held_slopes_[*ts.task.command_input] += ts.hold.slope();
   }
+  held_at_s_ = t_s;
   add_input_signals(t_s);
   if (!sample) return;
   for (InputSignal& s : input_signals_)
@@ -205,7 +221,14 @@ void Simulator::update_inputs(double t_s, std::optional<std::int64_t> sample) {
 }
 
 void Simulator::add_input_signals(double t_s) {
-  std::copy(held_inputs_.begin(), held_inputs_.end(), inputs_.begin());
+  if (ramped_holds_) {
+    const double since_s = t_s - held_at_s_;
+    for (std::size_t i = 0; i < inputs_.size(); ++i) {
+      inputs_[i] = held_inputs_[i] + held_slopes_[i] * since_s;
+    }
+  } else {
+    std::copy(held_inputs_.begin(), held_inputs_.end(), inputs_.begin());
+  }
   for (const InputSignal& s : input_signals_) inputs_[s.plant_input] += s.signal->value(t_s);
 }
 
@@ -251,6 +274,8 @@ SolverChoice Simulator::stepper_choice() const {
   if (requested == Solver::cvode) return {false, "solver.method asks for CVODE"};
   std::string why_not;
   if (!threshold_events_.empty()) why_not = "scenario events need root finding";
+  if (why_not.empty() && ramped_holds_)
+    why_not = "a controller's hold ramps its input between ticks";
   if (const std::vector<std::string> notes = plant_->linearization_notes();
       why_not.empty() && !notes.empty()) {
     why_not = "plant not linear: " + notes.front();
@@ -349,7 +374,7 @@ RunStats Simulator::run() {
     for (TaskState& ts : tasks_) {
       if (ts.pending && ts.pending->first == t) {
         // A command that only sets a reference changes no plant input.
-        jumped |= ts.hold.hold(ts.pending->second) && ts.task.command_input;
+        jumped |= ts.hold.write(t_s, ts.pending->second) && ts.task.command_input;
         ts.pending.reset();
       }
     }
@@ -400,14 +425,15 @@ RunStats Simulator::run() {
       for (std::size_t i = 0; i < ts.task.samplers.size(); ++i) {
         ts.measurements[i] = ts.task.samplers[i].sample(states, outputs, ts.y_meas);
       }
-      const double reference = ts.reference_task ? tasks_[*ts.reference_task].hold.value() : r;
+      const double reference =
+          ts.reference_task ? tasks_[*ts.reference_task].hold.value_at(t_s) : r;
       const double command = ts.task.controller->update(reference, ts.measurements);
       if (!std::isfinite(command)) {
         throw SimulationError(
             "controller produced a non-finite command at t = " + time_text(t_s) + " s", t_s);
       }
       if (ts.task.computation_delay == 0) {
-        held_changed |= ts.hold.hold(command) && ts.task.command_input;
+        held_changed |= ts.hold.write(t_s, command) && ts.task.command_input;
       } else {
         ts.pending.emplace(t + ts.task.computation_delay, command);
       }
@@ -533,7 +559,7 @@ void Simulator::record(double t_s, double r, std::span<const double> outputs,
     // Copied into the scratch row allocated before the run.
     std::copy(states.begin(), states.end(), columns_.begin());
     for (std::size_t i = 0; i < tasks_.size(); ++i) {
-      columns_[states.size() + i] = tasks_[i].hold.value();
+      columns_[states.size() + i] = tasks_[i].hold.value_at(t_s);
     }
     columns = columns_;
   }

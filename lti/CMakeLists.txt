@@ -4,6 +4,7 @@ cosim_add_library(lti
   damping.cpp
   deadbeat.cpp
   delayed_zoh.cpp
+  sample_hold.cpp
   difference_equation.cpp
   discrete_response.cpp
   discretization_method.cpp

@@ -162,10 +162,11 @@ TEST_CASE("a controllers list's wiring errors name the file, the line and the ke
       Catch::Contains("controllers.0.name: 'setpoint' names the scenario's set-point"));
   CHECK_THROWS_WITH(fails({"controllers.0.name=u.position"}),
                     Catch::Contains("a controller's name is letters, digits and '_'"));
-  CHECK_THROWS_WITH(fails({"controllers.0={name: position, type: continuous, period: 0.005, num: [30], "
-                           "den: [1], discretize: none}"}),
-                    Catch::Contains("controllers.0: an analog controller (discretize: none) runs "
-                                    "inside the plant"));
+  CHECK_THROWS_WITH(
+      fails({"controllers.0={name: position, type: continuous, period: 0.005, num: [30], "
+             "den: [1], discretize: none}"}),
+      Catch::Contains("controllers.0: an analog controller (discretize: none) runs "
+                      "inside the plant"));
   CHECK_THROWS_WITH(fails({"controller={type: pid, period: 0.001, Kp: 1}"}),
                     Catch::Contains("give controller (one) or controllers (a list), not both"));
   CHECK_THROWS_WITH(fails({"specs.0={metric: phase_margin_min, min: 45}"}),

@@ -61,8 +61,9 @@ struct LoopAnalysis {
   std::string scenario;
   PlantModel plant;
   std::optional<OperatingPoint> operating_point;
-  std::optional<StateSpace> zoh;  // with a digital controller, with its computation delay
-  double delay_s = 0.0;           // the controller's computation delay, in the ZOH model
+  std::optional<StateSpace> zoh;         // with a digital controller, with its computation delay
+  double delay_s = 0.0;                  // the controller's computation delay, in the ZOH model
+  HoldKind hold = HoldKind::zero_order;  // the controller's hold, which the model is through
   // The ZOH model's states: the plant's, then with a delay the held command ("v(k-1)").
   std::vector<std::string> zoh_states;
   std::optional<ControllerModel> controller;

@@ -17,6 +17,7 @@
 #include "cosim/engine/cvode_integrator.hpp"
 #include "cosim/engine/signal.hpp"
 #include "cosim/engine/tick_jitter.hpp"
+#include "cosim/lti/sample_hold.hpp"
 
 namespace cosim {
 
@@ -73,6 +74,8 @@ struct ControllerSpec {
   // The plant output it samples, exactly; "" for the scenario's output through the sensor
   // (noise, quantization, anti-aliasing filter).
   std::string feedback;
+  // Between its writes: zero-order (zoh), first-order (foh) or triangle (lti/sample_hold.hpp).
+  HoldKind hold = HoldKind::zero_order;
 };
 
 struct SensorNoiseSpec {

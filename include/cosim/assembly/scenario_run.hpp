@@ -28,8 +28,9 @@ struct LinearLoop {
   std::vector<std::string> state_names;  // the plant model's states, in its order
   // The plant at the controller period as the digital loop samples it: through the
   // zero-order hold, with the computation delay (lti/delayed_zoh.hpp: the held command
-  // u(k-1) is a last state when the delay is not 0). The analysis's model; the designs see
-  // the plain ZOH model. None without a digital controller.
+  // u(k-1) is a last state when the delay is not 0), or through the controller's first-order
+  // or triangle hold (lti/sample_hold.hpp, u(k-1) a last state too). The analysis's model;
+  // the designs see the plain ZOH model. None without a digital controller.
   std::optional<StateSpace> zoh;
   std::optional<TransferFunction> controller;       // C(z), or C(s) when analog, on e = r - y
   std::optional<Eigen::RowVectorXd> feedback_gain;  // K of u = -K x + kr r, plant state order

@@ -1,10 +1,10 @@
 // The hybrid simulation loop (docs/timing.md): a plant, discrete controllers at their own
-// ticks, zero-order holds in between. At each event time t, in this order: apply scenario
-// events (delayed hold writes, signal jumps, the state jumps x += area * B(:, input) of
-// impulse inputs, a discrete plant's move to its sample at t); sample the plant (the value
-// just before t; the state is continuous but for impulses); run the controllers that are
-// due; write their commands to the holds (at t, or at t + delay); notify the observers;
-// move the plant on to the next event. The plant is of one of two kinds:
+// ticks, holds in between (zero-order, or first-order or triangle: set_task_hold). At each
+// event time t, in this order: apply scenario events (delayed hold writes, signal jumps, the state
+// jumps x += area * B(:, input) of impulse inputs, a discrete plant's move to its sample at t);
+// sample the plant (the value just before t; the state is continuous but for impulses); run the
+// controllers that are due; write their commands to the holds (at t, or at t + delay); notify the
+// observers; move the plant on to the next event. The plant is of one of two kinds:
 //  - continuous (Plant): a PlantStepper moves it to the next event, re-initialised only
 //    when a held value, an input signal or the state jumped; log points in between are not
 //    events, so the log period never changes the path or what the controllers see. The
@@ -108,6 +108,10 @@ class Simulator final : private OdeSystem, private DenseOutput {
   // command at t (or, with the source's computation delay, the command it holds then).
   // Throws InputError for an unknown index or a source not added before the task.
   void set_task_reference(std::size_t task, std::size_t source);
+  // The hold of `task` (a zero-order hold unless set): a first-order or triangle hold
+  // ramps its output between the task's writes over its period (lti/sample_hold.hpp). Not
+  // for a discrete plant; call before run().
+  void set_task_hold(std::size_t task, HoldKind kind);
   // Every task's held command as a column after the plant's, named names[i] for task i
   // (the trace's u.NAME columns); one name per task, given once every task is added.
   void add_command_columns(std::vector<std::string> names);
@@ -120,9 +124,9 @@ class Simulator final : private OdeSystem, private DenseOutput {
   // The exact path applies when the plant is linear time-invariant (no linearization
   // notes) and every signal added to a plant input is piecewise constant between its
   // breakpoints, where the run restarts the stepper anyway, and there are no threshold
-  // events (the exact path locates no crossings). Under solver automatic the
-  // exact path is chosen then; under exact, a plant or input it does not apply to throws
-  // InputError naming solver.method and why.
+  // events (the exact path locates no crossings) nor ramped holds on plant inputs. Under solver
+  // automatic the exact path is chosen then; under exact, a plant or input it does not apply to
+  // throws InputError naming solver.method and why.
   SolverChoice stepper_choice() const;
 
   // Runs once; throws SimulationError when the integration fails or a command, a state or
@@ -132,7 +136,7 @@ class Simulator final : private OdeSystem, private DenseOutput {
  private:
   struct TaskState {
     ControlTask task;
-    HeldInput hold;
+    Hold hold;
     std::int64_t next_tick = 0;
     SimTime due = 0;                   // the time of next_tick (with its jitter), computed once
     std::vector<double> measurements;  // scratch, one per sampler
@@ -200,6 +204,9 @@ class Simulator final : private OdeSystem, private DenseOutput {
   std::vector<std::string> command_columns_;  // the names of the tasks' command columns
   std::vector<double> columns_;      // scratch: a row's plant columns and the tasks' commands
   std::vector<double> held_inputs_;  // the holds' part of the plant inputs, per event
+  std::vector<double> held_slopes_;  // and its slope [units / s], with ramped holds
+  double held_at_s_ = 0.0;           // the event time they were collected at
+  bool ramped_holds_ = false;        // a task drives a plant input through a ramped hold
   std::vector<double> inputs_;       // plant input values, rebuilt at every evaluation
   PeriodicTask log_task_{1, 0};      // the log points, from the options' period
   std::int64_t next_log_ = 0;        // the next log point's index
