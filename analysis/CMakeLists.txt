@@ -10,6 +10,7 @@ cosim_add_library(analysis
   loop_bode.cpp
   loop_gain.cpp
   loop_poles.cpp
+  multirate_poles.cpp
   operating_point.cpp
   run_metrics.cpp
   stability.cpp

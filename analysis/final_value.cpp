@@ -41,7 +41,7 @@ bool open_loop_settles(const LinearBlock& model, Eigen::Index y) {
   if (n == 0) return true;
   const StateSpace seen = minimal_realization(
       {model.A, Eigen::MatrixXd::Identity(n, n), model.C.row(y), Eigen::MatrixXd::Zero(1, n)});
-  return LoopPoles{poles(seen), false}.stable();
+  return LoopPoles{poles(seen), false, 0.0}.stable();
 }
 
 // 1 / v for each entry, 1 where v is 0 (a row or column of zeros stays as it is).
@@ -170,7 +170,8 @@ SteadyOutcome discrete_steady_state(const DiscreteScenario& d, double r) {
   const TransferFunction& P = d.plant();
   const auto at_one = [](const Eigen::VectorXd& p) { return poly_evaluate(p, 1.0).real(); };
   if (!d.controller()) {
-    if (!LoopPoles{poly_roots(P.den), true}.stable()) return not_exact("the plant is not stable");
+    if (!LoopPoles{poly_roots(P.den), true, P.period_s}.stable())
+      return not_exact("the plant is not stable");
     return {at_one(P.num) / at_one(P.den) * r, {}};
   }
   const TransferFunction& C = *d.controller();
@@ -186,6 +187,10 @@ SteadyOutcome steady_state(const ScenarioRun& run, const Stability& stability) {
     return not_exact("the closed loop is not known to be stable");
   }
   if (const DiscreteScenario* d = run.discrete()) return discrete_steady_state(*d, *r);
+  // SteadyState solves one controller's rest state; several rest together (not modelled).
+  if (run.linear_loop().controllers.size() > 1) {
+    return not_exact("the steady state of several controllers is not modelled");
+  }
 
   if (s.quantization_step > 0.0) return not_exact("the sensor quantizes");
   const LinearLoop& loop = run.linear_loop();

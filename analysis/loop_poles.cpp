@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "cosim/analysis/loop_gain.hpp"
+#include "cosim/analysis/multirate_poles.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/text.hpp"
 #include "cosim/lti/minimal_realization.hpp"
@@ -41,6 +42,7 @@ nlohmann::json LoopPoles::to_json() const {
   return {{"re", re},
           {"im", im},
           {"plane", discrete ? "z" : "s"},
+          {"period", period_s},
           {"largest_magnitude", largest_magnitude()},
           {"stable", stable()}};
 }
@@ -48,14 +50,14 @@ nlohmann::json LoopPoles::to_json() const {
 LoopPoles state_feedback_loop_poles(const StateSpace& discrete_plant, const Eigen::RowVectorXd& K) {
   const Eigen::MatrixXd closed = discrete_plant.A - discrete_plant.B * K;
   const Eigen::VectorXcd eig = closed.eigenvalues();
-  return {Roots(eig.data(), eig.data() + eig.size()), true};
+  return {Roots(eig.data(), eig.data() + eig.size()), true, discrete_plant.period_s};
 }
 
 LoopPoles unity_feedback_loop_poles(const TransferFunction& controller,
                                     const TransferFunction& plant) {
   const Eigen::VectorXd characteristic =
       poly_add(poly_multiply(controller.den, plant.den), poly_multiply(controller.num, plant.num));
-  return {poly_roots(characteristic), controller.is_discrete()};
+  return {poly_roots(characteristic), controller.is_discrete(), controller.period_s};
 }
 
 std::optional<LoopPoles> loop_poles(const ScenarioRun& run) {
@@ -64,6 +66,7 @@ std::optional<LoopPoles> loop_poles(const ScenarioRun& run) {
     return unity_feedback_loop_poles(*d->controller(), d->plant());
   }
   const LinearLoop& loop = run.linear_loop();
+  if (loop.controllers.size() > 1) return multirate_loop_poles(loop).poles;
   if (loop.feedback_gain && loop.zoh)
     return state_feedback_loop_poles(*loop.zoh,
                                      sampled_feedback_gain(*loop.feedback_gain, *loop.zoh));

@@ -128,9 +128,22 @@ void print_operating_point(std::ostream& out, const OperatingPoint& op) {
   }
 }
 
+// Several controllers: one line each, outer loops first, with what each reads and follows.
+void print_loops(std::ostream& out, const json& loops) {
+  title(out, "controllers", std::to_string(loops.size()) + ", outer loops first");
+  for (const json& l : loops) {
+    std::string text = l.at("type").get<std::string>() + ", period " + number_text(l.at("period")) +
+                       " s, reference " + l.at("reference").get<std::string>() + ", feedback " +
+                       l.value("feedback", std::string("plant.output (the sensor)"));
+    if (l.contains("command")) text += ", drives " + l["command"].get<std::string>();
+    line(out, l.at("name").get<std::string>(), text);
+  }
+}
+
 void print_controller(std::ostream& out, const ControllerModel& c,
                       const std::vector<std::string>& states) {
   const json& d = c.description;
+  if (d.contains("loops")) return print_loops(out, d["loops"]);
   std::string text = d.at("type").get<std::string>();
   if (d.contains("period")) text += ", period " + number_text(d["period"]) + " s";
   if (d.contains("design")) text += ", " + d["design"].at("method").get<std::string>();
@@ -160,9 +173,17 @@ void print_controller(std::ostream& out, const ControllerModel& c,
   if (d.contains("kr")) line(out, "kr", number_text(d["kr"]));
 }
 
-void print_closed_loop(std::ostream& out, const LoopPoles& l) {
+// lifted: several controllers' loop, over their common period (multirate_poles.hpp).
+void print_closed_loop(std::ostream& out, const LoopPoles& l, bool lifted) {
   title(out, "closed loop",
         std::string(l.discrete ? "z" : "s") + "-plane poles " + roots_text(l.poles));
+  if (lifted) {
+    line(out, "period",
+         number_text(l.period_s) +
+             " s, the controllers' common period: z of the loop lifted over it");
+  } else if (l.discrete) {
+    line(out, "period", number_text(l.period_s) + " s");
+  }
   line(out, "largest |p|", number_text(l.largest_magnitude()));
   line(out, "stable", l.stable() ? "yes" : "no");
   line(out, "verdict", l.verdict());
@@ -247,18 +268,20 @@ void print_analysis(std::ostream& out, const LoopAnalysis& a) {
   title(out, "scenario", a.scenario);
   print_plant(out, a.plant);
   if (a.operating_point) print_operating_point(out, *a.operating_point);
+  const bool several = a.controller && a.controller->description.contains("loops");
   if (a.zoh) {
     title(out, "zoh model",
           "the plant sampled through a zero-order hold, T = " + number_text(a.zoh->period_s) +
-              " s" +
+              " s" + (several ? " (the last controller's)" : "") +
               (a.delay_s > 0.0 ? ", computation delay " + number_text(a.delay_s) + " s" : ""));
     line(out, "states", joined(a.zoh_states));
     print_state_space(out, *a.zoh, "d");
     print_transfer_function(out, "P(z)", minimal_transfer_function(*a.zoh));
   }
   if (a.controller) print_controller(out, *a.controller, a.plant.states);
-  if (a.closed_loop) print_closed_loop(out, *a.closed_loop);
+  if (a.closed_loop) print_closed_loop(out, *a.closed_loop, several);
   if (a.loop_gain) print_loop_gain(out, *a.loop_gain);
+  if (several) title(out, "loop gain", "none: several controllers have no one loop to break");
   if (!a.specs.empty()) print_frequency_specs(out, a.specs);
 }
 

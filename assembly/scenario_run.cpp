@@ -299,6 +299,21 @@ nlohmann::json describe_controller(const ControllerSpec& c, const ControllerBuil
   return d;
 }
 
+// c as the lifted analysis reads it, following the task `reference` (none: the set-point).
+SampledController sampled_controller(const Scenario& s, const ControllerSpec& c,
+                                     const ControllerBuild& b, const Plant& plant,
+                                     std::optional<std::size_t> reference) {
+  const std::optional<std::size_t> exact = exact_feedback(s, c, plant);
+  return {c.name,
+          seconds_to_simtime(c.period_s),
+          seconds_to_simtime(c.offset_s),
+          seconds_to_simtime(c.delay_s),
+          c.jitter.active(),
+          b.controller->control_law(),
+          exact ? *exact : *plant.find_output(measured_output(s)),
+          reference};
+}
+
 ControlTask control_task(const ControllerSpec& c, ControllerBuild b,
                          std::optional<std::size_t> command_input) {
   return {PeriodicTask(seconds_to_simtime(c.period_s), seconds_to_simtime(c.offset_s), c.jitter),
@@ -406,8 +421,11 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
     };
     const auto add_task = [&](const ControllerSpec& c, ControllerBuild b,
                               std::optional<std::size_t> drives) {
+      const std::optional<std::size_t> reference =
+          c.reference.empty() ? std::nullopt : std::optional(task_of(c.reference));
+      linear_loop_.controllers.push_back(sampled_controller(s, c, b, *plant_, reference));
       const std::size_t task = simulator_->add_control_task(control_task(c, std::move(b), drives));
-      if (!c.reference.empty()) simulator_->set_task_reference(task, task_of(c.reference));
+      if (reference) simulator_->set_task_reference(task, *reference);
     };
     nlohmann::json loops = nlohmann::json::array();
     std::vector<std::string> command_columns;
@@ -419,7 +437,8 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
     }
     const ControllerSpec& c = *s.controller;
     controller_description_ = describe_controller(c, *controller);
-    // The loop's linear law is one controller's: a cascade's loop has no model here yet.
+    // One controller's law is the loop's; a cascade's controllers are lifted together
+    // (analysis/multirate_poles.hpp), from linear_loop_.controllers.
     const std::optional<ControlLaw> law =
         outer.empty() ? controller->controller->control_law() : std::nullopt;
     if (law) {

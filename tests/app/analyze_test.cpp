@@ -333,3 +333,22 @@ TEST_CASE("analyze --bode writes the specs' bounds as columns, nan where they do
   std::getline(csv, line);
   CHECK_THAT(line, Catch::Matchers::EndsWith(",30,nan"));
 }
+
+TEST_CASE(
+    "analyze on a cascade lists its controllers and the poles of the lifted loop, and no "
+    "loop gain",
+    "[app][analyze][cascade]") {
+  const std::string text = analyze_text("../dc_motor/cascade.yaml", {}, false);
+  CHECK_THAT(text, Catch::Contains("controllers  3, outer loops first") &&
+                       Catch::Contains("position     pid, period 0.005 s, reference setpoint, "
+                                       "feedback plant.output (the sensor)") &&
+                       Catch::Contains("current      pid, period 5e-05 s, reference speed, "
+                                       "feedback motor.i, drives v") &&
+                       Catch::Contains("0.005 s, the controllers' common period") &&
+                       Catch::Contains("closed loop stable (largest |z| = 0.84217") &&
+                       Catch::Contains("loop gain    none: several controllers"));
+  const json a = analyze_json("../dc_motor/cascade.yaml");
+  CHECK(a.at("closed_loop").at("period") == 0.005);
+  CHECK(a.at("closed_loop").at("re").size() == 5);
+  CHECK(a.at("loop_gain").is_null());
+}

@@ -11,7 +11,9 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
+#include "cosim/analysis/loop_gain.hpp"
 #include "cosim/analysis/loop_poles.hpp"
+#include "cosim/analysis/multirate_poles.hpp"
 #include "cosim/core/error.hpp"
 #include "tests/scenarios/finished_run.hpp"
 
@@ -28,6 +30,7 @@ constexpr int speed_every = 10;      // 2 kHz
 constexpr int position_every = 100;  // 200 Hz
 constexpr double load_Nm = 2.0e-3;   // from 0.25 s, 5000 current periods in
 constexpr long load_from = 5000;
+constexpr double position_gain = 30.0;
 
 // A PI controller Kp + Ki / s by Tustin at period T: u_k = u_{k-1} + b0 e_k + b1 e_{k-1}.
 struct TustinPi {
@@ -41,21 +44,31 @@ struct TustinPi {
   }
 };
 
+// The motor over one current-loop period: x(k+1) = Ad x(k) + Bd [v(k); tau_load(k)].
+struct MotorStep {
+  Eigen::Matrix3d Ad;
+  Eigen::Matrix<double, 3, 2> Bd;
+};
+
+MotorStep motor_step() {
+  Eigen::Matrix<double, 5, 5> M = Eigen::Matrix<double, 5, 5>::Zero();
+  M.block<3, 3>(0, 0) << -R / L, 0.0, -k / L, 0.0, 0.0, 1.0, k / J, 0.0, -b / J;
+  M.block<3, 2>(0, 3) << 1.0 / L, 0.0, 0.0, 0.0, 0.0, -1.0 / J;  // inputs v, tau_load
+  const Eigen::Matrix<double, 5, 5> E = (M * h).exp();
+  return {E.block<3, 3>(0, 0), E.block<3, 2>(0, 3)};
+}
+
+TustinPi speed_pi() { return {4.2e-3, 1.2, speed_every * h}; }
+TustinPi current_pi() { return {50.0, 62500.0, h}; }
+
 struct LiftedRun {
   std::vector<Eigen::Vector3d> x;  // [i, theta, w] at each current-loop tick
   std::vector<double> speed_reference, current_reference, voltage;  // held from each tick on
 };
 
 LiftedRun lifted_run(long ticks) {
-  Eigen::Matrix<double, 5, 5> M = Eigen::Matrix<double, 5, 5>::Zero();
-  M.block<3, 3>(0, 0) << -R / L, 0.0, -k / L, 0.0, 0.0, 1.0, k / J, 0.0, -b / J;
-  M.block<3, 2>(0, 3) << 1.0 / L, 0.0, 0.0, 0.0, 0.0, -1.0 / J;  // inputs v, tau_load
-  const Eigen::Matrix<double, 5, 5> E = (M * h).exp();
-  const Eigen::Matrix3d Ad = E.block<3, 3>(0, 0);
-  const Eigen::Matrix<double, 3, 2> Bd = E.block<3, 2>(0, 3);
-  TustinPi speed(4.2e-3, 1.2, speed_every * h);
-  TustinPi current(50.0, 62500.0, h);
-  const double position_gain = 30.0;
+  const auto [Ad, Bd] = motor_step();
+  TustinPi speed = speed_pi(), current = current_pi();
   LiftedRun run;
   Eigen::Vector3d x = Eigen::Vector3d::Zero();
   double w_ref = 0.0, i_ref = 0.0;
@@ -70,6 +83,47 @@ LiftedRun lifted_run(long ticks) {
     x = Ad * x + Bd * Eigen::Vector2d(v, n >= load_from ? load_Nm : 0.0);
   }
   return run;
+}
+
+// The autonomous loop (set-point 0, no load) over one position period, 5 ms, as a matrix
+// on the state [i, theta, w, speed PI's u and e, current PI's u and e] just before a
+// position tick: column c is where the recursion takes the c-th unit state. (The loop's
+// holds are written at the position tick before anything reads them: no state.)
+Eigen::MatrixXd lifted_monodromy() {
+  const auto [Ad, Bd] = motor_step();
+  Eigen::MatrixXd M(7, 7);
+  for (Eigen::Index c = 0; c < 7; ++c) {
+    const Eigen::VectorXd start = Eigen::VectorXd::Unit(7, c);
+    Eigen::Vector3d x = start.head<3>();
+    TustinPi speed = speed_pi(), current = current_pi();
+    speed.u = start(3);
+    speed.e = start(4);
+    current.u = start(5);
+    current.e = start(6);
+    double w_ref = 0.0, i_ref = 0.0;
+    for (int n = 0; n < position_every; ++n) {
+      if (n % position_every == 0) w_ref = position_gain * (0.0 - x(1));
+      if (n % speed_every == 0) i_ref = speed.update(w_ref - x(2));
+      x = Ad * x + Bd.col(0) * current.update(i_ref - x(0));
+    }
+    M.col(c) << x, speed.u, speed.e, current.u, current.e;
+  }
+  return M;
+}
+
+// Pairs each of `poles` with the nearest unpaired one of `reference` (within tol), and
+// returns the reference's poles left unpaired.
+Roots pair_poles(const Roots& poles, Roots reference, double tol) {
+  for (const std::complex<double>& p : poles) {
+    const auto nearest = std::min_element(
+        reference.begin(), reference.end(),
+        [&](const auto& m, const auto& n) { return std::abs(m - p) < std::abs(n - p); });
+    REQUIRE(nearest != reference.end());
+    INFO("pole " << p << ", nearest " << *nearest);
+    CHECK(std::abs(*nearest - p) <= tol);
+    reference.erase(nearest);
+  }
+  return reference;
 }
 
 std::size_t column(const MemoryLog& log, const std::string& name) {
@@ -162,10 +216,11 @@ TEST_CASE("a controllers list's wiring errors name the file, the line and the ke
       Catch::Contains("controllers.0.name: 'setpoint' names the scenario's set-point"));
   CHECK_THROWS_WITH(fails({"controllers.0.name=u.position"}),
                     Catch::Contains("a controller's name is letters, digits and '_'"));
-  CHECK_THROWS_WITH(fails({"controllers.0={name: position, type: continuous, period: 0.005, num: [30], "
-                           "den: [1], discretize: none}"}),
-                    Catch::Contains("controllers.0: an analog controller (discretize: none) runs "
-                                    "inside the plant"));
+  CHECK_THROWS_WITH(
+      fails({"controllers.0={name: position, type: continuous, period: 0.005, num: [30], "
+             "den: [1], discretize: none}"}),
+      Catch::Contains("controllers.0: an analog controller (discretize: none) runs "
+                      "inside the plant"));
   CHECK_THROWS_WITH(fails({"controller={type: pid, period: 0.001, Kp: 1}"}),
                     Catch::Contains("give controller (one) or controllers (a list), not both"));
   CHECK_THROWS_WITH(fails({"specs.0={metric: phase_margin_min, min: 45}"}),
@@ -193,4 +248,66 @@ TEST_CASE("an outer controller whose output no later one reads is a warning",
                                                 "takes its output as reference"));
   CHECK(s.outer_controllers.size() == 2);
   CHECK(s.controller->name == "current");
+}
+
+TEST_CASE(
+    "the cascade's closed-loop poles, lifted to the 5 ms common period, are the "
+    "eigenvalues of the lifted recursion's monodromy matrix to 1e-9",
+    "[scenarios][cascade][multirate]") {
+  const ScenarioRun run(load_scenario(kCascade));
+  const std::optional<LoopPoles> lifted = loop_poles(run);
+  REQUIRE(lifted);
+  CHECK(lifted->discrete);
+  CHECK(lifted->period_s == 5.0e-3);
+  // The motor's three states and one per PI law (the position P has none).
+  REQUIRE(lifted->poles.size() == 5);
+  const Eigen::VectorXcd eig = lifted_monodromy().eigenvalues();
+  // The recursion's PI laws keep both u(k-1) and e(k-1), one more state each than C(z)
+  // needs: the two left over are poles at z = 0.
+  for (const std::complex<double>& p :
+       pair_poles(lifted->poles, Roots(eig.data(), eig.data() + eig.size()), 1e-9)) {
+    CHECK(std::abs(p) <= 1e-9);
+  }
+  CHECK(lifted->stable());
+  CHECK(lifted->largest_magnitude() == Approx(0.842172).epsilon(1e-6));
+  CHECK_THAT(lifted->verdict(), Catch::StartsWith("closed loop stable (largest |z| = 0.84217"));
+  CHECK(!loop_gain(run));  // no one loop's gain: no margins
+  // The run's verdict now has both witnesses.
+  const test::FinishedRun r = test::run_to_end(kCascade);
+  const RunEvaluation e = evaluate_run(*r.run);
+  CHECK(e.stability.loop);
+  CHECK(e.stability.verdict() == lifted->verdict());
+}
+
+TEST_CASE("one controller's lifted poles are its loop's poles", "[scenarios][cascade][multirate]") {
+  for (const char* file :
+       {"/scenarios/dc_motor/digital_tustin.yaml", "/scenarios/generic/pid_second_order.yaml",
+        "/scenarios/antenna/lead_discretization.yaml"}) {
+    INFO(file);
+    const ScenarioRun run(load_scenario(std::string(COSIM_SOURCE_DIR) + file));
+    const std::optional<LoopPoles> single = loop_poles(run);
+    const MultirateLoopPoles lifted = multirate_loop_poles(run.linear_loop());
+    REQUIRE(single);
+    REQUIRE(lifted.poles);
+    CHECK(lifted.poles->period_s == single->period_s);
+    CHECK(lifted.poles->poles.size() == single->poles.size());
+    CHECK(pair_poles(lifted.poles->poles, single->poles, 1e-9).empty());
+  }
+}
+
+TEST_CASE("the cascade's lifted poles say why they are not there",
+          "[scenarios][cascade][multirate]") {
+  const auto refusal = [](const std::string& assignment) {
+    const ScenarioRun run(load_scenario(kCascade, {assignment}));
+    CHECK(!loop_poles(run));
+    return multirate_loop_poles(run.linear_loop()).refusal;
+  };
+  CHECK(refusal("controllers.1.offset=1.0e-4") == "the controller 'speed' ticks at an offset");
+  CHECK(refusal("controllers.2.delay=1.0e-5") ==
+        "the controller 'current' has a computation delay");
+  CHECK(refusal("controllers.0.jitter={max: 1.0e-4}") ==
+        "the controller 'position' has tick jitter");
+  // 49999 ns against 0.5 and 5 ms: a common period of 5e6 current-loop ticks.
+  CHECK_THAT(refusal("controllers.2.period=4.9999e-5"),
+             Catch::Contains("common period spans more than 100000 ticks"));
 }

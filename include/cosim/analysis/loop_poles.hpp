@@ -23,6 +23,8 @@ class ScenarioRun;
 struct LoopPoles {
   Roots poles;
   bool discrete;  // z-plane (stable inside the unit circle) or s-plane (left half-plane)
+  // z's period: the controller's, or a cascade's common period (multirate_poles.hpp); 0 in s.
+  double period_s;
 
   double largest_magnitude() const;
   bool stable() const;
@@ -39,7 +41,8 @@ LoopPoles unity_feedback_loop_poles(const TransferFunction& controller,
                                     const TransferFunction& plant);
 
 // The loop's poles; none when the controller has no linear law the plant model covers (no
-// controller, state feedback over part of the states).
+// controller, state feedback over part of the states). Several controllers: their loop
+// lifted to the common period (multirate_loop_poles).
 std::optional<LoopPoles> loop_poles(const ScenarioRun& run);
 
 // The controller's description (ScenarioRun::controller_description) with the loop's

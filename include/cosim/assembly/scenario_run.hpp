@@ -20,6 +20,18 @@
 
 namespace cosim {
 
+// A digital controller of the loop as the lifted analysis of several reads it
+// (analysis/multirate_poles.hpp).
+struct SampledController {
+  std::string name;  // its name in a controllers: list, "" for a single controller:
+  SimTime period = 0, offset = 0, delay = 0;
+  bool jittered = false;
+  std::optional<ControlLaw> law;
+  std::size_t measured = 0;  // the model's output (row of its C and D) that it reads
+  // The earlier controller whose held output is its reference; none: the set-point.
+  std::optional<std::size_t> reference;
+};
+
 // The loop's linear pieces, for the analysis: the plant alone (an analog controller is
 // built into the simulated plant, not into this model) and the controller's linear law.
 struct LinearLoop {
@@ -33,6 +45,9 @@ struct LinearLoop {
   std::optional<StateSpace> zoh;
   std::optional<TransferFunction> controller;       // C(z), or C(s) when analog, on e = r - y
   std::optional<Eigen::RowVectorXd> feedback_gain;  // K of u = -K x + kr r, plant state order
+  // Every digital controller in task order, outer loops first, the last driving command.
+  // With several, controller and feedback_gain are empty: no one law is the loop's.
+  std::vector<SampledController> controllers;
   LinearBlock model;  // the plant alone over every plant input and output (operating point)
   std::vector<std::string> input_names, output_names;  // model's B columns and C rows
   std::string measured;  // the model's output the sensor reads (y, or its filter's)
