@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "cosim/analysis/multirate_poles.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/lti/minimal_realization.hpp"
@@ -58,7 +59,13 @@ LoopAnalysis analyze_loop(const ScenarioRun& run) {
     a.controller =
         ControllerModel{run.controller_description(), loop.controller, loop.feedback_gain};
   }
-  a.closed_loop = loop_poles(run);
+  if (loop.controllers.size() > 1) {
+    MultirateLoopPoles lifted = multirate_loop_poles(loop);
+    a.closed_loop = std::move(lifted.poles);
+    a.closed_loop_refusal = std::move(lifted.refusal);
+  } else {
+    a.closed_loop = loop_poles(run);
+  }
   const std::optional<LoopGain> gain = loop_gain(run);
   if (gain) a.loop_gain = LoopGainAnalysis{*gain, stability_margins(gain->L)};
   a.specs = frequency_specs(run.scenario().specs, gain);

@@ -180,7 +180,7 @@ json discrete_plant_json(const DiscreteAnalysis& a) {
 }  // namespace
 
 json analysis_json(const LoopAnalysis& a) {
-  return {
+  json j{
       {"scenario", a.scenario},
       {"plant", plant_json(a.plant)},
       {"operating_point",
@@ -190,6 +190,8 @@ json analysis_json(const LoopAnalysis& a) {
       {"closed_loop", a.closed_loop ? a.closed_loop->to_json() : json(nullptr)},
       {"loop_gain", a.loop_gain ? loop_gain_json(*a.loop_gain) : json(nullptr)},
       {"specs", frequency_specs_json(a.specs)}};
+  if (!a.closed_loop_refusal.empty()) j["closed_loop_refusal"] = a.closed_loop_refusal;
+  return j;
 }
 
 json analysis_json(const DiscreteAnalysis& a) {

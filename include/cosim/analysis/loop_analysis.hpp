@@ -68,6 +68,7 @@ struct LoopAnalysis {
   std::vector<std::string> zoh_states;
   std::optional<ControllerModel> controller;
   std::optional<LoopPoles> closed_loop;
+  std::string closed_loop_refusal;  // why several controllers' loop has no lifted poles
   std::optional<LoopGainAnalysis> loop_gain;
   std::vector<FrequencySpecResult> specs;  // the scenario's frequency-domain ones, in order
 };
