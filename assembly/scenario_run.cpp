@@ -236,15 +236,23 @@ std::optional<std::size_t> exact_feedback(const Scenario& s, const ControllerSpe
   return output;
 }
 
+// A controller built, with the plant output it reads (the measured one, or its feedback).
+struct AssembledController {
+  ControllerBuild build;
+  std::size_t fed_back;
+};
+
 // A controller of s built for the plant from its command input to the output it feeds
-// back. An outer loop of a cascade acts on the closed inner loops instead, which no model
+// back (to_measured: that model for the scenario's measured output, already made for the
+// loop). An outer loop of a cascade acts on the closed inner loops instead, which no model
 // here is: a design from the plant's model is refused for it (ControllerContext).
-ControllerBuild build_controller(const Scenario& s, const ControllerSpec& c, const Plant& plant,
-                                 std::size_t command_input, const ControllerRegistry& registry,
-                                 bool outer_loop) {
+AssembledController build_controller(const Scenario& s, const ControllerSpec& c, const Plant& plant,
+                                     std::size_t command_input, const StateSpace& to_measured,
+                                     const ControllerRegistry& registry, bool outer_loop) {
   const std::optional<std::size_t> exact = exact_feedback(s, c, plant);
   const std::size_t fed_back = exact ? *exact : *plant.find_output(measured_output(s));
-  const StateSpace continuous = siso_plant_model(plant, command_input, fed_back);
+  const StateSpace continuous =
+      exact ? siso_plant_model(plant, command_input, fed_back) : to_measured;
   const StateSpace zoh = c2d(continuous, c.period_s, DiscretizationMethod::zoh);
   const ControlledPlant controlled{
       plant.state_names(), continuous, zoh, minimal_transfer_function(zoh),
@@ -265,7 +273,7 @@ ControllerBuild build_controller(const Scenario& s, const ControllerSpec& c, con
           "an analog controller (discretize: none) runs inside the plant, and cannot be one of "
           "several controllers");
     }
-    return b;
+    return {std::move(b), fed_back};
   }
   if (exact) {
     bool reads_output = false;
@@ -280,7 +288,7 @@ ControllerBuild build_controller(const Scenario& s, const ControllerSpec& c, con
                                         "feedback does not apply");
     }
   }
-  return b;
+  return {std::move(b), fed_back};
 }
 
 // The controller as summary.json describes it: its own description, its timing and its
@@ -305,22 +313,20 @@ nlohmann::json describe_controller(const ControllerSpec& c, const ControllerBuil
 }
 
 // c as the lifted analysis reads it, following the task `reference` (none: the set-point).
-SampledController sampled_controller(const Scenario& s, const ControllerSpec& c,
-                                     const ControllerBuild& b, const Plant& plant,
+SampledController sampled_controller(const ControllerSpec& c, const AssembledController& a,
                                      std::optional<std::size_t> reference) {
-  const std::optional<std::size_t> exact = exact_feedback(s, c, plant);
   return {c.name,
           seconds_to_simtime(c.period_s),
           seconds_to_simtime(c.offset_s),
           seconds_to_simtime(c.delay_s),
           c.jitter.active(),
-          b.controller->control_law(),
-          exact ? *exact : *plant.find_output(measured_output(s)),
+          a.build.controller->control_law(),
+          a.fed_back,
           reference,
           c.hold};
 }
 
-ControlTask control_task(const ControllerSpec& c, ControllerBuild b,
+ControlTask control_task(const ControllerSpec& c, ControllerBuild&& b,
                          std::optional<std::size_t> command_input) {
   return {PeriodicTask(seconds_to_simtime(c.period_s), seconds_to_simtime(c.offset_s), c.jitter),
           seconds_to_simtime(c.delay_s), std::move(b.controller), std::move(b.samplers),
@@ -361,26 +367,26 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
         {*bare_plant->find_input(kAnalogNoise), s.sensor_noise.signal});
   }
 
-  std::optional<ControllerBuild> controller;
-  std::vector<ControllerBuild> outer;  // s.outer_controllers'
+  std::optional<AssembledController> controller;
+  std::vector<AssembledController> outer;  // s.outer_controllers'
   if (s.controller) {
-    controller = build_controller(s, *s.controller, *bare_plant, command_input,
+    controller = build_controller(s, *s.controller, *bare_plant, command_input, linear_loop_.plant,
                                   registries.controllers, false);
     const ControllerSpec& driver = *s.controller;
-    if (!controller->analog_c_of_s) {
+    if (!controller->build.analog_c_of_s) {
       linear_loop_.zoh =
           driver.hold == HoldKind::zero_order
               ? delayed_zoh(linear_loop_.plant, driver.period_s, driver.delay_s)
               : sampled_through_hold(linear_loop_.plant, driver.period_s, driver.hold);
     }
-    has_analog_baseline_ = controller->has_analog_baseline && s.outer_controllers.empty();
+    has_analog_baseline_ = controller->build.has_analog_baseline && s.outer_controllers.empty();
     for (const ControllerSpec& c : s.outer_controllers) {
-      outer.push_back(
-          build_controller(s, c, *bare_plant, command_input, registries.controllers, true));
+      outer.push_back(build_controller(s, c, *bare_plant, command_input, linear_loop_.plant,
+                                       registries.controllers, true));
     }
   }
   const std::optional<TransferFunction> analog =
-      controller ? controller->analog_c_of_s : std::nullopt;
+      controller ? controller->build.analog_c_of_s : std::nullopt;
   plant_ = analog ? build_plant(s, registries.components, analog) : std::move(bare_plant);
 
   // Through the filter the noise signal is in the filter's output already.
@@ -428,12 +434,13 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
                        [&](const ControllerSpec& c) { return c.name == name; }) -
           s.outer_controllers.begin());
     };
-    const auto add_task = [&](const ControllerSpec& c, ControllerBuild b,
+    const auto add_task = [&](const ControllerSpec& c, AssembledController& a,
                               std::optional<std::size_t> drives) {
       const std::optional<std::size_t> reference =
           c.reference.empty() ? std::nullopt : std::optional(task_of(c.reference));
-      linear_loop_.controllers.push_back(sampled_controller(s, c, b, *plant_, reference));
-      const std::size_t task = simulator_->add_control_task(control_task(c, std::move(b), drives));
+      linear_loop_.controllers.push_back(sampled_controller(c, a, reference));
+      const std::size_t task =
+          simulator_->add_control_task(control_task(c, std::move(a.build), drives));
       if (reference) simulator_->set_task_reference(task, *reference);
       if (c.hold != HoldKind::zero_order) simulator_->set_task_hold(task, c.hold);
     };
@@ -441,26 +448,26 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
     std::vector<std::string> command_columns;
     for (std::size_t i = 0; i < outer.size(); ++i) {
       const ControllerSpec& c = s.outer_controllers[i];
-      loops.push_back(describe_controller(c, outer[i]));
+      loops.push_back(describe_controller(c, outer[i].build));
       command_columns.push_back("u." + c.name);
-      add_task(c, std::move(outer[i]), std::nullopt);
+      add_task(c, outer[i], std::nullopt);
     }
     const ControllerSpec& c = *s.controller;
-    controller_description_ = describe_controller(c, *controller);
+    controller_description_ = describe_controller(c, controller->build);
     // One controller's law is the loop's; a cascade's controllers are lifted together
     // (analysis/multirate_poles.hpp), from linear_loop_.controllers.
     const std::optional<ControlLaw> law =
-        outer.empty() ? controller->controller->control_law() : std::nullopt;
+        outer.empty() ? controller->build.controller->control_law() : std::nullopt;
     if (law) {
       linear_loop_.controller = law->error_feedback;
       if (law->state_gain) {
-        linear_loop_.feedback_gain = feedback_gain(*plant_, *law, controller->samplers);
+        linear_loop_.feedback_gain = feedback_gain(*plant_, *law, controller->build.samplers);
         linear_loop_.reference_gain = law->reference_gain;
       }
       linear_loop_.u_min = law->u_min;
       linear_loop_.u_max = law->u_max;
     }
-    add_task(c, std::move(*controller), command_input);
+    add_task(c, *controller, command_input);
     if (!outer.empty()) {
       loops.push_back(std::move(controller_description_));
       controller_description_ = {{"loops", std::move(loops)}};
