@@ -16,40 +16,75 @@ namespace cosim {
 namespace {
 
 bool is_parameterized(const SpecCheck& spec) {
-  return spec.band || spec.after_s || spec.from_s || spec.to_s || is_frequency_spec(spec);
+  return spec.band || spec.after_s || spec.from_s || spec.to_s || !spec.loop.empty() ||
+         is_frequency_spec(spec);
 }
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// The loop a spec is on, as its metrics read it: its points, and its reference when that
+// is the set-point (null when it is a controller's held output).
+struct LoopTrace {
+  const OutputPoints& points;
+  const Signal* setpoint;
+  bool ends_with_run;  // the scenario's loop, whose exact final value the run may know
+};
+
+// Whether a controller's held output, as the points record it, makes at most one jump in
+// them: a step, as is_step says of a signal.
+bool holds_one_step(const OutputPoints& points) {
+  std::size_t jumps = 0;
+  double previous = points.first().r;
+  for_each_point(points, [&](const OutputPoint& p) {
+    if (p.r != previous) ++jumps;
+    previous = p.r;
+  });
+  return jumps <= 1;
+}
+
 // The step and tracking metrics of the log points, from from_s to to_s of the run; the
-// step metrics NaN when the set-point is not a step there. The run's exact final value
-// applies to a window that reaches the end of the run.
-RunMetrics trace_metrics(const Scenario& scenario, const OutputPoints& log, double from_s,
-                         double to_s, std::optional<double> exact_final_value) {
-  if (to_s < scenario.duration_s) exact_final_value.reset();
+// step metrics NaN when the reference is not a step there. The run's exact final value
+// applies to the scenario's loop in a window that reaches the end of the run.
+RunMetrics trace_metrics(const Scenario& scenario, const LoopTrace& loop, const OutputPoints& log,
+                         double from_s, double to_s, std::optional<double> exact_final_value) {
+  if (to_s < scenario.duration_s || !loop.ends_with_run) exact_final_value.reset();
   RunMetrics m{compute_step_metrics(log, exact_final_value),
-               compute_tracking_metrics(log, scenario.setpoint->sinusoid_omega_rad_per_s()),
+               compute_tracking_metrics(
+                   log, loop.setpoint ? loop.setpoint->sinusoid_omega_rad_per_s() : std::nullopt),
                {}};
   // A ramp, a sinusoid or a staircase has no one step to rise to or settle at.
-  if (!is_step(*scenario.setpoint, from_s, to_s)) {
+  if (loop.setpoint ? !is_step(*loop.setpoint, from_s, to_s) : !holds_one_step(log)) {
     m.step.rise_time = m.step.settling_time_5 = m.step.settling_time_2 = kNaN;
     m.step.overshoot_pct = m.step.peak = m.step.peak_time = kNaN;
   }
   return m;
 }
 
-double parameterized_value(const Scenario& scenario, const SpecCheck& spec, const OutputPoints& run,
+double parameterized_value(const Scenario& scenario, const SpecCheck& spec, const LoopTrace& loop,
                            const std::optional<TransferFunction>& loop_gain,
                            std::optional<double> exact_final_value) {
   if (is_frequency_spec(spec)) {
     return loop_gain ? evaluate_frequency_spec(spec, *loop_gain).value : kNaN;
   }
   const double from_s = spec.from_s.value_or(0.0), to_s = spec.to_s.value_or(scenario.duration_s);
-  const WindowPoints log(run, from_s, to_s);
+  const WindowPoints log(loop.points, from_s, to_s);
   if (log.size() < 2) return kNaN;  // a window between two log points
   if (spec.band) return time_in_band(log, *spec.band);
   if (spec.after_s) return peak_deviation_after(log, *spec.after_s);
-  return *find_metric(trace_metrics(scenario, log, from_s, to_s, exact_final_value), spec.metric);
+  return *find_metric(trace_metrics(scenario, loop, log, from_s, to_s, exact_final_value),
+                      spec.metric);
+}
+
+// The loop `name` of the scenario ("" its own) over its points.
+LoopTrace loop_trace(const Scenario& scenario, const std::string& name,
+                     const LoopPointsLookup& loop_points, const OutputPoints& points) {
+  if (name.empty()) return {points, scenario.setpoint.get(), true};
+  const auto& outer = scenario.outer_controllers;
+  const auto c = std::find_if(outer.begin(), outer.end(),
+                              [&](const ControllerSpec& o) { return o.name == name; });
+  const ControllerSpec& controller = c != outer.end() ? *c : *scenario.controller;
+  return {loop_points(name), controller.reference.empty() ? scenario.setpoint.get() : nullptr,
+          false};
 }
 
 // The same metrics, each NaN.
@@ -64,6 +99,7 @@ RunMetrics undefined_metrics(RunMetrics m) {
 
 std::string metric_label(const SpecCheck& spec) {
   std::vector<std::string> parameters;
+  if (!spec.loop.empty()) parameters.push_back("loop=" + spec.loop);
   if (spec.band) parameters.push_back("band=" + exact_number_text(*spec.band));
   if (spec.after_s) parameters.push_back("after=" + exact_number_text(*spec.after_s));
   if (spec.above_rad_s) parameters.push_back("above=" + exact_number_text(*spec.above_rad_s));
@@ -94,21 +130,27 @@ RunMetrics compute_run_metrics(const Scenario& scenario, std::span<const double>
                                std::span<const double> r, std::span<const double> y,
                                std::span<const double> u,
                                const std::optional<TransferFunction>& loop_gain,
-                               std::optional<double> exact_final_value) {
-  return compute_run_metrics(scenario, ColumnPoints(t_s, r, y, u), loop_gain, exact_final_value);
+                               std::optional<double> exact_final_value,
+                               const LoopPointsLookup& loop_points) {
+  return compute_run_metrics(scenario, ColumnPoints(t_s, r, y, u), loop_gain, exact_final_value,
+                             loop_points);
 }
 
 RunMetrics compute_run_metrics(const Scenario& scenario, const OutputPoints& log,
                                const std::optional<TransferFunction>& loop_gain,
-                               std::optional<double> exact_final_value) {
-  RunMetrics m = trace_metrics(scenario, log, 0.0, scenario.duration_s, exact_final_value);
+                               std::optional<double> exact_final_value,
+                               const LoopPointsLookup& loop_points) {
+  const LoopTrace own = loop_trace(scenario, "", loop_points, log);
+  RunMetrics m = trace_metrics(scenario, own, log, 0.0, scenario.duration_s, exact_final_value);
   for (const SpecCheck& spec : scenario.specs) {
     const std::string label = metric_label(spec);
     const bool known = std::any_of(m.parameterized.begin(), m.parameterized.end(),
                                    [&](const LabelledMetric& l) { return l.label == label; });
     if (is_parameterized(spec) && !known)
       m.parameterized.push_back(
-          {label, parameterized_value(scenario, spec, log, loop_gain, exact_final_value)});
+          {label,
+           parameterized_value(scenario, spec, loop_trace(scenario, spec.loop, loop_points, log),
+                               loop_gain, exact_final_value)});
   }
   return m;
 }
@@ -175,9 +217,10 @@ RunEvaluation evaluate_run(const ScenarioRun& run) {
   RunEvaluation e;
   e.stability = run_stability(run);
   e.final_value = final_value(run, e.stability);
-  e.metrics = compute_run_metrics(run.scenario(), run.points(),
-                                  gain ? std::optional(gain->L) : std::nullopt,
-                                  e.final_value.exact_value());
+  e.metrics = compute_run_metrics(
+      run.scenario(), run.points(), gain ? std::optional(gain->L) : std::nullopt,
+      e.final_value.exact_value(),
+      [&](const std::string& loop) -> const OutputPoints& { return run.loop_points(loop); });
   // An unstable loop's overshoot, settling time or margins describe nothing that will
   // happen: reported as undefined, so that every spec on them fails.
   if (!e.stability.stable()) e.metrics = undefined_metrics(e.metrics);

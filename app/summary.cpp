@@ -33,6 +33,7 @@ nlohmann::json specs_json(const std::vector<SpecVerdict>& verdicts) {
     if (v.spec.below_rad_s) spec["below_rad_s"] = *v.spec.below_rad_s;
     if (v.spec.from_s) spec["from"] = *v.spec.from_s;
     if (v.spec.to_s) spec["to"] = *v.spec.to_s;
+    if (!v.spec.loop.empty()) spec["loop"] = v.spec.loop;
     specs.push_back(spec);
   }
   return specs;

@@ -250,6 +250,21 @@ std::vector<EventSpec> parse_events(ParameterMap& root) {
   return events;
 }
 
+// loop: the name of a controller of the controllers: list whose loop the spec is on.
+std::string parse_spec_loop(ParameterMap& m, const Scenario& s) {
+  const std::string loop = m.string("loop");
+  if (s.outer_controllers.empty()) {
+    m.fail("loop", "names a controller of a controllers: list; this scenario has one loop");
+  }
+  std::vector<std::string> names;
+  for (const ControllerSpec& c : s.outer_controllers) names.push_back(c.name);
+  names.push_back(s.controller->name);
+  if (!is_one_of(names, loop)) {
+    m.fail("loop", "'" + loop + "' is not a controller (controllers: " + joined(names) + ")");
+  }
+  return loop;
+}
+
 std::vector<SpecCheck> parse_specs(ParameterMap& root, const Scenario& s) {
   const double duration_s = s.duration_s;
   std::vector<SpecCheck> specs;
@@ -274,6 +289,7 @@ std::vector<SpecCheck> parse_specs(ParameterMap& root, const Scenario& s) {
                            "several controllers is not available yet");
     }
     parse_metric_parameters(m, spec, duration_s);
+    if (m.has("loop")) spec.loop = parse_spec_loop(m, s);
     const auto max = m.optional_number("max");
     const auto min = m.optional_number("min");
     if (max.has_value() == min.has_value()) m.fail_here("a spec needs exactly one of max and min");

@@ -326,6 +326,36 @@ SampledController sampled_controller(const ControllerSpec& c, const AssembledCon
           c.hold};
 }
 
+// The task of the controller `name` of a controllers: list: the outer loops in file
+// order, then the last.
+std::size_t task_of(const Scenario& s, const std::string& name) {
+  const auto& outer = s.outer_controllers;
+  return static_cast<std::size_t>(
+      std::find_if(outer.begin(), outer.end(),
+                   [&](const ControllerSpec& c) { return c.name == name; }) -
+      outer.begin());
+}
+
+// One for each loop the specs name. A row holds the tasks' outputs after the plant's
+// states, in task order (Simulator::add_command_columns).
+std::vector<std::unique_ptr<LoopPoints>> make_loop_points(const Scenario& s, const Plant& plant) {
+  std::vector<std::unique_ptr<LoopPoints>> loops;
+  const std::size_t states = plant.state_count();
+  for (const SpecCheck& spec : s.specs) {
+    const bool made = std::any_of(loops.begin(), loops.end(),
+                                  [&](const auto& l) { return l->loop() == spec.loop; });
+    if (spec.loop.empty() || made) continue;
+    const std::size_t task = task_of(s, spec.loop);
+    const ControllerSpec& c =
+        task < s.outer_controllers.size() ? s.outer_controllers[task] : *s.controller;
+    const LoopColumns columns{
+        c.reference.empty() ? std::nullopt : std::optional(states + task_of(s, c.reference)),
+        exact_feedback(s, c, plant), states + task};
+    loops.push_back(std::make_unique<LoopPoints>(spec.loop, columns));
+  }
+  return loops;
+}
+
 ControlTask control_task(const ControllerSpec& c, ControllerBuild&& b,
                          std::optional<std::size_t> command_input) {
   return {PeriodicTask(seconds_to_simtime(c.period_s), seconds_to_simtime(c.offset_s), c.jitter),
@@ -428,16 +458,10 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
   } else if (controller) {
     // The outer loops first, in file order: a controller's reference is added before it,
     // so at a common tick it reads the command computed there (docs/timing.md).
-    const auto task_of = [&](const std::string& name) {
-      return static_cast<std::size_t>(
-          std::find_if(s.outer_controllers.begin(), s.outer_controllers.end(),
-                       [&](const ControllerSpec& c) { return c.name == name; }) -
-          s.outer_controllers.begin());
-    };
     const auto add_task = [&](const ControllerSpec& c, AssembledController& a,
                               std::optional<std::size_t> drives) {
       const std::optional<std::size_t> reference =
-          c.reference.empty() ? std::nullopt : std::optional(task_of(c.reference));
+          c.reference.empty() ? std::nullopt : std::optional(task_of(s, c.reference));
       linear_loop_.controllers.push_back(sampled_controller(c, a, reference));
       const std::size_t task =
           simulator_->add_control_task(control_task(c, std::move(a.build), drives));
@@ -473,6 +497,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
       controller_description_ = {{"loops", std::move(loops)}};
       command_columns.push_back("u." + c.name);
       simulator_->add_command_columns(std::move(command_columns));
+      loop_points_ = make_loop_points(s, *plant_);
     }
     simulator_->set_command_input(command_input);
     held_command_input_ = command_input;
@@ -503,6 +528,13 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
   }
 }
 
+const OutputPoints& ScenarioRun::loop_points(const std::string& loop) const {
+  for (const auto& l : loop_points_) {
+    if (l->loop() == loop) return l->points();
+  }
+  throw Error("no specs on the loop '" + loop + "'");
+}
+
 void ScenarioRun::LinearWatch::begin(const std::vector<std::string>&) {
   from_s = run.scenario_.duration_s * (1.0 - kLinearTail);
   linear = true;
@@ -528,6 +560,7 @@ RunStats ScenarioRun::run(std::vector<Observer*> observers) {
     return discrete_->run(observers);
   }
   simulator_->add_observer(points_);
+  for (const auto& l : loop_points_) simulator_->add_observer(*l);
   simulator_->add_observer(linear_watch_);
   for (Observer* o : observers) simulator_->add_observer(*o);
   try {

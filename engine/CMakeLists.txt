@@ -9,6 +9,7 @@ cosim_add_library(engine
   discrete_plant.cpp
   discrete_plant_task.cpp
   exact_stepper.cpp
+  loop_points.cpp
   memory_log.cpp
   output_points.cpp
   plant.cpp

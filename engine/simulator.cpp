@@ -563,7 +563,7 @@ void Simulator::record(double t_s, double r, std::span<const double> outputs,
     }
     columns = columns_;
   }
-  const TraceRow row{t_s, r, outputs[output_], y_meas_, u, columns, logged};
+  const TraceRow row{t_s, r, outputs[output_], y_meas_, u, columns, outputs, logged};
   for (Observer* o : observers_) o->record(row);
 }
 

@@ -64,8 +64,14 @@ disturbances:
     tau_load: {type: step, value: 2.0e-3, time: 0.25}   # N m
   sensor_noise: {std: 1.0e-4, seed: 7}                   # rad, one draw per position tick
 
-specs:   # on the position loop (the scenario's output against the set-point)
+# Without `loop`, a spec is on the position loop: the scenario's output against the
+# set-point. With `loop: NAME`, on that controller's loop: its reference (the held output
+# of the loop outside it) against its feedback, its own held output as u.
+specs:
   - {metric: overshoot_pct, max: 5.0}
   - {metric: settling_time_2, to: 0.25, max: 0.2}                # s, before the load
   - {metric: disturbance_peak, after: 0.25, max: 0.05}           # rad, the load's dip
   - {metric: time_in_band, band: 0.01, from: 0.25, max: 0.32}    # s: back within 0.01 rad
+  - {metric: max_abs_u, loop: speed, max: 0.2}                   # A: the current demanded
+  - {metric: disturbance_peak, after: 0.25, loop: speed, max: 8.0}   # rad/s: speed error under the load
+  - {metric: iae, loop: current, max: 2.0e-4}                    # A s: the current's tracking error

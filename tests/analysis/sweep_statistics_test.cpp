@@ -68,8 +68,8 @@ TEST_CASE("a sweep's statistics read the rows by run index", "[sweep]") {
   SweepColumns columns;
   columns.keys = {"plant.components.rotor.J", "controller.discretize"};
   columns.metrics = {"peak", "iae"};
-  columns.specs = {SpecCheck{"peak", true, 1.2, {}, {}, {}, {}, {}, {}},
-                   SpecCheck{"iae", false, 0.5, {}, {}, {}, {}, {}, {}}};
+  columns.specs = {SpecCheck{"peak", true, 1.2, {}, {}, {}, {}, {}, {}, {}},
+                   SpecCheck{"iae", false, 0.5, {}, {}, {}, {}, {}, {}, {}}};
   const double nan = std::numeric_limits<double>::quiet_NaN();
   // Out of order on purpose; run 3 failed (no metrics), run 1 ties run 0's peak.
   std::vector<SweepRow> rows{

@@ -24,7 +24,7 @@ void record_points(PointFile& file, double scale, std::size_t count = kPoints) {
   const double x[1] = {0.0};
   for (std::size_t k = 0; k < count; ++k) {
     const double t = t_of(k);
-    TraceRow row{t, scale * std::sin(t), scale * std::cos(t), 0.0, scale * t, x, k % 3 == 0};
+    TraceRow row{t, scale * std::sin(t), scale * std::cos(t), 0.0, scale * t, x, {}, k % 3 == 0};
     file.record(row);
   }
 }

@@ -1,10 +1,13 @@
 // Every scenario file in the repository loads and builds (what `cosim validate` checks),
 // and its metrics do not depend on where its output points are kept; the files are found
 // at run time so that a new file is covered without editing this test.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -39,6 +42,30 @@ TEST_CASE("every file under scenarios/ validates", "[scenarios]") {
   }
 }
 
+// The points of each loop the specs name, read from the trace's columns: the reference's
+// u.NAME (or r), the feedback's column (a state of the same name) or y, and its own u.NAME.
+std::map<std::string, ColumnPoints> loop_columns(const Scenario& s, const MemoryLog& trace) {
+  const auto column = [&](const std::string& name) -> std::span<const double> {
+    const auto found = std::find(trace.state_names.begin(), trace.state_names.end(), name);
+    REQUIRE(found != trace.state_names.end());
+    return trace.states[static_cast<std::size_t>(found - trace.state_names.begin())];
+  };
+  std::vector<ControllerSpec> controllers = s.outer_controllers;
+  if (s.controller) controllers.push_back(*s.controller);
+  std::map<std::string, ColumnPoints> loops;
+  for (const SpecCheck& spec : s.specs) {
+    for (const ControllerSpec& c : controllers) {
+      if (spec.loop.empty() || c.name != spec.loop || loops.contains(c.name)) continue;
+      const bool exact = !c.feedback.empty() && c.feedback != s.plant.output.value;
+      loops.emplace(
+          c.name,
+          ColumnPoints(trace.t_s, c.reference.empty() ? trace.r : column("u." + c.reference),
+                       exact ? column(c.feedback) : trace.y, column("u." + c.name)));
+    }
+  }
+  return loops;
+}
+
 // The metrics of a run are read from its temporary point file after the run; the same
 // metrics from the run's trace kept in memory (every output point) must be the same
 // numbers, for every shipped scenario.
@@ -53,9 +80,11 @@ TEST_CASE("every scenario's metrics from its point file equal those of its trace
       REQUIRE(run.points().size() == trace.t_s.size());
       if (!e.final_value.exact) CHECK(e.final_value.value == trace.y.back());
       const std::optional<LoopGain> gain = loop_gain(run);
+      const std::map<std::string, ColumnPoints> loops = loop_columns(run.scenario(), trace);
       RunMetrics in_memory = compute_run_metrics(
           run.scenario(), trace.t_s, trace.r, trace.y, trace.u,
-          gain ? std::optional(gain->L) : std::nullopt, e.final_value.exact_value());
+          gain ? std::optional(gain->L) : std::nullopt, e.final_value.exact_value(),
+          [&](const std::string& loop) -> const OutputPoints& { return loops.at(loop); });
       const std::optional<ErrorGrowth> growth =
           error_growth(ColumnPoints(trace.t_s, trace.r, trace.y));
       REQUIRE(growth.has_value() == e.stability.trace.has_value());

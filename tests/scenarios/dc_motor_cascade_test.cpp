@@ -4,9 +4,11 @@
 // Tustin PI laws written out as difference equations, the position loop ticking every 100
 // periods and the speed loop every 10, each outer loop's new output read by the inner one
 // at the same instant.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
@@ -311,4 +313,56 @@ TEST_CASE("the cascade's lifted poles say why they are not there",
   // 49999 ns against 0.5 and 5 ms: a common period of 5e6 current-loop ticks.
   CHECK_THAT(refusal("controllers.2.period=4.9999e-5"),
              Catch::Contains("common period spans more than 100000 ticks"));
+}
+
+TEST_CASE("a spec on an inner loop reads its reference, feedback and held output",
+          "[scenarios][cascade][specs]") {
+  // Without the encoder's noise, the lifted model gives every output point's values.
+  const test::FinishedRun r = test::run_to_end(kCascade, {"disturbances.sensor_noise.std=0"});
+  const LiftedRun lifted = lifted_run(std::lround(0.4 / h));
+  REQUIRE(r.trace.t_s.size() == lifted.x.size());
+  // docs/metrics.md's definitions: max |u|, max |y - r| from `after` on, and the integral
+  // of |r - y| by the trapezoidal rule, over the output points.
+  double speed_error = 0.0, current_demand = 0.0, current_iae = 0.0;
+  const auto current_error = [&](std::size_t n) {
+    return std::abs(lifted.current_reference[n] - lifted.x[n](0));
+  };
+  for (std::size_t n = 0; n < lifted.x.size(); ++n) {
+    current_demand = std::max(current_demand, std::abs(lifted.current_reference[n]));
+    if (static_cast<double>(n) * h >= 0.25 - 1e-12)
+      speed_error = std::max(speed_error, std::abs(lifted.x[n](2) - lifted.speed_reference[n]));
+    if (n > 0) current_iae += (current_error(n - 1) + current_error(n)) * h / 2.0;
+  }
+  const auto metric = [&](const std::string& label) {
+    const std::optional<double> value = find_metric(r.metrics, label);
+    REQUIRE(value);
+    return *value;
+  };
+  CHECK(metric("max_abs_u(loop=speed)") == Approx(current_demand).epsilon(1e-9));
+  CHECK(metric("disturbance_peak(loop=speed,after=0.25)") == Approx(speed_error).epsilon(1e-7));
+  CHECK(metric("iae(loop=current)") == Approx(current_iae).epsilon(1e-7));
+  // The speed loop's reference, the position loop's output, changes at every position tick:
+  // no step to measure an overshoot against.
+  const test::FinishedRun with_overshoot =
+      test::run_to_end(kCascade, {"disturbances.sensor_noise.std=0",
+                                  "specs=[{metric: overshoot_pct, max: 5, loop: speed}, "
+                                  "{metric: overshoot_pct, max: 5, loop: position}]"});
+  CHECK(std::isnan(*find_metric(with_overshoot.metrics, "overshoot_pct(loop=speed)")));
+  // The outermost loop is the scenario's: the set-point against the output.
+  CHECK(*find_metric(with_overshoot.metrics, "overshoot_pct(loop=position)") ==
+        with_overshoot.metrics.step.overshoot_pct);
+  CHECK(std::isfinite(with_overshoot.metrics.step.overshoot_pct));
+}
+
+TEST_CASE("a spec's loop must be a controller of the list", "[scenarios][cascade][specs]") {
+  const auto fails = [](const std::string& file, const std::vector<std::string>& overrides) {
+    return test::run_to_end(file, overrides);
+  };
+  CHECK_THROWS_WITH(
+      fails(kCascade, {"specs.0.loop=torque"}),
+      Catch::Contains("cascade.yaml") && Catch::Contains("specs.0.loop") &&
+          Catch::Contains("'torque' is not a controller (controllers: position, speed, current)"));
+  CHECK_THROWS_WITH(
+      fails(COSIM_SOURCE_DIR "/scenarios/antenna/pole_placement.yaml", {"specs.0.loop=speed"}),
+      Catch::Contains("specs.0.loop") && Catch::Contains("this scenario has one loop"));
 }

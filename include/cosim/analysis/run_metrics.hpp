@@ -3,6 +3,7 @@
 // each spec's verdict on them (docs/metrics.md).
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,6 +37,10 @@ std::string metric_label(const SpecCheck& spec);
 // spec_metric_names() followed by the labels of the scenario's parameterized specs.
 std::vector<std::string> reported_metric_names(const Scenario& scenario);
 
+// The points of a controller's loop by its name (ScenarioRun::loop_points), for the specs
+// that name a loop (SpecCheck::loop).
+using LoopPointsLookup = std::function<const OutputPoints&(const std::string& loop)>;
+
 // The frequency-domain specs read loop_gain (loop_gain(run)); without one they are NaN.
 // The step metrics measure progress against exact_final_value when given (final_value.hpp),
 // else against the last logged y.
@@ -43,12 +48,15 @@ RunMetrics compute_run_metrics(const Scenario& scenario, std::span<const double>
                                std::span<const double> r, std::span<const double> y,
                                std::span<const double> u,
                                const std::optional<TransferFunction>& loop_gain = std::nullopt,
-                               std::optional<double> exact_final_value = std::nullopt);
+                               std::optional<double> exact_final_value = std::nullopt,
+                               const LoopPointsLookup& loop_points = {});
 // The same, read from the points (a run's ScenarioRun::points()) in a few passes, with
 // memory that does not grow with their number.
+// A scenario whose specs name loops needs loop_points.
 RunMetrics compute_run_metrics(const Scenario& scenario, const OutputPoints& points,
                                const std::optional<TransferFunction>& loop_gain = std::nullopt,
-                               std::optional<double> exact_final_value = std::nullopt);
+                               std::optional<double> exact_final_value = std::nullopt,
+                               const LoopPointsLookup& loop_points = {});
 
 struct SpecVerdict {
   SpecCheck spec;

@@ -95,6 +95,10 @@ struct SpecCheck {
   std::optional<double> above_rad_s, below_rad_s;
   // Any metric of the trace: computed over the log points in [from, to] only [s].
   std::optional<double> from_s, to_s;
+  // The loop it is computed on: a controller of a controllers: list by name, its
+  // reference against its feedback, with its held output as u. "" for the scenario's
+  // loop: the set-point against plant.output, with the plant's command as u.
+  std::string loop;
 
   // NaN (a metric that does not exist for the run) fails any bound.
   bool passes(double value) const { return is_upper_bound ? value <= bound : value >= bound; }

@@ -11,6 +11,7 @@
 #include "cosim/assembly/discrete_scenario.hpp"
 #include "cosim/assembly/registries.hpp"
 #include "cosim/assembly/scenario.hpp"
+#include "cosim/engine/loop_points.hpp"
 #include "cosim/engine/memory_log.hpp"
 #include "cosim/engine/point_file.hpp"
 #include "cosim/engine/simulator.hpp"
@@ -86,6 +87,9 @@ class ScenarioRun {
   // that the metrics read after the run (a MemoryLog observer keeps them in memory).
   RunStats run(std::vector<Observer*> observers = {});
   const OutputPoints& points() const { return points_; }
+  // After run(): the points of the loop of the controller `loop`, one a spec names
+  // (SpecCheck::loop); throws Error for another name.
+  const OutputPoints& loop_points(const std::string& loop) const;
   // The last quarter of the run, where acts_linearly_at_end() looks.
   static constexpr double kLinearTail = 0.25;
   // After run(): true when at every output point of the last kLinearTail of the run the
@@ -113,6 +117,7 @@ class ScenarioRun {
     std::vector<double> inputs;  // scratch, one per plant input
   };
   PointFile points_;
+  std::vector<std::unique_ptr<LoopPoints>> loop_points_;  // one per loop the specs name
   LinearWatch linear_watch_{*this};
   std::unique_ptr<DiscreteScenario> discrete_;
   // What drives the plant's inputs: the signals the simulator adds, and a digital

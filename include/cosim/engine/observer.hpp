@@ -19,8 +19,11 @@ struct TraceRow {
   double y;
   double y_meas;
   double u;
-  std::span<const double> x;  // every plant state, in Plant::state_names() order
-  bool logged;                // a row of the trace (a log point, or a tick logged on request)
+  // Every plant state, in Plant::state_names() order, then the held output of every
+  // controller when the trace names them (Simulator::add_command_columns).
+  std::span<const double> x;
+  std::span<const double> outputs;  // every plant output, in Plant::output_names() order
+  bool logged;                      // a row of the trace (a log point, or a tick logged on request)
 };
 
 class Observer {
