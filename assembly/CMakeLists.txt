@@ -15,6 +15,7 @@ cosim_add_library(assembly
   scenario_overrides.cpp
   scenario_run.cpp
   scenario_time.cpp
+  sensor_section.cpp
   tick_jitter_spec.cpp
   signal_parser.cpp
   sweep_plan.cpp

@@ -5,6 +5,7 @@
 
 #include "assembly/controller_section.hpp"
 #include "assembly/scenario_time.hpp"
+#include "assembly/sensor_section.hpp"
 #include "assembly/tick_jitter_spec.hpp"
 #include "assembly/yaml_document.hpp"
 #include "cosim/assembly/scenario_overrides.hpp"
@@ -89,16 +90,6 @@ PlantSpec parse_plant(ParameterMap m) {
   return plant;
 }
 
-// A number in [low, high], refused with the range it must be in.
-double number_in(ParameterMap& m, std::string_view key, double low, double high) {
-  const double v = m.number(key);
-  if (!(v >= low && v <= high)) {
-    m.fail(key, "must be in [" + number_text(low) + ", " + number_text(high) + "] (got " +
-                    number_text(v) + ")");
-  }
-  return v;
-}
-
 IntegratorOptions parse_solver(ParameterMap m) {
   IntegratorOptions o;
   // auto: the exact path where it applies, else CVODE with BDF; cvode and bdf: CVODE with
@@ -120,27 +111,14 @@ IntegratorOptions parse_solver(ParameterMap m) {
   // CVODE needs rtol above its unit roundoff (2.2e-16) to make progress, and a looser one
   // than 10% is no accuracy at all. Below 1e-100 atol gives error weights 1 / atol whose
   // squares overflow in CVODE's norms; 1e6 is above any state error a run could accept.
-  if (m.has("rtol")) o.rtol = number_in(m, "rtol", 1e-14, 0.1);
-  if (m.has("atol")) o.atol = number_in(m, "atol", 1e-100, 1e6);
+  if (m.has("rtol")) o.rtol = m.number_in("rtol", 1e-14, 0.1);
+  if (m.has("atol")) o.atol = m.number_in("atol", 1e-100, 1e6);
   if (m.has("max_step")) o.max_step_s = m.positive_number("max_step");
   m.allow("rtol");
   m.allow("atol");
   m.allow("max_step");
   m.reject_unknown_keys();
   return o;
-}
-
-SensorNoiseSpec parse_sensor_noise(ParameterMap m, SignalReading& signals) {
-  SensorNoiseSpec noise;
-  if (m.has("signal")) noise.signal = parse_signal(m.node("signal"), m.key_path("signal"), signals);
-  m.allow("signal");
-  // Up to 1e9 units of y: far above any sensor's noise, and far below where y + std N(0, 1)
-  // would overflow into an infinite measurement.
-  if (m.has("std")) noise.std = number_in(m, "std", 0.0, 1e9);
-  m.allow("std");
-  noise.seed = m.whole_number_or("seed", 0);
-  m.reject_unknown_keys();
-  return noise;
 }
 
 void parse_disturbances(ParameterMap m, Scenario& s, SignalReading& signals) {
@@ -433,7 +411,7 @@ Scenario load_scenario(const std::filesystem::path& path, const std::vector<std:
   ParameterMap plant = m.map("plant");
   if (plant.has("discrete")) {
     s.discrete_plant = parse_discrete_plant(plant);
-    for (const char* key : {"log_period", "solver", "sensor", "disturbances"}) {
+    for (const char* key : {"log_period", "solver", "sensor", "sensors", "disturbances"}) {
       if (m.has(key)) m.fail(key, "does not apply to a discrete plant (run sample by sample)");
     }
     const double period_s = s.discrete_plant->sample_period_s();
@@ -479,6 +457,11 @@ Scenario load_scenario(const std::filesystem::path& path, const std::vector<std:
   s.setpoint = parse_signal(m.node("setpoint"), "setpoint", signals);
   if (m.has("disturbances")) parse_disturbances(m.map("disturbances"), s, signals);
   m.allow("disturbances");
+  if (m.has("sensors")) {
+    s.sensors = parse_sensors(m.map("sensors"), signals);
+    warn_unread_sensors(s);
+  }
+  m.allow("sensors");
   if (m.has("specs")) s.specs = parse_specs(m, s);
   m.allow("specs");
   if (m.has("events")) {

@@ -223,23 +223,51 @@ std::optional<Eigen::RowVectorXd> feedback_gain(const Plant& plant, const Contro
   return K_plant;
 }
 
-// The plant output a controller samples exactly: its feedback, unless that is the
-// scenario's output, which is read through the sensor as when no feedback is given.
-std::optional<std::size_t> exact_feedback(const Scenario& s, const ControllerSpec& c,
-                                          const Plant& plant) {
-  if (c.feedback.empty() || c.feedback == s.plant.output.value) return std::nullopt;
-  const std::optional<std::size_t> output = plant.find_output(c.feedback);
-  if (!output) {
-    c.parameters.fail("feedback", "'" + c.feedback + "' is not a plant output (outputs: " +
-                                      joined(plant.output_names()) + ")");
+// Each sensor of the sensors: section reads an output of the plant.
+void check_sensors(const Scenario& s, const Plant& plant) {
+  for (const SensorSpec& sensor : s.sensors) {
+    if (!plant.find_output(sensor.output.value)) {
+      throw InputError(sensor.output.location + ": sensors." + sensor.name + ".output: '" +
+                       sensor.output.value +
+                       "' is not a plant output (outputs: " + joined(plant.output_names()) + ")");
+    }
   }
-  return output;
 }
 
-// A controller built, with the plant output it reads (the measured one, or its feedback).
+// What a controller's feedback reads other than the scenario's output through its sensor.
+struct FeedbackRoute {
+  std::size_t output;                 // the plant output
+  std::optional<std::size_t> sensor;  // through this sensor of Scenario::sensors; none: exactly
+};
+
+// None when the controller reads the scenario's output through its sensor: without
+// feedback, or with feedback naming plant.output.
+std::optional<FeedbackRoute> feedback_route(const Scenario& s, const ControllerSpec& c,
+                                            const Plant& plant) {
+  if (c.feedback.empty() || c.feedback == s.plant.output.value) return std::nullopt;
+  std::vector<std::string> sensors;
+  for (std::size_t i = 0; i < s.sensors.size(); ++i) {
+    if (s.sensors[i].name == c.feedback) {
+      return FeedbackRoute{*plant.find_output(s.sensors[i].output.value), i};
+    }
+    sensors.push_back(s.sensors[i].name);
+  }
+  const std::optional<std::size_t> output = plant.find_output(c.feedback);
+  if (!output) {
+    c.parameters.fail("feedback",
+                      "'" + c.feedback + "' is not a sensor or a plant output (" +
+                          (sensors.empty() ? "" : "sensors: " + joined(sensors) + "; ") +
+                          "outputs: " + joined(plant.output_names()) + ")");
+  }
+  return FeedbackRoute{*output, std::nullopt};
+}
+
+// A controller built, with the plant output it reads (the measured one, or its feedback's)
+// and the sensor of Scenario::sensors it reads that through, if any.
 struct AssembledController {
   ControllerBuild build;
   std::size_t fed_back;
+  std::optional<std::size_t> sensor;
 };
 
 // A controller of s built for the plant from its command input to the output it feeds
@@ -249,10 +277,11 @@ struct AssembledController {
 AssembledController build_controller(const Scenario& s, const ControllerSpec& c, const Plant& plant,
                                      std::size_t command_input, const StateSpace& to_measured,
                                      const ControllerRegistry& registry, bool outer_loop) {
-  const std::optional<std::size_t> exact = exact_feedback(s, c, plant);
-  const std::size_t fed_back = exact ? *exact : *plant.find_output(measured_output(s));
+  const std::optional<FeedbackRoute> route = feedback_route(s, c, plant);
+  const std::size_t fed_back = route ? route->output : *plant.find_output(measured_output(s));
   const StateSpace continuous =
-      exact ? siso_plant_model(plant, command_input, fed_back) : to_measured;
+      route ? siso_plant_model(plant, command_input, fed_back) : to_measured;
+  const std::optional<std::size_t> sensor = route ? route->sensor : std::nullopt;
   const StateSpace zoh = c2d(continuous, c.period_s, DiscretizationMethod::zoh);
   const ControlledPlant controlled{
       plant.state_names(), continuous, zoh, minimal_transfer_function(zoh),
@@ -273,13 +302,14 @@ AssembledController build_controller(const Scenario& s, const ControllerSpec& c,
           "an analog controller (discretize: none) runs inside the plant, and cannot be one of "
           "several controllers");
     }
-    return {std::move(b), fed_back};
+    return {std::move(b), fed_back, sensor};
   }
-  if (exact) {
+  if (route) {
     bool reads_output = false;
     for (Sampler& sampler : b.samplers) {
       if (sampler.source() != Sampler::Source::measured_output) continue;
-      sampler = Sampler(Sampler::Source::output, *exact);
+      // Through a sensor, the sampler reads the task's own reading (Simulator::set_task_sensor).
+      if (!sensor) sampler = Sampler(Sampler::Source::output, route->output);
       reads_output = true;
     }
     if (!reads_output) {
@@ -288,7 +318,7 @@ AssembledController build_controller(const Scenario& s, const ControllerSpec& c,
                                         "feedback does not apply");
     }
   }
-  return {std::move(b), fed_back};
+  return {std::move(b), fed_back, sensor};
 }
 
 // The controller as summary.json describes it: its own description, its timing and its
@@ -348,9 +378,10 @@ std::vector<std::unique_ptr<LoopPoints>> make_loop_points(const Scenario& s, con
     const std::size_t task = task_of(s, spec.loop);
     const ControllerSpec& c =
         task < s.outer_controllers.size() ? s.outer_controllers[task] : *s.controller;
+    const std::optional<FeedbackRoute> route = feedback_route(s, c, plant);
     const LoopColumns columns{
         c.reference.empty() ? std::nullopt : std::optional(states + task_of(s, c.reference)),
-        exact_feedback(s, c, plant), states + task};
+        route ? std::optional(route->output) : std::nullopt, states + task};
     loops.push_back(std::make_unique<LoopPoints>(spec.loop, columns));
   }
   return loops;
@@ -376,6 +407,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
   // The plant alone: what the controller's design and the loop's analysis see (an analog
   // controller becomes part of the simulated plant, built below).
   std::unique_ptr<Plant> bare_plant = build_plant(s, registries.components, std::nullopt);
+  check_sensors(s, *bare_plant);
   const std::string command =
       s.controller ? s.controller->command
                    : (s.plant.inputs.empty() ? std::string() : s.plant.inputs.front().name);
@@ -423,6 +455,10 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
   const SignalPtr sensor_signal = s.anti_aliasing_cutoff_hz ? nullptr : s.sensor_noise.signal;
   sensor_ = std::make_unique<Sensor>(SensorParameters{sensor_signal, s.sensor_noise.std,
                                                       s.sensor_noise.seed, s.quantization_step});
+  for (const SensorSpec& named : s.sensors) {
+    named_sensors_.push_back(std::make_unique<Sensor>(SensorParameters{
+        named.noise.signal, named.noise.std, named.noise.seed, named.quantization_step}));
+  }
   SimulationOptions options;
   options.duration = seconds_to_simtime(s.duration_s);
   options.log_period = seconds_to_simtime(s.log_period_s);
@@ -466,6 +502,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
       const std::size_t task =
           simulator_->add_control_task(control_task(c, std::move(a.build), drives));
       if (reference) simulator_->set_task_reference(task, *reference);
+      if (a.sensor) simulator_->set_task_sensor(task, a.fed_back, *named_sensors_[*a.sensor]);
       if (c.hold != HoldKind::zero_order) simulator_->set_task_hold(task, c.hold);
     };
     nlohmann::json loops = nlohmann::json::array();

@@ -107,6 +107,15 @@ double ParameterMap::non_negative_number(std::string_view key) {
   return v;
 }
 
+double ParameterMap::number_in(std::string_view key, double low, double high) {
+  const double v = number(key);
+  if (!(v >= low && v <= high)) {
+    fail(key, "must be in [" + number_text(low) + ", " + number_text(high) + "] (got " +
+                  number_text(v) + ")");
+  }
+  return v;
+}
+
 std::optional<double> ParameterMap::optional_number(std::string_view key) {
   known_.emplace(key);
   const ParameterNode* n = node_->find(key);

@@ -161,7 +161,7 @@ std::size_t Simulator::add_control_task(ControlTask task) {
   }
   const std::size_t n = task.samplers.size();
   tasks_.push_back({std::move(task), Hold(), 0, 0, std::vector<double>(n, 0.0), std::nullopt,
-                    nullptr, 0.0, std::nullopt});
+                    nullptr, 0.0, std::nullopt, nullptr, 0});
   return tasks_.size() - 1;
 }
 
@@ -180,6 +180,18 @@ void Simulator::set_task_hold(std::size_t task, HoldKind kind) {
   TaskState& ts = tasks_[task];
   ts.hold = Hold(kind, simtime_to_seconds(ts.task.schedule.period()));
   ramped_holds_ |= kind != HoldKind::zero_order && ts.task.command_input.has_value();
+}
+
+void Simulator::set_task_sensor(std::size_t task, std::size_t plant_output, Measurement& sensor) {
+  if (task >= tasks_.size())
+    throw InputError("sensor for task " + std::to_string(task) + " of " +
+                     std::to_string(tasks_.size()));
+  if (plant_ == nullptr || plant_output >= plant_->output_count()) {
+    throw InputError("a task's sensor reads plant output " + std::to_string(plant_output) +
+                     ", which the plant does not have");
+  }
+  tasks_[task].own_sensor = &sensor;
+  tasks_[task].sensed_output = plant_output;
 }
 
 void Simulator::add_command_columns(std::vector<std::string> names) {
@@ -347,11 +359,14 @@ RunStats Simulator::run() {
   for (const ThresholdEvent& e : threshold_events_) stats.events.push_back({e.name, {}});
   monitors_before_.assign(threshold_events_.size(), 0.0);
   monitors_after_.assign(threshold_events_.size(), 0.0);
+  y_meas_task_.reset();
   for (std::size_t i = 0; i < tasks_.size(); ++i) {
     TaskState& ts = tasks_[i];
     ts.next_tick = ts.task.schedule.first_tick_at_or_after(0);
     ts.due = ts.task.schedule.tick(ts.next_tick);
-    ts.sensor = sensor_ != nullptr ? sensor_->path_for_task(i) : nullptr;
+    if (!y_meas_task_ && ts.own_sensor == nullptr) y_meas_task_ = i;
+    Measurement* const source = ts.own_sensor != nullptr ? ts.own_sensor : sensor_;
+    ts.sensor = source != nullptr ? source->path_for_task(i) : nullptr;
     ts.y_meas = std::numeric_limits<double>::quiet_NaN();
   }
 
@@ -421,7 +436,8 @@ RunStats Simulator::run() {
       if (ts.due != t) continue;
       // Read once per tick whether or not a sampler uses it, so the path's stream
       // depends on the task's ticks alone.
-      ts.y_meas = ts.sensor != nullptr ? ts.sensor->measure(t_s, y_true) : y_true;
+      const double sensed = ts.own_sensor != nullptr ? outputs[ts.sensed_output] : y_true;
+      ts.y_meas = ts.sensor != nullptr ? ts.sensor->measure(t_s, sensed) : sensed;
       for (std::size_t i = 0; i < ts.task.samplers.size(); ++i) {
         ts.measurements[i] = ts.task.samplers[i].sample(states, outputs, ts.y_meas);
       }
@@ -441,7 +457,7 @@ RunStats Simulator::run() {
       ++stats.controller_ticks;
     }
     jumped |= held_changed;
-    if (!tasks_.empty()) y_meas_ = tasks_.front().y_meas;
+    if (y_meas_task_) y_meas_ = tasks_[*y_meas_task_].y_meas;
 
     // 5. Notify the observers, with the holds as they are from t on (the end time is
     // always a log point, so the trace ends where the run does). A discrete plant takes

@@ -7,9 +7,10 @@
 #   speed:   PI on w -> the current loop's set-point, zero on the mechanical pole b/J =
 #            286 rad/s, so the loop is k Kp/(J s): crossover 600 rad/s;
 #   position: P on theta -> the speed loop's set-point, crossover Kp = 30 rad/s.
-# The position is read by the encoder through the sensor (its noise); the speed and the
-# current are read exactly. A load torque of 2 mN m (0.04 A of motor current) comes on at
-# 0.25 s: the speed loop's integral takes it out, so the position returns to 1 rad.
+# The position is read by the encoder through the scenario's sensor (its noise), the
+# current by a shunt of its own (its own noise); the speed is read exactly. A
+# load torque of 2 mN m (0.04 A of motor current) comes on at 0.25 s: the speed loop's
+# integral takes it out, so the position returns to 1 rad.
 name: dc_motor_cascade
 description: DC motor position drive, current (20 kHz) in speed (2 kHz) in position (200 Hz)
 duration: 0.4            # s: 13 time constants of the position loop (1/30 s)
@@ -51,11 +52,15 @@ controllers:
     type: pid
     period: 5.0e-5       # s, 20 kHz
     reference: speed     # the speed loop's output [A]
-    feedback: motor.i    # read exactly
+    feedback: shunt      # motor.i through the current sensor below
     command: v
     Kp: 50.0             # V/A: L * 6250 rad/s
     Ki: 62500.0          # V/(A s): Kp * R/L
     discretize: tustin
+
+# The current loop's sensor, with draws of its own.
+sensors:
+  shunt: {output: motor.i, noise: {std: 2.0e-3, seed: 3}}   # A
 
 setpoint: {type: step, value: 1.0}   # rad
 
@@ -74,4 +79,4 @@ specs:
   - {metric: time_in_band, band: 0.01, from: 0.25, max: 0.32}    # s: back within 0.01 rad
   - {metric: max_abs_u, loop: speed, max: 0.2}                   # A: the current demanded
   - {metric: disturbance_peak, after: 0.25, loop: speed, max: 8.0}   # rad/s: speed error under the load
-  - {metric: iae, loop: current, max: 2.0e-4}                    # A s: the current's tracking error
+  - {metric: iae, loop: current, max: 5.0e-4}                    # A s: the current's tracking error

@@ -343,7 +343,7 @@ TEST_CASE(
                        Catch::Contains("position     pid, period 0.005 s, reference setpoint, "
                                        "feedback plant.output (the sensor)") &&
                        Catch::Contains("current      pid, period 5e-05 s, reference speed, "
-                                       "feedback motor.i, drives v") &&
+                                       "feedback shunt, drives v") &&
                        Catch::Contains("0.005 s, the controllers' common period") &&
                        Catch::Contains("closed loop stable (largest |z| = 0.84217") &&
                        Catch::Contains("loop gain    none: several controllers"));

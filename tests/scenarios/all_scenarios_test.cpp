@@ -56,11 +56,16 @@ std::map<std::string, ColumnPoints> loop_columns(const Scenario& s, const Memory
   for (const SpecCheck& spec : s.specs) {
     for (const ControllerSpec& c : controllers) {
       if (spec.loop.empty() || c.name != spec.loop || loops.contains(c.name)) continue;
-      const bool exact = !c.feedback.empty() && c.feedback != s.plant.output.value;
+      // A sensor's true value is its output's.
+      std::string feedback = c.feedback;
+      for (const SensorSpec& sensor : s.sensors) {
+        if (sensor.name == c.feedback) feedback = sensor.output.value;
+      }
+      const bool exact = !feedback.empty() && feedback != s.plant.output.value;
       loops.emplace(
           c.name,
           ColumnPoints(trace.t_s, c.reference.empty() ? trace.r : column("u." + c.reference),
-                       exact ? column(c.feedback) : trace.y, column("u." + c.name)));
+                       exact ? column(feedback) : trace.y, column("u." + c.name)));
     }
   }
   return loops;

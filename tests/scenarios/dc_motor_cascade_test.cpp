@@ -24,6 +24,10 @@ using namespace cosim;
 namespace {
 
 const std::string kCascade = COSIM_SOURCE_DIR "/scenarios/dc_motor/cascade.yaml";
+// Without the encoder's noise and the current sensor's noise and quantization, the loop is
+// linear with piecewise-constant inputs.
+const std::vector<std::string> kNoiseless{
+    "disturbances.sensor_noise.std=0", "sensors.shunt.noise.std=0", "sensors.shunt.quantization=0"};
 
 // The scenario's numbers: motor, rotor, gains, periods, load.
 constexpr double R = 10.0, L = 8.0e-3, k = 0.05, J = 3.5e-7, b = 1.0e-4;
@@ -140,8 +144,7 @@ std::size_t column(const MemoryLog& log, const std::string& name) {
 
 TEST_CASE("the cascade's three loops at three rates follow the lifted discrete model to 1e-9",
           "[scenarios][cascade]") {
-  // Without the encoder's noise the loop is linear with piecewise-constant inputs.
-  const test::FinishedRun r = test::run_to_end(kCascade, {"disturbances.sensor_noise.std=0"});
+  const test::FinishedRun r = test::run_to_end(kCascade, kNoiseless);
   const MemoryLog& log = r.trace;
   const LiftedRun lifted = lifted_run(std::lround(0.4 / h));
   const std::size_t i = column(log, "motor.i"), w = column(log, "rotor.w");
@@ -209,8 +212,9 @@ TEST_CASE("a controllers list's wiring errors name the file, the line and the ke
   CHECK_THROWS_WITH(fails({"controllers.1.command=v"}),
                     Catch::Contains("controllers.1.command: only the last controller of the list "
                                     "drives a plant input"));
-  CHECK_THROWS_WITH(fails({"controllers.2.feedback=motor.q"}),
-                    Catch::Contains("controllers.2.feedback: 'motor.q' is not a plant output"));
+  CHECK_THROWS_WITH(
+      fails({"controllers.2.feedback=motor.q"}),
+      Catch::Contains("controllers.2.feedback: 'motor.q' is not a sensor or a plant output"));
   CHECK_THROWS_WITH(fails({"controllers.1.name=position"}),
                     Catch::Contains("controllers.1.name: 'position' names a controller already"));
   CHECK_THROWS_WITH(
@@ -318,7 +322,7 @@ TEST_CASE("the cascade's lifted poles say why they are not there",
 TEST_CASE("a spec on an inner loop reads its reference, feedback and held output",
           "[scenarios][cascade][specs]") {
   // Without the encoder's noise, the lifted model gives every output point's values.
-  const test::FinishedRun r = test::run_to_end(kCascade, {"disturbances.sensor_noise.std=0"});
+  const test::FinishedRun r = test::run_to_end(kCascade, kNoiseless);
   const LiftedRun lifted = lifted_run(std::lround(0.4 / h));
   REQUIRE(r.trace.t_s.size() == lifted.x.size());
   // docs/metrics.md's definitions: max |u|, max |y - r| from `after` on, and the integral
@@ -343,10 +347,11 @@ TEST_CASE("a spec on an inner loop reads its reference, feedback and held output
   CHECK(metric("iae(loop=current)") == Approx(current_iae).epsilon(1e-7));
   // The speed loop's reference, the position loop's output, changes at every position tick:
   // no step to measure an overshoot against.
-  const test::FinishedRun with_overshoot =
-      test::run_to_end(kCascade, {"disturbances.sensor_noise.std=0",
-                                  "specs=[{metric: overshoot_pct, max: 5, loop: speed}, "
-                                  "{metric: overshoot_pct, max: 5, loop: position}]"});
+  std::vector<std::string> overshoot_specs = kNoiseless;
+  overshoot_specs.push_back(
+      "specs=[{metric: overshoot_pct, max: 5, loop: speed}, "
+      "{metric: overshoot_pct, max: 5, loop: position}]");
+  const test::FinishedRun with_overshoot = test::run_to_end(kCascade, overshoot_specs);
   CHECK(std::isnan(*find_metric(with_overshoot.metrics, "overshoot_pct(loop=speed)")));
   // The outermost loop is the scenario's: the set-point against the output.
   CHECK(*find_metric(with_overshoot.metrics, "overshoot_pct(loop=position)") ==

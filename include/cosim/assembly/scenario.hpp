@@ -71,8 +71,9 @@ struct ControllerSpec {
   std::string name;
   // The controller whose held output is its set-point; "" for the scenario's setpoint.
   std::string reference;
-  // The plant output it samples, exactly; "" for the scenario's output through the sensor
-  // (noise, quantization, anti-aliasing filter).
+  // What it samples: a sensor of the sensors: section by name, or a plant output, read
+  // exactly; "" for the scenario's output through its sensor (noise, quantization,
+  // anti-aliasing filter).
   std::string feedback;
   // Between its writes: zero-order (zoh), first-order (foh) or triangle (lti/sample_hold.hpp).
   HoldKind hold = HoldKind::zero_order;
@@ -82,6 +83,15 @@ struct SensorNoiseSpec {
   SignalPtr signal;  // deterministic noise added to the measurement; null for none
   double std = 0.0;  // Gaussian noise, drawn at sensor ticks only
   std::uint64_t seed = 0;
+};
+
+// sensors: a named measurement of a plant output (noise, then quantization), read by each
+// controller whose feedback names it, through a path of its own (models/sensor.hpp).
+struct SensorSpec {
+  std::string name;
+  Located<std::string> output;  // "component.output", at the line of sensors.NAME.output
+  SensorNoiseSpec noise;
+  double quantization_step = 0.0;
 };
 
 struct SpecCheck {
@@ -146,6 +156,7 @@ struct Scenario {
   SignalPtr setpoint;
   std::vector<std::pair<std::string, SignalPtr>> input_disturbances;  // plant input, signal
   SensorNoiseSpec sensor_noise;
+  std::vector<SensorSpec> sensors;  // sensors:, in file order
   std::vector<SpecCheck> specs;
   std::vector<EventSpec> events;
   // compare: the key paths and the values `cosim compare` runs (every combination).

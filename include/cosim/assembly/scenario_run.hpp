@@ -101,7 +101,8 @@ class ScenarioRun {
  private:
   Scenario scenario_;
   std::unique_ptr<Plant> plant_;
-  std::unique_ptr<Sensor> sensor_;
+  std::unique_ptr<Sensor> sensor_;                      // y's
+  std::vector<std::unique_ptr<Sensor>> named_sensors_;  // Scenario::sensors'
   std::unique_ptr<Simulator> simulator_;
   nlohmann::json controller_description_;
   LinearLoop linear_loop_;

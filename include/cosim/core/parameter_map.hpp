@@ -36,6 +36,7 @@ class ParameterMap {
   double number(std::string_view key);
   double positive_number(std::string_view key);
   double non_negative_number(std::string_view key);
+  double number_in(std::string_view key, double low, double high);  // low <= value <= high
   std::optional<double> optional_number(std::string_view key);
   double number_or(std::string_view key, double fallback);
   // A whole number >= 0 that a double holds exactly (a seed), or fallback when absent.

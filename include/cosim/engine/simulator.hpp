@@ -112,6 +112,10 @@ class Simulator final : private OdeSystem, private DenseOutput {
   // ramps its output between the task's writes over its period (lti/sample_hold.hpp). Not
   // for a discrete plant; call before run().
   void set_task_hold(std::size_t task, HoldKind kind);
+  // `task` reads the plant output `plant_output` through `sensor` (a path of its own,
+  // Measurement::path_for_task(task)) instead of y's measured output through y's sensor:
+  // what its measured-output samplers read. Call before run().
+  void set_task_sensor(std::size_t task, std::size_t plant_output, Measurement& sensor);
   // Every task's held command as a column after the plant's, named names[i] for task i
   // (the trace's u.NAME columns); one name per task, given once every task is added.
   void add_command_columns(std::vector<std::string> names);
@@ -144,6 +148,9 @@ class Simulator final : private OdeSystem, private DenseOutput {
     std::unique_ptr<Measurement> sensor;                // its own measurement path; null: exact
     double y_meas = 0.0;                                // its last reading (NaN before the first)
     std::optional<std::size_t> reference_task;          // whose command is its reference
+    // A sensor of its own (set_task_sensor) and the output it reads; null: y's sensor.
+    Measurement* own_sensor = nullptr;
+    std::size_t sensed_output = 0;
   };
   struct InputSignal {
     std::size_t plant_input;
@@ -193,6 +200,7 @@ class Simulator final : private OdeSystem, private DenseOutput {
   std::size_t output_ = 0;
   std::size_t measured_output_ = 0;
   Measurement* sensor_ = nullptr;
+  std::optional<std::size_t> y_meas_task_;  // the first task reading y's sensor: the trace's y_meas
   std::optional<std::size_t> command_input_;
   std::optional<std::size_t> command_output_;
   std::vector<InputSignal> input_signals_;

@@ -1,0 +1,63 @@
+#include "assembly/sensor_section.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+
+#include "cosim/assembly/signal_parser.hpp"
+
+namespace cosim {
+
+SensorNoiseSpec parse_sensor_noise(ParameterMap m, SignalReading& signals) {
+  SensorNoiseSpec noise;
+  if (m.has("signal")) noise.signal = parse_signal(m.node("signal"), m.key_path("signal"), signals);
+  m.allow("signal");
+  // Up to 1e9 units of y: far above any sensor's noise, and far below where y + std N(0, 1)
+  // would overflow into an infinite measurement.
+  if (m.has("std")) noise.std = m.number_in("std", 0.0, 1e9);
+  m.allow("std");
+  noise.seed = m.whole_number_or("seed", 0);
+  m.reject_unknown_keys();
+  return noise;
+}
+
+std::vector<SensorSpec> parse_sensors(ParameterMap m, SignalReading& signals) {
+  std::vector<SensorSpec> sensors;
+  for (const std::string& name : m.keys()) {
+    // A sensor's name is what a controller's feedback gives instead of a plant output
+    // ("component.output"), so a word: it cannot be taken for one.
+    const bool word = !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
+      return std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '_';
+    });
+    if (!word) m.fail(name, "'" + name + "': a sensor's name is letters, digits and '_'");
+    ParameterMap sensor = m.map(name);
+    SensorSpec s;
+    s.name = name;
+    s.output = {sensor.string("output"), sensor.location(sensor.node("output"))};
+    if (sensor.has("noise")) s.noise = parse_sensor_noise(sensor.map("noise"), signals);
+    sensor.allow("noise");
+    if (sensor.has("quantization"))
+      s.quantization_step = sensor.non_negative_number("quantization");
+    sensor.allow("quantization");
+    sensor.reject_unknown_keys();
+    sensors.push_back(std::move(s));
+  }
+  return sensors;
+}
+
+void warn_unread_sensors(Scenario& s) {
+  std::vector<const ControllerSpec*> controllers;
+  for (const ControllerSpec& c : s.outer_controllers) controllers.push_back(&c);
+  if (s.controller) controllers.push_back(&*s.controller);
+  for (const SensorSpec& sensor : s.sensors) {
+    const bool read =
+        std::any_of(controllers.begin(), controllers.end(),
+                    [&](const ControllerSpec* c) { return c->feedback == sensor.name; });
+    if (!read) {
+      s.warnings.push_back(sensor.output.location + ": sensors." + sensor.name +
+                           ": no controller's feedback names it, so nothing reads it");
+    }
+  }
+}
+
+}  // namespace cosim
