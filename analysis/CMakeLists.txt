@@ -6,6 +6,7 @@ cosim_add_library(analysis
   discrete_analysis.cpp
   final_value.cpp
   frequency_specs.cpp
+  lifted_loop.cpp
   loop_analysis.cpp
   loop_bode.cpp
   loop_gain.cpp
@@ -20,3 +21,5 @@ cosim_add_library(analysis
 )
 find_package(Threads REQUIRED)  # the work queue runs compare variants and sweep runs on threads
 target_link_libraries(cosim_analysis PUBLIC cosim_assembly PRIVATE Threads::Threads)
+# Its private headers (analysis/lifted_loop.hpp) are included by their path from the root.
+target_include_directories(cosim_analysis PRIVATE ${PROJECT_SOURCE_DIR})

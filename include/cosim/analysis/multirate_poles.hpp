@@ -2,13 +2,8 @@
 // plant (a cascade), lifted to their common period T, the least common multiple of the
 // periods in the engine's nanoseconds: the eigenvalues of the monodromy matrix that takes
 // the autonomous loop (set-point 0, no disturbance) from just before t = 0 to just before
-// t = T. Its state is the plant's (minimal from the command to the measured outputs, as
-// loop_poles takes it), every controller's realization of C(z) (lti to_state_space) and
-// every held output. At each tick instant in [0, T), in time order, the due controllers
-// run in task order, as the Simulator runs them: measure y = C x + D u (the command as
-// held just before the instant), e = reference - y with the reference the set-point (0)
-// or an earlier controller's hold as just written, update the state, write the hold; then
-// the plant moves exactly to the next instant under the held command (lti c2d, zoh).
+// t = T, every controller ticking (its state and the order of the ticks:
+// analysis/lifted_loop.hpp).
 // A hold written at t = 0 before anything reads it contributes a zero column to the
 // monodromy matrix, a pole at z = 0 of no dynamics: it is left out. A cascade is stable
 // when every lifted pole is inside the unit circle (z at the common period).

@@ -1,0 +1,69 @@
+// Several digital controllers at their own periods around one plant, as one linear map of
+// the loop's state over a span of whole periods: what the lifted analyses share
+// (multirate_poles.hpp: the closed loop over the common period; cascade_loop_gains.hpp:
+// each loop over its own period with the loops inside it closed). The state is the
+// plant's (minimal from the command to the measured outputs, as loop_poles takes it:
+// a mode the loop can neither move nor see is no part of it), every controller's
+// realization of C(z) (lti to_state_space) and every held output. At each tick instant,
+// in time order, the due controllers run in task order, as the Simulator runs them:
+// measure y = C x + D u (the command as held just before the instant), e = reference - y
+// with the reference the set-point (0) or an earlier controller's hold as just written,
+// update the law's state, write the hold; then the plant moves exactly to the next instant
+// under the held command (lti c2d, zoh).
+#pragma once
+
+#include <Eigen/Dense>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cosim/assembly/scenario_run.hpp"
+#include "cosim/lti/state_space.hpp"
+
+namespace cosim {
+
+// "the controller 'speed'", or "the controller" for a single one without a name.
+std::string controller_called(const SampledController& c);
+
+// Why the lifted loop does not cover c, "" when it does: an offset, a computation delay,
+// jitter, a first-order or triangle hold, no error-feedback law C(z).
+std::string lifting_refusal(const SampledController& c);
+
+class LiftedLoop {
+ public:
+  // A controller that ticks in across() must be covered (lifting_refusal ""); one that does
+  // not may lack a law C(z).
+  explicit LiftedLoop(const LinearLoop& loop);
+
+  Eigen::Index size() const { return size_; }
+  // Where controller j's held output is in the state.
+  Eigen::Index hold(std::size_t j) const { return holds_ + static_cast<Eigen::Index>(j); }
+  // Controller j's measurement y_j = C_j x + D_j u (u the held command) as a row over the
+  // state.
+  Eigen::RowVectorXd measurement(std::size_t j) const;
+
+  // The states that ticking the controllers from `first` on moves: the plant's, and those
+  // controllers' law states and holds, in the state's order.
+  std::vector<Eigen::Index> moved_states(std::size_t first) const;
+
+  // The state just before t = span from the state just before t = 0, the controllers from
+  // `first` on (in task order) ticking at their ticks in [0, span) and the ones before it
+  // not at all: their law states and holds stay as they are. Each ticking period divides
+  // span.
+  Eigen::MatrixXd across(SimTime span, std::size_t first);
+
+ private:
+  Eigen::MatrixXd tick(std::size_t j) const;
+  Eigen::MatrixXd advance(SimTime h);
+  Eigen::Index command_hold() const { return hold(controllers_.size() - 1); }
+
+  const std::vector<SampledController>& controllers_;
+  StateSpace plant_;
+  std::vector<std::optional<StateSpace>> laws_;  // none without a law C(z)
+  std::vector<Eigen::Index> law_states_;         // where each law's state starts
+  Eigen::Index holds_ = 0, size_ = 0;
+  std::map<SimTime, StateSpace> steps_;  // the plant's ZOH model per interval length [ns]
+};
+
+}  // namespace cosim
