@@ -2,6 +2,7 @@
 # discrete plant's closed forms), a finished run's metrics and verdicts, and the comparison
 # of a scenario's variants, the runs of a sweep and their statistics.
 cosim_add_library(analysis
+  cascade_loop_gains.cpp
   comparison.cpp
   discrete_analysis.cpp
   final_value.cpp

@@ -63,6 +63,12 @@ LoopAnalysis analyze_loop(const ScenarioRun& run) {
     MultirateLoopPoles lifted = multirate_loop_poles(loop);
     a.closed_loop = std::move(lifted.poles);
     a.closed_loop_refusal = std::move(lifted.refusal);
+    for (CascadeLoopGain& l : cascade_loop_gains(loop)) {
+      std::optional<LoopGainAnalysis> analysed;
+      if (l.gain) analysed = LoopGainAnalysis{*l.gain, stability_margins(l.gain->L)};
+      a.cascade_loops.push_back(
+          {std::move(l.name), l.period_s, std::move(analysed), std::move(l.refusal)});
+    }
   } else {
     a.closed_loop = loop_poles(run);
   }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cosim/analysis/cascade_loop_gains.hpp"
 #include "cosim/analysis/frequency_specs.hpp"
 #include "cosim/analysis/loop_gain.hpp"
 #include "cosim/analysis/loop_poles.hpp"
@@ -57,6 +58,14 @@ struct LoopGainAnalysis {
   StabilityMargins margins;
 };
 
+// One loop of a cascade broken at its command (cascade_loop_gains.hpp), with its margins.
+struct CascadeLoopAnalysis {
+  std::string name;                           // the controller's
+  double period_s = 0.0;                      // its period [s], z's
+  std::optional<LoopGainAnalysis> loop_gain;  // none: refusal says why
+  std::string refusal;
+};
+
 struct LoopAnalysis {
   std::string scenario;
   PlantModel plant;
@@ -70,6 +79,8 @@ struct LoopAnalysis {
   std::optional<LoopPoles> closed_loop;
   std::string closed_loop_refusal;  // why several controllers' loop has no lifted poles
   std::optional<LoopGainAnalysis> loop_gain;
+  // Several controllers: each loop's own, outer loops first (the whole has none).
+  std::vector<CascadeLoopAnalysis> cascade_loops;
   std::vector<FrequencySpecResult> specs;  // the scenario's frequency-domain ones, in order
 };
 
