@@ -99,6 +99,14 @@ json loop_gain_json(const LoopGainAnalysis& g) {
           {"gain_crossover_rad_s", optional_json(m.gain_crossover_rad_s)}};
 }
 
+// A cascade's loop: its name and period, and its loop_gain_json or why it has none.
+json cascade_loop_json(const CascadeLoopAnalysis& l) {
+  json j = l.loop_gain ? loop_gain_json(*l.loop_gain) : json{{"refusal", l.refusal}};
+  j["name"] = l.name;
+  j["period"] = l.period_s;
+  return j;
+}
+
 json frequency_specs_json(const std::vector<FrequencySpecResult>& specs) {
   json out = json::array();
   for (const FrequencySpecResult& s : specs) {
@@ -191,6 +199,11 @@ json analysis_json(const LoopAnalysis& a) {
       {"loop_gain", a.loop_gain ? loop_gain_json(*a.loop_gain) : json(nullptr)},
       {"specs", frequency_specs_json(a.specs)}};
   if (!a.closed_loop_refusal.empty()) j["closed_loop_refusal"] = a.closed_loop_refusal;
+  if (!a.cascade_loops.empty()) {
+    j["loop_gains"] = json::array();
+    for (const CascadeLoopAnalysis& l : a.cascade_loops)
+      j["loop_gains"].push_back(cascade_loop_json(l));
+  }
   return j;
 }
 

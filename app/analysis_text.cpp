@@ -189,9 +189,9 @@ void print_closed_loop(std::ostream& out, const LoopPoles& l, bool lifted) {
   line(out, "verdict", l.verdict());
 }
 
-void print_loop_gain(std::ostream& out, const LoopGainAnalysis& g) {
+// L's coefficients, roots and margins, under its title.
+void print_loop_gain_lines(std::ostream& out, const LoopGainAnalysis& g) {
   const std::string variable = g.gain.L.is_discrete() ? "z" : "s";
-  title(out, "loop gain", "L(" + variable + ") = " + g.gain.form + ", negative feedback");
   print_transfer_function(out, "L(" + variable + ")", g.gain.L);
   const auto margin = [](const std::optional<double>& value, const char* unit,
                          const std::optional<double>& at) {
@@ -201,6 +201,23 @@ void print_loop_gain(std::ostream& out, const LoopGainAnalysis& g) {
   line(out, "gain margin", margin(g.margins.gain_margin_db, "dB", g.margins.phase_crossover_rad_s));
   line(out, "phase margin",
        margin(g.margins.phase_margin_deg, "deg", g.margins.gain_crossover_rad_s));
+}
+
+void print_loop_gain(std::ostream& out, const LoopGainAnalysis& g) {
+  const std::string variable = g.gain.L.is_discrete() ? "z" : "s";
+  title(out, "loop gain", "L(" + variable + ") = " + g.gain.form + ", negative feedback");
+  print_loop_gain_lines(out, g);
+}
+
+// A cascade's loop k, broken at its command with the loops inside it closed and those
+// outside it open (cascade_loop_gains.hpp).
+void print_cascade_loop(std::ostream& out, const CascadeLoopAnalysis& l) {
+  if (!l.loop_gain) return title(out, "loop gain", l.name + ": none: " + l.refusal);
+  title(out, "loop gain",
+        l.name + ": L(z) = " + l.loop_gain->gain.form + " at T = " + number_text(l.period_s) +
+            " s, negative feedback, broken at its command, the loops inside closed, the "
+            "loops outside open");
+  print_loop_gain_lines(out, *l.loop_gain);
 }
 
 void print_frequency_specs(std::ostream& out, const std::vector<FrequencySpecResult>& specs) {
@@ -286,7 +303,11 @@ void print_analysis(std::ostream& out, const LoopAnalysis& a) {
   if (a.closed_loop) print_closed_loop(out, *a.closed_loop, several);
   if (!a.closed_loop_refusal.empty()) title(out, "closed loop", "none: " + a.closed_loop_refusal);
   if (a.loop_gain) print_loop_gain(out, *a.loop_gain);
-  if (several) title(out, "loop gain", "none: several controllers have no one loop to break");
+  if (several) {
+    title(out, "loop gain",
+          "none: several controllers have no one loop to break; each loop's own follows");
+  }
+  for (const CascadeLoopAnalysis& l : a.cascade_loops) print_cascade_loop(out, l);
   if (!a.specs.empty()) print_frequency_specs(out, a.specs);
 }
 

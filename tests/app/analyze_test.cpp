@@ -352,3 +352,33 @@ TEST_CASE(
   CHECK(a.at("closed_loop").at("re").size() == 5);
   CHECK(a.at("loop_gain").is_null());
 }
+
+TEST_CASE("analyze on a cascade reports each loop's gain and margins, broken at its command",
+          "[app][analyze][cascade]") {
+  const std::string text = analyze_text("../dc_motor/cascade.yaml", {}, false);
+  CHECK_THAT(text,
+             Catch::Contains("loop gain    position: L(z) = C(z) P_inner(z) at T = 0.005 "
+                             "s, negative feedback, broken at its command") &&
+                 Catch::Contains("loop gain    speed: L(z) = C(z) P_inner(z) at T = 0.0005 s") &&
+                 Catch::Contains("loop gain    current: L(z) = C(z) P_zoh(z) at T = 5e-05 s"));
+  const json a = analyze_json("../dc_motor/cascade.yaml");
+  const json& loops = a.at("loop_gains");
+  REQUIRE(loops.size() == 3);
+  const std::array<std::pair<const char*, double>, 3> named{
+      {{"position", 0.005}, {"speed", 0.0005}, {"current", 5e-05}}};
+  for (std::size_t i = 0; i < named.size(); ++i) {
+    INFO(named[i].first);
+    CHECK(loops[i].at("name") == named[i].first);
+    CHECK(loops[i].at("period") == named[i].second);
+    CHECK(loops[i].at("transfer_function").at("period") == named[i].second);
+    CHECK(loops[i].at("phase_margin_deg").get<double>() > 0.0);
+    CHECK(loops[i].at("gain_margin_db").get<double>() > 0.0);
+    CHECK(loops[i].at("gain_crossover_rad_s").get<double>() > 0.0);
+  }
+  const json refused = analyze_json("../dc_motor/cascade.yaml", {"controllers.1.offset=1.0e-4"});
+  CHECK(refused.at("loop_gains").at(1).at("refusal") ==
+        "the controller 'speed' ticks at an offset");
+  CHECK(refused.at("loop_gains").at(2).contains("transfer_function"));
+  // One controller: no loop_gains key, as before.
+  CHECK(!analyze_json("lead_discretization.yaml").contains("loop_gains"));
+}
