@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
+#include "cosim/analysis/cascade_loop_gains.hpp"
 #include "cosim/analysis/frequency_specs.hpp"
 #include "cosim/analysis/loop_gain.hpp"
 #include "cosim/assembly/scenario_run.hpp"
@@ -60,12 +62,16 @@ RunMetrics trace_metrics(const Scenario& scenario, const LoopTrace& loop, const 
   return m;
 }
 
-double parameterized_value(const Scenario& scenario, const SpecCheck& spec, const LoopTrace& loop,
-                           const std::optional<TransferFunction>& loop_gain,
-                           std::optional<double> exact_final_value) {
-  if (is_frequency_spec(spec)) {
-    return loop_gain ? evaluate_frequency_spec(spec, *loop_gain).value : kNaN;
-  }
+// A frequency-domain spec on the scenario's loop gain, or on its loop's in a cascade.
+double frequency_value(const SpecCheck& spec, const std::optional<TransferFunction>& loop_gain,
+                       const NamedLoops& loops) {
+  const std::optional<TransferFunction> L =
+      spec.loop.empty() ? loop_gain : loops.loop_gain(spec.loop);
+  return L ? evaluate_frequency_spec(spec, *L).value : kNaN;
+}
+
+double trace_value(const Scenario& scenario, const SpecCheck& spec, const LoopTrace& loop,
+                   std::optional<double> exact_final_value) {
   const double from_s = spec.from_s.value_or(0.0), to_s = spec.to_s.value_or(scenario.duration_s);
   const WindowPoints log(loop.points, from_s, to_s);
   if (log.size() < 2) return kNaN;  // a window between two log points
@@ -76,14 +82,14 @@ double parameterized_value(const Scenario& scenario, const SpecCheck& spec, cons
 }
 
 // The loop `name` of the scenario ("" its own) over its points.
-LoopTrace loop_trace(const Scenario& scenario, const std::string& name,
-                     const LoopPointsLookup& loop_points, const OutputPoints& points) {
+LoopTrace loop_trace(const Scenario& scenario, const std::string& name, const NamedLoops& loops,
+                     const OutputPoints& points) {
   if (name.empty()) return {points, scenario.setpoint.get(), true};
   const auto& outer = scenario.outer_controllers;
   const auto c = std::find_if(outer.begin(), outer.end(),
                               [&](const ControllerSpec& o) { return o.name == name; });
   const ControllerSpec& controller = c != outer.end() ? *c : *scenario.controller;
-  return {loop_points(name), controller.reference.empty() ? scenario.setpoint.get() : nullptr,
+  return {loops.points(name), controller.reference.empty() ? scenario.setpoint.get() : nullptr,
           false};
 }
 
@@ -130,27 +136,26 @@ RunMetrics compute_run_metrics(const Scenario& scenario, std::span<const double>
                                std::span<const double> r, std::span<const double> y,
                                std::span<const double> u,
                                const std::optional<TransferFunction>& loop_gain,
-                               std::optional<double> exact_final_value,
-                               const LoopPointsLookup& loop_points) {
+                               std::optional<double> exact_final_value, const NamedLoops& loops) {
   return compute_run_metrics(scenario, ColumnPoints(t_s, r, y, u), loop_gain, exact_final_value,
-                             loop_points);
+                             loops);
 }
 
 RunMetrics compute_run_metrics(const Scenario& scenario, const OutputPoints& log,
                                const std::optional<TransferFunction>& loop_gain,
-                               std::optional<double> exact_final_value,
-                               const LoopPointsLookup& loop_points) {
-  const LoopTrace own = loop_trace(scenario, "", loop_points, log);
+                               std::optional<double> exact_final_value, const NamedLoops& loops) {
+  const LoopTrace own = loop_trace(scenario, "", loops, log);
   RunMetrics m = trace_metrics(scenario, own, log, 0.0, scenario.duration_s, exact_final_value);
   for (const SpecCheck& spec : scenario.specs) {
     const std::string label = metric_label(spec);
     const bool known = std::any_of(m.parameterized.begin(), m.parameterized.end(),
                                    [&](const LabelledMetric& l) { return l.label == label; });
-    if (is_parameterized(spec) && !known)
-      m.parameterized.push_back(
-          {label,
-           parameterized_value(scenario, spec, loop_trace(scenario, spec.loop, loop_points, log),
-                               loop_gain, exact_final_value)});
+    if (!is_parameterized(spec) || known) continue;
+    m.parameterized.push_back(
+        {label, is_frequency_spec(spec)
+                    ? frequency_value(spec, loop_gain, loops)
+                    : trace_value(scenario, spec, loop_trace(scenario, spec.loop, loops, log),
+                                  exact_final_value)});
   }
   return m;
 }
@@ -212,15 +217,33 @@ RunStatus RunEvaluation::status() const {
   return all_specs_pass() ? RunStatus::ok : RunStatus::spec_failed;
 }
 
+NamedLoops named_loops(const ScenarioRun& run) {
+  const Scenario& s = run.scenario();
+  if (s.outer_controllers.empty()) return {};
+  // Every loop's gain at once (each is a lifting of the loops inside it), kept by the
+  // lookup; only when a spec reads one.
+  const bool reads_gains = std::any_of(s.specs.begin(), s.specs.end(), [](const SpecCheck& spec) {
+    return !spec.loop.empty() && is_frequency_spec(spec);
+  });
+  auto gains = std::make_shared<const std::vector<CascadeLoopGain>>(
+      reads_gains ? cascade_loop_gains(run.linear_loop()) : std::vector<CascadeLoopGain>());
+  return {[&run](const std::string& loop) -> const OutputPoints& { return run.loop_points(loop); },
+          [gains](const std::string& loop) -> std::optional<TransferFunction> {
+            for (const CascadeLoopGain& g : *gains) {
+              if (g.name == loop && g.gain) return g.gain->L;
+            }
+            return std::nullopt;
+          }};
+}
+
 RunEvaluation evaluate_run(const ScenarioRun& run) {
   const std::optional<LoopGain> gain = loop_gain(run);
   RunEvaluation e;
   e.stability = run_stability(run);
   e.final_value = final_value(run, e.stability);
-  e.metrics = compute_run_metrics(
-      run.scenario(), run.points(), gain ? std::optional(gain->L) : std::nullopt,
-      e.final_value.exact_value(),
-      [&](const std::string& loop) -> const OutputPoints& { return run.loop_points(loop); });
+  e.metrics = compute_run_metrics(run.scenario(), run.points(),
+                                  gain ? std::optional(gain->L) : std::nullopt,
+                                  e.final_value.exact_value(), named_loops(run));
   // An unstable loop's overshoot, settling time or margins describe nothing that will
   // happen: reported as undefined, so that every spec on them fails.
   if (!e.stability.stable()) e.metrics = undefined_metrics(e.metrics);

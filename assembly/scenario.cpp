@@ -261,10 +261,12 @@ std::vector<SpecCheck> parse_specs(ParameterMap& root, const Scenario& s) {
       }
       m.fail("metric", "unknown metric '" + spec.metric + "' (known: " + list + ")");
     }
-    if (is_one_of(frequency_metric_names(), spec.metric) && !s.outer_controllers.empty()) {
+    // A cascade has no one loop gain: one per loop, named by loop.
+    if (is_one_of(frequency_metric_names(), spec.metric) && !s.outer_controllers.empty() &&
+        !m.has("loop")) {
       m.fail("metric", spec.metric +
-                           " is read from the loop gain of one loop; the loop analysis of "
-                           "several controllers is not available yet");
+                           " reads a loop gain, and a cascade has one per loop: name "
+                           "the controller whose loop it is with loop");
     }
     parse_metric_parameters(m, spec, duration_s);
     if (m.has("loop")) spec.loop = parse_spec_loop(m, s);

@@ -374,7 +374,9 @@ std::vector<std::unique_ptr<LoopPoints>> make_loop_points(const Scenario& s, con
   for (const SpecCheck& spec : s.specs) {
     const bool made = std::any_of(loops.begin(), loops.end(),
                                   [&](const auto& l) { return l->loop() == spec.loop; });
-    if (spec.loop.empty() || made) continue;
+    // A frequency-domain spec reads the loop's gain, not its points.
+    const bool reads_points = !contains(frequency_metric_names(), spec.metric);
+    if (spec.loop.empty() || made || !reads_points) continue;
     const std::size_t task = task_of(s, spec.loop);
     const ControllerSpec& c =
         task < s.outer_controllers.size() ? s.outer_controllers[task] : *s.controller;

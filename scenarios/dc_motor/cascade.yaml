@@ -80,3 +80,7 @@ specs:
   - {metric: max_abs_u, loop: speed, max: 0.2}                   # A: the current demanded
   - {metric: disturbance_peak, after: 0.25, loop: speed, max: 8.0}   # rad/s: speed error under the load
   - {metric: iae, loop: current, max: 5.0e-4}                    # A s: the current's tracking error
+  # Each loop's gain, broken at its command with the loops inside it closed (cosim analyze).
+  - {metric: phase_margin_min, loop: position, min: 60.0}        # deg
+  - {metric: phase_margin_min, loop: speed, min: 60.0}           # deg
+  - {metric: phase_margin_min, loop: current, min: 60.0}         # deg

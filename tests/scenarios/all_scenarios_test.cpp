@@ -86,10 +86,14 @@ TEST_CASE("every scenario's metrics from its point file equal those of its trace
       if (!e.final_value.exact) CHECK(e.final_value.value == trace.y.back());
       const std::optional<LoopGain> gain = loop_gain(run);
       const std::map<std::string, ColumnPoints> loops = loop_columns(run.scenario(), trace);
-      RunMetrics in_memory = compute_run_metrics(
-          run.scenario(), trace.t_s, trace.r, trace.y, trace.u,
-          gain ? std::optional(gain->L) : std::nullopt, e.final_value.exact_value(),
-          [&](const std::string& loop) -> const OutputPoints& { return loops.at(loop); });
+      NamedLoops in_memory_loops = named_loops(run);
+      in_memory_loops.points = [&](const std::string& loop) -> const OutputPoints& {
+        return loops.at(loop);
+      };
+      RunMetrics in_memory =
+          compute_run_metrics(run.scenario(), trace.t_s, trace.r, trace.y, trace.u,
+                              gain ? std::optional(gain->L) : std::nullopt,
+                              e.final_value.exact_value(), in_memory_loops);
       const std::optional<ErrorGrowth> growth =
           error_growth(ColumnPoints(trace.t_s, trace.r, trace.y));
       REQUIRE(growth.has_value() == e.stability.trace.has_value());

@@ -13,6 +13,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
+#include "cosim/analysis/loop_analysis.hpp"
 #include "cosim/analysis/loop_gain.hpp"
 #include "cosim/analysis/loop_poles.hpp"
 #include "cosim/analysis/multirate_poles.hpp"
@@ -230,8 +231,9 @@ TEST_CASE("a controllers list's wiring errors name the file, the line and the ke
   CHECK_THROWS_WITH(fails({"controller={type: pid, period: 0.001, Kp: 1}"}),
                     Catch::Contains("give controller (one) or controllers (a list), not both"));
   CHECK_THROWS_WITH(fails({"specs.0={metric: phase_margin_min, min: 45}"}),
-                    Catch::Contains("specs.0.metric: phase_margin_min is read from the loop gain "
-                                    "of one loop"));
+                    Catch::Contains("specs.0.metric: phase_margin_min reads a loop gain, and a "
+                                    "cascade has one per loop: name the controller whose loop "
+                                    "it is with loop"));
 }
 
 TEST_CASE("an outer loop's design from the plant model is refused; its gains are not",
@@ -370,4 +372,19 @@ TEST_CASE("a spec's loop must be a controller of the list", "[scenarios][cascade
   CHECK_THROWS_WITH(
       fails(COSIM_SOURCE_DIR "/scenarios/antenna/pole_placement.yaml", {"specs.0.loop=speed"}),
       Catch::Contains("specs.0.loop") && Catch::Contains("this scenario has one loop"));
+}
+
+TEST_CASE("a frequency-domain spec on a cascade reads the gain of the loop it names",
+          "[scenarios][cascade][specs]") {
+  const test::FinishedRun r = test::run_to_end(kCascade);
+  const LoopAnalysis a = analyze_loop(*r.run);
+  REQUIRE(a.cascade_loops.size() == 3);
+  for (const CascadeLoopAnalysis& loop : a.cascade_loops) {
+    INFO(loop.name);
+    REQUIRE(loop.loop_gain);
+    const std::optional<double> value =
+        find_metric(r.metrics, "phase_margin_min(loop=" + loop.name + ")");
+    REQUIRE(value);
+    CHECK(*value == Approx(*loop.loop_gain->margins.phase_margin_deg).epsilon(1e-12));
+  }
 }

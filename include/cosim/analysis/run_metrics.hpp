@@ -37,9 +37,13 @@ std::string metric_label(const SpecCheck& spec);
 // spec_metric_names() followed by the labels of the scenario's parameterized specs.
 std::vector<std::string> reported_metric_names(const Scenario& scenario);
 
-// The points of a controller's loop by its name (ScenarioRun::loop_points), for the specs
-// that name a loop (SpecCheck::loop).
-using LoopPointsLookup = std::function<const OutputPoints&(const std::string& loop)>;
+// The loops of a cascade by their controllers' names, for the specs that name a loop
+// (SpecCheck::loop): each loop's output points and its loop gain, broken at its command
+// (analysis/cascade_loop_gains.hpp; empty when it has none).
+struct NamedLoops {
+  std::function<const OutputPoints&(const std::string& loop)> points;
+  std::function<std::optional<TransferFunction>(const std::string& loop)> loop_gain;
+};
 
 // The frequency-domain specs read loop_gain (loop_gain(run)); without one they are NaN.
 // The step metrics measure progress against exact_final_value when given (final_value.hpp),
@@ -49,14 +53,14 @@ RunMetrics compute_run_metrics(const Scenario& scenario, std::span<const double>
                                std::span<const double> u,
                                const std::optional<TransferFunction>& loop_gain = std::nullopt,
                                std::optional<double> exact_final_value = std::nullopt,
-                               const LoopPointsLookup& loop_points = {});
+                               const NamedLoops& loops = {});
 // The same, read from the points (a run's ScenarioRun::points()) in a few passes, with
 // memory that does not grow with their number.
-// A scenario whose specs name loops needs loop_points.
+// A scenario whose specs name loops needs loops.
 RunMetrics compute_run_metrics(const Scenario& scenario, const OutputPoints& points,
                                const std::optional<TransferFunction>& loop_gain = std::nullopt,
                                std::optional<double> exact_final_value = std::nullopt,
-                               const LoopPointsLookup& loop_points = {});
+                               const NamedLoops& loops = {});
 
 struct SpecVerdict {
   SpecCheck spec;
@@ -92,6 +96,8 @@ struct RunEvaluation {
 };
 
 class ScenarioRun;
+// run's loops (ScenarioRun::loop_points, its cascade's loop gains); none for one loop.
+NamedLoops named_loops(const ScenarioRun& run);
 RunEvaluation evaluate_run(const ScenarioRun& run);
 
 }  // namespace cosim
