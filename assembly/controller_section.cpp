@@ -1,9 +1,9 @@
 #include "assembly/controller_section.hpp"
 
 #include <algorithm>
-#include <cctype>
 
 #include "assembly/scenario_time.hpp"
+#include "assembly/signal_name.hpp"
 #include "assembly/tick_jitter_spec.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/core/text.hpp"
@@ -64,10 +64,8 @@ ControllerSpec parse_common(ParameterMap m, const Scenario& s, bool drives_plant
 // A controller's name is a signal's ("u.NAME" in the trace), so a word.
 void check_name(ParameterMap& m, const std::string& name,
                 const std::vector<ControllerSpec>& before) {
-  const bool word = !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
-    return std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '_';
-  });
-  if (!word) m.fail("name", "'" + name + "': a controller's name is letters, digits and '_'");
+  if (!is_word(name))
+    m.fail("name", "'" + name + "': a controller's name is letters, digits and '_'");
   if (name == "setpoint") m.fail("name", "'setpoint' names the scenario's set-point");
   for (const ControllerSpec& c : before) {
     if (c.name == name) m.fail("name", "'" + name + "' names a controller already");

@@ -1,9 +1,9 @@
 #include "assembly/sensor_section.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <string>
 
+#include "assembly/signal_name.hpp"
 #include "cosim/assembly/signal_parser.hpp"
 
 namespace cosim {
@@ -24,12 +24,8 @@ SensorNoiseSpec parse_sensor_noise(ParameterMap m, SignalReading& signals) {
 std::vector<SensorSpec> parse_sensors(ParameterMap m, SignalReading& signals) {
   std::vector<SensorSpec> sensors;
   for (const std::string& name : m.keys()) {
-    // A sensor's name is what a controller's feedback gives instead of a plant output
-    // ("component.output"), so a word: it cannot be taken for one.
-    const bool word = !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
-      return std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '_';
-    });
-    if (!word) m.fail(name, "'" + name + "': a sensor's name is letters, digits and '_'");
+    // A controller's feedback gives it instead of a plant output.
+    if (!is_word(name)) m.fail(name, "'" + name + "': a sensor's name is letters, digits and '_'");
     ParameterMap sensor = m.map(name);
     SensorSpec s;
     s.name = name;
