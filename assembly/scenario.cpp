@@ -295,7 +295,7 @@ bool parse_flag(ParameterMap& m, std::string_view key, bool fallback) {
   m.fail(key, "must be true or false, not '" + *value + "'");
 }
 
-// log: {period, ticks, trace}; the top-level log_period: P is the short form of
+// log: {period, ticks, trace, outputs}; the top-level log_period: P is the short form of
 // log: {period: P}. A discrete plant logs every sample: only trace applies to it. The
 // trace's rows are within the log_rows limit: the log points, duration / period + 1, and
 // with ticks: true the controller's ticks as well (s.controller is parsed).
@@ -305,7 +305,7 @@ void parse_log(ParameterMap& root, Scenario& s) {
   std::optional<ParameterMap> log;
   if (root.has("log")) log.emplace(root.map("log"));
   if (log && s.discrete_plant) {
-    for (const char* key : {"period", "ticks"}) {
+    for (const char* key : {"period", "ticks", "outputs"}) {
       if (log->has(key))
         log->fail(key, "does not apply to a discrete plant (run sample by sample)");
     }
@@ -331,6 +331,13 @@ void parse_log(ParameterMap& root, Scenario& s) {
   if (!log) return;
   s.log_ticks = parse_flag(*log, "ticks", false);
   s.write_trace = parse_flag(*log, "trace", true);
+  if (log->has("outputs")) {
+    const std::vector<std::string> names = log->strings("outputs");
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      s.log_outputs.push_back(
+          {names[i], log->location(log->node("outputs")[i]) + ": " + log->key_path("outputs")});
+    }
+  }
   if (s.log_ticks && s.controller) {
     log->require_within(
         "ticks", Limit::log_rows, ticks_over(s.duration_s, s.log_period_s) + controller_ticks(s),

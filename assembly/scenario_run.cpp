@@ -262,12 +262,33 @@ std::optional<FeedbackRoute> feedback_route(const Scenario& s, const ControllerS
   return FeedbackRoute{*output, std::nullopt};
 }
 
+// The plant outputs log.outputs names, each a column of its own beside the states.
+std::vector<std::size_t> output_columns(const Scenario& s, const Plant& plant) {
+  std::vector<std::size_t> columns;
+  for (const Located<std::string>& name : s.log_outputs) {
+    const std::optional<std::size_t> output = plant.find_output(name.value);
+    const std::string at = name.location + ": '" + name.value + "' ";
+    if (!output) {
+      throw InputError(at + "is not a plant output (outputs: " + joined(plant.output_names()) +
+                       ")");
+    }
+    if (contains(plant.state_names(), name.value)) {
+      throw InputError(at + "is a state: the trace has its column already");
+    }
+    if (std::find(columns.begin(), columns.end(), *output) != columns.end()) {
+      throw InputError(at + "is named twice");
+    }
+    columns.push_back(*output);
+  }
+  return columns;
+}
+
 // A controller built, with the plant output it reads (the measured one, or its feedback's)
-// and the sensor of Scenario::sensors it reads that through, if any.
+// and, when that is its feedback's, how it reads it.
 struct AssembledController {
   ControllerBuild build;
   std::size_t fed_back;
-  std::optional<std::size_t> sensor;
+  std::optional<FeedbackRoute> route;
 };
 
 // A controller of s built for the plant from its command input to the output it feeds
@@ -281,7 +302,6 @@ AssembledController build_controller(const Scenario& s, const ControllerSpec& c,
   const std::size_t fed_back = route ? route->output : *plant.find_output(measured_output(s));
   const StateSpace continuous =
       route ? siso_plant_model(plant, command_input, fed_back) : to_measured;
-  const std::optional<std::size_t> sensor = route ? route->sensor : std::nullopt;
   const StateSpace zoh = c2d(continuous, c.period_s, DiscretizationMethod::zoh);
   const ControlledPlant controlled{
       plant.state_names(), continuous, zoh, minimal_transfer_function(zoh),
@@ -302,23 +322,21 @@ AssembledController build_controller(const Scenario& s, const ControllerSpec& c,
           "an analog controller (discretize: none) runs inside the plant, and cannot be one of "
           "several controllers");
     }
-    return {std::move(b), fed_back, sensor};
+    return {std::move(b), fed_back, route};
   }
   if (route) {
-    bool reads_output = false;
-    for (Sampler& sampler : b.samplers) {
-      if (sampler.source() != Sampler::Source::measured_output) continue;
-      // Through a sensor, the sampler reads the task's own reading (Simulator::set_task_sensor).
-      if (!sensor) sampler = Sampler(Sampler::Source::output, route->output);
-      reads_output = true;
-    }
+    // The measured-output samplers read the task's own reading (Simulator::set_task_feedback).
+    const bool reads_output =
+        std::any_of(b.samplers.begin(), b.samplers.end(), [](const Sampler& sampler) {
+          return sampler.source() == Sampler::Source::measured_output;
+        });
     if (!reads_output) {
       c.parameters.fail("feedback", "a '" + c.type +
                                         "' controller reads plant states, not one output: "
                                         "feedback does not apply");
     }
   }
-  return {std::move(b), fed_back, sensor};
+  return {std::move(b), fed_back, route};
 }
 
 // The controller as summary.json describes it: its own description, its timing and its
@@ -504,15 +522,19 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
       const std::size_t task =
           simulator_->add_control_task(control_task(c, std::move(a.build), drives));
       if (reference) simulator_->set_task_reference(task, *reference);
-      if (a.sensor) simulator_->set_task_sensor(task, a.fed_back, *named_sensors_[*a.sensor]);
+      if (a.route) {
+        simulator_->set_task_feedback(
+            task, a.fed_back, a.route->sensor ? named_sensors_[*a.route->sensor].get() : nullptr);
+      }
       if (c.hold != HoldKind::zero_order) simulator_->set_task_hold(task, c.hold);
     };
     nlohmann::json loops = nlohmann::json::array();
-    std::vector<std::string> command_columns;
+    std::vector<std::string> command_columns, reading_columns;
     for (std::size_t i = 0; i < outer.size(); ++i) {
       const ControllerSpec& c = s.outer_controllers[i];
       loops.push_back(describe_controller(c, outer[i].build));
       command_columns.push_back("u." + c.name);
+      reading_columns.push_back("y_meas." + c.name);
       add_task(c, outer[i], std::nullopt);
     }
     const ControllerSpec& c = *s.controller;
@@ -535,7 +557,9 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
       loops.push_back(std::move(controller_description_));
       controller_description_ = {{"loops", std::move(loops)}};
       command_columns.push_back("u." + c.name);
+      reading_columns.push_back("y_meas." + c.name);
       simulator_->add_command_columns(std::move(command_columns));
+      simulator_->add_reading_columns(std::move(reading_columns));
       loop_points_ = make_loop_points(s, *plant_);
     }
     simulator_->set_command_input(command_input);
@@ -545,6 +569,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
     drive(command_input, s.setpoint);
     simulator_->set_command_input(command_input);
   }
+  simulator_->add_output_columns(output_columns(s, *plant_));
   for (const EventSpec& e : s.events) {
     const std::optional<std::size_t> output = plant_->find_output(e.signal);
     if (!output) {

@@ -161,7 +161,7 @@ std::size_t Simulator::add_control_task(ControlTask task) {
   }
   const std::size_t n = task.samplers.size();
   tasks_.push_back({std::move(task), Hold(), 0, 0, std::vector<double>(n, 0.0), std::nullopt,
-                    nullptr, 0.0, std::nullopt, nullptr, 0});
+                    nullptr, 0.0, std::nullopt, std::nullopt, nullptr});
   return tasks_.size() - 1;
 }
 
@@ -182,24 +182,49 @@ void Simulator::set_task_hold(std::size_t task, HoldKind kind) {
   ramped_holds_ |= kind != HoldKind::zero_order && ts.task.command_input.has_value();
 }
 
-void Simulator::set_task_sensor(std::size_t task, std::size_t plant_output, Measurement& sensor) {
+void Simulator::set_task_feedback(std::size_t task, std::size_t plant_output, Measurement* sensor) {
   if (task >= tasks_.size())
-    throw InputError("sensor for task " + std::to_string(task) + " of " +
+    throw InputError("feedback for task " + std::to_string(task) + " of " +
                      std::to_string(tasks_.size()));
   if (plant_ == nullptr || plant_output >= plant_->output_count()) {
-    throw InputError("a task's sensor reads plant output " + std::to_string(plant_output) +
+    throw InputError("a task feeds back plant output " + std::to_string(plant_output) +
                      ", which the plant does not have");
   }
-  tasks_[task].own_sensor = &sensor;
-  tasks_[task].sensed_output = plant_output;
+  tasks_[task].feedback_output = plant_output;
+  tasks_[task].feedback_sensor = sensor;
 }
 
-void Simulator::add_command_columns(std::vector<std::string> names) {
-  if (names.size() != tasks_.size()) {
-    throw InputError(std::to_string(names.size()) + " command column names for " +
-                     std::to_string(tasks_.size()) + " tasks");
+namespace {
+
+void check_task_columns(const std::vector<std::string>& names, std::size_t tasks,
+                        const char* what) {
+  if (names.size() != tasks) {
+    throw InputError(std::to_string(names.size()) + " " + what + " column names for " +
+                     std::to_string(tasks) + " tasks");
   }
+}
+
+}  // namespace
+
+void Simulator::add_command_columns(std::vector<std::string> names) {
+  check_task_columns(names, tasks_.size(), "command");
   command_columns_ = std::move(names);
+}
+
+void Simulator::add_reading_columns(std::vector<std::string> names) {
+  check_task_columns(names, tasks_.size(), "reading");
+  reading_columns_ = std::move(names);
+}
+
+void Simulator::add_output_columns(std::vector<std::size_t> plant_outputs) {
+  if (!plant_) throw InputError("a discrete plant's output is the trace's y: no output columns");
+  for (const std::size_t output : plant_outputs) {
+    if (output >= plant_->output_count()) {
+      throw InputError("an output column for plant output " + std::to_string(output) + " of " +
+                       std::to_string(plant_->output_count()));
+    }
+  }
+  output_columns_ = std::move(plant_outputs);
 }
 
 void Simulator::add_observer(Observer& observer) { observers_.push_back(&observer); }
@@ -364,8 +389,8 @@ RunStats Simulator::run() {
     TaskState& ts = tasks_[i];
     ts.next_tick = ts.task.schedule.first_tick_at_or_after(0);
     ts.due = ts.task.schedule.tick(ts.next_tick);
-    if (!y_meas_task_ && ts.own_sensor == nullptr) y_meas_task_ = i;
-    Measurement* const source = ts.own_sensor != nullptr ? ts.own_sensor : sensor_;
+    if (!y_meas_task_ && !ts.feedback_output) y_meas_task_ = i;
+    Measurement* const source = ts.feedback_output ? ts.feedback_sensor : sensor_;
     ts.sensor = source != nullptr ? source->path_for_task(i) : nullptr;
     ts.y_meas = std::numeric_limits<double>::quiet_NaN();
   }
@@ -373,6 +398,10 @@ RunStats Simulator::run() {
   std::vector<std::string> column_names =
       plant_ ? plant_->state_names() : discrete_->column_names();
   column_names.insert(column_names.end(), command_columns_.begin(), command_columns_.end());
+  column_names.insert(column_names.end(), reading_columns_.begin(), reading_columns_.end());
+  if (!output_columns_.empty()) {
+    for (const std::size_t o : output_columns_) column_names.push_back(plant_->output_names()[o]);
+  }
   columns_.assign(column_names.size(), 0.0);
   for (Observer* o : observers_) o->begin(column_names);
 
@@ -436,7 +465,7 @@ RunStats Simulator::run() {
       if (ts.due != t) continue;
       // Read once per tick whether or not a sampler uses it, so the path's stream
       // depends on the task's ticks alone.
-      const double sensed = ts.own_sensor != nullptr ? outputs[ts.sensed_output] : y_true;
+      const double sensed = ts.feedback_output ? outputs[*ts.feedback_output] : y_true;
       ts.y_meas = ts.sensor != nullptr ? ts.sensor->measure(t_s, sensed) : sensed;
       for (std::size_t i = 0; i < ts.task.samplers.size(); ++i) {
         ts.measurements[i] = ts.task.samplers[i].sample(states, outputs, ts.y_meas);
@@ -571,12 +600,16 @@ void Simulator::record(double t_s, double r, std::span<const double> outputs,
                    : command_output_ ? outputs[*command_output_]
                                      : 0.0;
   std::span<const double> columns = states;
-  if (!command_columns_.empty()) {
+  if (columns_.size() > states.size()) {
     // Copied into the scratch row allocated before the run.
-    std::copy(states.begin(), states.end(), columns_.begin());
-    for (std::size_t i = 0; i < tasks_.size(); ++i) {
-      columns_[states.size() + i] = tasks_[i].hold.value_at(t_s);
+    auto column = std::copy(states.begin(), states.end(), columns_.begin());
+    if (!command_columns_.empty()) {
+      for (const TaskState& ts : tasks_) *column++ = ts.hold.value_at(t_s);
     }
+    if (!reading_columns_.empty()) {
+      for (const TaskState& ts : tasks_) *column++ = ts.y_meas;
+    }
+    for (const std::size_t o : output_columns_) *column++ = outputs[o];
     columns = columns_;
   }
   const TraceRow row{t_s, r, outputs[output_], y_meas_, u, columns, outputs, logged};

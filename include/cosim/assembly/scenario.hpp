@@ -140,6 +140,9 @@ struct Scenario {
   double log_period_s = 0.0;  // log.period (or log_period)
   bool log_ticks = false;     // log.ticks: the controller ticks are trace rows too
   bool write_trace = true;    // log.trace: false writes no trace.csv
+  // log.outputs: plant outputs written as trace columns after the states, each with the
+  // "file:line: log.outputs" it was named at (the assembly checks the names).
+  std::vector<Located<std::string>> log_outputs;
   IntegratorOptions solver;
   std::string solver_method_location;  // "file:line" of solver.method; "" when not written
   PlantSpec plant;

@@ -112,13 +112,20 @@ class Simulator final : private OdeSystem, private DenseOutput {
   // ramps its output between the task's writes over its period (lti/sample_hold.hpp). Not
   // for a discrete plant; call before run().
   void set_task_hold(std::size_t task, HoldKind kind);
-  // `task` reads the plant output `plant_output` through `sensor` (a path of its own,
-  // Measurement::path_for_task(task)) instead of y's measured output through y's sensor:
-  // what its measured-output samplers read. Call before run().
-  void set_task_sensor(std::size_t task, std::size_t plant_output, Measurement& sensor);
+  // `task` feeds back the plant output `plant_output` instead of y's measured output
+  // through y's sensor: through `sensor` (a path of its own, Measurement::path_for_task(task)),
+  // or exactly when sensor is null. Its reading is what its measured-output samplers and its
+  // reading column show. Call before run().
+  void set_task_feedback(std::size_t task, std::size_t plant_output, Measurement* sensor);
   // Every task's held command as a column after the plant's, named names[i] for task i
   // (the trace's u.NAME columns); one name per task, given once every task is added.
   void add_command_columns(std::vector<std::string> names);
+  // Every task's last reading of the output it feeds back (NaN before its first tick) as a
+  // column after the command columns, named names[i] for task i (the trace's y_meas.NAME).
+  void add_reading_columns(std::vector<std::string> names);
+  // These plant outputs as the last columns, by their names (the scenario's log.outputs).
+  // Throws InputError for an index out of range.
+  void add_output_columns(std::vector<std::size_t> plant_outputs);
   void add_observer(Observer& observer);
   // A threshold event on a plant output (a continuous plant only, with states): its
   // monitor g = y - level follows the plant's crossing functions. Throws InputError for
@@ -148,9 +155,10 @@ class Simulator final : private OdeSystem, private DenseOutput {
     std::unique_ptr<Measurement> sensor;                // its own measurement path; null: exact
     double y_meas = 0.0;                                // its last reading (NaN before the first)
     std::optional<std::size_t> reference_task;          // whose command is its reference
-    // A sensor of its own (set_task_sensor) and the output it reads; null: y's sensor.
-    Measurement* own_sensor = nullptr;
-    std::size_t sensed_output = 0;
+    // The output it feeds back (set_task_feedback), read through feedback_sensor (null:
+    // exactly); none: y's measured output through y's sensor.
+    std::optional<std::size_t> feedback_output;
+    Measurement* feedback_sensor = nullptr;
   };
   struct InputSignal {
     std::size_t plant_input;
@@ -210,7 +218,9 @@ class Simulator final : private OdeSystem, private DenseOutput {
   std::vector<double> monitors_before_;       // scratch: the monitors just before an event time
   std::vector<double> monitors_after_;        // and with the holds written there
   std::vector<std::string> command_columns_;  // the names of the tasks' command columns
-  std::vector<double> columns_;      // scratch: a row's plant columns and the tasks' commands
+  std::vector<std::string> reading_columns_;  // and of their reading columns
+  std::vector<std::size_t> output_columns_;   // the plant outputs logged as columns
+  std::vector<double> columns_;      // scratch: a row's states, commands, readings and outputs
   std::vector<double> held_inputs_;  // the holds' part of the plant inputs, per event
   std::vector<double> held_slopes_;  // and its slope [units / s], with ramped holds
   double held_at_s_ = 0.0;           // the event time they were collected at
