@@ -15,6 +15,7 @@ std::string lifting_refusal(const SampledController& c) {
   if (c.offset != 0) return controller_called(c) + " ticks at an offset";
   if (c.delay != 0) return controller_called(c) + " has a computation delay";
   if (c.jittered) return controller_called(c) + " has tick jitter";
+  if (c.varying_execution) return controller_called(c) + " has an execution time that varies";
   if (c.hold != HoldKind::zero_order)
     return controller_called(c) + " has a " + std::string(hold_name(c.hold)) + " hold";
   if (!c.law || !c.law->error_feedback)

@@ -27,7 +27,8 @@ namespace cosim {
 std::string controller_called(const SampledController& c);
 
 // Why the lifted loop does not cover c, "" when it does: an offset, a computation delay,
-// jitter, a first-order or triangle hold, no error-feedback law C(z).
+// jitter, an execution time that varies, a first-order or triangle hold, no error-feedback
+// law C(z).
 std::string lifting_refusal(const SampledController& c);
 
 class LiftedLoop {

@@ -77,6 +77,22 @@ void add_events_json(nlohmann::json& summary, const Scenario& scenario, const Ru
                                            : nlohmann::json(nullptr);
 }
 
+// The controllers with an execution time and what their computations did, in task order.
+std::vector<std::pair<const ControllerSpec*, TaskOverruns>> timed_controllers(
+    const Scenario& scenario, const RunStats& stats) {
+  std::vector<std::pair<const ControllerSpec*, TaskOverruns>> timed;
+  const std::vector<const ControllerSpec*> controllers = controllers_in_task_order(scenario);
+  for (std::size_t task = 0; task < controllers.size() && task < stats.overruns.size(); ++task) {
+    if (controllers[task]->execution.active())
+      timed.emplace_back(controllers[task], stats.overruns[task]);
+  }
+  return timed;
+}
+
+std::string controller_label(const ControllerSpec& c) {
+  return c.name.empty() ? "controller" : "controller '" + c.name + "'";
+}
+
 }  // namespace
 
 nlohmann::json summary_json(const Scenario& scenario, const RunEvaluation& evaluation,
@@ -92,6 +108,15 @@ nlohmann::json summary_json(const Scenario& scenario, const RunEvaluation& evalu
                             {"integrator", integrator_json(stats)}};
   // Only for a scenario with events, so that other summaries read as before.
   if (!scenario.events.empty()) add_events_json(summary, scenario, stats);
+  // Only for controllers with an execution time, likewise.
+  for (const auto& [c, counts] : timed_controllers(scenario, stats)) {
+    summary["overruns"].push_back({{"controller", c->name},
+                                   {"overrun", overrun_policy_name(c->execution.overrun)},
+                                   {"jobs", counts.jobs},
+                                   {"overruns", counts.overruns},
+                                   {"skipped", counts.skipped},
+                                   {"late_starts", counts.late_starts}});
+  }
   return summary;
 }
 
@@ -155,6 +180,14 @@ void print_summary(std::ostream& out, const Scenario& scenario, const RunEvaluat
     out << "integrator  " << stats.integrator.steps << " steps, " << stats.integrator.rhs_evals
         << " rhs evaluations, " << stats.integrator.reinits << " reinits, "
         << stats.controller_ticks << " controller ticks\n";
+    for (const auto& [c, counts] : timed_controllers(scenario, stats)) {
+      out << "timing      " << controller_label(*c)
+          << " (overrun: " << overrun_policy_name(c->execution.overrun) << "): " << counts.jobs
+          << " jobs, " << counts.overruns << " overran their period, "
+          << (c->execution.overrun == OverrunPolicy::skip
+                  ? std::to_string(counts.skipped) + " ticks skipped\n"
+                  : std::to_string(counts.late_starts) + " started late\n");
+    }
     if (stats.integrator.crossings > 0 || stats.mode_changes > 0) {
       out << "events      " << stats.integrator.crossings << " crossings located, "
           << stats.mode_changes << " mode changes in the plant\n";

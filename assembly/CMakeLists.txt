@@ -16,7 +16,7 @@ cosim_add_library(assembly
   scenario_run.cpp
   scenario_time.cpp
   sensor_section.cpp
-  tick_jitter_spec.cpp
+  task_timing_spec.cpp
   signal_parser.cpp
   sweep_plan.cpp
   sweep_section.cpp

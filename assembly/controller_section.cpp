@@ -4,7 +4,7 @@
 
 #include "assembly/scenario_time.hpp"
 #include "assembly/signal_name.hpp"
-#include "assembly/tick_jitter_spec.hpp"
+#include "assembly/task_timing_spec.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/core/text.hpp"
 
@@ -27,13 +27,32 @@ HoldKind parse_hold(ParameterMap& m) {
 // The keys every controller has. drives_plant: it writes the plant input `command` (by
 // default the first of plant.inputs); else its output is another controller's reference.
 ControllerSpec parse_common(ParameterMap m, const Scenario& s, bool drives_plant) {
-  ControllerSpec c{m.string("type"),    time_span(m, "period"), 0.0, 0.0, {}, m, {}, {}, {}, {},
-                   HoldKind::zero_order};
+  ControllerSpec c{m.string("type"),
+                   time_span(m, "period"),
+                   0.0,
+                   0.0,
+                   {},
+                   m,
+                   {},
+                   {},
+                   {},
+                   {},
+                   HoldKind::zero_order,
+                   {}};
   if (m.has("offset")) c.offset_s = time_point(m, "offset");
   if (m.has("delay")) c.delay_s = time_point(m, "delay");
   m.allow("offset");
   m.allow("delay");
   if (c.delay_s >= c.period_s) m.fail("delay", "the computation delay must be below the period");
+  if (m.has("execution")) {
+    if (m.has("delay")) {
+      m.fail("execution", "its min is the computation delay: give execution or delay, not both");
+    }
+    const ExecutionSpec e = parse_execution_time(m.map("execution"), c.period_s);
+    c.delay_s = e.min_s;
+    c.execution = e.spread;
+  }
+  m.allow("execution");
   if (m.has("jitter")) c.jitter = parse_tick_jitter(m.map("jitter"), c.period_s, c.delay_s);
   m.allow("jitter");
   m.require_within("period", Limit::controller_ticks, ticks_of(c, s.duration_s),
@@ -120,9 +139,16 @@ void parse_controller_list(ParameterMap& root, Scenario& s) {
   s.outer_controllers = std::move(list);
 }
 
+std::vector<const ControllerSpec*> controllers_in_task_order(const Scenario& s) {
+  std::vector<const ControllerSpec*> controllers;
+  for (const ControllerSpec& c : s.outer_controllers) controllers.push_back(&c);
+  if (s.controller) controllers.push_back(&*s.controller);
+  return controllers;
+}
+
 double controller_ticks(const Scenario& s) {
-  double ticks = s.controller ? ticks_of(*s.controller, s.duration_s) : 0.0;
-  for (const ControllerSpec& c : s.outer_controllers) ticks += ticks_of(c, s.duration_s);
+  double ticks = 0.0;
+  for (const ControllerSpec* c : controllers_in_task_order(s)) ticks += ticks_of(*c, s.duration_s);
   return ticks;
 }
 

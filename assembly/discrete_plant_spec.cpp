@@ -119,8 +119,18 @@ DiscretePlantSpec parse_discrete_plant(ParameterMap plant) {
 }
 
 ControllerSpec parse_discrete_controller(ParameterMap m, const DiscretePlantSpec& plant) {
-  ControllerSpec c{m.string("type"),    plant.sample_period_s(), 0.0, 0.0, "u", m, {}, {}, {}, {},
-                   HoldKind::zero_order};
+  ControllerSpec c{m.string("type"),
+                   plant.sample_period_s(),
+                   0.0,
+                   0.0,
+                   "u",
+                   m,
+                   {},
+                   {},
+                   {},
+                   {},
+                   HoldKind::zero_order,
+                   {}};
   if (m.has("period") && time_span(m, "period") != plant.sample_period_s()) {
     m.fail("period", "a controller of a discrete plant runs at the plant's period (" +
                          time_text(plant.sample_period_s()) + " s)");

@@ -6,7 +6,7 @@
 #include "assembly/controller_section.hpp"
 #include "assembly/scenario_time.hpp"
 #include "assembly/sensor_section.hpp"
-#include "assembly/tick_jitter_spec.hpp"
+#include "assembly/task_timing_spec.hpp"
 #include "assembly/yaml_document.hpp"
 #include "cosim/assembly/scenario_overrides.hpp"
 #include "cosim/assembly/signal_parser.hpp"

@@ -1,6 +1,6 @@
 #include "cosim/assembly/scenario_run.hpp"
 
-#include "assembly/tick_jitter_spec.hpp"
+#include "assembly/task_timing_spec.hpp"
 
 #include <algorithm>
 
@@ -353,7 +353,11 @@ nlohmann::json describe_controller(const ControllerSpec& c, const ControllerBuil
   // Only when set, so that the common case reads as before; the response figure
   // places its tick markers at offset + k period.
   if (c.offset_s != 0.0) d["offset"] = c.offset_s;
-  if (c.delay_s != 0.0) d["delay"] = c.delay_s;
+  if (c.execution.active()) {
+    d["execution"] = describe(ExecutionSpec{c.delay_s, c.execution});
+  } else if (c.delay_s != 0.0) {
+    d["delay"] = c.delay_s;
+  }
   if (c.jitter.active()) d["jitter"] = describe(c.jitter);
   if (c.hold != HoldKind::zero_order) d["hold"] = hold_name(c.hold);
   if (!b.design.is_null()) d["design"] = b.design;
@@ -368,6 +372,7 @@ SampledController sampled_controller(const ControllerSpec& c, const AssembledCon
           seconds_to_simtime(c.offset_s),
           seconds_to_simtime(c.delay_s),
           c.jitter.active(),
+          c.execution.active(),
           a.build.controller->control_law(),
           a.fed_back,
           reference,
@@ -461,7 +466,9 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
               ? delayed_zoh(linear_loop_.plant, driver.period_s, driver.delay_s)
               : sampled_through_hold(linear_loop_.plant, driver.period_s, driver.hold);
     }
-    has_analog_baseline_ = controller->build.has_analog_baseline && s.outer_controllers.empty();
+    // An analog controller has no ticks to be late or to compute at.
+    has_analog_baseline_ = controller->build.has_analog_baseline && s.outer_controllers.empty() &&
+                           !driver.jitter.active() && !driver.execution.active();
     for (const ControllerSpec& c : s.outer_controllers) {
       outer.push_back(build_controller(s, c, *bare_plant, command_input, linear_loop_.plant,
                                        registries.controllers, true));
@@ -500,9 +507,10 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
     drive(*plant_->find_input(input), signal);
   }
   if (analog) {
-    if (s.controller->jitter.active()) {
-      s.controller->parameters.fail("jitter",
-                                    "an analog controller (discretize: none) has no ticks");
+    const ControllerSpec& c = *s.controller;
+    for (const auto& [key, set] :
+         {std::pair{"jitter", c.jitter.active()}, std::pair{"execution", c.execution.active()}}) {
+      if (set) c.parameters.fail(key, "an analog controller (discretize: none) has no ticks");
     }
     drive(*plant_->find_input(kAnalogReference), s.setpoint);
     simulator_->set_command_output(*plant_->find_output(std::string(kAnalogController) + ".y"));
@@ -527,6 +535,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
             task, a.fed_back, a.route->sensor ? named_sensors_[*a.route->sensor].get() : nullptr);
       }
       if (c.hold != HoldKind::zero_order) simulator_->set_task_hold(task, c.hold);
+      if (c.execution.active()) simulator_->set_task_execution(task, c.execution);
     };
     nlohmann::json loops = nlohmann::json::array();
     std::vector<std::string> command_columns, reading_columns;

@@ -42,9 +42,7 @@ std::vector<SensorSpec> parse_sensors(ParameterMap m, SignalReading& signals) {
 }
 
 void warn_unread_sensors(Scenario& s) {
-  std::vector<const ControllerSpec*> controllers;
-  for (const ControllerSpec& c : s.outer_controllers) controllers.push_back(&c);
-  if (s.controller) controllers.push_back(&*s.controller);
+  const std::vector<const ControllerSpec*> controllers = controllers_in_task_order(s);
   for (const SensorSpec& sensor : s.sensors) {
     const bool read =
         std::any_of(controllers.begin(), controllers.end(),

@@ -18,6 +18,7 @@ cosim_add_library(engine
   signal_samples.cpp
   sim_time.cpp
   tick_jitter.cpp
+  execution_time.cpp
   simulator.cpp
   step_metrics.cpp
   tracking_metrics.cpp

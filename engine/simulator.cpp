@@ -160,8 +160,18 @@ std::size_t Simulator::add_control_task(ControlTask task) {
         "y(k) would depend on u(k), which depends on y(k)");
   }
   const std::size_t n = task.samplers.size();
-  tasks_.push_back({std::move(task), Hold(), 0, 0, std::vector<double>(n, 0.0), std::nullopt,
-                    nullptr, 0.0, std::nullopt, std::nullopt, nullptr});
+  tasks_.push_back({std::move(task),
+                    Hold(),
+                    0,
+                    0,
+                    std::vector<double>(n, 0.0),
+                    std::nullopt,
+                    nullptr,
+                    0.0,
+                    std::nullopt,
+                    std::nullopt,
+                    nullptr,
+                    {}});
   return tasks_.size() - 1;
 }
 
@@ -192,6 +202,15 @@ void Simulator::set_task_feedback(std::size_t task, std::size_t plant_output, Me
   }
   tasks_[task].feedback_output = plant_output;
   tasks_[task].feedback_sensor = sensor;
+}
+
+void Simulator::set_task_execution(std::size_t task, ExecutionSpread execution) {
+  if (task >= tasks_.size()) throw InputError("an execution time for a task that was not added");
+  if (!plant_) {
+    throw InputError(
+        "a controller of a discrete plant computes within its sample: no execution time");
+  }
+  tasks_[task].execution = execution;
 }
 
 namespace {
@@ -341,6 +360,7 @@ RunStats Simulator::run() {
   if (ran_) throw Error("simulator: run() may be called once");
   ran_ = true;
   RunStats stats;
+  stats.overruns.assign(tasks_.size(), TaskOverruns{});
   if (plant_) {
     stats.solver = stepper_choice();
     // A linear plant's Jacobian is its A: CVODE takes it instead of difference quotients.
@@ -461,7 +481,8 @@ RunStats Simulator::run() {
     double r = reference_->value(t_s);
     if (sample) r += reference_impulses_.area_at(*sample);
     bool held_changed = false;
-    for (TaskState& ts : tasks_) {
+    for (std::size_t task = 0; task < tasks_.size(); ++task) {
+      TaskState& ts = tasks_[task];
       if (ts.due != t) continue;
       // Read once per tick whether or not a sampler uses it, so the path's stream
       // depends on the task's ticks alone.
@@ -477,12 +498,14 @@ RunStats Simulator::run() {
         throw SimulationError(
             "controller produced a non-finite command at t = " + time_text(t_s) + " s", t_s);
       }
-      if (ts.task.computation_delay == 0) {
+      const SimTime computing = ts.task.computation_delay + ts.execution.of_job(ts.next_tick);
+      if (computing == 0) {
         held_changed |= ts.hold.write(t_s, command) && ts.task.command_input;
       } else {
-        ts.pending.emplace(t + ts.task.computation_delay, command);
+        ts.pending.emplace(t + computing, command);
       }
-      ts.due = ts.task.schedule.tick(++ts.next_tick);
+      ts.due = next_job(ts, t + computing, end, stats.overruns[task]);
+      ++stats.overruns[task].jobs;
       ++stats.controller_ticks;
     }
     jumped |= held_changed;
@@ -572,6 +595,22 @@ RunStats Simulator::run() {
   }
   if (stepper) stats.integrator = stepper->stats();
   return stats;
+}
+
+SimTime Simulator::next_job(TaskState& ts, SimTime done, SimTime end, TaskOverruns& counts) {
+  const PeriodicTask& schedule = ts.task.schedule;
+  SimTime release = schedule.tick(++ts.next_tick);
+  if (release >= done) return release;
+  ++counts.overruns;
+  if (ts.execution.overrun == OverrunPolicy::delay) {
+    counts.late_starts += done <= end;
+    return done;
+  }
+  while (release < done) {
+    counts.skipped += release <= end;
+    release = schedule.tick(++ts.next_tick);
+  }
+  return release;
 }
 
 double Simulator::next_output_s() const {

@@ -8,9 +8,9 @@
 
 namespace cosim {
 
-SimTime TickJitter::lateness(std::int64_t k) const {
+SimTime TickJitter::draw(std::int64_t k, std::string_view stream) const {
   if (!active()) return 0;
-  const double u = counter_uniform(seed, static_cast<std::uint64_t>(k), "tick_jitter");
+  const double u = counter_uniform(seed, static_cast<std::uint64_t>(k), stream);
   const double late_ns =
       distribution == Distribution::uniform
           ? u * static_cast<double>(max_late)

@@ -15,6 +15,7 @@
 #include "cosim/core/parameter_map.hpp"
 #include "cosim/core/resource_limits.hpp"
 #include "cosim/engine/cvode_integrator.hpp"
+#include "cosim/engine/execution_time.hpp"
 #include "cosim/engine/signal.hpp"
 #include "cosim/engine/tick_jitter.hpp"
 #include "cosim/lti/sample_hold.hpp"
@@ -77,6 +78,9 @@ struct ControllerSpec {
   std::string feedback;
   // Between its writes: zero-order (zoh), first-order (foh) or triangle (lti/sample_hold.hpp).
   HoldKind hold = HoldKind::zero_order;
+  // controller.execution: how much longer than delay_s (then its `min`) each computation
+  // takes, and the overrun policy; inactive by default.
+  ExecutionSpread execution;
 };
 
 struct SensorNoiseSpec {
@@ -176,6 +180,10 @@ const std::vector<std::string>& spec_metric_names();
 const std::vector<std::string>& parameterized_metric_names();
 // The metrics of the linear loop (the loop gain and its margins), not of the trace.
 const std::vector<std::string>& frequency_metric_names();
+
+// The scenario's controllers in the order they run at a common tick, the simulator's
+// tasks: the outer loops in file order, then the one driving the plant.
+std::vector<const ControllerSpec*> controllers_in_task_order(const Scenario& s);
 
 // Parses and validates a scenario file after applying `--set key.path=value` overrides,
 // within the limits. Throws InputError naming the file, the line and the key for anything

@@ -27,6 +27,7 @@ struct SampledController {
   std::string name;  // its name in a controllers: list, "" for a single controller:
   SimTime period = 0, offset = 0, delay = 0;
   bool jittered = false;
+  bool varying_execution = false;  // its computation time varies from job to job
   std::optional<ControlLaw> law;
   std::size_t measured = 0;  // the model's output (row of its C and D) that it reads
   // The earlier controller whose held output is its reference; none: the set-point.
@@ -79,7 +80,8 @@ class ScenarioRun {
   const DiscreteScenario* discrete() const { return discrete_.get(); }
   // The controller can also run as the analog baseline: its C(s) in continuous time
   // (ControllerBuild::has_analog_baseline). Never for a discrete plant, which has no
-  // continuous time to run it in.
+  // continuous time to run it in, nor for a controller with jitter or an execution time,
+  // which the analog one, without ticks, cannot have.
   bool has_analog_baseline() const { return has_analog_baseline_; }
 
   // Runs once; the observers see every output point (log points and controller ticks).

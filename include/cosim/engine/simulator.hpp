@@ -28,6 +28,7 @@
 #include "cosim/engine/discrete_controller.hpp"
 #include "cosim/engine/discrete_plant.hpp"
 #include "cosim/engine/discrete_plant_task.hpp"
+#include "cosim/engine/execution_time.hpp"
 #include "cosim/engine/observer.hpp"
 #include "cosim/engine/plant.hpp"
 #include "cosim/engine/plant_stepper.hpp"
@@ -69,6 +70,7 @@ struct RunStats {
   std::optional<SolverChoice> solver;   // none for a discrete plant
   std::vector<EventCrossings> events;   // one per threshold event, in the order added
   std::optional<EventStop> stopped_by;  // a stop event ended the run before its duration
+  std::vector<TaskOverruns> overruns;   // one per control task, in the order added
 };
 
 class Simulator final : private OdeSystem, private DenseOutput {
@@ -117,6 +119,11 @@ class Simulator final : private OdeSystem, private DenseOutput {
   // or exactly when sensor is null. Its reading is what its measured-output samplers and its
   // reading column show. Call before run().
   void set_task_feedback(std::size_t task, std::size_t plant_output, Measurement* sensor);
+  // The computation of `task`'s jobs takes its computation delay plus a draw of
+  // execution.extra, and may outlast the period: the task then skips releases or starts
+  // late, per execution.overrun (execution_time.hpp). Not for a discrete plant; call
+  // before run().
+  void set_task_execution(std::size_t task, ExecutionSpread execution);
   // Every task's held command as a column after the plant's, named names[i] for task i
   // (the trace's u.NAME columns); one name per task, given once every task is added.
   void add_command_columns(std::vector<std::string> names);
@@ -159,6 +166,7 @@ class Simulator final : private OdeSystem, private DenseOutput {
     // exactly); none: y's measured output through y's sensor.
     std::optional<std::size_t> feedback_output;
     Measurement* feedback_sensor = nullptr;
+    ExecutionSpread execution;  // none unless set: every job computes for the delay
   };
   struct InputSignal {
     std::size_t plant_input;
@@ -196,6 +204,10 @@ class Simulator final : private OdeSystem, private DenseOutput {
                                        RunStats& stats) const;
   // At an event time: the monitors' values g = y - level for the outputs evaluated now.
   void monitor_values(std::span<const double> outputs, std::span<double> g) const;
+  // When the task's next job starts, its job that started now finishing at `done`: its
+  // next release, or after an overrun the first release from `done` on (skip) or `done`
+  // (delay). Counts the overrun, the releases skipped up to `end` and a late start by `end`.
+  static SimTime next_job(TaskState& ts, SimTime done, SimTime end, TaskOverruns& counts);
   std::unique_ptr<PlantStepper> make_stepper(const SolverChoice& choice, double t_s,
                                              std::span<const double> x);
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string_view>
 
 namespace cosim {
 
@@ -25,7 +26,10 @@ struct TickJitter {
 
   bool active() const { return distribution != Distribution::none && max_late > 0; }
   // How late tick k is, ns, in [0, max_late]; 0 without jitter.
-  SimTime lateness(std::int64_t k) const;
+  SimTime lateness(std::int64_t k) const { return draw(k, "tick_jitter"); }
+  // Draw k of the distribution from the named stream of the seed (another stream, other
+  // draws: an execution time's are not its task's jitter), ns in [0, max_late].
+  SimTime draw(std::int64_t k, std::string_view stream) const;
 };
 
 }  // namespace cosim
