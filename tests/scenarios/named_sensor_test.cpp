@@ -10,22 +10,16 @@
 
 #include "cosim/core/error.hpp"
 #include "tests/scenarios/finished_run.hpp"
+#include "tests/scenarios/trace_column.hpp"
 
 using namespace cosim;
+using test::column;
 
 namespace {
 
 const std::string kCascade = COSIM_SOURCE_DIR "/scenarios/dc_motor/cascade.yaml";
 constexpr double kCurrentGain = 50.0;                                // V/A, the current loop's Kp
 constexpr double kCurrentPeriod = 5.0e-5, kPositionPeriod = 5.0e-3;  // s
-
-std::span<const double> column(const MemoryLog& log, const std::string& name) {
-  for (std::size_t i = 0; i < log.state_names.size(); ++i) {
-    if (log.state_names[i] == name) return log.states[i];
-  }
-  FAIL("no column " << name);
-  return {};
-}
 
 // The cascade with a current sensor `shunt` read by the current loop, which is made P.
 test::FinishedRun run_with_shunt(const std::string& shunt, std::vector<std::string> overrides) {

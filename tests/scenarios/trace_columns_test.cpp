@@ -11,8 +11,10 @@
 
 #include "cosim/core/error.hpp"
 #include "tests/scenarios/finished_run.hpp"
+#include "tests/scenarios/trace_column.hpp"
 
 using namespace cosim;
+using test::column;
 
 namespace {
 
@@ -21,14 +23,6 @@ const std::string kDiscrete = COSIM_SOURCE_DIR "/scenarios/discrete/free_and_for
 constexpr double kCurrentGain = 50.0;                             // V/A, the current loop's Kp
 constexpr double kTorqueConstant = 0.05;                          // N m/A, the motor's k
 constexpr double kSpeedPeriod = 5.0e-4, kCurrentPeriod = 5.0e-5;  // s
-
-std::span<const double> column(const MemoryLog& log, const std::string& name) {
-  for (std::size_t i = 0; i < log.state_names.size(); ++i) {
-    if (log.state_names[i] == name) return log.states[i];
-  }
-  FAIL("no column " << name);
-  return {};
-}
 
 bool on_tick(double t_s, double period_s) {
   return std::abs(std::remainder(t_s, period_s)) < 1e-12;
