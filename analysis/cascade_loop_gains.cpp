@@ -28,6 +28,10 @@ bool reaches_command(const std::vector<SampledController>& controllers, std::siz
 
 // Why loop k has no loop gain, "" when it has one.
 std::string refusal(const std::vector<SampledController>& controllers, std::size_t k) {
+  // Another plant input's loop is closed around the plant whichever loop is broken.
+  for (const SampledController& c : controllers) {
+    if (c.drives_another_input) return lifting_refusal(c);
+  }
   for (std::size_t j = k; j < controllers.size(); ++j) {
     if (std::string why = lifting_refusal(controllers[j]); !why.empty()) return why;
   }

@@ -16,6 +16,10 @@ std::string lifting_refusal(const SampledController& c) {
   if (c.delay != 0) return controller_called(c) + " has a computation delay";
   if (c.jittered) return controller_called(c) + " has tick jitter";
   if (c.varying_execution) return controller_called(c) + " has an execution time that varies";
+  if (c.drives_another_input) {
+    return controller_called(c) +
+           " drives a plant input of its own: loops over several plant inputs are not lifted yet";
+  }
   if (c.hold != HoldKind::zero_order)
     return controller_called(c) + " has a " + std::string(hold_name(c.hold)) + " hold";
   if (!c.law || !c.law->error_feedback)

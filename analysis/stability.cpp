@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cosim/analysis/multirate_poles.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/text.hpp"
 
@@ -37,7 +38,10 @@ std::string Stability::verdict() const {
            ", " + number_text(trace->quarter_peaks[3]) +
            " over the second, third and last quarters of the run)";
   }
-  if (!loop) return "closed loop stable (the tracking error does not grow; no linear model)";
+  if (!loop) {
+    return "closed loop stable (the tracking error does not grow; no linear model" +
+           (no_model.empty() ? "" : ": " + no_model) + ")";
+  }
   return loop->verdict();
 }
 
@@ -52,7 +56,14 @@ nlohmann::json Stability::to_json() const {
 Stability loop_stability(const ScenarioRun& run) {
   Stability s;
   s.closed_loop = run.scenario().controller.has_value();
-  s.loop = loop_poles(run);
+  if (!run.discrete() && run.linear_loop().controllers.size() > 1) {
+    // Several controllers: the lifted loop's poles, or why there are none.
+    MultirateLoopPoles lifted = multirate_loop_poles(run.linear_loop());
+    s.loop = std::move(lifted.poles);
+    s.no_model = std::move(lifted.refusal);
+  } else {
+    s.loop = loop_poles(run);
+  }
   return s;
 }
 

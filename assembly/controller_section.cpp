@@ -25,7 +25,8 @@ HoldKind parse_hold(ParameterMap& m) {
 }
 
 // The keys every controller has. drives_plant: it writes the plant input `command` (by
-// default the first of plant.inputs); else its output is another controller's reference.
+// default the first of plant.inputs); else it writes the plant input `command` when given,
+// and its output may be another controller's reference.
 ControllerSpec parse_common(ParameterMap m, const Scenario& s, bool drives_plant) {
   ControllerSpec c{m.string("type"),
                    time_span(m, "period"),
@@ -58,16 +59,12 @@ ControllerSpec parse_common(ParameterMap m, const Scenario& s, bool drives_plant
   m.require_within("period", Limit::controller_ticks, ticks_of(c, s.duration_s),
                    "controller ticks (duration " + time_text(s.duration_s) + " s / period " +
                        time_text(c.period_s) + " s + 1)");
-  if (drives_plant) {
+  if (drives_plant || m.has("command")) {
     const std::vector<PlantInput>& inputs = s.plant.inputs;
     c.command = m.optional_string("command").value_or(inputs.empty() ? "" : inputs[0].name);
     if (!s.plant.has_input(c.command)) {
       m.fail("command", "'" + c.command + "' is not one of plant.inputs");
     }
-  } else if (m.has("command")) {
-    m.fail("command",
-           "only the last controller of the list drives a plant input; the output of this one "
-           "is the reference of a later controller");
   }
   c.hold = parse_hold(m);
   if (c.hold != HoldKind::zero_order && c.delay_s != 0.0) {
@@ -81,14 +78,33 @@ ControllerSpec parse_common(ParameterMap m, const Scenario& s, bool drives_plant
 }
 
 // A controller's name is a signal's ("u.NAME" in the trace), so a word.
-void check_name(ParameterMap& m, const std::string& name,
-                const std::vector<ControllerSpec>& before) {
+void check_name(ParameterMap& m, const std::string& name, const std::vector<ControllerSpec>& before,
+                const Scenario& s) {
   if (!is_word(name))
     m.fail("name", "'" + name + "': a controller's name is letters, digits and '_'");
   if (name == "setpoint") m.fail("name", "'setpoint' names the scenario's set-point");
   for (const ControllerSpec& c : before) {
     if (c.name == name) m.fail("name", "'" + name + "' names a controller already");
   }
+  for (const auto& [setpoint, signal] : s.setpoints) {
+    if (setpoint == name) m.fail("name", "'" + name + "' names a set-point of setpoints already");
+  }
+}
+
+// A plant input takes one controller's command.
+void check_command(ParameterMap& m, const ControllerSpec& c,
+                   const std::vector<ControllerSpec>& before) {
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    if (c.command.empty() || before[i].command != c.command) continue;
+    m.fail("command", "the plant input '" + c.command + "' is driven by controllers." +
+                          std::to_string(i) + " ('" + before[i].name +
+                          "') already: an input takes one controller's command");
+  }
+}
+
+bool names_setpoint(const Scenario& s, const std::string& name) {
+  return std::any_of(s.setpoints.begin(), s.setpoints.end(),
+                     [&](const auto& named) { return named.first == name; });
 }
 
 }  // namespace
@@ -107,16 +123,20 @@ void parse_controller_list(ParameterMap& root, Scenario& s) {
     ControllerSpec c = parse_common(item, s, i + 1 == items.size());
     ParameterMap& m = c.parameters;
     c.name = m.string("name");
-    check_name(m, c.name, list);
+    check_name(m, c.name, list, s);
+    check_command(m, c, list);
     const std::string reference = m.optional_string("reference").value_or("setpoint");
-    if (reference != "setpoint") {
+    if (names_setpoint(s, reference)) {
+      c.reference = reference;
+    } else if (reference != "setpoint") {
       const auto source = std::find_if(
           list.begin(), list.end(), [&](const ControllerSpec& b) { return b.name == reference; });
       if (source == list.end()) {
         std::vector<std::string> known{"setpoint"};
+        for (const auto& [setpoint, signal] : s.setpoints) known.push_back(setpoint);
         for (const ControllerSpec& b : list) known.push_back(b.name);
         m.fail("reference", "'" + reference +
-                                "' is not the set-point or a controller listed before this one "
+                                "' is not a set-point or a controller listed before this one "
                                 "(outer loops come first; known: " +
                                 joined(known) + ")");
       }
@@ -127,12 +147,20 @@ void parse_controller_list(ParameterMap& root, Scenario& s) {
     read.push_back(false);
   }
   for (std::size_t i = 0; i + 1 < list.size(); ++i) {
-    if (read[i]) continue;
+    if (read[i] || !list[i].command.empty()) continue;
     const ParameterMap& m = list[i].parameters;
     s.warnings.push_back(m.location(m.root()) + ": controllers." + std::to_string(i) + " ('" +
                          list[i].name +
-                         "'): no later controller takes its output as reference, so it "
-                         "drives nothing");
+                         "'): no later controller takes its output as reference, and it has "
+                         "no command, so it drives nothing");
+  }
+  for (const auto& [setpoint, signal] : s.setpoints) {
+    const bool named = std::any_of(
+        list.begin(), list.end(), [&](const ControllerSpec& c) { return c.reference == setpoint; });
+    if (!named) {
+      s.warnings.push_back(root.location(root.node("setpoints")) + ": setpoints." + setpoint +
+                           ": no controller's reference names it, so nothing reads it");
+    }
   }
   s.controller = std::move(list.back());
   list.pop_back();

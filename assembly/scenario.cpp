@@ -6,6 +6,7 @@
 #include "assembly/controller_section.hpp"
 #include "assembly/scenario_time.hpp"
 #include "assembly/sensor_section.hpp"
+#include "assembly/signal_name.hpp"
 #include "assembly/task_timing_spec.hpp"
 #include "assembly/yaml_document.hpp"
 #include "cosim/assembly/scenario_overrides.hpp"
@@ -119,6 +120,19 @@ IntegratorOptions parse_solver(ParameterMap m) {
   m.allow("max_step");
   m.reject_unknown_keys();
   return o;
+}
+
+// setpoints: {NAME: signal, ...}: set-points by name, which a controller's `reference`
+// names (the controller section checks that and warns about one that none names).
+void parse_setpoints(ParameterMap& root, Scenario& s, SignalReading& signals) {
+  ParameterMap m = root.map("setpoints");
+  for (const std::string& name : m.keys()) {
+    if (!is_word(name))
+      m.fail(name, "'" + name + "': a set-point's name is letters, digits and '_'");
+    if (name == "setpoint") m.fail(name, "'setpoint' names the scenario's set-point");
+    s.setpoints.emplace_back(name, parse_signal(m.node(name), m.key_path(name), signals));
+  }
+  if (s.setpoints.empty()) root.fail("setpoints", "expected a mapping of named set-points");
 }
 
 void parse_disturbances(ParameterMap m, Scenario& s, SignalReading& signals) {
@@ -444,6 +458,11 @@ Scenario load_scenario(const std::filesystem::path& path, const std::vector<std:
     sensor.reject_unknown_keys();
   }
   m.allow("sensor");
+  SignalReading signals{
+      file, limits, s.duration_s,
+      s.discrete_plant ? std::optional(s.discrete_plant->sample_period_s()) : std::nullopt};
+  if (m.has("setpoints")) parse_setpoints(m, s, signals);
+  m.allow("setpoints");
   if (m.has("controller") && m.has("controllers")) {
     m.fail("controllers", "give controller (one) or controllers (a list), not both");
   }
@@ -460,9 +479,11 @@ Scenario load_scenario(const std::filesystem::path& path, const std::vector<std:
   }
   m.allow("controllers");
   parse_log(m, s);
-  SignalReading signals{
-      file, limits, s.duration_s,
-      s.discrete_plant ? std::optional(s.discrete_plant->sample_period_s()) : std::nullopt};
+  if (!s.setpoints.empty() && s.outer_controllers.empty()) {
+    m.fail("setpoints",
+           "named set-points are the references of several controllers (a controllers: list of "
+           "two or more); one controller reads `setpoint`");
+  }
   s.setpoint = parse_signal(m.node("setpoint"), "setpoint", signals);
   if (m.has("disturbances")) parse_disturbances(m.map("disturbances"), s, signals);
   m.allow("disturbances");

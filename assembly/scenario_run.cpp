@@ -364,15 +364,18 @@ nlohmann::json describe_controller(const ControllerSpec& c, const ControllerBuil
   return d;
 }
 
-// c as the lifted analysis reads it, following the task `reference` (none: the set-point).
+// c as the lifted analysis reads it, following the task `reference` (none: a set-point);
+// drives_another_input: it drives a plant input beside the last controller's.
 SampledController sampled_controller(const ControllerSpec& c, const AssembledController& a,
-                                     std::optional<std::size_t> reference) {
+                                     std::optional<std::size_t> reference,
+                                     bool drives_another_input) {
   return {c.name,
           seconds_to_simtime(c.period_s),
           seconds_to_simtime(c.offset_s),
           seconds_to_simtime(c.delay_s),
           c.jitter.active(),
           c.execution.active(),
+          drives_another_input,
           a.build.controller->control_law(),
           a.fed_back,
           reference,
@@ -389,11 +392,27 @@ std::size_t task_of(const Scenario& s, const std::string& name) {
       outer.begin());
 }
 
+// The index in Scenario::setpoints of the set-point `name`, if it is one.
+std::optional<std::size_t> setpoint_of(const Scenario& s, const std::string& name) {
+  for (std::size_t i = 0; i < s.setpoints.size(); ++i) {
+    if (s.setpoints[i].first == name) return i;
+  }
+  return std::nullopt;
+}
+
+// The task whose held output is c's reference; none when that is a set-point.
+std::optional<std::size_t> reference_task(const Scenario& s, const ControllerSpec& c) {
+  if (c.reference.empty() || setpoint_of(s, c.reference)) return std::nullopt;
+  return task_of(s, c.reference);
+}
+
 // One for each loop the specs name. A row holds the tasks' outputs after the plant's
-// states, in task order (Simulator::add_command_columns).
+// states, in task order (Simulator::add_command_columns), then their readings and the
+// named set-points (add_reading_columns, add_signal_columns).
 std::vector<std::unique_ptr<LoopPoints>> make_loop_points(const Scenario& s, const Plant& plant) {
   std::vector<std::unique_ptr<LoopPoints>> loops;
   const std::size_t states = plant.state_count();
+  const std::size_t setpoints = states + 2 * (s.outer_controllers.size() + 1);
   for (const SpecCheck& spec : s.specs) {
     const bool made = std::any_of(loops.begin(), loops.end(),
                                   [&](const auto& l) { return l->loop() == spec.loop; });
@@ -404,9 +423,12 @@ std::vector<std::unique_ptr<LoopPoints>> make_loop_points(const Scenario& s, con
     const ControllerSpec& c =
         task < s.outer_controllers.size() ? s.outer_controllers[task] : *s.controller;
     const std::optional<FeedbackRoute> route = feedback_route(s, c, plant);
-    const LoopColumns columns{
-        c.reference.empty() ? std::nullopt : std::optional(states + task_of(s, c.reference)),
-        route ? std::optional(route->output) : std::nullopt, states + task};
+    const std::optional<std::size_t> setpoint = setpoint_of(s, c.reference);
+    const std::optional<std::size_t> source = reference_task(s, c);
+    const LoopColumns columns{setpoint ? std::optional(setpoints + *setpoint)
+                              : source ? std::optional(states + *source)
+                                       : std::nullopt,
+                              route ? std::optional(route->output) : std::nullopt, states + task};
     loops.push_back(std::make_unique<LoopPoints>(spec.loop, columns));
   }
   return loops;
@@ -470,8 +492,17 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
     has_analog_baseline_ = controller->build.has_analog_baseline && s.outer_controllers.empty() &&
                            !driver.jitter.active() && !driver.execution.active();
     for (const ControllerSpec& c : s.outer_controllers) {
-      outer.push_back(build_controller(s, c, *bare_plant, command_input, linear_loop_.plant,
-                                       registries.controllers, true));
+      // One with a command of its own is a loop around the plant from that input (its
+      // design on that model, the other loops ignored); the others act on inner loops.
+      if (c.command.empty()) {
+        outer.push_back(build_controller(s, c, *bare_plant, command_input, linear_loop_.plant,
+                                         registries.controllers, true));
+      } else {
+        const std::size_t input = *bare_plant->find_input(c.command);
+        outer.push_back(build_controller(s, c, *bare_plant, input,
+                                         siso_plant_model(*bare_plant, input, measured),
+                                         registries.controllers, false));
+      }
     }
   }
   const std::optional<TransferFunction> analog =
@@ -524,12 +555,15 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
     // so at a common tick it reads the command computed there (docs/timing.md).
     const auto add_task = [&](const ControllerSpec& c, AssembledController& a,
                               std::optional<std::size_t> drives) {
-      const std::optional<std::size_t> reference =
-          c.reference.empty() ? std::nullopt : std::optional(task_of(s, c.reference));
-      linear_loop_.controllers.push_back(sampled_controller(c, a, reference));
+      const std::optional<std::size_t> reference = reference_task(s, c);
+      linear_loop_.controllers.push_back(
+          sampled_controller(c, a, reference, drives && &c != &*s.controller));
       const std::size_t task =
           simulator_->add_control_task(control_task(c, std::move(a.build), drives));
       if (reference) simulator_->set_task_reference(task, *reference);
+      if (const std::optional<std::size_t> setpoint = setpoint_of(s, c.reference)) {
+        simulator_->set_task_setpoint(task, s.setpoints[*setpoint].second);
+      }
       if (a.route) {
         simulator_->set_task_feedback(
             task, a.fed_back, a.route->sensor ? named_sensors_[*a.route->sensor].get() : nullptr);
@@ -544,7 +578,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
       loops.push_back(describe_controller(c, outer[i].build));
       command_columns.push_back("u." + c.name);
       reading_columns.push_back("y_meas." + c.name);
-      add_task(c, outer[i], std::nullopt);
+      add_task(c, outer[i], c.command.empty() ? std::nullopt : plant_->find_input(c.command));
     }
     const ControllerSpec& c = *s.controller;
     controller_description_ = describe_controller(c, controller->build);
@@ -569,6 +603,13 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
       reading_columns.push_back("y_meas." + c.name);
       simulator_->add_command_columns(std::move(command_columns));
       simulator_->add_reading_columns(std::move(reading_columns));
+      std::vector<std::string> setpoint_columns;
+      std::vector<SignalPtr> setpoints;
+      for (const auto& [name, signal] : s.setpoints) {
+        setpoint_columns.push_back("r." + name);
+        setpoints.push_back(signal);
+      }
+      simulator_->add_signal_columns(std::move(setpoint_columns), std::move(setpoints));
       loop_points_ = make_loop_points(s, *plant_);
     }
     simulator_->set_command_input(command_input);

@@ -169,6 +169,7 @@ std::size_t Simulator::add_control_task(ControlTask task) {
                     nullptr,
                     0.0,
                     std::nullopt,
+                    nullptr,
                     std::nullopt,
                     nullptr,
                     {}});
@@ -180,6 +181,12 @@ void Simulator::set_task_reference(std::size_t task, std::size_t source) {
     throw InputError("a task's reference must be the command of a task added before it");
   }
   tasks_[task].reference_task = source;
+}
+
+void Simulator::set_task_setpoint(std::size_t task, SignalPtr setpoint) {
+  if (task >= tasks_.size()) throw InputError("a set-point for a task that was not added");
+  if (!plant_) throw InputError("a controller of a discrete plant follows the set-point r");
+  tasks_[task].setpoint = std::move(setpoint);
 }
 
 void Simulator::set_task_hold(std::size_t task, HoldKind kind) {
@@ -233,6 +240,15 @@ void Simulator::add_command_columns(std::vector<std::string> names) {
 void Simulator::add_reading_columns(std::vector<std::string> names) {
   check_task_columns(names, tasks_.size(), "reading");
   reading_columns_ = std::move(names);
+}
+
+void Simulator::add_signal_columns(std::vector<std::string> names, std::vector<SignalPtr> signals) {
+  if (names.size() != signals.size()) {
+    throw InputError(std::to_string(names.size()) + " signal column names for " +
+                     std::to_string(signals.size()) + " signals");
+  }
+  signal_columns_ = std::move(names);
+  column_signals_ = std::move(signals);
 }
 
 void Simulator::add_output_columns(std::vector<std::size_t> plant_outputs) {
@@ -419,6 +435,7 @@ RunStats Simulator::run() {
       plant_ ? plant_->state_names() : discrete_->column_names();
   column_names.insert(column_names.end(), command_columns_.begin(), command_columns_.end());
   column_names.insert(column_names.end(), reading_columns_.begin(), reading_columns_.end());
+  column_names.insert(column_names.end(), signal_columns_.begin(), signal_columns_.end());
   if (!output_columns_.empty()) {
     for (const std::size_t o : output_columns_) column_names.push_back(plant_->output_names()[o]);
   }
@@ -491,8 +508,9 @@ RunStats Simulator::run() {
       for (std::size_t i = 0; i < ts.task.samplers.size(); ++i) {
         ts.measurements[i] = ts.task.samplers[i].sample(states, outputs, ts.y_meas);
       }
-      const double reference =
-          ts.reference_task ? tasks_[*ts.reference_task].hold.value_at(t_s) : r;
+      const double reference = ts.reference_task ? tasks_[*ts.reference_task].hold.value_at(t_s)
+                               : ts.setpoint     ? ts.setpoint->value(t_s)
+                                                 : r;
       const double command = ts.task.controller->update(reference, ts.measurements);
       if (!std::isfinite(command)) {
         throw SimulationError(
@@ -648,6 +666,7 @@ void Simulator::record(double t_s, double r, std::span<const double> outputs,
     if (!reading_columns_.empty()) {
       for (const TaskState& ts : tasks_) *column++ = ts.y_meas;
     }
+    for (const SignalPtr& signal : column_signals_) *column++ = signal->value(t_s);
     for (const std::size_t o : output_columns_) *column++ = outputs[o];
     columns = columns_;
   }

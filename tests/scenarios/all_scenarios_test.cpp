@@ -43,7 +43,8 @@ TEST_CASE("every file under scenarios/ validates", "[scenarios]") {
 }
 
 // The points of each loop the specs name, read from the trace's columns: the reference's
-// u.NAME (or r), the feedback's column (a state of the same name) or y, and its own u.NAME.
+// u.NAME, r.NAME (a named set-point) or r, the feedback's column (a state of the same name) or y,
+// and its own u.NAME.
 std::map<std::string, ColumnPoints> loop_columns(const Scenario& s, const MemoryLog& trace) {
   const auto column = [&](const std::string& name) -> std::span<const double> {
     const auto found = std::find(trace.state_names.begin(), trace.state_names.end(), name);
@@ -62,10 +63,14 @@ std::map<std::string, ColumnPoints> loop_columns(const Scenario& s, const Memory
         if (sensor.name == c.feedback) feedback = sensor.output.value;
       }
       const bool exact = !feedback.empty() && feedback != s.plant.output.value;
-      loops.emplace(
-          c.name,
-          ColumnPoints(trace.t_s, c.reference.empty() ? trace.r : column("u." + c.reference),
-                       exact ? column(feedback) : trace.y, column("u." + c.name)));
+      const bool named_setpoint =
+          std::any_of(s.setpoints.begin(), s.setpoints.end(),
+                      [&](const auto& setpoint) { return setpoint.first == c.reference; });
+      const std::span<const double> reference = c.reference.empty() ? trace.r
+                                                : named_setpoint    ? column("r." + c.reference)
+                                                                    : column("u." + c.reference);
+      loops.emplace(c.name, ColumnPoints(trace.t_s, reference, exact ? column(feedback) : trace.y,
+                                         column("u." + c.name)));
     }
   }
   return loops;

@@ -207,12 +207,12 @@ TEST_CASE("a controllers list's wiring errors name the file, the line and the ke
   };
   CHECK_THROWS_WITH(fails({"controllers.1.reference=current"}),
                     Catch::Contains("cascade.yaml") &&
-                        Catch::Contains("controllers.1.reference: 'current' is not the set-point "
+                        Catch::Contains("controllers.1.reference: 'current' is not a set-point "
                                         "or a controller listed before this one") &&
                         Catch::Contains("known: setpoint, position"));
   CHECK_THROWS_WITH(fails({"controllers.1.command=v"}),
-                    Catch::Contains("controllers.1.command: only the last controller of the list "
-                                    "drives a plant input"));
+                    Catch::Contains("controllers.2.command: the plant input 'v' is driven by "
+                                    "controllers.1 ('speed') already"));
   CHECK_THROWS_WITH(
       fails({"controllers.2.feedback=motor.q"}),
       Catch::Contains("controllers.2.feedback: 'motor.q' is not a sensor or a plant output"));

@@ -34,6 +34,7 @@ std::optional<ErrorGrowth> error_growth(const OutputPoints& points);
 struct Stability {
   bool closed_loop = false;       // false: no controller, so no verdict
   std::optional<LoopPoles> loop;  // the linear loop's poles, when it has a linear model
+  std::string no_model;           // why it has none, when that is known (several controllers)
   std::optional<ErrorGrowth> trace;
 
   bool unstable_poles() const { return loop && !loop->stable(); }

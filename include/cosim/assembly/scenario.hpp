@@ -63,14 +63,15 @@ struct ControllerSpec {
   double period_s = 0.0;
   double offset_s = 0.0;
   double delay_s = 0.0;
-  std::string command;      // the plant input the hold drives
+  std::string command;      // the plant input the hold drives; "" for one that drives none
   ParameterMap parameters;  // the controller's map; the keys above already read
   TickJitter jitter;        // how late each tick is; none by default
   // In a controllers: list, its name: its held output is the signal "NAME" that a later
   // controller may take as its reference, and the trace's column u.NAME. "" for the
   // single controller: section.
   std::string name;
-  // The controller whose held output is its set-point; "" for the scenario's setpoint.
+  // Its set-point: the held output of the controller of this name, or the signal of
+  // Scenario::setpoints of this name; "" for the scenario's setpoint.
   std::string reference;
   // What it samples: a sensor of the sensors: section by name, or a plant output, read
   // exactly; "" for the scenario's output through its sensor (noise, quantization,
@@ -158,9 +159,12 @@ struct Scenario {
   // `controllers:` list.
   std::optional<ControllerSpec> controller;
   // The controllers of a `controllers:` list before the last, in file order: the outer
-  // loops of a cascade, each driving the reference of a later one, none a plant input.
+  // loops of a cascade, each driving the reference of a later one, and the loops that drive
+  // a plant input of their own (their `command`).
   std::vector<ControllerSpec> outer_controllers;
   SignalPtr setpoint;
+  // setpoints: more set-points by name, in file order, for a controller's `reference`.
+  std::vector<std::pair<std::string, SignalPtr>> setpoints;
   std::vector<std::pair<std::string, SignalPtr>> input_disturbances;  // plant input, signal
   SensorNoiseSpec sensor_noise;
   std::vector<SensorSpec> sensors;  // sensors:, in file order

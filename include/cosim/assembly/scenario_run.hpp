@@ -28,6 +28,8 @@ struct SampledController {
   SimTime period = 0, offset = 0, delay = 0;
   bool jittered = false;
   bool varying_execution = false;  // its computation time varies from job to job
+  // It drives a plant input beside the last controller's (a loop of its own).
+  bool drives_another_input = false;
   std::optional<ControlLaw> law;
   std::size_t measured = 0;  // the model's output (row of its C and D) that it reads
   // The earlier controller whose held output is its reference; none: the set-point.

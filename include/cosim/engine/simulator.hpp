@@ -110,6 +110,10 @@ class Simulator final : private OdeSystem, private DenseOutput {
   // command at t (or, with the source's computation delay, the command it holds then).
   // Throws InputError for an unknown index or a source not added before the task.
   void set_task_reference(std::size_t task, std::size_t source);
+  // The reference of `task` is `setpoint` instead of the set-point r (one of several
+  // set-points, each loop of a plant with several inputs following its own), read at its
+  // ticks. Not for a discrete plant.
+  void set_task_setpoint(std::size_t task, SignalPtr setpoint);
   // The hold of `task` (a zero-order hold unless set): a first-order or triangle hold
   // ramps its output between the task's writes over its period (lti/sample_hold.hpp). Not
   // for a discrete plant; call before run().
@@ -130,6 +134,9 @@ class Simulator final : private OdeSystem, private DenseOutput {
   // Every task's last reading of the output it feeds back (NaN before its first tick) as a
   // column after the command columns, named names[i] for task i (the trace's y_meas.NAME).
   void add_reading_columns(std::vector<std::string> names);
+  // signals[i](t) as a column named names[i] after the reading columns (the trace's
+  // r.NAME: the named set-points).
+  void add_signal_columns(std::vector<std::string> names, std::vector<SignalPtr> signals);
   // These plant outputs as the last columns, by their names (the scenario's log.outputs).
   // Throws InputError for an index out of range.
   void add_output_columns(std::vector<std::size_t> plant_outputs);
@@ -162,6 +169,7 @@ class Simulator final : private OdeSystem, private DenseOutput {
     std::unique_ptr<Measurement> sensor;                // its own measurement path; null: exact
     double y_meas = 0.0;                                // its last reading (NaN before the first)
     std::optional<std::size_t> reference_task;          // whose command is its reference
+    SignalPtr setpoint;                                 // else this signal; null: r
     // The output it feeds back (set_task_feedback), read through feedback_sensor (null:
     // exactly); none: y's measured output through y's sensor.
     std::optional<std::size_t> feedback_output;
@@ -231,6 +239,8 @@ class Simulator final : private OdeSystem, private DenseOutput {
   std::vector<double> monitors_after_;        // and with the holds written there
   std::vector<std::string> command_columns_;  // the names of the tasks' command columns
   std::vector<std::string> reading_columns_;  // and of their reading columns
+  std::vector<std::string> signal_columns_;   // and of the signal columns
+  std::vector<SignalPtr> column_signals_;     // their signals
   std::vector<std::size_t> output_columns_;   // the plant outputs logged as columns
   std::vector<double> columns_;      // scratch: a row's states, commands, readings and outputs
   std::vector<double> held_inputs_;  // the holds' part of the plant inputs, per event
