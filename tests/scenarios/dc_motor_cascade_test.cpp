@@ -19,8 +19,10 @@
 #include "cosim/analysis/multirate_poles.hpp"
 #include "cosim/core/error.hpp"
 #include "tests/scenarios/finished_run.hpp"
+#include "tests/scenarios/tustin_pi.hpp"
 
 using namespace cosim;
+using test::TustinPi;
 
 namespace {
 
@@ -38,18 +40,6 @@ constexpr int position_every = 100;  // 200 Hz
 constexpr double load_Nm = 2.0e-3;   // from 0.25 s, 5000 current periods in
 constexpr long load_from = 5000;
 constexpr double position_gain = 30.0;
-
-// A PI controller Kp + Ki / s by Tustin at period T: u_k = u_{k-1} + b0 e_k + b1 e_{k-1}.
-struct TustinPi {
-  double b0, b1;
-  double u = 0.0, e = 0.0;
-  TustinPi(double Kp, double Ki, double T) : b0(Kp + Ki * T / 2.0), b1(-Kp + Ki * T / 2.0) {}
-  double update(double error) {
-    u += b0 * error + b1 * e;
-    e = error;
-    return u;
-  }
-};
 
 // The motor over one current-loop period: x(k+1) = Ad x(k) + Bd [v(k); tau_load(k)].
 struct MotorStep {

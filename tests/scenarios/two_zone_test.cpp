@@ -15,27 +15,17 @@
 #include "cosim/core/error.hpp"
 #include "tests/scenarios/finished_run.hpp"
 #include "tests/scenarios/trace_column.hpp"
+#include "tests/scenarios/tustin_pi.hpp"
 
 using namespace cosim;
 using test::column;
+using test::TustinPi;
 
 namespace {
 
 const std::string kZones = COSIM_SOURCE_DIR "/scenarios/generic/two_zone_temperature.yaml";
 constexpr double h = 0.5;          // s, heater 1's period; heater 2's is 2 h
 constexpr double kStep2_s = 60.0;  // zone 2's set-point steps from 0 to 3 K here
-
-// A PI controller Kp + Ki / s by Tustin at period T: u_k = u_{k-1} + b0 e_k + b1 e_{k-1}.
-struct TustinPi {
-  double b0, b1;
-  double u = 0.0, e = 0.0;
-  TustinPi(double Kp, double Ki, double T) : b0(Kp + Ki * T / 2.0), b1(-Kp + Ki * T / 2.0) {}
-  double update(double error) {
-    u += b0 * error + b1 * e;
-    e = error;
-    return u;
-  }
-};
 
 }  // namespace
 
