@@ -194,6 +194,8 @@ SteadyOutcome steady_state(const ScenarioRun& run, const Stability& stability) {
 
   if (s.quantization_step > 0.0) return not_exact("the sensor quantizes");
   const LinearLoop& loop = run.linear_loop();
+  if (loop.closed_loop)
+    return not_exact("the steady state of an observer-based loop is not modelled");
   // Limits that act only in the transient leave the steady state to the linear loop.
   std::vector<std::string> nonlinear = run.plant().linearization_notes();
   if (std::isfinite(loop.u_min) || std::isfinite(loop.u_max)) {

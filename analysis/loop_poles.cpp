@@ -67,6 +67,10 @@ std::optional<LoopPoles> loop_poles(const ScenarioRun& run) {
   }
   const LinearLoop& loop = run.linear_loop();
   if (loop.controllers.size() > 1) return multirate_loop_poles(loop).poles;
+  if (loop.closed_loop && loop.zoh) {
+    const Eigen::VectorXcd eig = loop.closed_loop->eigenvalues();
+    return LoopPoles{Roots(eig.data(), eig.data() + eig.size()), true, loop.zoh->period_s};
+  }
   if (loop.feedback_gain && loop.zoh)
     return state_feedback_loop_poles(*loop.zoh,
                                      sampled_feedback_gain(*loop.feedback_gain, *loop.zoh));

@@ -594,6 +594,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
       }
       linear_loop_.u_min = law->u_min;
       linear_loop_.u_max = law->u_max;
+      linear_loop_.closed_loop = law->closed_loop;
     }
     add_task(c, *controller, command_input);
     if (!outer.empty()) {

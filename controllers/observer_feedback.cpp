@@ -96,6 +96,31 @@ double ObserverFeedback::update(double reference, std::span<const double> measur
   return u;
 }
 
+std::optional<ControlLaw> ObserverFeedback::control_law() const {
+  const Eigen::Index n = zoh_.A.rows();
+  const Eigen::MatrixXd& Ad = zoh_.A;
+  const Eigen::MatrixXd BK = zoh_.B.col(0) * K_;
+  const Eigen::MatrixXd LC = L_ * zoh_.C.row(0);
+  Eigen::MatrixXd closed(2 * n, 2 * n);
+  if (form_ == ObserverForm::predictive) {
+    // x+ = Ad x - Bd K x_hat, x_hat+ = L C x + (Ad - Bd K - L C) x_hat.
+    closed << Ad, -BK, LC, Ad - BK - LC;
+  } else {
+    // x_hat = L C x + (I - L C) x_bar; x+ = Ad x - Bd K x_hat, x_bar+ = (Ad - Bd K) x_hat.
+    Eigen::MatrixXd estimate(n, 2 * n);
+    estimate << LC, Eigen::MatrixXd::Identity(n, n) - LC;
+    Eigen::MatrixXd moves(2 * n, n);
+    moves << -BK, Ad - BK;
+    closed.setZero();
+    closed.topLeftCorner(n, n) = Ad;
+    closed += moves * estimate;
+  }
+  ControlLaw law;
+  law.reference_gain = kr_;
+  law.closed_loop = std::move(closed);
+  return law;
+}
+
 nlohmann::json ObserverFeedback::describe() const {
   const Eigen::VectorXcd poles = observer_error_matrix(zoh_, form_, L_).eigenvalues();
   // K and L in the model's state order, which `states` names (the listed order may differ).

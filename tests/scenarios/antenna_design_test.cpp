@@ -19,6 +19,7 @@
 #include "cosim/analysis/comparison.hpp"
 #include "cosim/analysis/loop_poles.hpp"
 #include "cosim/analysis/run_metrics.hpp"
+#include "cosim/analysis/stability.hpp"
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "tests/scenarios/finished_run.hpp"
@@ -418,6 +419,35 @@ TEST_CASE("observer feedback from the angle alone is full-state feedback once it
   };
   CHECK(largest_gap_from(0.0) > 1e-2);  // rad
   CHECK(largest_gap_from(3.0) / largest_gap_from(2.0) == Approx(std::pow(0.65, 10)).epsilon(0.02));
+}
+
+TEST_CASE("an observer-based loop's poles are the state feedback's and the observer's",
+          "[scenarios][design][observer]") {
+  // The separation principle: over [x; x_hat] the sampled loop's eigenvalues are those of
+  // Ad - Bd K, placed at 0.35, 0.45, 0.65, and of the error matrix, placed at 0.1, 0.15,
+  // 0.2 (Franklin, Powell & Workman 8.3), in either form.
+  for (const std::string form : {"current", "predictive"}) {
+    INFO("form " << form);
+    const ScenarioRun run(load_scenario(COSIM_SOURCE_DIR
+                                        "/scenarios/antenna/observer_feedback.yaml",
+                                        {"controller.observer.form=" + form}));
+    const std::optional<LoopPoles> poles = loop_poles(run);
+    REQUIRE(poles);
+    CHECK(poles->discrete);
+    CHECK(poles->period_s == 0.1);
+    std::vector<double> re;
+    for (const std::complex<double>& p : poles->poles) {
+      CHECK(std::abs(p.imag()) < 1e-9);
+      re.push_back(p.real());
+    }
+    std::sort(re.begin(), re.end());
+    const std::vector<double> asked{0.1, 0.15, 0.2, 0.35, 0.45, 0.65};
+    REQUIRE(re.size() == asked.size());
+    for (std::size_t i = 0; i < asked.size(); ++i) CHECK(re[i] == Approx(asked[i]).margin(1e-9));
+  }
+  const FinishedRun shipped = run_scenario("observer_feedback.yaml");
+  CHECK_THAT(run_stability(*shipped.run).verdict(),
+             Catch::Equals("closed loop stable (largest |z| = 0.65)"));
 }
 
 TEST_CASE("an observer is refused with a computation delay, and names its keys",

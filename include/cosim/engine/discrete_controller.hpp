@@ -24,6 +24,9 @@ struct ControlLaw {
   // The limits u is clamped to: the law is the controller while u stays strictly inside.
   double u_min = -std::numeric_limits<double>::infinity();
   double u_max = std::numeric_limits<double>::infinity();
+  // A law that is neither (an observer-based one) may give the sampled closed loop's state
+  // matrix on its own plant model instead, with r = 0: the loop's poles are its eigenvalues.
+  std::optional<Eigen::MatrixXd> closed_loop = std::nullopt;
 };
 
 class DiscreteController {
