@@ -154,11 +154,12 @@ void parse_controller_list(ParameterMap& root, Scenario& s) {
                          "'): no later controller takes its output as reference, and it has "
                          "no command, so it drives nothing");
   }
-  for (const auto& [setpoint, signal] : s.setpoints) {
-    const bool named = std::any_of(
-        list.begin(), list.end(), [&](const ControllerSpec& c) { return c.reference == setpoint; });
+  for (const auto& setpoint : s.setpoints) {
+    const std::string& name = setpoint.first;
+    const bool named = std::any_of(list.begin(), list.end(),
+                                   [&](const ControllerSpec& c) { return c.reference == name; });
     if (!named) {
-      s.warnings.push_back(root.location(root.node("setpoints")) + ": setpoints." + setpoint +
+      s.warnings.push_back(root.location(root.node("setpoints")) + ": setpoints." + name +
                            ": no controller's reference names it, so nothing reads it");
     }
   }
