@@ -102,11 +102,6 @@ void check_command(ParameterMap& m, const ControllerSpec& c,
   }
 }
 
-bool names_setpoint(const Scenario& s, const std::string& name) {
-  return std::any_of(s.setpoints.begin(), s.setpoints.end(),
-                     [&](const auto& named) { return named.first == name; });
-}
-
 }  // namespace
 
 ControllerSpec parse_controller(ParameterMap m, const Scenario& s) {
@@ -126,7 +121,7 @@ void parse_controller_list(ParameterMap& root, Scenario& s) {
     check_name(m, c.name, list, s);
     check_command(m, c, list);
     const std::string reference = m.optional_string("reference").value_or("setpoint");
-    if (names_setpoint(s, reference)) {
+    if (setpoint_index(s, reference)) {
       c.reference = reference;
     } else if (reference != "setpoint") {
       const auto source = std::find_if(
@@ -166,6 +161,13 @@ void parse_controller_list(ParameterMap& root, Scenario& s) {
   s.controller = std::move(list.back());
   list.pop_back();
   s.outer_controllers = std::move(list);
+}
+
+std::optional<std::size_t> setpoint_index(const Scenario& s, const std::string& name) {
+  for (std::size_t i = 0; i < s.setpoints.size(); ++i) {
+    if (s.setpoints[i].first == name) return i;
+  }
+  return std::nullopt;
 }
 
 std::vector<const ControllerSpec*> controllers_in_task_order(const Scenario& s) {

@@ -392,17 +392,9 @@ std::size_t task_of(const Scenario& s, const std::string& name) {
       outer.begin());
 }
 
-// The index in Scenario::setpoints of the set-point `name`, if it is one.
-std::optional<std::size_t> setpoint_of(const Scenario& s, const std::string& name) {
-  for (std::size_t i = 0; i < s.setpoints.size(); ++i) {
-    if (s.setpoints[i].first == name) return i;
-  }
-  return std::nullopt;
-}
-
 // The task whose held output is c's reference; none when that is a set-point.
 std::optional<std::size_t> reference_task(const Scenario& s, const ControllerSpec& c) {
-  if (c.reference.empty() || setpoint_of(s, c.reference)) return std::nullopt;
+  if (c.reference.empty() || setpoint_index(s, c.reference)) return std::nullopt;
   return task_of(s, c.reference);
 }
 
@@ -423,7 +415,7 @@ std::vector<std::unique_ptr<LoopPoints>> make_loop_points(const Scenario& s, con
     const ControllerSpec& c =
         task < s.outer_controllers.size() ? s.outer_controllers[task] : *s.controller;
     const std::optional<FeedbackRoute> route = feedback_route(s, c, plant);
-    const std::optional<std::size_t> setpoint = setpoint_of(s, c.reference);
+    const std::optional<std::size_t> setpoint = setpoint_index(s, c.reference);
     const std::optional<std::size_t> source = reference_task(s, c);
     const LoopColumns columns{setpoint ? std::optional(setpoints + *setpoint)
                               : source ? std::optional(states + *source)
@@ -561,7 +553,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
       const std::size_t task =
           simulator_->add_control_task(control_task(c, std::move(a.build), drives));
       if (reference) simulator_->set_task_reference(task, *reference);
-      if (const std::optional<std::size_t> setpoint = setpoint_of(s, c.reference)) {
+      if (const std::optional<std::size_t> setpoint = setpoint_index(s, c.reference)) {
         simulator_->set_task_setpoint(task, s.setpoints[*setpoint].second);
       }
       if (a.route) {

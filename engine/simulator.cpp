@@ -436,9 +436,7 @@ RunStats Simulator::run() {
   column_names.insert(column_names.end(), command_columns_.begin(), command_columns_.end());
   column_names.insert(column_names.end(), reading_columns_.begin(), reading_columns_.end());
   column_names.insert(column_names.end(), signal_columns_.begin(), signal_columns_.end());
-  if (!output_columns_.empty()) {
-    for (const std::size_t o : output_columns_) column_names.push_back(plant_->output_names()[o]);
-  }
+  for (const std::size_t o : output_columns_) column_names.push_back(plant_->output_names()[o]);
   columns_.assign(column_names.size(), 0.0);
   for (Observer* o : observers_) o->begin(column_names);
 

@@ -188,6 +188,8 @@ const std::vector<std::string>& frequency_metric_names();
 // The scenario's controllers in the order they run at a common tick, the simulator's
 // tasks: the outer loops in file order, then the one driving the plant.
 std::vector<const ControllerSpec*> controllers_in_task_order(const Scenario& s);
+// The index in Scenario::setpoints of the set-point `name`, if it is one.
+std::optional<std::size_t> setpoint_index(const Scenario& s, const std::string& name);
 
 // Parses and validates a scenario file after applying `--set key.path=value` overrides,
 // within the limits. Throws InputError naming the file, the line and the key for anything

@@ -22,8 +22,9 @@ struct ExecutionSpread {
   OverrunPolicy overrun = OverrunPolicy::skip;
 
   bool active() const { return extra.active(); }
-  // How much longer than the delay job k computes, ns; 0 when inactive.
-  SimTime of_job(std::int64_t k) const;
+  // How much longer than the delay job k computes, ns; 0 when inactive (inline: it is
+  // called at every tick).
+  SimTime of_job(std::int64_t k) const { return active() ? extra.draw(k, "execution_time") : 0; }
 };
 
 // What a task's computations did over a run.
