@@ -46,8 +46,4 @@ Interrupted::Interrupted(int signal_number, std::optional<double> time_s)
       signal_number_(signal_number),
       time_s_(time_s) {}
 
-void throw_if_stop_requested(std::optional<double> time_s) {
-  if (const int signal_number = stop_requested()) throw Interrupted(signal_number, time_s);
-}
-
 }  // namespace cosim

@@ -8,14 +8,13 @@
 
 namespace cosim {
 
-ExactLinearStepper::ExactLinearStepper(OdeSystem& system, Eigen::MatrixXd A, double t0_s,
+ExactLinearStepper::ExactLinearStepper(ForcedLinearSystem& system, Eigen::MatrixXd A, double t0_s,
                                        std::span<const double> x0)
     : system_(&system),
       A_(std::move(A)),
       t_(seconds_to_simtime(t0_s)),
       x_(Eigen::Map<const Eigen::VectorXd>(x0.data(), static_cast<Eigen::Index>(x0.size()))),
       forcing_(x_.size()),
-      zero_(Eigen::VectorXd::Zero(x_.size())),
       at_log_(x_.size()),
       scratch_(x_.size()),
       stats_() {
@@ -27,7 +26,7 @@ ExactLinearStepper::ExactLinearStepper(OdeSystem& system, Eigen::MatrixXd A, dou
 }
 
 void ExactLinearStepper::evaluate_forcing() {
-  system_->rhs(simtime_to_seconds(t_), {zero_.data(), size()}, {forcing_.data(), size()});
+  system_->forcing(simtime_to_seconds(t_), {forcing_.data(), size()});
   ++stats_.rhs_evals;
 }
 
@@ -56,8 +55,8 @@ void ExactLinearStepper::step(SimTime interval, const Eigen::VectorXd& from, Eig
     return;
   }
   const Transition& c = transition(interval);
-  to.noalias() = c.Ad * from;
-  to.noalias() += c.Gamma * forcing_;
+  // Coefficient-wise products: a plant's few states are too small for the blocked kernel.
+  to.noalias() = c.Ad.lazyProduct(from) + c.Gamma.lazyProduct(forcing_);
 }
 
 PlantStepper::Advance ExactLinearStepper::advance_to(double t_stop_s, DenseOutput* output) {

@@ -277,13 +277,13 @@ void Simulator::add_threshold_event(ThresholdEvent event) {
   threshold_events_.push_back(std::move(event));
 }
 
-void Simulator::update_inputs(double t_s, std::optional<std::int64_t> sample) {
+void Simulator::update_inputs(double t_s, const std::optional<std::int64_t>& sample) {
   std::fill(held_inputs_.begin(), held_inputs_.end(), 0.0);
-  std::fill(held_slopes_.begin(), held_slopes_.end(), 0.0);
+  if (ramped_holds_) std::fill(held_slopes_.begin(), held_slopes_.end(), 0.0);
   for (const TaskState& ts : tasks_) {
     if (!ts.task.command_input) continue;
     held_inputs_[*ts.task.command_input] += ts.hold.value_at(t_s);
-    held_slopes_[*ts.task.command_input] += ts.hold.slope();
+    if (ramped_holds_) held_slopes_[*ts.task.command_input] += ts.hold.slope();
   }
   held_at_s_ = t_s;
   add_input_signals(t_s);
@@ -365,10 +365,33 @@ SolverChoice Simulator::stepper_choice() const {
   return {false, why_not};
 }
 
+void Simulator::take_linear_model() {
+  LinearBlock model = plant_->linear_model();
+  linear_A_ = std::move(model.A);
+  linear_B_ = std::move(model.B);
+  // The components' constant term (a plug-in may have one) is f at x = 0 and u = 0.
+  const std::vector<double> zero_state(initial_state_.size(), 0.0);
+  const std::vector<double> zero_inputs(plant_->input_count(), 0.0);
+  linear_c_.resize(static_cast<Eigen::Index>(zero_state.size()));
+  plant_->derivatives(0.0, zero_state, zero_inputs, {linear_c_.data(), zero_state.size()});
+  outputs_see_inputs_ = !model.D.isZero(0.0);
+}
+
+void Simulator::forcing(double t_s, std::span<double> g) {
+  add_input_signals(t_s);
+  Eigen::Map<Eigen::VectorXd> forcing(g.data(), static_cast<Eigen::Index>(g.size()));
+  const Eigen::Map<const Eigen::VectorXd> u(inputs_.data(),
+                                            static_cast<Eigen::Index>(inputs_.size()));
+  forcing.noalias() = linear_c_ + linear_B_.lazyProduct(u);
+}
+
 std::unique_ptr<PlantStepper> Simulator::make_stepper(const SolverChoice& choice, double t_s,
                                                       std::span<const double> x) {
+  if (choice.exact) {
+    ForcedLinearSystem& linear = *this;
+    return std::make_unique<ExactLinearStepper>(linear, linear_A_, t_s, x);
+  }
   OdeSystem& system = *this;
-  if (choice.exact) return std::make_unique<ExactLinearStepper>(system, linear_A_, t_s, x);
   return std::make_unique<CvodeIntegrator>(system, options_.integrator, t_s, x);
 }
 
@@ -381,7 +404,7 @@ RunStats Simulator::run() {
     stats.solver = stepper_choice();
     // A linear plant's Jacobian is its A: CVODE takes it instead of difference quotients.
     linear_ = plant_->linearization_notes().empty();
-    if (linear_) linear_A_ = plant_->linear_model().A;
+    if (linear_) take_linear_model();
   }
   const SimTime end = options_.duration;
   const double end_s = simtime_to_seconds(end);
@@ -534,7 +557,8 @@ RunStats Simulator::run() {
     const ThresholdEvent* stop = nullptr;
     if (held_changed) {
       update_inputs(t_s, sample);
-      if (plant_) {
+      // Without feedthrough, the outputs evaluated before the writes stand.
+      if (plant_ && (outputs_see_inputs_ || !threshold_events_.empty())) {
         state_jumped |= update_modes(t_s, x, {}, stats);
         plant_->evaluate(t_s, x, inputs_);
         // A held command that jumps an output (feedthrough) may cross a level at t,

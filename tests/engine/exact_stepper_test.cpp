@@ -80,6 +80,61 @@ TEST_CASE("an impulse on the exact path: u = area / tau exp(-(t - t0)/tau) to 1e
   }
 }
 
+namespace {
+
+constexpr double kBias = 0.4;  // V
+
+// tau du/dt + u = v + bias: a linear component with a constant term (as a plug-in may
+// have), which the exact path must carry in its forcing without a linear model of it.
+class BiasedLag final : public Component {
+ public:
+  BiasedLag() : Component("lag") {}
+  std::vector<std::string> state_names() const override { return {"u"}; }
+  std::vector<std::string> input_names() const override { return {"v"}; }
+  std::vector<std::string> output_names() const override { return {"u"}; }
+  bool has_direct_feedthrough() const override { return false; }
+  void outputs(double, std::span<const double> x, std::span<const double>,
+               std::span<double> y) const override {
+    y[0] = x[0];
+  }
+  void derivatives(double, std::span<const double> x, std::span<const double> u,
+                   std::span<double> dxdt) const override {
+    dxdt[0] = (u[0] + kBias - x[0]) / kTau;
+  }
+  LinearBlock linearization() const override {
+    return {Eigen::MatrixXd::Constant(1, 1, -1.0 / kTau),
+            Eigen::MatrixXd::Constant(1, 1, 1.0 / kTau), Eigen::MatrixXd::Identity(1, 1),
+            Eigen::MatrixXd::Zero(1, 1)};
+  }
+  nlohmann::json parameters() const override { return {{"bias", kBias}}; }
+};
+
+}  // namespace
+
+TEST_CASE("the exact path carries a linear plant's constant term: u = (v + bias)(1 - e^(-t/tau))",
+          "[exact]") {
+  Plant plant;
+  plant.add(std::make_unique<BiasedLag>());
+  const std::size_t v = plant.connect_input("v", "lag.v");
+  plant.finalize();
+  const double t0 = 0.35;  // s: the step in v
+  Simulator sim(plant, {0.0}, test::run_options(1.0, 0.01));
+  sim.add_input_signal(v, step_signal(1.0, t0));
+  sim.set_output(*plant.find_output("lag.u"), nullptr);
+  MemoryLog log;
+  sim.add_observer(log);
+  const RunStats stats = sim.run();
+  CHECK(stats.solver->exact);
+  REQUIRE(log.t_s.size() == 101);
+  for (std::size_t i = 0; i < log.t_s.size(); ++i) {
+    const double t = log.t_s[i];
+    // The bias from t = 0, then the step's own lag response from t0.
+    const double expected =
+        kBias * (1.0 - std::exp(-t / kTau)) + (t < t0 ? 0.0 : 1.0 - std::exp(-(t - t0) / kTau));
+    CHECK(log.y[i] == Approx(expected).margin(1e-12));
+  }
+}
+
 TEST_CASE("the exact path and CVODE give the same lag step response to CVODE's tolerance",
           "[exact]") {
   const LagRun exact = run_lag(step_signal(1.0, 0.35), IntegratorOptions::Solver::exact);

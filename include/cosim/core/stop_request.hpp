@@ -34,7 +34,10 @@ class Interrupted : public Error {
   std::optional<double> time_s_;
 };
 
-// Throws Interrupted at time_s when a stop was requested. Cheap: one relaxed atomic load.
-void throw_if_stop_requested(std::optional<double> time_s);
+// Throws Interrupted at time_s when a stop was requested. Cheap: one relaxed atomic load,
+// and inline, as the simulator calls it at every event and log point.
+inline void throw_if_stop_requested(std::optional<double> time_s) {
+  if (const int signal_number = stop_requested()) throw Interrupted(signal_number, time_s);
+}
 
 }  // namespace cosim

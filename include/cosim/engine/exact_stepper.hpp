@@ -1,10 +1,10 @@
 // The exact path for a linear time-invariant plant whose inputs are constant between
 // events: over an interval h, x(t + h) = Ad(h) x(t) + Gamma(h) g with Ad = exp(A h),
-// Gamma = integral_0^h exp(A s) ds and g = B u the constant forcing, both read off the
-// matrix exponential of [[A, I], [0, 0]] h (the zoh discretization with B = I). g is the
-// right-hand side at x = 0, evaluated at each (re)start; an input that changes between
-// two restarts would make the path wrong, so the simulator uses this stepper only when
-// every input is piecewise constant between the events where it restarts.
+// Gamma = integral_0^h exp(A s) ds and g = B u + c the constant forcing, both read off the
+// matrix exponential of [[A, I], [0, 0]] h (the zoh discretization with B = I). g is
+// asked of the system at each (re)start; an input that changes between two restarts would
+// make the path wrong, so the simulator uses this stepper only when every input is
+// piecewise constant between the events where it restarts.
 //
 // Ad and Gamma are cached per interval in nanoseconds: a run has few distinct intervals
 // (the controller period, the offsets of log points from events, the log period). Log
@@ -21,10 +21,20 @@
 
 namespace cosim {
 
+// dx/dt = A x + g(t), g constant between restarts: what the exact path advances.
+class ForcedLinearSystem {
+ public:
+  virtual ~ForcedLinearSystem() = default;
+  virtual std::size_t size() const = 0;
+  // g at t_s (the right-hand side at x = 0); allocates nothing.
+  virtual void forcing(double t_s, std::span<double> g) = 0;
+};
+
 class ExactLinearStepper final : public PlantStepper {
  public:
-  // system.rhs(t, x) must be A x + g(t), g constant between reinitializations.
-  ExactLinearStepper(OdeSystem& system, Eigen::MatrixXd A, double t0_s, std::span<const double> x0);
+  // g(t) must be constant between reinitializations.
+  ExactLinearStepper(ForcedLinearSystem& system, Eigen::MatrixXd A, double t0_s,
+                     std::span<const double> x0);
 
   // A plant with crossing functions is never linear, so this path never stops at one.
   Advance advance_to(double t_stop_s, DenseOutput* output) override;
@@ -50,12 +60,11 @@ class ExactLinearStepper final : public PlantStepper {
   // to = Ad(interval) from + Gamma(interval) g; interval >= 0.
   void step(SimTime interval, const Eigen::VectorXd& from, Eigen::VectorXd& to);
 
-  OdeSystem* system_;
+  ForcedLinearSystem* system_;
   Eigen::MatrixXd A_;
   SimTime t_;                // ns
   Eigen::VectorXd x_;        // the state at t_
   Eigen::VectorXd forcing_;  // g = B u over the current interval
-  Eigen::VectorXd zero_;     // x = 0, where the right-hand side is g
   Eigen::VectorXd at_log_;   // the state at the last log point
   Eigen::VectorXd scratch_;  // the next state, swapped in
   std::vector<Transition> cache_;

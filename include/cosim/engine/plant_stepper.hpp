@@ -12,7 +12,7 @@ namespace cosim {
 
 struct IntegratorStats {
   long steps = 0;          // CVODE's internal steps; the exact path's intervals
-  long rhs_evals = 0;      // right-hand side evaluations (the exact path: one per restart)
+  long rhs_evals = 0;      // right-hand side evaluations (the exact path: its forcing, per restart)
   long lin_rhs_evals = 0;  // CVODE's, for difference-quotient Jacobians: 0 when analytic
   long reinits = 0;
   long crossings = 0;  // zero crossings located (events inside the plant; CVODE only)

@@ -28,6 +28,7 @@
 #include "cosim/engine/discrete_controller.hpp"
 #include "cosim/engine/discrete_plant.hpp"
 #include "cosim/engine/discrete_plant_task.hpp"
+#include "cosim/engine/exact_stepper.hpp"
 #include "cosim/engine/execution_time.hpp"
 #include "cosim/engine/observer.hpp"
 #include "cosim/engine/plant.hpp"
@@ -73,7 +74,7 @@ struct RunStats {
   std::vector<TaskOverruns> overruns;   // one per control task, in the order added
 };
 
-class Simulator final : private OdeSystem, private DenseOutput {
+class Simulator final : private OdeSystem, private ForcedLinearSystem, private DenseOutput {
  public:
   // A continuous plant. plant must be finalized; initial_state has one value per plant state.
   Simulator(Plant& plant, std::vector<double> initial_state, SimulationOptions options);
@@ -184,6 +185,8 @@ class Simulator final : private OdeSystem, private DenseOutput {
 
   std::size_t size() const override { return initial_state_.size(); }
   void rhs(double t_s, std::span<const double> x, std::span<double> dxdt) override;
+  // The exact path's g = B u + c for a linear plant, without evaluating its components.
+  void forcing(double t_s, std::span<double> g) override;
   std::size_t crossing_count() const override {
     return plant_->crossing_count() + threshold_events_.size();
   }
@@ -197,7 +200,7 @@ class Simulator final : private OdeSystem, private DenseOutput {
   }
   // At an event: collects the holds' values, then adds the signals at t, with their
   // Kronecker deltas when t is a discrete plant's sample.
-  void update_inputs(double t_s, std::optional<std::int64_t> sample);
+  void update_inputs(double t_s, const std::optional<std::int64_t>& sample);
   // Between events: the collected holds plus the signals at t.
   void add_input_signals(double t_s);
   // A log point between two events, while the stepper advances (DenseOutput).
@@ -216,6 +219,8 @@ class Simulator final : private OdeSystem, private DenseOutput {
   // next release, or after an overrun the first release from `done` on (skip) or `done`
   // (delay). Counts the overrun, the releases skipped up to `end` and a late start by `end`.
   static SimTime next_job(TaskState& ts, SimTime done, SimTime end, TaskOverruns& counts);
+  // linear_A_, linear_B_, linear_c_ and outputs_see_inputs_ from the plant's linear model.
+  void take_linear_model();
   std::unique_ptr<PlantStepper> make_stepper(const SolverChoice& choice, double t_s,
                                              std::span<const double> x);
 
@@ -254,6 +259,9 @@ class Simulator final : private OdeSystem, private DenseOutput {
   double y_meas_ = 0.0;              // the trace's y_meas (NaN before the first reading)
   bool linear_ = false;              // the plant is its linear model (no linearization notes)
   Eigen::MatrixXd linear_A_;         // its A: df/dx, the same at every (t, x)
+  Eigen::MatrixXd linear_B_;         // df/du
+  Eigen::VectorXd linear_c_;         // f(x = 0, u = 0): f = A x + B u + c
+  bool outputs_see_inputs_ = true;   // false when a linear plant has no feedthrough (D = 0)
   bool ran_ = false;
 };
 
