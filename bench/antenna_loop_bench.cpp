@@ -13,7 +13,8 @@
 //       point in CV_NORMAL mode with the tick as stop time; the engine from its dense
 //       output;
 //   (a1), (d1): the exact path (solver.method exact, what auto picks for this linear
-//       loop) against the exact recursion (a) keeping a row per tick as a program would:
+//       loop) against the exact recursion (a) keeping a row per tick with the columns
+//       (b)'s log keeps, as a program would:
 //       what the engine's loop costs over the floor when neither integrates. (c) is the
 //       engine on CVODE (solver.method cvode).
 // It prints microseconds per sample (medians of wall and CPU time over the repetitions),
@@ -89,28 +90,18 @@ ExactModel discretize() {
   return {E.topLeftCorner<3, 3>(), E.topRightCorner<3, 1>()};
 }
 
-// Log rows as a program would keep them: time and the three states.
-struct DirectLog {
-  std::vector<double> t_s, theta_rad, w_rad_s, u_V;
-  void record(double t, const double* x) {
-    t_s.push_back(t);
-    theta_rad.push_back(x[0]);
-    w_rad_s.push_back(x[1]);
-    u_V.push_back(x[2]);
-  }
-};
-
 // with_log: a row per tick.
 RouteResult run_exact(const ExactModel& model, const cosim::Signal& set_point, long samples,
                       bool with_log) {
   Eigen::Vector3d x = Eigen::Vector3d::Zero();
-  DirectLog log;
+  cosim::bench::ProgramLog<kStates> log;
   RouteResult result;
   for (long k = 0;; ++k) {
     const double t_s = tick_s(k);
-    const double u_V = command_V(x.data(), set_point.value(t_s));
+    const double r_rad = set_point.value(t_s);
+    const double u_V = command_V(x.data(), r_rad);
     ++result.ticks;
-    if (with_log) log.record(t_s, x.data());
+    if (with_log) log.record(t_s, r_rad, u_V, x.data());
     if (k + 1 == samples) break;
     x = model.Ad * x + model.Bd * u_V;
   }

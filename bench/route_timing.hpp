@@ -3,6 +3,7 @@
 // table of microseconds per sample and CVODE's work, and the `ratio NAME VALUE` lines.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <functional>
@@ -69,12 +70,25 @@ inline void print_ratio(const char* name, const Timing& a, const Timing& b) {
   std::printf("ratio %s %.3f (cpu %.3f)\n", name, a.wall() / b.wall(), a.cpu() / b.cpu());
 }
 
+// The rows a program keeps of the loop, with the columns the engine's log has (t, r, u
+// and the states; the loop's output is one of them), as a program would keep them.
+template <int N>
+struct ProgramLog {
+  std::vector<double> t_s, r, u;
+  std::array<std::vector<double>, N> x;
+  void record(double t, double r_value, double u_value, const double* state) {
+    t_s.push_back(t);
+    r.push_back(r_value);
+    u.push_back(u_value);
+    for (int i = 0; i < N; ++i) x[static_cast<std::size_t>(i)].push_back(state[i]);
+  }
+};
+
 // CVODE called directly on plant under a loop sampled every period_s for `samples` ticks
 // (0 to samples - 1): control(r, x) gives the command held from a tick on, r the set-point
 // there. log_points_per_tick 0: no log; n: a row at every tick and n - 1 in between, by
-// CVODE's interpolation (CV_NORMAL with the next tick as stop time), with the columns the
-// engine's log has (t, r, u and the states; the loop's output is one of them) kept as a
-// program would keep them. final_value is state `checked` at the last tick.
+// CVODE's interpolation (CV_NORMAL with the next tick as stop time), in a ProgramLog.
+// final_value is state `checked` at the last tick.
 template <int N, class Control>
 RouteResult run_direct_cvode(LinearPlant<N> plant, double rtol, double atol,
                              const std::function<double(long)>& tick_s, long samples,
@@ -82,14 +96,8 @@ RouteResult run_direct_cvode(LinearPlant<N> plant, double rtol, double atol,
                              Control control) {
   DirectCvode<N> cvode(plant, rtol, atol);
   const double* x = cvode.state();
-  std::vector<double> log_t_s, log_r, log_u;
-  std::vector<std::vector<double>> log_x(N);
-  const auto record = [&](double t_s, double u) {
-    log_t_s.push_back(t_s);
-    log_r.push_back(reference.value(t_s));
-    log_u.push_back(u);
-    for (int i = 0; i < N; ++i) log_x[static_cast<std::size_t>(i)].push_back(x[i]);
-  };
+  ProgramLog<N> log;
+  const auto record = [&](double t_s, double u) { log.record(t_s, reference.value(t_s), u, x); };
   RouteResult result;
   for (long k = 0;; ++k) {
     const double t_s = tick_s(k);

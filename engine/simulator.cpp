@@ -278,8 +278,13 @@ void Simulator::add_threshold_event(ThresholdEvent event) {
 }
 
 void Simulator::update_inputs(double t_s, const std::optional<std::int64_t>& sample) {
-  std::fill(held_inputs_.begin(), held_inputs_.end(), 0.0);
-  if (ramped_holds_) std::fill(held_slopes_.begin(), held_slopes_.end(), 0.0);
+  // Only the driven inputs are cleared, one by one: the rest stay 0 from construction.
+  // After a memset, the sums' loads stalled at every event (its stores do not forward).
+  for (const TaskState& ts : tasks_) {
+    if (!ts.task.command_input) continue;
+    held_inputs_[*ts.task.command_input] = 0.0;
+    held_slopes_[*ts.task.command_input] = 0.0;
+  }
   for (const TaskState& ts : tasks_) {
     if (!ts.task.command_input) continue;
     held_inputs_[*ts.task.command_input] += ts.hold.value_at(t_s);
@@ -293,13 +298,10 @@ void Simulator::update_inputs(double t_s, const std::optional<std::int64_t>& sam
 }
 
 void Simulator::add_input_signals(double t_s) {
-  if (ramped_holds_) {
-    const double since_s = t_s - held_at_s_;
-    for (std::size_t i = 0; i < inputs_.size(); ++i) {
-      inputs_[i] = held_inputs_[i] + held_slopes_[i] * since_s;
-    }
-  } else {
-    std::copy(held_inputs_.begin(), held_inputs_.end(), inputs_.begin());
+  // Without ramped holds the slopes are 0, and this is the held values, bit for bit.
+  const double since_s = t_s - held_at_s_;
+  for (std::size_t i = 0; i < inputs_.size(); ++i) {
+    inputs_[i] = held_inputs_[i] + held_slopes_[i] * since_s;
   }
   for (const InputSignal& s : input_signals_) inputs_[s.plant_input] += s.signal->value(t_s);
 }
@@ -379,10 +381,16 @@ void Simulator::take_linear_model() {
 
 void Simulator::forcing(double t_s, std::span<double> g) {
   add_input_signals(t_s);
-  Eigen::Map<Eigen::VectorXd> forcing(g.data(), static_cast<Eigen::Index>(g.size()));
-  const Eigen::Map<const Eigen::VectorXd> u(inputs_.data(),
-                                            static_cast<Eigen::Index>(inputs_.size()));
-  forcing.noalias() = linear_c_ + linear_B_.lazyProduct(u);
+  // By rows, not through Eigen's maps: its expression objects, built on the stack at
+  // every restart, cost more than the few products of a plant's inputs.
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const auto row = static_cast<Eigen::Index>(i);
+    double sum = linear_c_[row];
+    for (std::size_t j = 0; j < inputs_.size(); ++j) {
+      sum += linear_B_(row, static_cast<Eigen::Index>(j)) * inputs_[j];
+    }
+    g[i] = sum;
+  }
 }
 
 std::unique_ptr<PlantStepper> Simulator::make_stepper(const SolverChoice& choice, double t_s,
