@@ -28,9 +28,11 @@ bool reaches_command(const std::vector<SampledController>& controllers, std::siz
 
 // Why loop k has no loop gain, "" when it has one.
 std::string refusal(const std::vector<SampledController>& controllers, std::size_t k) {
-  // Another plant input's loop is closed around the plant whichever loop is broken.
-  for (const SampledController& c : controllers) {
-    if (c.drives_another_input) return lifting_refusal(c);
+  // Another plant input's loop stays closed around the plant whichever loop is broken,
+  // which these gains (each loop with the ones inside it closed) do not model.
+  const auto drives = [](const SampledController& c) { return !c.drives.empty(); };
+  if (std::count_if(controllers.begin(), controllers.end(), drives) > 1) {
+    return "the controllers drive several plant inputs: their loop gains are not computed yet";
   }
   for (std::size_t j = k; j < controllers.size(); ++j) {
     if (std::string why = lifting_refusal(controllers[j]); !why.empty()) return why;

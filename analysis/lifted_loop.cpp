@@ -16,10 +16,6 @@ std::string lifting_refusal(const SampledController& c) {
   if (c.delay != 0) return controller_called(c) + " has a computation delay";
   if (c.jittered) return controller_called(c) + " has tick jitter";
   if (c.varying_execution) return controller_called(c) + " has an execution time that varies";
-  if (c.drives_another_input) {
-    return controller_called(c) +
-           " drives a plant input of its own: loops over several plant inputs are not lifted yet";
-  }
   if (c.hold != HoldKind::zero_order)
     return controller_called(c) + " has a " + std::string(hold_name(c.hold)) + " hold";
   if (!c.law || !c.law->error_feedback)
@@ -28,20 +24,25 @@ std::string lifting_refusal(const SampledController& c) {
 }
 
 LiftedLoop::LiftedLoop(const LinearLoop& loop) : controllers_(loop.controllers) {
-  const auto command = static_cast<Eigen::Index>(
-      std::find(loop.input_names.begin(), loop.input_names.end(), loop.command) -
-      loop.input_names.begin());
-  // The plant from the command to every measured output: the modes the loop can move
-  // and see, as loop_poles takes them (a mode it cannot is no loop pole).
-  const Eigen::Index m = static_cast<Eigen::Index>(controllers_.size());
-  StateSpace seen{loop.model.A, loop.model.B.col(command), Eigen::MatrixXd(m, loop.model.A.cols()),
-                  Eigen::MatrixXd(m, 1)};
-  for (Eigen::Index j = 0; j < m; ++j) {
-    const auto row = static_cast<Eigen::Index>(controllers_[static_cast<std::size_t>(j)].measured);
-    seen.C.row(j) = loop.model.C.row(row);
-    seen.D(j, 0) = loop.model.D(row, command);
+  // The model's inputs that the controllers drive, in task order.
+  std::vector<Eigen::Index> driven;
+  for (std::size_t j = 0; j < controllers_.size(); ++j) {
+    if (controllers_[j].drives.empty()) continue;
+    drivers_.push_back(j);
+    driven.push_back(static_cast<Eigen::Index>(
+        std::find(loop.input_names.begin(), loop.input_names.end(), controllers_[j].drives) -
+        loop.input_names.begin()));
   }
-  plant_ = minimal_realization(seen);
+  // The plant from the driven inputs to every measured output: the modes the loops can
+  // move and see, as loop_poles takes them (a mode they cannot is no loop pole).
+  const Eigen::Index m = static_cast<Eigen::Index>(controllers_.size());
+  std::vector<Eigen::Index> measured;
+  for (const SampledController& c : controllers_) {
+    measured.push_back(static_cast<Eigen::Index>(c.measured));
+  }
+  plant_ = minimal_realization(StateSpace{loop.model.A, loop.model.B(Eigen::all, driven),
+                                          loop.model.C(measured, Eigen::all),
+                                          loop.model.D(measured, driven)});
   Eigen::Index at = plant_.states();
   for (const SampledController& c : controllers_) {
     law_states_.push_back(at);
@@ -59,7 +60,9 @@ LiftedLoop::LiftedLoop(const LinearLoop& loop) : controllers_(loop.controllers) 
 Eigen::RowVectorXd LiftedLoop::measurement(std::size_t j) const {
   Eigen::RowVectorXd y = Eigen::RowVectorXd::Zero(size_);
   y.head(plant_.states()) = plant_.C.row(static_cast<Eigen::Index>(j));
-  y(command_hold()) += plant_.D(static_cast<Eigen::Index>(j), 0);
+  for (std::size_t k = 0; k < drivers_.size(); ++k) {
+    y(hold(drivers_[k])) += plant_.D(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(k));
+  }
   return y;
 }
 
@@ -79,7 +82,7 @@ Eigen::MatrixXd LiftedLoop::tick(std::size_t j) const {
   return S;
 }
 
-// The plant over h ns under the held command; the controllers and holds stay.
+// The plant over h ns under the held commands; the controllers and holds stay.
 Eigen::MatrixXd LiftedLoop::advance(SimTime h) {
   auto found = steps_.find(h);
   if (found == steps_.end())
@@ -88,7 +91,9 @@ Eigen::MatrixXd LiftedLoop::advance(SimTime h) {
   const Eigen::Index n = plant_.states();
   Eigen::MatrixXd S = Eigen::MatrixXd::Identity(size_, size_);
   S.topLeftCorner(n, n) = step.A;
-  S.block(0, command_hold(), n, 1) = step.B;
+  for (std::size_t k = 0; k < drivers_.size(); ++k) {
+    S.block(0, hold(drivers_[k]), n, 1) = step.B.col(static_cast<Eigen::Index>(k));
+  }
   return S;
 }
 

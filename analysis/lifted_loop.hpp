@@ -2,14 +2,14 @@
 // the loop's state over a span of whole periods: what the lifted analyses share
 // (multirate_poles.hpp: the closed loop over the common period; cascade_loop_gains.hpp:
 // each loop over its own period with the loops inside it closed). The state is the
-// plant's (minimal from the command to the measured outputs, as loop_poles takes it:
+// plant's (minimal from the driven inputs to the measured outputs, as loop_poles takes it:
 // a mode the loop can neither move nor see is no part of it), every controller's
 // realization of C(z) (lti to_state_space) and every held output. At each tick instant,
 // in time order, the due controllers run in task order, as the Simulator runs them:
-// measure y = C x + D u (the command as held just before the instant), e = reference - y
+// measure y = C x + D u (the commands as held just before the instant), e = reference - y
 // with the reference the set-point (0) or an earlier controller's hold as just written,
 // update the law's state, write the hold; then the plant moves exactly to the next instant
-// under the held command (lti c2d, zoh).
+// under the held commands (lti c2d, zoh).
 #pragma once
 
 #include <Eigen/Dense>
@@ -28,7 +28,7 @@ std::string controller_called(const SampledController& c);
 
 // Why the lifted loop does not cover c, "" when it does: an offset, a computation delay,
 // jitter, an execution time that varies, a first-order or triangle hold, no error-feedback
-// law C(z).
+// law C(z). Several controllers may each drive a plant input of their own.
 std::string lifting_refusal(const SampledController& c);
 
 class LiftedLoop {
@@ -40,7 +40,7 @@ class LiftedLoop {
   Eigen::Index size() const { return size_; }
   // Where controller j's held output is in the state.
   Eigen::Index hold(std::size_t j) const { return holds_ + static_cast<Eigen::Index>(j); }
-  // Controller j's measurement y_j = C_j x + D_j u (u the held command) as a row over the
+  // Controller j's measurement y_j = C_j x + D_j u (u the held commands) as a row over the
   // state.
   Eigen::RowVectorXd measurement(std::size_t j) const;
 
@@ -57,9 +57,9 @@ class LiftedLoop {
  private:
   Eigen::MatrixXd tick(std::size_t j) const;
   Eigen::MatrixXd advance(SimTime h);
-  Eigen::Index command_hold() const { return hold(controllers_.size() - 1); }
 
   const std::vector<SampledController>& controllers_;
+  std::vector<std::size_t> drivers_;  // the controllers that drive a plant input: B's columns
   StateSpace plant_;
   std::vector<std::optional<StateSpace>> laws_;  // none without a law C(z)
   std::vector<Eigen::Index> law_states_;         // where each law's state starts

@@ -364,18 +364,17 @@ nlohmann::json describe_controller(const ControllerSpec& c, const ControllerBuil
   return d;
 }
 
-// c as the lifted analysis reads it, following the task `reference` (none: a set-point);
-// drives_another_input: it drives a plant input beside the last controller's.
+// c as the lifted analysis reads it, following the task `reference` (none: a set-point),
+// driving the plant input `drives` ("" for none).
 SampledController sampled_controller(const ControllerSpec& c, const AssembledController& a,
-                                     std::optional<std::size_t> reference,
-                                     bool drives_another_input) {
+                                     std::optional<std::size_t> reference, std::string drives) {
   return {c.name,
           seconds_to_simtime(c.period_s),
           seconds_to_simtime(c.offset_s),
           seconds_to_simtime(c.delay_s),
           c.jitter.active(),
           c.execution.active(),
-          drives_another_input,
+          std::move(drives),
           a.build.controller->control_law(),
           a.fed_back,
           reference,
@@ -549,7 +548,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
                               std::optional<std::size_t> drives) {
       const std::optional<std::size_t> reference = reference_task(s, c);
       linear_loop_.controllers.push_back(
-          sampled_controller(c, a, reference, drives && &c != &*s.controller));
+          sampled_controller(c, a, reference, drives ? plant_->input_names()[*drives] : ""));
       const std::size_t task =
           simulator_->add_control_task(control_task(c, std::move(a.build), drives));
       if (reference) simulator_->set_task_reference(task, *reference);

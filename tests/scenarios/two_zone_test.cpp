@@ -2,14 +2,18 @@
 // each on its own set-point, at two rates. Every log point (each 0.5 s tick) against the
 // lifted discrete model written here: the two zones by Eigen's expm of [[A, B], [0, 0]]
 // over 0.5 s, the two Tustin PI laws as difference equations, heater 2 every other tick
-// (it runs first at a common tick: it is listed first). And the wiring errors of several
-// plant inputs and set-points.
+// (it runs first at a common tick: it is listed first). The lifted poles of both loops
+// against the monodromy of that recursion. And the wiring errors of several plant inputs
+// and set-points.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <complex>
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
+#include "cosim/analysis/cascade_loop_gains.hpp"
 #include "cosim/analysis/multirate_poles.hpp"
 #include "cosim/analysis/stability.hpp"
 #include "cosim/core/error.hpp"
@@ -27,17 +31,25 @@ const std::string kZones = COSIM_SOURCE_DIR "/scenarios/generic/two_zone_tempera
 constexpr double h = 0.5;          // s, heater 1's period; heater 2's is 2 h
 constexpr double kStep2_s = 60.0;  // zone 2's set-point steps from 0 to 3 K here
 
+// The zones over one heater 1 period h under held heat flows: expm of [[A, B], [0, 0]] h.
+struct ZoneStep {
+  Eigen::Matrix2d Ad, Bd;
+};
+ZoneStep zone_step() {
+  Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
+  M.block<2, 2>(0, 0) << -0.15, 0.05, 0.025, -0.075;
+  M.block<2, 2>(0, 2) << 0.1, 0.0, 0.0, 0.05;
+  const Eigen::Matrix4d E = (M * h).exp();
+  return {E.block<2, 2>(0, 0), E.block<2, 2>(0, 2)};
+}
+
 }  // namespace
 
 TEST_CASE("two heaters on two set-points follow the lifted discrete model of both loops",
           "[scenarios][mimo]") {
   const test::FinishedRun r = test::run_to_end(kZones);
   const MemoryLog& log = r.trace;
-  Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
-  M.block<2, 2>(0, 0) << -0.15, 0.05, 0.025, -0.075;
-  M.block<2, 2>(0, 2) << 0.1, 0.0, 0.0, 0.05;
-  const Eigen::Matrix4d E = (M * h).exp();
-  const Eigen::Matrix2d Ad = E.block<2, 2>(0, 0), Bd = E.block<2, 2>(0, 2);
+  const Eigen::Matrix2d Ad = zone_step().Ad, Bd = zone_step().Bd;
 
   TustinPi heater1(3.0, 0.45, h), heater2(6.0, 0.45, 2.0 * h);
   Eigen::Vector2d x = Eigen::Vector2d::Zero(), q = Eigen::Vector2d::Zero();
@@ -65,14 +77,58 @@ TEST_CASE("two heaters on two set-points follow the lifted discrete model of bot
   CHECK(x(1) == Approx(3.0).margin(1e-3));
 }
 
-TEST_CASE("several plant inputs' loops are not lifted, and say so", "[scenarios][mimo]") {
+TEST_CASE("both loops lifted over 1 s have the poles of the test's own recursion",
+          "[scenarios][mimo]") {
+  // The autonomous loop (set-points 0) over one common period, as the recursion above
+  // runs it: state [T1, T2, heater1's u and e, heater2's u and e]; the holds are the u.
+  const Eigen::Matrix2d Ad = zone_step().Ad, Bd = zone_step().Bd;
+  const auto period = [&](const Eigen::VectorXd& s) {
+    Eigen::Vector2d x = s.head<2>();
+    TustinPi heater1(3.0, 0.45, h), heater2(6.0, 0.45, 2.0 * h);
+    heater1.u = s(2), heater1.e = s(3), heater2.u = s(4), heater2.e = s(5);
+    for (int n = 0; n < 2; ++n) {
+      if (n == 0) heater2.update(-x(1));
+      heater1.update(-x(0));
+      x = Ad * x + Bd * Eigen::Vector2d(heater1.u, heater2.u);
+    }
+    Eigen::VectorXd next(6);
+    next << x, heater1.u, heater1.e, heater2.u, heater2.e;
+    return next;
+  };
+  Eigen::MatrixXd monodromy(6, 6);
+  for (Eigen::Index i = 0; i < 6; ++i) monodromy.col(i) = period(Eigen::VectorXd::Unit(6, i));
+  const Eigen::VectorXcd expected = monodromy.eigenvalues();
+
   const ScenarioRun run(load_scenario(kZones));
-  CHECK(multirate_loop_poles(run.linear_loop()).refusal ==
-        "the controller 'heater2' drives a plant input of its own: loops over several plant "
-        "inputs are not lifted yet");
+  const MultirateLoopPoles lifted = multirate_loop_poles(run.linear_loop());
+  REQUIRE(lifted.refusal.empty());
+  REQUIRE(lifted.poles.has_value());
+  CHECK(lifted.poles->period_s == 2.0 * h);
+  // The recursion's form of each PI (u and e) has one state more than its realization: a
+  // pole at 0 of no dynamics each. The rest are the lifted poles.
+  std::vector<std::complex<double>> dynamic;
+  for (const std::complex<double>& z : expected) {
+    if (std::abs(z) > 1e-9) dynamic.push_back(z);
+  }
+  REQUIRE(lifted.poles->poles.size() == dynamic.size());
+  for (const std::complex<double>& z : lifted.poles->poles) {
+    const auto nearest = std::min_element(dynamic.begin(), dynamic.end(), [&](auto a, auto b) {
+      return std::abs(a - z) < std::abs(b - z);
+    });
+    INFO("lifted pole " << z);
+    CHECK(std::abs(*nearest - z) < 1e-9);
+  }
   const test::FinishedRun r = test::run_to_end(kZones);
-  CHECK_THAT(run_stability(*r.run).verdict(), Catch::Contains("no linear model: the controller "
-                                                              "'heater2' drives a plant input"));
+  CHECK_THAT(run_stability(*r.run).verdict(), Catch::StartsWith("closed loop stable"));
+}
+
+TEST_CASE("several plant inputs' loops have no loop gains yet, and say so", "[scenarios][mimo]") {
+  const ScenarioRun run(load_scenario(kZones));
+  for (const CascadeLoopGain& gain : cascade_loop_gains(run.linear_loop())) {
+    CHECK_FALSE(gain.gain.has_value());
+    CHECK(gain.refusal ==
+          "the controllers drive several plant inputs: their loop gains are not computed yet");
+  }
 }
 
 TEST_CASE("several plant inputs' and set-points' wiring errors name the file, line and key",

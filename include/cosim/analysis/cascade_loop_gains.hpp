@@ -39,6 +39,7 @@ struct CascadeLoopGain {
 // triangle hold or no error-feedback law C(z) (as multirate_loop_poles refuses them),
 // when an inner period does not divide T_k (the inner loops would not repeat over each
 // T_k) or when T_k spans more than kMaxLiftedTicks ticks of the shortest inner period.
+// None has one when the controllers drive several plant inputs.
 std::vector<CascadeLoopGain> cascade_loop_gains(const LinearLoop& loop);
 
 }  // namespace cosim

@@ -25,10 +25,10 @@ struct MultirateLoopPoles {
 };
 
 // The loop of loop.controllers around loop.model, the last controller driving
-// loop.command. Refused: a controller with an offset, a computation delay, jitter, an
-// execution time that varies, a first-order or triangle hold, a plant input of its own
-// beside the last controller's, or without an error-feedback law C(z); a common period of
-// more than kMaxLiftedTicks ticks.
+// loop.command and any other its own plant input. Refused: a controller with an offset, a
+// computation delay, jitter, an execution time that varies, a first-order or triangle
+// hold, or without an error-feedback law C(z); a common period of more than
+// kMaxLiftedTicks ticks.
 MultirateLoopPoles multirate_loop_poles(const LinearLoop& loop);
 
 inline constexpr double kMaxLiftedTicks = 1.0e5;

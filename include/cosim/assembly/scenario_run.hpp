@@ -28,8 +28,9 @@ struct SampledController {
   SimTime period = 0, offset = 0, delay = 0;
   bool jittered = false;
   bool varying_execution = false;  // its computation time varies from job to job
-  // It drives a plant input beside the last controller's (a loop of its own).
-  bool drives_another_input = false;
+  // The plant input its hold drives (the model's input name); "" when its output is only
+  // another controller's reference (an outer loop of a cascade).
+  std::string drives;
   std::optional<ControlLaw> law;
   std::size_t measured = 0;  // the model's output (row of its C and D) that it reads
   // The earlier controller whose held output is its reference; none: the set-point.
@@ -51,7 +52,8 @@ struct LinearLoop {
   std::optional<StateSpace> zoh;
   std::optional<TransferFunction> controller;       // C(z), or C(s) when analog, on e = r - y
   std::optional<Eigen::RowVectorXd> feedback_gain;  // K of u = -K x + kr r, plant state order
-  // Every digital controller in task order, outer loops first, the last driving command.
+  // Every digital controller in task order, outer loops first, the last driving command
+  // (and any other its own plant input).
   // With several, controller and feedback_gain are empty: no one law is the loop's.
   std::vector<SampledController> controllers;
   LinearBlock model;  // the plant alone over every plant input and output (operating point)
