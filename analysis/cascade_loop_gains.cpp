@@ -15,57 +15,81 @@ std::string period_text(const SampledController& c) {
   return number_text(simtime_to_seconds(c.period)) + " s";
 }
 
-// Whether controller k's output reaches the plant's command: it is the last controller, or
-// a chain of controllers after it, each taking the one before as reference, ends there.
-bool reaches_command(const std::vector<SampledController>& controllers, std::size_t k) {
-  std::vector<bool> moved(controllers.size(), false);  // by k's output
-  moved[k] = true;
-  for (std::size_t j = k + 1; j < controllers.size(); ++j) {
-    moved[j] = controllers[j].reference && moved[*controllers[j].reference];
+// Which controllers' outputs reach a plant input: each that drives one, and each whose
+// output a reaching controller takes as reference (a reference comes before its reader).
+std::vector<bool> reaching_inputs(const std::vector<SampledController>& controllers) {
+  std::vector<bool> reaches(controllers.size());
+  for (std::size_t j = controllers.size(); j-- > 0;) {
+    reaches[j] = reaches[j] || !controllers[j].drives.empty();
+    if (reaches[j] && controllers[j].reference) reaches[*controllers[j].reference] = true;
   }
-  return moved.back();
+  return reaches;
+}
+
+// How each controller stands to loop k, broken at its output.
+struct LoopSides {
+  std::vector<bool> inside;   // takes k's output as reference, through a chain: closed
+  std::vector<bool> ticking;  // closed around the plant while k is broken: inside, or beside
+};
+
+// Inside k and beside it (a loop on another plant input, or another branch of a
+// cascade), the loops that reach a plant input are closed; k's outer loops (its
+// reference's chain) and loops that reach none are frozen.
+LoopSides sides_of(const std::vector<SampledController>& controllers, std::size_t k) {
+  const std::size_t n = controllers.size();
+  std::vector<bool> outer(n, false);
+  for (std::optional<std::size_t> j = controllers[k].reference; j; j = controllers[*j].reference) {
+    outer[*j] = true;
+  }
+  const std::vector<bool> reaches = reaching_inputs(controllers);
+  LoopSides sides{std::vector<bool>(n, false), std::vector<bool>(n, false)};
+  for (std::size_t j = k + 1; j < n; ++j) {
+    const std::optional<std::size_t> r = controllers[j].reference;
+    sides.inside[j] = r && (*r == k || sides.inside[*r]);
+  }
+  for (std::size_t j = 0; j < n; ++j) sides.ticking[j] = j != k && !outer[j] && reaches[j];
+  return sides;
 }
 
 // Why loop k has no loop gain, "" when it has one.
-std::string refusal(const std::vector<SampledController>& controllers, std::size_t k) {
-  // Another plant input's loop stays closed around the plant whichever loop is broken,
-  // which these gains (each loop with the ones inside it closed) do not model.
-  const auto drives = [](const SampledController& c) { return !c.drives.empty(); };
-  if (std::count_if(controllers.begin(), controllers.end(), drives) > 1) {
-    return "the controllers drive several plant inputs: their loop gains are not computed yet";
-  }
-  for (std::size_t j = k; j < controllers.size(); ++j) {
+std::string refusal(const std::vector<SampledController>& controllers, std::size_t k,
+                    const LoopSides& sides) {
+  for (std::size_t j = 0; j < controllers.size(); ++j) {
+    if (j != k && !sides.ticking[j]) continue;
     if (std::string why = lifting_refusal(controllers[j]); !why.empty()) return why;
   }
-  if (!reaches_command(controllers, k)) {
+  if (!reaching_inputs(controllers)[k]) {
     return "no chain of controllers inside " + controller_called(controllers[k]) +
            " takes its output as reference: it drives nothing";
   }
-  const SampledController& outer = controllers[k];
-  for (std::size_t j = k + 1; j < controllers.size(); ++j) {
-    const SampledController& inner = controllers[j];
-    if (outer.period % inner.period != 0) {
-      return "the period of " + controller_called(inner) + " (" + period_text(inner) +
-             ") does not divide that of " + controller_called(outer) + " (" + period_text(outer) +
-             "): the loops inside it would not repeat over each of its periods";
+  const SampledController& broken = controllers[k];
+  for (std::size_t j = 0; j < controllers.size(); ++j) {
+    if (!sides.ticking[j]) continue;
+    const SampledController& closed = controllers[j];
+    if (broken.period % closed.period != 0) {
+      return "the period of " + controller_called(closed) + " (" + period_text(closed) +
+             ") does not divide that of " + controller_called(broken) + " (" + period_text(broken) +
+             "): the loops " + (sides.inside[j] ? "inside it" : "closed beside it") +
+             " would not repeat over each of its periods";
     }
-    if (static_cast<double>(outer.period / inner.period) > kMaxLiftedTicks) {
-      return "the period of " + controller_called(outer) + " spans more than " +
-             number_text(kMaxLiftedTicks) + " ticks of " + controller_called(inner);
+    if (static_cast<double>(broken.period / closed.period) > kMaxLiftedTicks) {
+      return "the period of " + controller_called(broken) + " spans more than " +
+             number_text(kMaxLiftedTicks) + " ticks of " + controller_called(closed);
     }
   }
   return "";
 }
 
-// P_k over one T_k: k's tick writes its hold u (its old value gone), then the loops inside
-// run over [0, T_k); y is what k measures at its next tick. On the states that moves only:
-// the frozen ones (the outer loops', k's law state) stay at rest from rest, and left in
-// they would be modes at z = 1 beside an integrator's, which the minimal realization
-// cannot then tell apart from it.
-TransferFunction inner_closed_plant(LiftedLoop& lifted, const SampledController& c, std::size_t k) {
-  const Eigen::MatrixXd after = lifted.across(c.period, k + 1);
+// P_k over one T_k: k's tick writes its hold u (its old value gone), then the closed loops
+// (inside and beside it) run over [0, T_k); y is what k measures at its next tick. On the states
+// that moves only: the frozen ones (the outer loops', k's law state) stay at rest from rest, and
+// left in they would be modes at z = 1 beside an integrator's, which the minimal realization cannot
+// then tell apart from it.
+TransferFunction inner_closed_plant(LiftedLoop& lifted, const SampledController& c, std::size_t k,
+                                    const std::vector<bool>& ticking) {
+  const Eigen::MatrixXd after = lifted.across(c.period, ticking);
   const Eigen::Index hold = lifted.hold(k);
-  std::vector<Eigen::Index> moved = lifted.moved_states(k + 1);
+  std::vector<Eigen::Index> moved = lifted.moved_states(ticking);
   const auto at = moved.insert(std::lower_bound(moved.begin(), moved.end(), hold), hold);
   const auto hold_column = static_cast<Eigen::Index>(at - moved.begin());
   Eigen::MatrixXd A = after(moved, moved);
@@ -83,12 +107,16 @@ std::vector<CascadeLoopGain> cascade_loop_gains(const LinearLoop& loop) {
   std::optional<LiftedLoop> lifted;  // built for the first loop that has a gain
   for (std::size_t k = 0; k < controllers.size(); ++k) {
     const SampledController& c = controllers[k];
+    const LoopSides sides = sides_of(controllers, k);
     CascadeLoopGain gain{c.name, simtime_to_seconds(c.period), std::nullopt,
-                         refusal(controllers, k)};
+                         refusal(controllers, k, sides)};
     if (gain.refusal.empty()) {
       if (!lifted) lifted.emplace(loop);
-      gain.gain = LoopGain{series(*c.law->error_feedback, inner_closed_plant(*lifted, c, k)),
-                           k + 1 == controllers.size() ? "C(z) P_zoh(z)" : "C(z) P_inner(z)"};
+      const bool alone = std::none_of(sides.ticking.begin(), sides.ticking.end(),
+                                      [](bool closed) { return closed; });
+      gain.gain =
+          LoopGain{series(*c.law->error_feedback, inner_closed_plant(*lifted, c, k, sides.ticking)),
+                   alone ? "C(z) P_zoh(z)" : "C(z) P_inner(z)"};
     }
     loops.push_back(std::move(gain));
   }

@@ -97,29 +97,32 @@ Eigen::MatrixXd LiftedLoop::advance(SimTime h) {
   return S;
 }
 
-std::vector<Eigen::Index> LiftedLoop::moved_states(std::size_t first) const {
+std::vector<Eigen::Index> LiftedLoop::moved_states(const std::vector<bool>& ticking) const {
   std::vector<Eigen::Index> moved;
   for (Eigen::Index i = 0; i < plant_.states(); ++i) moved.push_back(i);
-  for (std::size_t j = first; j < controllers_.size(); ++j) {
-    const Eigen::Index nc = laws_[j] ? laws_[j]->states() : 0;
+  for (std::size_t j = 0; j < controllers_.size(); ++j) {
+    const Eigen::Index nc = ticking[j] && laws_[j] ? laws_[j]->states() : 0;
     for (Eigen::Index i = 0; i < nc; ++i) moved.push_back(law_states_[j] + i);
   }
-  for (std::size_t j = first; j < controllers_.size(); ++j) moved.push_back(hold(j));
+  for (std::size_t j = 0; j < controllers_.size(); ++j) {
+    if (ticking[j]) moved.push_back(hold(j));
+  }
   return moved;
 }
 
-Eigen::MatrixXd LiftedLoop::across(SimTime span, std::size_t first) {
+Eigen::MatrixXd LiftedLoop::across(SimTime span, const std::vector<bool>& ticking) {
   // t = 0 and every ticking controller's tick in [0, span), in time order, each once.
   std::vector<SimTime> instants{0};
-  for (std::size_t j = first; j < controllers_.size(); ++j) {
+  for (std::size_t j = 0; j < controllers_.size(); ++j) {
+    if (!ticking[j]) continue;
     for (SimTime t = 0; t < span; t += controllers_[j].period) instants.push_back(t);
   }
   std::sort(instants.begin(), instants.end());
   instants.erase(std::unique(instants.begin(), instants.end()), instants.end());
   Eigen::MatrixXd map = Eigen::MatrixXd::Identity(size_, size_);
   for (std::size_t i = 0; i < instants.size(); ++i) {
-    for (std::size_t j = first; j < controllers_.size(); ++j) {
-      if (instants[i] % controllers_[j].period == 0) map = tick(j) * map;
+    for (std::size_t j = 0; j < controllers_.size(); ++j) {
+      if (ticking[j] && instants[i] % controllers_[j].period == 0) map = tick(j) * map;
     }
     const SimTime next = i + 1 < instants.size() ? instants[i + 1] : span;
     map = advance(next - instants[i]) * map;

@@ -44,15 +44,15 @@ class LiftedLoop {
   // state.
   Eigen::RowVectorXd measurement(std::size_t j) const;
 
-  // The states that ticking the controllers from `first` on moves: the plant's, and those
-  // controllers' law states and holds, in the state's order.
-  std::vector<Eigen::Index> moved_states(std::size_t first) const;
+  // The states that ticking the controllers j with ticking[j] moves: the plant's, and
+  // those controllers' law states and holds, in the state's order.
+  std::vector<Eigen::Index> moved_states(const std::vector<bool>& ticking) const;
 
-  // The state just before t = span from the state just before t = 0, the controllers from
-  // `first` on (in task order) ticking at their ticks in [0, span) and the ones before it
-  // not at all: their law states and holds stay as they are. Each ticking period divides
-  // span.
-  Eigen::MatrixXd across(SimTime span, std::size_t first);
+  // The state just before t = span from the state just before t = 0, the controllers j
+  // with ticking[j] ticking at their ticks in [0, span) (in task order at a common tick)
+  // and the others not at all: their law states and holds stay as they are. Each ticking
+  // period divides span.
+  Eigen::MatrixXd across(SimTime span, const std::vector<bool>& ticking);
 
  private:
   Eigen::MatrixXd tick(std::size_t j) const;

@@ -52,7 +52,7 @@ MultirateLoopPoles multirate_loop_poles(const LinearLoop& loop) {
                               number_text(kMaxLiftedTicks) + " ticks of the shortest"};
   }
   LiftedLoop lifted(loop);
-  const Eigen::MatrixXd monodromy = lifted.across(*T, 0);
+  const Eigen::MatrixXd monodromy = lifted.across(*T, std::vector<bool>(controllers.size(), true));
   return {LoopPoles{eigenvalues_of_live_states(monodromy), true, simtime_to_seconds(*T)}, ""};
 }
 

@@ -209,14 +209,14 @@ void print_loop_gain(std::ostream& out, const LoopGainAnalysis& g) {
   print_loop_gain_lines(out, g);
 }
 
-// A cascade's loop k, broken at its command with the loops inside it closed and those
-// outside it open (cascade_loop_gains.hpp).
+// Loop k of several, broken at its command with the loops inside and beside it closed and
+// those outside it open (cascade_loop_gains.hpp).
 void print_cascade_loop(std::ostream& out, const CascadeLoopAnalysis& l) {
   if (!l.loop_gain) return title(out, "loop gain", l.name + ": none: " + l.refusal);
   title(out, "loop gain",
         l.name + ": L(z) = " + l.loop_gain->gain.form + " at T = " + number_text(l.period_s) +
-            " s, negative feedback, broken at its command, the loops inside closed, the "
-            "loops outside open");
+            " s, negative feedback, broken at its command, the loops inside and beside "
+            "closed, the loops outside open");
   print_loop_gain_lines(out, *l.loop_gain);
 }
 

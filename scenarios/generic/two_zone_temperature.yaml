@@ -55,3 +55,4 @@ specs:
   - {metric: overshoot_pct, to: 60.0, max: 5.0}                   # zone 1's step
   - {metric: disturbance_peak, after: 60.0, max: 0.5}             # K: zone 1 under zone 2's step
   - {metric: settling_time_2, loop: heater2, from: 60.0, max: 75.0}   # s: zone 2's step, within 15 s
+  - {metric: phase_margin_min, loop: heater2, min: 60.0}          # deg: broken at q2, heater1 closed

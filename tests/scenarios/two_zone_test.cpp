@@ -3,7 +3,8 @@
 // lifted discrete model written here: the two zones by Eigen's expm of [[A, B], [0, 0]]
 // over 0.5 s, the two Tustin PI laws as difference equations, heater 2 every other tick
 // (it runs first at a common tick: it is listed first). The lifted poles of both loops
-// against the monodromy of that recursion. And the wiring errors of several plant inputs
+// against the monodromy of that recursion, and heater2's loop gain (heater1's closed)
+// against the same recursion broken at q2. And the wiring errors of several plant inputs
 // and set-points.
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -122,13 +123,48 @@ TEST_CASE("both loops lifted over 1 s have the poles of the test's own recursion
   CHECK_THAT(run_stability(*r.run).verdict(), Catch::StartsWith("closed loop stable"));
 }
 
-TEST_CASE("several plant inputs' loops have no loop gains yet, and say so", "[scenarios][mimo]") {
+TEST_CASE("heater2's loop broken at its command, heater1's closed, has the test recursion's gain",
+          "[scenarios][mimo]") {
+  // Over heater2's period (two heater 1 ticks), from q2 held to T2 at heater2's next
+  // tick: s' = F s + G q2 on s = [T1, T2, heater1's u and e], y = T2.
+  const Eigen::Matrix2d Ad = zone_step().Ad, Bd = zone_step().Bd;
+  const auto period = [&](const Eigen::Vector4d& s, double q2) {
+    Eigen::Vector2d x = s.head<2>();
+    TustinPi heater1(3.0, 0.45, h);
+    heater1.u = s(2), heater1.e = s(3);
+    for (int n = 0; n < 2; ++n) {
+      heater1.update(-x(0));
+      x = Ad * x + Bd * Eigen::Vector2d(heater1.u, q2);
+    }
+    return Eigen::Vector4d(x(0), x(1), heater1.u, heater1.e);
+  };
+  Eigen::Matrix4d F;
+  for (Eigen::Index i = 0; i < 4; ++i) F.col(i) = period(Eigen::Vector4d::Unit(i), 0.0);
+  const Eigen::Vector4d G = period(Eigen::Vector4d::Zero(), 1.0);
+  const TustinPi heater2(6.0, 0.45, 2.0 * h);
+
   const ScenarioRun run(load_scenario(kZones));
-  for (const CascadeLoopGain& gain : cascade_loop_gains(run.linear_loop())) {
-    CHECK_FALSE(gain.gain.has_value());
-    CHECK(gain.refusal ==
-          "the controllers drive several plant inputs: their loop gains are not computed yet");
+  const std::vector<CascadeLoopGain> loops = cascade_loop_gains(run.linear_loop());
+  REQUIRE(loops.size() == 2);
+  REQUIRE(loops[0].gain.has_value());
+  CHECK(loops[0].period_s == 2.0 * h);
+  CHECK(loops[0].gain->form == "C(z) P_inner(z)");
+  for (const double w : {0.05, 0.3, 1.0, 3.0}) {  // rad/s, up to pi / T
+    const std::complex<double> z = std::polar(1.0, w * 2.0 * h);
+    const std::complex<double> P =
+        (z * Eigen::Matrix4cd::Identity() - F.cast<std::complex<double>>())
+            .partialPivLu()
+            .solve(G.cast<std::complex<double>>())(1);
+    const std::complex<double> L = (heater2.b0 * z + heater2.b1) / (z - 1.0) * P;
+    INFO("w = " << w << " rad/s");
+    CHECK(std::abs(evaluate(loops[0].gain->L, z) - L) < 1e-9 * std::abs(L));
   }
+  // heater1's loop would have heater2's close around it every other period.
+  CHECK_FALSE(loops[1].gain.has_value());
+  CHECK(loops[1].refusal ==
+        "the period of the controller 'heater2' (1 s) does not divide that of the controller "
+        "'heater1' (0.5 s): the loops closed beside it would not repeat over each of its "
+        "periods");
 }
 
 TEST_CASE("several plant inputs' and set-points' wiring errors name the file, line and key",

@@ -1,20 +1,23 @@
 // Each loop of a cascade (LinearLoop::controllers, outer loops first) broken at its own
 // command, as a cascade is tuned, inner loop first: loop k's L_k(z), at its period T_k,
-// broken at its held output, with the loops inside it (the controllers listed after it)
-// closed and the loops outside it (listed before it) open, their held outputs frozen, so
-// that k's reference is an input. This is the only way to break a loop of a cascade that is
-// time-invariant: with a slower loop closed, the loop seen at a faster loop's command is
-// periodically time-varying (the slower one ticks in some of its periods and not in
-// others) and has no transfer function.
+// broken at its held output, with the loops inside it (the controllers that take its
+// output as reference, through a chain) and the loops beside it (on another plant input,
+// or another branch of a cascade) closed, and the loops outside it (its reference's
+// chain) open, their held outputs frozen, so that k's reference is an input. A loop whose
+// output reaches no plant input is frozen too: it moves nothing. This is the only way to break a
+// loop of a cascade that is time-invariant: with a slower loop closed, the loop seen at a faster
+// loop's command is periodically time-varying (the slower one ticks in some of its periods and not
+// in others) and has no transfer function.
 //
 // L_k(z) = C_k(z) P_k(z). P_k is the map over one T_k, lifted exactly (analysis/
 // lifted_loop.hpp), from the output k holds at a tick (piecewise constant over T_k,
 // through its zero-order hold) to its feedback as it measures it at its next tick: the
-// inner controllers run at their own rates inside [0, T_k), each reading its reference as
-// just written; P_k is that map's minimal realization (a state it cannot move or its
+// closed controllers run at their own rates inside [0, T_k), each reading its reference
+// as just written; P_k is that map's minimal realization (a state it cannot move or its
 // feedback does not show, as the frozen outer loops', is no part of it). k measures
-// before it writes, so P_k is strictly proper. The innermost loop has none inside it: P_k
-// is the plant from the command to its feedback through the hold, L = C(z) P_zoh(z).
+// before it writes, so P_k is strictly proper. A loop with none closed around it (the
+// innermost of a cascade) has P_k the plant from its input to its feedback through the
+// hold: L = C(z) P_zoh(z).
 #pragma once
 
 #include <optional>
@@ -35,11 +38,10 @@ struct CascadeLoopGain {
 };
 
 // One per controller of loop.controllers, in its order. A loop has none when it or a
-// controller inside it has an offset, a computation delay, jitter, a first-order or
+// loop closed around it has an offset, a computation delay, jitter, a first-order or
 // triangle hold or no error-feedback law C(z) (as multirate_loop_poles refuses them),
-// when an inner period does not divide T_k (the inner loops would not repeat over each
-// T_k) or when T_k spans more than kMaxLiftedTicks ticks of the shortest inner period.
-// None has one when the controllers drive several plant inputs.
+// when a closed loop's period does not divide T_k (it would not repeat over each T_k) or
+// when T_k spans more than kMaxLiftedTicks ticks of the shortest closed period.
 std::vector<CascadeLoopGain> cascade_loop_gains(const LinearLoop& loop);
 
 }  // namespace cosim
