@@ -28,6 +28,11 @@ std::optional<LoopGain> loop_gain(const ScenarioRun& run) {
                             Eigen::MatrixXd::Zero(1, 1), loop.zoh->period_s};
     return LoopGain{to_transfer_function(broken), "K (zI - Ad)^-1 Bd"};
   }
+  if (loop.output_feedback && loop.zoh) {
+    // At the plant input: u = -C(z) y, the observer and the gain together.
+    return LoopGain{series(*loop.output_feedback, minimal_transfer_function(*loop.zoh)),
+                    "C_obs(z) P_zoh(z)"};
+  }
   if (loop.controller && loop.zoh) {
     return LoopGain{series(*loop.controller, minimal_transfer_function(*loop.zoh)),
                     "C(z) P_zoh(z)"};

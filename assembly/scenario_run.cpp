@@ -586,6 +586,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
       linear_loop_.u_min = law->u_min;
       linear_loop_.u_max = law->u_max;
       linear_loop_.closed_loop = law->closed_loop;
+      linear_loop_.output_feedback = law->output_feedback;
     }
     add_task(c, *controller, command_input);
     if (!outer.empty()) {

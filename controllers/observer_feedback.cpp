@@ -5,6 +5,7 @@
 #include "cosim/core/eigen_conversions.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/lti/pole_placement.hpp"
+#include "cosim/lti/state_space.hpp"
 #include "roots_json.hpp"
 
 namespace cosim {
@@ -102,9 +103,12 @@ std::optional<ControlLaw> ObserverFeedback::control_law() const {
   const Eigen::MatrixXd BK = zoh_.B.col(0) * K_;
   const Eigen::MatrixXd LC = L_ * zoh_.C.row(0);
   Eigen::MatrixXd closed(2 * n, 2 * n);
+  // The compensator from y to -u = K x_hat, over the observer's own state.
+  StateSpace compensator;
   if (form_ == ObserverForm::predictive) {
     // x+ = Ad x - Bd K x_hat, x_hat+ = L C x + (Ad - Bd K - L C) x_hat.
     closed << Ad, -BK, LC, Ad - BK - LC;
+    compensator = {Ad - BK - LC, L_, K_, Eigen::MatrixXd::Zero(1, 1), zoh_.period_s};
   } else {
     // x_hat = L C x + (I - L C) x_bar; x+ = Ad x - Bd K x_hat, x_bar+ = (Ad - Bd K) x_hat.
     Eigen::MatrixXd estimate(n, 2 * n);
@@ -114,10 +118,14 @@ std::optional<ControlLaw> ObserverFeedback::control_law() const {
     closed.setZero();
     closed.topLeftCorner(n, n) = Ad;
     closed += moves * estimate;
+    // x_hat = L y + (I - L C) x_bar, x_bar+ = (Ad - Bd K) x_hat.
+    const Eigen::MatrixXd I_LC = Eigen::MatrixXd::Identity(n, n) - LC;
+    compensator = {(Ad - BK) * I_LC, (Ad - BK) * L_, K_ * I_LC, K_ * L_, zoh_.period_s};
   }
   ControlLaw law;
   law.reference_gain = kr_;
   law.closed_loop = std::move(closed);
+  law.output_feedback = to_transfer_function(compensator);
   return law;
 }
 

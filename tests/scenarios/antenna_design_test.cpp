@@ -17,11 +17,13 @@
 #include <vector>
 
 #include "cosim/analysis/comparison.hpp"
+#include "cosim/analysis/loop_gain.hpp"
 #include "cosim/analysis/loop_poles.hpp"
 #include "cosim/analysis/run_metrics.hpp"
 #include "cosim/analysis/stability.hpp"
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/assembly/scenario_run.hpp"
+#include "cosim/lti/polynomial.hpp"
 #include "tests/scenarios/finished_run.hpp"
 #include "tests/seed_references.hpp"
 #include "tests/temp_dir.hpp"
@@ -448,6 +450,35 @@ TEST_CASE("an observer-based loop's poles are the state feedback's and the obser
   const FinishedRun shipped = run_scenario("observer_feedback.yaml");
   CHECK_THAT(run_stability(*shipped.run).verdict(),
              Catch::Equals("closed loop stable (largest |z| = 0.65)"));
+}
+
+TEST_CASE("an observer-based loop's gain closes on the poles it was designed for",
+          "[scenarios][design][observer]") {
+  // Broken at the plant input, L(z) = C_obs(z) P_zoh(z) with C_obs the observer and the
+  // gain from y to -u. 1 + L = 0 is the closed loop: its roots must be the six placed
+  // poles, as for the separation principle above.
+  for (const std::string form : {"current", "predictive"}) {
+    INFO("form " << form);
+    const ScenarioRun run(load_scenario(COSIM_SOURCE_DIR
+                                        "/scenarios/antenna/observer_feedback.yaml",
+                                        {"controller.observer.form=" + form}));
+    const std::optional<LoopGain> gain = loop_gain(run);
+    REQUIRE(gain);
+    CHECK(gain->form == "C_obs(z) P_zoh(z)");
+    CHECK(gain->L.period_s == 0.1);
+    Eigen::VectorXd characteristic = gain->L.den;
+    REQUIRE(gain->L.num.size() <= characteristic.size());
+    characteristic.tail(gain->L.num.size()) += gain->L.num;
+    std::vector<double> re;
+    for (const std::complex<double>& p : poly_roots(characteristic)) {
+      CHECK(std::abs(p.imag()) < 1e-7);
+      re.push_back(p.real());
+    }
+    std::sort(re.begin(), re.end());
+    const std::vector<double> asked{0.1, 0.15, 0.2, 0.35, 0.45, 0.65};
+    REQUIRE(re.size() == asked.size());
+    for (std::size_t i = 0; i < asked.size(); ++i) CHECK(re[i] == Approx(asked[i]).margin(1e-7));
+  }
 }
 
 TEST_CASE("an observer is refused with a computation delay, and names its keys",

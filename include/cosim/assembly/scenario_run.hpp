@@ -62,8 +62,10 @@ struct LinearLoop {
   // Every signal the run adds to a plant input other than the command: (model input, signal).
   std::vector<std::pair<std::size_t, SignalPtr>> input_signals;
   double reference_gain = 0.0;  // kr, with feedback_gain
-  // An observer-based law's closed loop on the ZOH model (ControlLaw::closed_loop).
+  // An observer-based law's closed loop on the ZOH model (ControlLaw::closed_loop), and its
+  // compensator from y to -u (ControlLaw::output_feedback).
   std::optional<Eigen::MatrixXd> closed_loop;
+  std::optional<TransferFunction> output_feedback;
   // The controller's output limits (ControlLaw::u_min, u_max): the law holds inside them.
   double u_min = -std::numeric_limits<double>::infinity();
   double u_max = std::numeric_limits<double>::infinity();

@@ -27,6 +27,9 @@ struct ControlLaw {
   // A law that is neither (an observer-based one) may give the sampled closed loop's state
   // matrix on its own plant model instead, with r = 0: the loop's poles are its eigenvalues.
   std::optional<Eigen::MatrixXd> closed_loop = std::nullopt;
+  // And its map C(z) from the measured output to -u with r = 0 (u = -C(z) y): broken at
+  // the plant input, the loop gain is C(z) P_zoh(z).
+  std::optional<TransferFunction> output_feedback = std::nullopt;
 };
 
 class DiscreteController {
