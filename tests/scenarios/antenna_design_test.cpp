@@ -423,6 +423,29 @@ TEST_CASE("observer feedback from the angle alone is full-state feedback once it
   CHECK(largest_gap_from(3.0) / largest_gap_from(2.0) == Approx(std::pow(0.65, 10)).epsilon(0.02));
 }
 
+namespace {
+
+// observer_feedback.yaml with the observer in `form`.
+ScenarioRun observer_scenario(const std::string& form) {
+  return ScenarioRun(load_scenario(COSIM_SOURCE_DIR "/scenarios/antenna/observer_feedback.yaml",
+                                   {"controller.observer.form=" + form}));
+}
+
+// Against the six real poles observer_feedback.yaml places: the design's and the observer's.
+void check_placed_poles(const Roots& roots, double margin) {
+  std::vector<double> re;
+  for (const std::complex<double>& p : roots) {
+    CHECK(std::abs(p.imag()) < margin);
+    re.push_back(p.real());
+  }
+  std::sort(re.begin(), re.end());
+  const std::vector<double> asked{0.1, 0.15, 0.2, 0.35, 0.45, 0.65};
+  REQUIRE(re.size() == asked.size());
+  for (std::size_t i = 0; i < asked.size(); ++i) CHECK(re[i] == Approx(asked[i]).margin(margin));
+}
+
+}  // namespace
+
 TEST_CASE("an observer-based loop's poles are the state feedback's and the observer's",
           "[scenarios][design][observer]") {
   // The separation principle: over [x; x_hat] the sampled loop's eigenvalues are those of
@@ -430,22 +453,12 @@ TEST_CASE("an observer-based loop's poles are the state feedback's and the obser
   // 0.2 (Franklin, Powell & Workman 8.3), in either form.
   for (const std::string form : {"current", "predictive"}) {
     INFO("form " << form);
-    const ScenarioRun run(load_scenario(COSIM_SOURCE_DIR
-                                        "/scenarios/antenna/observer_feedback.yaml",
-                                        {"controller.observer.form=" + form}));
+    const ScenarioRun run(observer_scenario(form));
     const std::optional<LoopPoles> poles = loop_poles(run);
     REQUIRE(poles);
     CHECK(poles->discrete);
     CHECK(poles->period_s == 0.1);
-    std::vector<double> re;
-    for (const std::complex<double>& p : poles->poles) {
-      CHECK(std::abs(p.imag()) < 1e-9);
-      re.push_back(p.real());
-    }
-    std::sort(re.begin(), re.end());
-    const std::vector<double> asked{0.1, 0.15, 0.2, 0.35, 0.45, 0.65};
-    REQUIRE(re.size() == asked.size());
-    for (std::size_t i = 0; i < asked.size(); ++i) CHECK(re[i] == Approx(asked[i]).margin(1e-9));
+    check_placed_poles(poles->poles, 1e-9);
   }
   const FinishedRun shipped = run_scenario("observer_feedback.yaml");
   CHECK_THAT(run_stability(*shipped.run).verdict(),
@@ -459,9 +472,7 @@ TEST_CASE("an observer-based loop's gain closes on the poles it was designed for
   // poles, as for the separation principle above.
   for (const std::string form : {"current", "predictive"}) {
     INFO("form " << form);
-    const ScenarioRun run(load_scenario(COSIM_SOURCE_DIR
-                                        "/scenarios/antenna/observer_feedback.yaml",
-                                        {"controller.observer.form=" + form}));
+    const ScenarioRun run(observer_scenario(form));
     const std::optional<LoopGain> gain = loop_gain(run);
     REQUIRE(gain);
     CHECK(gain->form == "C_obs(z) P_zoh(z)");
@@ -469,15 +480,7 @@ TEST_CASE("an observer-based loop's gain closes on the poles it was designed for
     Eigen::VectorXd characteristic = gain->L.den;
     REQUIRE(gain->L.num.size() <= characteristic.size());
     characteristic.tail(gain->L.num.size()) += gain->L.num;
-    std::vector<double> re;
-    for (const std::complex<double>& p : poly_roots(characteristic)) {
-      CHECK(std::abs(p.imag()) < 1e-7);
-      re.push_back(p.real());
-    }
-    std::sort(re.begin(), re.end());
-    const std::vector<double> asked{0.1, 0.15, 0.2, 0.35, 0.45, 0.65};
-    REQUIRE(re.size() == asked.size());
-    for (std::size_t i = 0; i < asked.size(); ++i) CHECK(re[i] == Approx(asked[i]).margin(1e-7));
+    check_placed_poles(poly_roots(characteristic), 1e-7);
   }
 }
 
