@@ -28,21 +28,23 @@ std::vector<bool> reaching_inputs(const std::vector<SampledController>& controll
 
 // How each controller stands to loop k, broken at its output.
 struct LoopSides {
-  std::vector<bool> inside;   // takes k's output as reference, through a chain: closed
-  std::vector<bool> ticking;  // closed around the plant while k is broken: inside, or beside
+  std::vector<bool> inside;    // takes k's output as reference, through a chain: closed
+  std::vector<bool> ticking;   // closed around the plant while k is broken: inside, or beside
+  bool reaches_input = false;  // k's own output reaches a plant input
 };
 
 // Inside k and beside it (a loop on another plant input, or another branch of a
 // cascade), the loops that reach a plant input are closed; k's outer loops (its
 // reference's chain) and loops that reach none are frozen.
-LoopSides sides_of(const std::vector<SampledController>& controllers, std::size_t k) {
+// reaches: reaching_inputs(controllers).
+LoopSides sides_of(const std::vector<SampledController>& controllers, std::size_t k,
+                   const std::vector<bool>& reaches) {
   const std::size_t n = controllers.size();
   std::vector<bool> outer(n, false);
   for (std::optional<std::size_t> j = controllers[k].reference; j; j = controllers[*j].reference) {
     outer[*j] = true;
   }
-  const std::vector<bool> reaches = reaching_inputs(controllers);
-  LoopSides sides{std::vector<bool>(n, false), std::vector<bool>(n, false)};
+  LoopSides sides{std::vector<bool>(n, false), std::vector<bool>(n, false), reaches[k]};
   for (std::size_t j = k + 1; j < n; ++j) {
     const std::optional<std::size_t> r = controllers[j].reference;
     sides.inside[j] = r && (*r == k || sides.inside[*r]);
@@ -58,7 +60,7 @@ std::string refusal(const std::vector<SampledController>& controllers, std::size
     if (j != k && !sides.ticking[j]) continue;
     if (std::string why = lifting_refusal(controllers[j]); !why.empty()) return why;
   }
-  if (!reaching_inputs(controllers)[k]) {
+  if (!sides.reaches_input) {
     return "no chain of controllers inside " + controller_called(controllers[k]) +
            " takes its output as reference: it drives nothing";
   }
@@ -105,9 +107,10 @@ std::vector<CascadeLoopGain> cascade_loop_gains(const LinearLoop& loop) {
   const std::vector<SampledController>& controllers = loop.controllers;
   std::vector<CascadeLoopGain> loops;
   std::optional<LiftedLoop> lifted;  // built for the first loop that has a gain
+  const std::vector<bool> reaches = reaching_inputs(controllers);
   for (std::size_t k = 0; k < controllers.size(); ++k) {
     const SampledController& c = controllers[k];
-    const LoopSides sides = sides_of(controllers, k);
+    const LoopSides sides = sides_of(controllers, k, reaches);
     CascadeLoopGain gain{c.name, simtime_to_seconds(c.period), std::nullopt,
                          refusal(controllers, k, sides)};
     if (gain.refusal.empty()) {

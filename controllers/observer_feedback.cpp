@@ -100,32 +100,28 @@ double ObserverFeedback::update(double reference, std::span<const double> measur
 std::optional<ControlLaw> ObserverFeedback::control_law() const {
   const Eigen::Index n = zoh_.A.rows();
   const Eigen::MatrixXd& Ad = zoh_.A;
-  const Eigen::MatrixXd BK = zoh_.B.col(0) * K_;
-  const Eigen::MatrixXd LC = L_ * zoh_.C.row(0);
-  Eigen::MatrixXd closed(2 * n, 2 * n);
-  // The compensator from y to -u = K x_hat, over the observer's own state.
-  StateSpace compensator;
+  const Eigen::VectorXd Bd = zoh_.B.col(0);
+  const Eigen::RowVectorXd Cd = zoh_.C.row(0);
+  const Eigen::MatrixXd BK = Bd * K_;
+  const Eigen::MatrixXd LC = L_ * Cd;
+  // The compensator from y to -u = K x_hat, over the observer's own state x_c.
+  StateSpace c;
   if (form_ == ObserverForm::predictive) {
-    // x+ = Ad x - Bd K x_hat, x_hat+ = L C x + (Ad - Bd K - L C) x_hat.
-    closed << Ad, -BK, LC, Ad - BK - LC;
-    compensator = {Ad - BK - LC, L_, K_, Eigen::MatrixXd::Zero(1, 1), zoh_.period_s};
+    // x_c = x_hat: x_hat+ = (Ad - Bd K - L C) x_hat + L y.
+    c = {Ad - BK - LC, L_, K_, Eigen::MatrixXd::Zero(1, 1), zoh_.period_s};
   } else {
-    // x_hat = L C x + (I - L C) x_bar; x+ = Ad x - Bd K x_hat, x_bar+ = (Ad - Bd K) x_hat.
-    Eigen::MatrixXd estimate(n, 2 * n);
-    estimate << LC, Eigen::MatrixXd::Identity(n, n) - LC;
-    Eigen::MatrixXd moves(2 * n, n);
-    moves << -BK, Ad - BK;
-    closed.setZero();
-    closed.topLeftCorner(n, n) = Ad;
-    closed += moves * estimate;
-    // x_hat = L y + (I - L C) x_bar, x_bar+ = (Ad - Bd K) x_hat.
+    // x_c = x_bar: x_hat = L y + (I - L C) x_bar, x_bar+ = (Ad - Bd K) x_hat.
     const Eigen::MatrixXd I_LC = Eigen::MatrixXd::Identity(n, n) - LC;
-    compensator = {(Ad - BK) * I_LC, (Ad - BK) * L_, K_ * I_LC, K_ * L_, zoh_.period_s};
+    c = {(Ad - BK) * I_LC, (Ad - BK) * L_, K_ * I_LC, K_ * L_, zoh_.period_s};
   }
+  // Around the plant, u = -(C_c x_c + D_c C x): x+ = (Ad - Bd D_c C) x - Bd C_c x_c and
+  // x_c+ = A_c x_c + B_c C x.
+  Eigen::MatrixXd closed(2 * n, 2 * n);
+  closed << Ad - Bd * c.D * Cd, -Bd * c.C, c.B * Cd, c.A;
   ControlLaw law;
   law.reference_gain = kr_;
   law.closed_loop = std::move(closed);
-  law.output_feedback = to_transfer_function(compensator);
+  law.output_feedback = to_transfer_function(c);
   return law;
 }
 

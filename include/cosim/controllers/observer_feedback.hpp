@@ -48,8 +48,9 @@ class ObserverFeedback final : public DiscreteController {
   std::size_t measurement_count() const override { return 1; }
   double update(double reference, std::span<const double> measured_output) override;
   nlohmann::json describe() const override;
-  // The closed loop on zoh with r = 0, over [x; x_hat] (predictive) or [x; x_bar] (current):
-  // its eigenvalues are those of Ad - Bd K and of the error matrix (the separation principle).
+  // The compensator from y to -u (the observer and K) and, around zoh with r = 0, the
+  // closed loop over [x; x_hat] (predictive) or [x; x_bar] (current): its eigenvalues are
+  // those of Ad - Bd K and of the error matrix (the separation principle).
   std::optional<ControlLaw> control_law() const override;
 
   // x_hat(k) after the k-th update for the current form; the estimate the next update
