@@ -26,14 +26,23 @@ PlantModel plant_model(const ScenarioRun& run) {
   return p;
 }
 
+// Each frequency-domain spec on its loop's gain: the scenario's loop, or the loop of the
+// controller it names (spec.loop, one of `loops`).
 std::vector<FrequencySpecResult> frequency_specs(const std::vector<SpecCheck>& specs,
-                                                 const std::optional<LoopGain>& gain) {
+                                                 const std::optional<LoopGainAnalysis>& gain,
+                                                 const std::vector<CascadeLoopAnalysis>& loops) {
   std::vector<FrequencySpecResult> results;
   for (const SpecCheck& spec : specs) {
     if (!is_frequency_spec(spec)) continue;
-    const FrequencySpecValue v =
-        gain ? evaluate_frequency_spec(spec, gain->L)
-             : FrequencySpecValue{std::nan(""), std::nullopt, "the loop has no loop gain"};
+    const std::optional<LoopGainAnalysis>* read = &gain;
+    std::string refusal = "the loop has no loop gain";
+    for (const CascadeLoopAnalysis& loop : loops) {
+      if (spec.loop.empty() || loop.name != spec.loop) continue;
+      read = &loop.loop_gain;
+      refusal = loop.refusal;
+    }
+    const FrequencySpecValue v = *read ? evaluate_frequency_spec(spec, (*read)->gain.L)
+                                       : FrequencySpecValue{std::nan(""), std::nullopt, refusal};
     results.push_back({spec, v, spec.passes(v.value)});
   }
   return results;
@@ -74,7 +83,7 @@ LoopAnalysis analyze_loop(const ScenarioRun& run) {
   }
   const std::optional<LoopGain> gain = loop_gain(run);
   if (gain) a.loop_gain = LoopGainAnalysis{*gain, stability_margins(gain->L)};
-  a.specs = frequency_specs(run.scenario().specs, gain);
+  a.specs = frequency_specs(run.scenario().specs, a.loop_gain, a.cascade_loops);
   return a;
 }
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cosim/analysis/cascade_loop_gains.hpp"
+#include "cosim/analysis/loop_analysis.hpp"
 #include "cosim/analysis/multirate_poles.hpp"
 #include "cosim/analysis/stability.hpp"
 #include "cosim/core/error.hpp"
@@ -159,6 +160,16 @@ TEST_CASE("heater2's loop broken at its command, heater1's closed, has the test 
     INFO("w = " << w << " rad/s");
     CHECK(std::abs(evaluate(loops[0].gain->L, z) - L) < 1e-9 * std::abs(L));
   }
+  // The spec on heater2's loop reads that gain, in the analysis as in the run.
+  const std::vector<FrequencySpecResult> specs = analyze_loop(run).specs;
+  REQUIRE(specs.size() == 1);
+  const test::FinishedRun finished = test::run_to_end(kZones);
+  const auto in_run = std::find_if(
+      finished.verdicts.begin(), finished.verdicts.end(),
+      [&](const SpecVerdict& v) { return metric_label(v.spec) == metric_label(specs[0].spec); });
+  REQUIRE(in_run != finished.verdicts.end());
+  CHECK(specs[0].value.value == Approx(in_run->value).epsilon(1e-12));
+  CHECK(specs[0].pass);
   // heater1's loop would have heater2's close around it every other period.
   CHECK_FALSE(loops[1].gain.has_value());
   CHECK(loops[1].refusal ==
