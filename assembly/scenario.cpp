@@ -449,11 +449,8 @@ Scenario load_scenario(const std::filesystem::path& path, const std::vector<std:
     if (sensor.has("quantization"))
       s.quantization_step = sensor.non_negative_number("quantization");
     sensor.allow("quantization");
-    if (sensor.has("anti_aliasing")) {
-      ParameterMap filter = sensor.map("anti_aliasing");
-      s.anti_aliasing_cutoff_hz = filter.positive_number("cutoff_hz");
-      filter.reject_unknown_keys();
-    }
+    if (sensor.has("anti_aliasing"))
+      s.anti_aliasing_cutoff_hz = parse_anti_aliasing(sensor.map("anti_aliasing"));
     sensor.allow("anti_aliasing");
     sensor.reject_unknown_keys();
   }

@@ -36,6 +36,19 @@ bool noise_in_plant(const Scenario& s, bool analog) {
   return s.sensor_noise.signal && (analog || s.anti_aliasing_cutoff_hz);
 }
 
+// A named sensor's anti-aliasing filter is the component NAME_filter; its noise signal
+// enters the plant by the input NAME_noise, so that the filter sees it.
+std::string filter_of(const SensorSpec& sensor) { return sensor.name + "_filter"; }
+std::string noise_input_of(const SensorSpec& sensor) { return sensor.name + "_noise"; }
+bool noise_enters_filter(const SensorSpec& sensor) {
+  return sensor.noise.signal && sensor.anti_aliasing_cutoff_hz;
+}
+
+// The plant output a named sensor reads: its filter's, when it has one.
+std::string read_output(const SensorSpec& sensor) {
+  return sensor.anti_aliasing_cutoff_hz ? filter_of(sensor) + ".y" : sensor.output.value;
+}
+
 // The analog baseline closes the loop inside the plant: controller.u = r - (y + n), and
 // the controller's output drives the component input that the command input drives.
 // An analog controller sees the sensor's noise signal n(t) as the continuous signal it
@@ -95,7 +108,7 @@ void check_connection(const Plant& plant, const Located<Connection>& c) {
 void check_internal_names(const Scenario& s, bool analog) {
   struct Taken {
     std::string name;
-    const char* by;
+    std::string by;
   };
   std::vector<Taken> components, inputs;
   if (analog) {
@@ -106,6 +119,20 @@ void check_internal_names(const Scenario& s, bool analog) {
     components.push_back({kSensorFilter, "the sensor's anti-aliasing filter"});
   }
   if (noise_in_plant(s, analog)) inputs.push_back({kAnalogNoise, "the sensor's noise signal"});
+  for (const SensorSpec& sensor : s.sensors) {
+    const std::string by = "sensors." + sensor.name;
+    if (sensor.anti_aliasing_cutoff_hz) {
+      for (const Taken& t : components) {
+        if (t.name == filter_of(sensor)) {
+          throw InputError(sensor.output.location + ": " + by + ": its filter's name '" + t.name +
+                           "' is used by " + t.by + "; rename the sensor");
+        }
+      }
+      components.push_back({filter_of(sensor), by + "'s anti-aliasing filter"});
+    }
+    if (noise_enters_filter(sensor))
+      inputs.push_back({noise_input_of(sensor), by + "'s noise signal"});
+  }
   const auto check = [&](const std::string& name, const std::string& location,
                          const std::vector<Taken>& taken, const char* section, const char* what) {
     for (const Taken& t : taken) {
@@ -143,6 +170,19 @@ void require_driven(const Plant& plant, const PlantSpec& spec) {
   }
 }
 
+// The anti-aliasing filter `name` in front of the plant output `measured`, with the plant
+// input `noise_input` adding a noise signal to what it filters ("" for none).
+void add_anti_aliasing_filter(Plant& plant, const std::string& name, double cutoff_hz,
+                              const std::string& measured, const std::string& noise_input) {
+  plant.add(std::make_unique<LtiComponent>(name, anti_aliasing_filter(cutoff_hz)));
+  const std::string in = name + ".u";
+  const Component* component = component_of(plant, measured);
+  const std::string out = measured.substr(measured.find('.') + 1);
+  // A wrong output is reported once the plant is built, at its own line.
+  if (component && contains(component->output_names(), out)) plant.connect(measured, in);
+  if (!noise_input.empty()) plant.connect_input(noise_input, in);
+}
+
 std::unique_ptr<Plant> build_plant(const Scenario& s, const ComponentRegistry& registry,
                                    const std::optional<TransferFunction>& analog) {
   check_internal_names(s, analog.has_value());
@@ -161,15 +201,15 @@ std::unique_ptr<Plant> build_plant(const Scenario& s, const ComponentRegistry& r
   for (const PlantInput& input : s.plant.inputs) plant->connect_input(input.name, input.to);
   require_driven(*plant, s.plant);
   if (s.anti_aliasing_cutoff_hz) {
-    plant->add(std::make_unique<LtiComponent>(kSensorFilter,
-                                              anti_aliasing_filter(*s.anti_aliasing_cutoff_hz)));
-    const std::string in = std::string(kSensorFilter) + ".u";
-    const Component* measured = component_of(*plant, s.plant.output.value);
-    const std::string out = s.plant.output.value.substr(s.plant.output.value.find('.') + 1);
-    // A wrong plant.output is reported below, at its own line.
-    if (measured && contains(measured->output_names(), out))
-      plant->connect(s.plant.output.value, in);
-    if (noise_in_plant(s, analog.has_value())) plant->connect_input(kAnalogNoise, in);
+    add_anti_aliasing_filter(*plant, kSensorFilter, *s.anti_aliasing_cutoff_hz,
+                             s.plant.output.value,
+                             noise_in_plant(s, analog.has_value()) ? kAnalogNoise : "");
+  }
+  for (const SensorSpec& sensor : s.sensors) {
+    if (!sensor.anti_aliasing_cutoff_hz) continue;
+    add_anti_aliasing_filter(*plant, filter_of(sensor), *sensor.anti_aliasing_cutoff_hz,
+                             sensor.output.value,
+                             noise_enters_filter(sensor) ? noise_input_of(sensor) : "");
   }
   if (analog) add_analog_controller(*plant, s, *analog);
   try {
@@ -248,7 +288,7 @@ std::optional<FeedbackRoute> feedback_route(const Scenario& s, const ControllerS
   std::vector<std::string> sensors;
   for (std::size_t i = 0; i < s.sensors.size(); ++i) {
     if (s.sensors[i].name == c.feedback) {
-      return FeedbackRoute{*plant.find_output(s.sensors[i].output.value), i};
+      return FeedbackRoute{*plant.find_output(read_output(s.sensors[i])), i};
     }
     sensors.push_back(s.sensors[i].name);
   }
@@ -466,6 +506,11 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
     linear_loop_.input_signals.push_back(
         {*bare_plant->find_input(kAnalogNoise), s.sensor_noise.signal});
   }
+  for (const SensorSpec& named : s.sensors) {
+    if (!noise_enters_filter(named)) continue;
+    linear_loop_.input_signals.push_back(
+        {*bare_plant->find_input(noise_input_of(named)), named.noise.signal});
+  }
 
   std::optional<AssembledController> controller;
   std::vector<AssembledController> outer;  // s.outer_controllers'
@@ -505,8 +550,9 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
   sensor_ = std::make_unique<Sensor>(SensorParameters{sensor_signal, s.sensor_noise.std,
                                                       s.sensor_noise.seed, s.quantization_step});
   for (const SensorSpec& named : s.sensors) {
-    named_sensors_.push_back(std::make_unique<Sensor>(SensorParameters{
-        named.noise.signal, named.noise.std, named.noise.seed, named.quantization_step}));
+    const SignalPtr signal = noise_enters_filter(named) ? nullptr : named.noise.signal;
+    named_sensors_.push_back(std::make_unique<Sensor>(
+        SensorParameters{signal, named.noise.std, named.noise.seed, named.quantization_step}));
   }
   SimulationOptions options;
   options.duration = seconds_to_simtime(s.duration_s);
@@ -524,6 +570,10 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
   };
   if (noise_in_plant(s, analog.has_value())) {
     drive(*plant_->find_input(kAnalogNoise), s.sensor_noise.signal);
+  }
+  for (const SensorSpec& named : s.sensors) {
+    if (noise_enters_filter(named))
+      drive(*plant_->find_input(noise_input_of(named)), named.noise.signal);
   }
   for (const auto& [input, signal] : s.input_disturbances) {
     drive(*plant_->find_input(input), signal);

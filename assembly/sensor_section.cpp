@@ -21,6 +21,12 @@ SensorNoiseSpec parse_sensor_noise(ParameterMap m, SignalReading& signals) {
   return noise;
 }
 
+double parse_anti_aliasing(ParameterMap m) {
+  const double cutoff_hz = m.positive_number("cutoff_hz");
+  m.reject_unknown_keys();
+  return cutoff_hz;
+}
+
 std::vector<SensorSpec> parse_sensors(ParameterMap m, SignalReading& signals) {
   std::vector<SensorSpec> sensors;
   for (const std::string& name : m.keys()) {
@@ -35,6 +41,9 @@ std::vector<SensorSpec> parse_sensors(ParameterMap m, SignalReading& signals) {
     if (sensor.has("quantization"))
       s.quantization_step = sensor.non_negative_number("quantization");
     sensor.allow("quantization");
+    if (sensor.has("anti_aliasing"))
+      s.anti_aliasing_cutoff_hz = parse_anti_aliasing(sensor.map("anti_aliasing"));
+    sensor.allow("anti_aliasing");
     sensor.reject_unknown_keys();
     sensors.push_back(std::move(s));
   }

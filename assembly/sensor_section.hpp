@@ -14,8 +14,11 @@ namespace cosim {
 // {signal, std, seed}: the noise of a measurement.
 SensorNoiseSpec parse_sensor_noise(ParameterMap m, SignalReading& signals);
 
-// The `sensors:` mapping, name -> {output, noise, quantization}. Whether each output exists
-// is checked against the assembled plant (ScenarioRun), at its line.
+// {cutoff_hz}: a sensor's anti-aliasing filter, its cutoff [Hz].
+double parse_anti_aliasing(ParameterMap m);
+
+// The `sensors:` mapping, name -> {output, noise, quantization, anti_aliasing}. Whether each output
+// exists is checked against the assembled plant (ScenarioRun), at its line.
 std::vector<SensorSpec> parse_sensors(ParameterMap m, SignalReading& signals);
 
 // A sensor that no controller's feedback names is a warning in s.warnings: it is read by

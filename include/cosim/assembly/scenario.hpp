@@ -90,13 +90,15 @@ struct SensorNoiseSpec {
   std::uint64_t seed = 0;
 };
 
-// sensors: a named measurement of a plant output (noise, then quantization), read by each
-// controller whose feedback names it, through a path of its own (models/sensor.hpp).
+// sensors: a named measurement of a plant output (an optional anti-aliasing filter, noise,
+// then quantization), read by each controller whose feedback names it, through a path of
+// its own (models/sensor.hpp).
 struct SensorSpec {
   std::string name;
   Located<std::string> output;  // "component.output", at the line of sensors.NAME.output
   SensorNoiseSpec noise;
   double quantization_step = 0.0;
+  std::optional<double> anti_aliasing_cutoff_hz;  // anti_aliasing.cutoff_hz
 };
 
 struct SpecCheck {
