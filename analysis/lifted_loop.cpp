@@ -16,6 +16,10 @@ std::string lifting_refusal(const SampledController& c) {
   if (c.delay != 0) return controller_called(c) + " has a computation delay";
   if (c.jittered) return controller_called(c) + " has tick jitter";
   if (c.varying_execution) return controller_called(c) + " has an execution time that varies";
+  if (!c.reads_between_ticks_of.empty()) {
+    return controller_called(c) + " reads the sensor '" + c.reads_between_ticks_of +
+           "' between the sensor's ticks";
+  }
   if (c.hold != HoldKind::zero_order)
     return controller_called(c) + " has a " + std::string(hold_name(c.hold)) + " hold";
   if (!c.law || !c.law->error_feedback)

@@ -68,7 +68,7 @@ LoopAnalysis analyze_loop(const ScenarioRun& run) {
     a.controller =
         ControllerModel{run.controller_description(), loop.controller, loop.feedback_gain};
   }
-  if (loop.controllers.size() > 1) {
+  if (loop.lifted()) {
     MultirateLoopPoles lifted = multirate_loop_poles(loop);
     a.closed_loop = std::move(lifted.poles);
     a.closed_loop_refusal = std::move(lifted.refusal);

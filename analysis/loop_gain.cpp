@@ -21,6 +21,8 @@ Eigen::RowVectorXd sampled_feedback_gain(const Eigen::RowVectorXd& K, const Stat
 std::optional<LoopGain> loop_gain(const ScenarioRun& run) {
   if (run.discrete()) return std::nullopt;
   const LinearLoop& loop = run.linear_loop();
+  // A lifted loop's gains are its controllers' own (cascade_loop_gains.hpp).
+  if (loop.lifted()) return std::nullopt;
   if (loop.feedback_gain && loop.zoh) {
     // At the plant input: u = -K x, so L(z) = K (zI - Ad)^-1 Bd.
     const StateSpace broken{loop.zoh->A, loop.zoh->B,

@@ -66,7 +66,7 @@ std::optional<LoopPoles> loop_poles(const ScenarioRun& run) {
     return unity_feedback_loop_poles(*d->controller(), d->plant());
   }
   const LinearLoop& loop = run.linear_loop();
-  if (loop.controllers.size() > 1) return multirate_loop_poles(loop).poles;
+  if (loop.lifted()) return multirate_loop_poles(loop).poles;
   if (loop.closed_loop && loop.zoh) {
     const Eigen::VectorXcd eig = loop.closed_loop->eigenvalues();
     return LoopPoles{Roots(eig.data(), eig.data() + eig.size()), true, loop.zoh->period_s};

@@ -56,8 +56,9 @@ nlohmann::json Stability::to_json() const {
 Stability loop_stability(const ScenarioRun& run) {
   Stability s;
   s.closed_loop = run.scenario().controller.has_value();
-  if (!run.discrete() && run.linear_loop().controllers.size() > 1) {
-    // Several controllers: the lifted loop's poles, or why there are none.
+  if (!run.discrete() && run.linear_loop().lifted()) {
+    // Several controllers, or a sensor's own ticks: the lifted loop's poles, or why there
+    // are none.
     MultirateLoopPoles lifted = multirate_loop_poles(run.linear_loop());
     s.loop = std::move(lifted.poles);
     s.no_model = std::move(lifted.refusal);

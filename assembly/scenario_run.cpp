@@ -404,9 +404,32 @@ nlohmann::json describe_controller(const ControllerSpec& c, const ControllerBuil
   return d;
 }
 
+// The named sensor c reads when some of c's ticks fall between that sensor's own ticks;
+// "" when c samples at its ticks. Its first tick must not come before the sensor's.
+std::string reads_between_ticks_of(const Scenario& s, const ControllerSpec& c,
+                                   const AssembledController& a) {
+  if (!a.route || !a.route->sensor) return "";
+  const SensorSpec& sensor = s.sensors[*a.route->sensor];
+  if (sensor.period_s == 0.0) return "";
+  const SimTime period = seconds_to_simtime(sensor.period_s);
+  const SimTime offset = seconds_to_simtime(sensor.offset_s);
+  const SimTime reader_offset = seconds_to_simtime(c.offset_s);
+  if (offset > reader_offset) {
+    throw InputError(sensor.output.location + ": sensors." + sensor.name +
+                     ".offset: " + time_text(sensor.offset_s) + " s is after the first tick of " +
+                     (c.name.empty() ? "the controller" : "the controller '" + c.name + "'") +
+                     " that reads it (" + time_text(c.offset_s) +
+                     " s), which would have no reading yet");
+  }
+  const bool on_ticks = !c.jitter.active() && seconds_to_simtime(c.period_s) % period == 0 &&
+                        (reader_offset - offset) % period == 0;
+  return on_ticks ? "" : sensor.name;
+}
+
 // c as the lifted analysis reads it, following the task `reference` (none: a set-point),
 // driving the plant input `drives` ("" for none).
-SampledController sampled_controller(const ControllerSpec& c, const AssembledController& a,
+SampledController sampled_controller(const Scenario& s, const ControllerSpec& c,
+                                     const AssembledController& a,
                                      std::optional<std::size_t> reference, std::string drives) {
   return {c.name,
           seconds_to_simtime(c.period_s),
@@ -418,7 +441,8 @@ SampledController sampled_controller(const ControllerSpec& c, const AssembledCon
           a.build.controller->control_law(),
           a.fed_back,
           reference,
-          c.hold};
+          c.hold,
+          reads_between_ticks_of(s, c, a)};
 }
 
 // The task of the controller `name` of a controllers: list: the outer loops in file
@@ -563,6 +587,15 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
   simulator_->set_reference(s.setpoint);
   simulator_->set_output(*plant_->find_output(s.plant.output.value), sensor_.get());
   simulator_->set_measured_output(*plant_->find_output(measured_output(s)));
+  for (std::size_t i = 0; i < s.sensors.size(); ++i) {
+    const SensorSpec& named = s.sensors[i];
+    sensor_tasks_.push_back(
+        named.period_s == 0.0 ? std::nullopt
+                              : std::optional(simulator_->add_sensor_task(
+                                    PeriodicTask(seconds_to_simtime(named.period_s),
+                                                 seconds_to_simtime(named.offset_s)),
+                                    *plant_->find_output(read_output(named)), *named_sensors_[i])));
+  }
   // Every signal the simulator adds to a plant input, kept for the linear watch.
   const auto drive = [&](std::size_t input, const SignalPtr& signal) {
     simulator_->add_input_signal(input, signal);
@@ -598,7 +631,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
                               std::optional<std::size_t> drives) {
       const std::optional<std::size_t> reference = reference_task(s, c);
       linear_loop_.controllers.push_back(
-          sampled_controller(c, a, reference, drives ? plant_->input_names()[*drives] : ""));
+          sampled_controller(s, c, a, reference, drives ? plant_->input_names()[*drives] : ""));
       const std::size_t task =
           simulator_->add_control_task(control_task(c, std::move(a.build), drives));
       if (reference) simulator_->set_task_reference(task, *reference);
@@ -606,8 +639,12 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
         simulator_->set_task_setpoint(task, s.setpoints[*setpoint].second);
       }
       if (a.route) {
+        const std::optional<std::size_t> sensor_task =
+            a.route->sensor ? sensor_tasks_[*a.route->sensor] : std::nullopt;
         simulator_->set_task_feedback(
-            task, a.fed_back, a.route->sensor ? named_sensors_[*a.route->sensor].get() : nullptr);
+            task, a.fed_back,
+            a.route->sensor && !sensor_task ? named_sensors_[*a.route->sensor].get() : nullptr);
+        if (sensor_task) simulator_->set_task_sensor(task, *sensor_task);
       }
       if (c.hold != HoldKind::zero_order) simulator_->set_task_hold(task, c.hold);
       if (c.execution.active()) simulator_->set_task_execution(task, c.execution);

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <string>
 
+#include "assembly/scenario_time.hpp"
 #include "assembly/signal_name.hpp"
 #include "cosim/assembly/signal_parser.hpp"
+#include "cosim/core/text.hpp"
 
 namespace cosim {
 
@@ -44,6 +46,19 @@ std::vector<SensorSpec> parse_sensors(ParameterMap m, SignalReading& signals) {
     if (sensor.has("anti_aliasing"))
       s.anti_aliasing_cutoff_hz = parse_anti_aliasing(sensor.map("anti_aliasing"));
     sensor.allow("anti_aliasing");
+    if (sensor.has("period")) {
+      s.period_s = time_span(sensor, "period");
+      sensor.require_within("period", Limit::controller_ticks,
+                            ticks_over(signals.duration_s, s.period_s),
+                            "sensor ticks (duration " + time_text(signals.duration_s) +
+                                " s / period " + time_text(s.period_s) + " s + 1)");
+      if (sensor.has("offset")) s.offset_s = time_point(sensor, "offset");
+      if (s.offset_s >= s.period_s) sensor.fail("offset", "must be below the period");
+    } else if (sensor.has("offset")) {
+      sensor.fail("offset", "a sensor with an offset needs a period of its own");
+    }
+    sensor.allow("period");
+    sensor.allow("offset");
     sensor.reject_unknown_keys();
     sensors.push_back(std::move(s));
   }

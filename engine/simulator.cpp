@@ -172,8 +172,27 @@ std::size_t Simulator::add_control_task(ControlTask task) {
                     nullptr,
                     std::nullopt,
                     nullptr,
-                    {}});
+                    {},
+                    std::nullopt});
   return tasks_.size() - 1;
+}
+
+std::size_t Simulator::add_sensor_task(PeriodicTask schedule, std::size_t plant_output,
+                                       Measurement& sensor) {
+  if (plant_ == nullptr) throw InputError("a discrete plant's sensor is read at its samples");
+  if (plant_output >= plant_->output_count()) {
+    throw InputError("a sensor reads plant output " + std::to_string(plant_output) +
+                     ", which the plant does not have");
+  }
+  sensor_tasks_.push_back({schedule, plant_output, &sensor, 0, 0, 0.0});
+  return sensor_tasks_.size() - 1;
+}
+
+void Simulator::set_task_sensor(std::size_t task, std::size_t sensor) {
+  if (task >= tasks_.size() || sensor >= sensor_tasks_.size()) {
+    throw InputError("a task reads a sensor task, and both must have been added");
+  }
+  tasks_[task].sensor_task = sensor;
 }
 
 void Simulator::set_task_reference(std::size_t task, std::size_t source) {
@@ -461,6 +480,11 @@ RunStats Simulator::run() {
     ts.sensor = source != nullptr ? source->path_for_task(i) : nullptr;
     ts.y_meas = std::numeric_limits<double>::quiet_NaN();
   }
+  for (SensorTask& st : sensor_tasks_) {
+    st.next_tick = st.schedule.first_tick_at_or_after(0);
+    st.due = st.schedule.tick(st.next_tick);
+    st.reading = std::numeric_limits<double>::quiet_NaN();
+  }
 
   std::vector<std::string> column_names =
       plant_ ? plant_->state_names() : discrete_->column_names();
@@ -522,6 +546,12 @@ RunStats Simulator::run() {
     if (tasks_.empty() && log_due) {
       y_meas_ = sensor_ != nullptr ? sensor_->measure(t_s, y_true) : y_true;
     }
+    // The sensors that tick now read before the controllers that tick now.
+    for (SensorTask& st : sensor_tasks_) {
+      if (st.due != t) continue;
+      st.reading = st.sensor->measure(t_s, outputs[st.plant_output]);
+      st.due = st.schedule.tick(++st.next_tick);
+    }
 
     // 3-4. Run the controllers that are due and write the holds.
     double r = reference_->value(t_s);
@@ -530,10 +560,14 @@ RunStats Simulator::run() {
     for (std::size_t task = 0; task < tasks_.size(); ++task) {
       TaskState& ts = tasks_[task];
       if (ts.due != t) continue;
-      // Read once per tick whether or not a sampler uses it, so the path's stream
-      // depends on the task's ticks alone.
-      const double sensed = ts.feedback_output ? outputs[*ts.feedback_output] : y_true;
-      ts.y_meas = ts.sensor != nullptr ? ts.sensor->measure(t_s, sensed) : sensed;
+      if (ts.sensor_task) {
+        ts.y_meas = sensor_tasks_[*ts.sensor_task].reading;
+      } else {
+        // Read once per tick whether or not a sampler uses it, so the path's stream
+        // depends on the task's ticks alone.
+        const double sensed = ts.feedback_output ? outputs[*ts.feedback_output] : y_true;
+        ts.y_meas = ts.sensor != nullptr ? ts.sensor->measure(t_s, sensed) : sensed;
+      }
       for (std::size_t i = 0; i < ts.task.samplers.size(); ++i) {
         ts.measurements[i] = ts.task.samplers[i].sample(states, outputs, ts.y_meas);
       }
@@ -595,6 +629,7 @@ RunStats Simulator::run() {
       next = std::min(next, ts.due);
       if (ts.pending) next = std::min(next, ts.pending->first);
     }
+    for (const SensorTask& st : sensor_tasks_) next = std::min(next, st.due);
     if (next_breakpoint < breakpoints.size()) {
       next = std::min(next, breakpoints[next_breakpoint].time);
     }

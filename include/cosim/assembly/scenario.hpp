@@ -99,6 +99,10 @@ struct SensorSpec {
   SensorNoiseSpec noise;
   double quantization_step = 0.0;
   std::optional<double> anti_aliasing_cutoff_hz;  // anti_aliasing.cutoff_hz
+  // Its own ticks at offset + k period [s], each reading held for every controller that reads
+  // it; period 0: it is read at each reader's ticks, on a path of its own per reader.
+  double period_s = 0.0;
+  double offset_s = 0.0;
 };
 
 struct SpecCheck {

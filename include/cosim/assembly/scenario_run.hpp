@@ -36,6 +36,9 @@ struct SampledController {
   // The earlier controller whose held output is its reference; none: the set-point.
   std::optional<std::size_t> reference;
   HoldKind hold = HoldKind::zero_order;  // between its writes
+  // The sensor it reads when some of its ticks fall between that sensor's own ticks (it
+  // then reads an older value); "" when it samples at its ticks.
+  std::string reads_between_ticks_of;
 };
 
 // The loop's linear pieces, for the analysis: the plant alone (an analog controller is
@@ -69,6 +72,13 @@ struct LinearLoop {
   // The controller's output limits (ControlLaw::u_min, u_max): the law holds inside them.
   double u_min = -std::numeric_limits<double>::infinity();
   double u_max = std::numeric_limits<double>::infinity();
+
+  // The loop is analysed lifted (analysis/multirate_poles.hpp): several controllers, or one
+  // that reads a sensor between the sensor's ticks, as no single-rate model has it.
+  bool lifted() const {
+    return controllers.size() > 1 ||
+           (controllers.size() == 1 && !controllers.front().reads_between_ticks_of.empty());
+  }
 };
 
 class ScenarioRun {
@@ -113,6 +123,8 @@ class ScenarioRun {
   std::unique_ptr<Plant> plant_;
   std::unique_ptr<Sensor> sensor_;                      // y's
   std::vector<std::unique_ptr<Sensor>> named_sensors_;  // Scenario::sensors'
+  // The simulator's sensor task of each of them that ticks on its own (SensorSpec::period_s).
+  std::vector<std::optional<std::size_t>> sensor_tasks_;
   std::unique_ptr<Simulator> simulator_;
   nlohmann::json controller_description_;
   LinearLoop linear_loop_;

@@ -124,6 +124,16 @@ class Simulator final : private OdeSystem, private ForcedLinearSystem, private D
   // or exactly when sensor is null. Its reading is what its measured-output samplers and its
   // reading column show. Call before run().
   void set_task_feedback(std::size_t task, std::size_t plant_output, Measurement* sensor);
+  // A sensor with ticks of its own: at each, it reads the plant output `plant_output`
+  // through `sensor` and holds the reading until its next tick, whoever reads it (one
+  // measurement path: its draws follow its ticks alone). At an instant where it and
+  // controllers tick, it reads first. Returns its index, for set_task_sensor. Not for a
+  // discrete plant; call before run().
+  std::size_t add_sensor_task(PeriodicTask schedule, std::size_t plant_output, Measurement& sensor);
+  // `task`'s reading is the held reading of sensor task `sensor` (NaN before its first
+  // tick), what its measured-output samplers and its reading column show, instead of one it
+  // takes itself (set_task_feedback). Call before run().
+  void set_task_sensor(std::size_t task, std::size_t sensor);
   // The computation of `task`'s jobs takes its computation delay plus a draw of
   // execution.extra, and may outlast the period: the task then skips releases or starts
   // late, per execution.overrun (execution_time.hpp). Not for a discrete plant; call
@@ -175,7 +185,16 @@ class Simulator final : private OdeSystem, private ForcedLinearSystem, private D
     // exactly); none: y's measured output through y's sensor.
     std::optional<std::size_t> feedback_output;
     Measurement* feedback_sensor = nullptr;
-    ExecutionSpread execution;  // none unless set: every job computes for the delay
+    ExecutionSpread execution;               // none unless set: every job computes for the delay
+    std::optional<std::size_t> sensor_task;  // whose held reading it reads (set_task_sensor)
+  };
+  struct SensorTask {
+    PeriodicTask schedule;
+    std::size_t plant_output;
+    Measurement* sensor;
+    std::int64_t next_tick = 0;
+    SimTime due = 0;       // the time of next_tick
+    double reading = 0.0;  // at its last tick (NaN before the first)
   };
   struct InputSignal {
     std::size_t plant_input;
@@ -238,6 +257,7 @@ class Simulator final : private OdeSystem, private ForcedLinearSystem, private D
   std::optional<std::size_t> command_output_;
   std::vector<InputSignal> input_signals_;
   std::vector<TaskState> tasks_;
+  std::vector<SensorTask> sensor_tasks_;
   std::vector<Observer*> observers_;
   std::vector<ThresholdEvent> threshold_events_;
   std::vector<double> monitors_before_;       // scratch: the monitors just before an event time
