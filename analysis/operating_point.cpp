@@ -45,9 +45,10 @@ std::vector<OperatingInput> constant_inputs(const Scenario& s,
   return inputs;
 }
 
-// States whose column of A and of the output row of C is zero feed nothing: they integrate
-// the others (a rotor angle) and are left out, repeatedly, so that a chain of them goes too.
-std::vector<Index> states_at_rest(const LinearBlock& m, Index output) {
+// States whose column of A and of the outputs' rows of C is zero feed nothing: they
+// integrate the others (a rotor angle) and are left out, repeatedly, so that a chain of
+// them goes too.
+std::vector<Index> states_at_rest(const LinearBlock& m, const std::vector<Index>& outputs) {
   std::vector<Index> kept(static_cast<std::size_t>(m.A.rows()));
   for (std::size_t i = 0; i < kept.size(); ++i) kept[i] = static_cast<Index>(i);
   for (bool removed = true; removed;) {
@@ -55,7 +56,7 @@ std::vector<Index> states_at_rest(const LinearBlock& m, Index output) {
     for (auto j = kept.begin(); j != kept.end(); ++j) {
       const bool feeds =
           std::any_of(kept.begin(), kept.end(), [&](Index i) { return m.A(i, *j) != 0.0; }) ||
-          m.C(output, *j) != 0.0;
+          std::any_of(outputs.begin(), outputs.end(), [&](Index o) { return m.C(o, *j) != 0.0; });
       if (!feeds) {
         kept.erase(j);
         removed = true;
@@ -70,11 +71,57 @@ std::size_t index_of(const std::vector<std::string>& names, const std::string& n
   return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
 }
 
-// Solves A x + B u = 0 for x (open loop), or with the command unknown and C x + D u = r
-// added (a controller holds the output at the set-point). Empty, with a note, when the
-// system is singular.
-std::optional<Eigen::VectorXd> equilibrium(const Scenario& s, OperatingPoint& op,
-                                           const std::vector<std::string>& input_names) {
+// A controller's hold on the equilibrium: it drives plant input `input` (a column of the
+// operating model) so that the model's output `output` (a row of the full model's C) is
+// `value`.
+struct HeldOutput {
+  Index input;
+  Index output;
+  double value;
+  std::string source;  // for the report: "holds rooms.T2 at the set-point zone2's final value"
+};
+
+// Every plant input a controller drives, with the output it holds there: the scenario's
+// command holds plant.output at the set-point, any other controller's command its own
+// feedback at its set-point. Empty, with a note, when a controller driving an input follows
+// another controller (a cascade on a second input, not modelled here).
+std::optional<std::vector<HeldOutput>> held_outputs(const ScenarioRun& run, OperatingPoint& op,
+                                                    const std::vector<std::string>& names,
+                                                    Index y) {
+  const Scenario& s = run.scenario();
+  const LinearLoop& loop = run.linear_loop();
+  std::vector<HeldOutput> held;
+  for (std::size_t i = 0; i < s.outer_controllers.size(); ++i) {
+    const ControllerSpec& c = s.outer_controllers[i];
+    if (c.command.empty()) continue;
+    const std::optional<std::size_t> setpoint = setpoint_index(s, c.reference);
+    if (!c.reference.empty() && !setpoint) {
+      op.notes.push_back("no equilibrium modelled: the controller '" + c.name + "' driving " +
+                         c.command + " follows the controller '" + c.reference + "'");
+      return std::nullopt;
+    }
+    const Signal& r = setpoint ? *s.setpoints[*setpoint].second : *s.setpoint;
+    const std::size_t output = loop.controllers[i].measured;
+    held.push_back({static_cast<Index>(index_of(names, c.command)), static_cast<Index>(output),
+                    r.value(s.duration_s),
+                    "holds " + loop.output_names[output] + " at the set-point" +
+                        (setpoint ? " " + s.setpoints[*setpoint].first : std::string()) +
+                        "'s final value"});
+  }
+  held.push_back({static_cast<Index>(index_of(names, s.controller->command)), y,
+                  s.setpoint->value(s.duration_s),
+                  "holds " + op.output + " at the set-point's final value"});
+  return held;
+}
+
+// Solves A x + B u = 0 for x (open loop), or with the driven inputs unknown and each
+// controller's C_i x + D_i u = r_i added (it holds its output at its set-point). Empty,
+// with a note, when the system is singular.
+std::optional<Eigen::VectorXd> equilibrium(const ScenarioRun& run, OperatingPoint& op,
+                                           const std::vector<std::string>& input_names,
+                                           const std::vector<Index>& kept,
+                                           const std::vector<Index>& columns, Index y) {
+  const Scenario& s = run.scenario();
   const StateSpace& m = op.model;
   const Index n = m.states();
   Eigen::VectorXd u(static_cast<Index>(op.inputs.size()));
@@ -88,22 +135,47 @@ std::optional<Eigen::VectorXd> equilibrium(const Scenario& s, OperatingPoint& op
     }
     return Eigen::VectorXd(m.A.fullPivLu().solve(-m.B * u));
   }
-  const auto c = static_cast<Index>(index_of(input_names, s.controller->command));
-  const double r = s.setpoint->value(s.duration_s);
-  u[c] = 0.0;
-  Eigen::MatrixXd M(n + 1, n + 1);
-  M << m.A, m.B.col(c), m.C, m.D.col(c);
-  Eigen::VectorXd rhs(n + 1);
-  rhs << -m.B * u, r - (m.D * u)(0);
-  if (numerical_rank(M) < n + 1) {
-    op.notes.push_back("no equilibrium: no constant " + s.controller->command +
-                       " holds the output at the set-point (singular system)");
+  const std::optional<std::vector<HeldOutput>> held = held_outputs(run, op, input_names, y);
+  if (!held) return std::nullopt;
+  const auto h = static_cast<Index>(held->size());
+  for (const HeldOutput& o : *held) u[o.input] = 0.0;
+  // Unknowns [x, the driven inputs]; rows [A x + B u = 0, each held output].
+  const LinearBlock& full = run.linear_loop().model;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + h, n + h);
+  Eigen::VectorXd rhs(n + h);
+  M.topLeftCorner(n, n) = m.A;
+  rhs.head(n) = -m.B * u;
+  for (Index i = 0; i < h; ++i) {
+    const HeldOutput& o = (*held)[static_cast<std::size_t>(i)];
+    M.block(0, n + i, n, 1) = m.B.col(o.input);
+    double feedthrough = 0.0;
+    for (Index j = 0; j < n; ++j) M(n + i, j) = full.C(o.output, kept[static_cast<std::size_t>(j)]);
+    for (Index j = 0; j < h; ++j) {
+      M(n + i, n + j) = full.D(
+          o.output, columns[static_cast<std::size_t>((*held)[static_cast<std::size_t>(j)].input)]);
+    }
+    for (Index j = 0; j < u.size(); ++j) {
+      feedthrough += full.D(o.output, columns[static_cast<std::size_t>(j)]) * u[j];
+    }
+    rhs[n + i] = o.value - feedthrough;
+  }
+  if (numerical_rank(M) < n + h) {
+    std::string driven;
+    for (const HeldOutput& o : *held) {
+      driven += (driven.empty() ? "" : ", ") + input_names[static_cast<std::size_t>(o.input)];
+    }
+    op.notes.push_back(
+        "no equilibrium: no constant " + driven +
+        (h > 1 ? " hold their outputs at their set-points" : " holds the output at the set-point") +
+        " (singular system)");
     return std::nullopt;
   }
   const Eigen::VectorXd xu = M.fullPivLu().solve(rhs);
-  op.inputs[static_cast<std::size_t>(c)].value = xu[n];
-  op.inputs[static_cast<std::size_t>(c)].source =
-      "holds " + op.output + " at the set-point's final value";
+  for (Index i = 0; i < h; ++i) {
+    const HeldOutput& o = (*held)[static_cast<std::size_t>(i)];
+    op.inputs[static_cast<std::size_t>(o.input)].value = xu[n + i];
+    op.inputs[static_cast<std::size_t>(o.input)].source = o.source;
+  }
   return Eigen::VectorXd(xu.head(n));
 }
 
@@ -132,7 +204,13 @@ OperatingPoint operating_point(const ScenarioRun& run) {
   const LinearLoop& loop = run.linear_loop();
   const LinearBlock& full = loop.model;
   const auto y = static_cast<Index>(index_of(loop.output_names, s.plant.output.value));
-  const std::vector<Index> kept = states_at_rest(full, y);
+  // The outputs the controllers hold, whose states are not at rest either.
+  std::vector<Index> held{y};
+  for (std::size_t i = 0; i < s.outer_controllers.size(); ++i) {
+    if (!s.outer_controllers[i].command.empty())
+      held.push_back(static_cast<Index>(loop.controllers[i].measured));
+  }
+  const std::vector<Index> kept = states_at_rest(full, held);
 
   OperatingPoint op;
   op.output = s.plant.output.value;
@@ -158,7 +236,7 @@ OperatingPoint operating_point(const ScenarioRun& run) {
     op.model.C(0, i) = full.C(y, kept[i]);
     for (Index j = 0; j < k; ++j) op.model.A(i, j) = full.A(kept[i], kept[j]);
   }
-  op.state = equilibrium(s, op, names);
+  op.state = equilibrium(run, op, names, kept, columns, y);
 
   Eigen::VectorXd u(static_cast<Index>(op.inputs.size()));
   for (std::size_t i = 0; i < op.inputs.size(); ++i) u[static_cast<Index>(i)] = op.inputs[i].value;

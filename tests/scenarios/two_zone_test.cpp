@@ -17,6 +17,7 @@
 #include "cosim/analysis/cascade_loop_gains.hpp"
 #include "cosim/analysis/loop_analysis.hpp"
 #include "cosim/analysis/multirate_poles.hpp"
+#include "cosim/analysis/operating_point.hpp"
 #include "cosim/analysis/stability.hpp"
 #include "cosim/core/error.hpp"
 #include "tests/scenarios/finished_run.hpp"
@@ -176,6 +177,25 @@ TEST_CASE("heater2's loop broken at its command, heater1's closed, has the test 
         "the period of the controller 'heater2' (1 s) does not divide that of the controller "
         "'heater1' (0.5 s): the loops closed beside it would not repeat over each of its "
         "periods");
+}
+
+TEST_CASE("the equilibrium holds each zone at its own set-point's final value, by its heater",
+          "[scenarios][mimo]") {
+  // A x + B q = 0 at x = (5, 3) K: q = -B^-1 A x.
+  Eigen::Matrix2d A, B;
+  A << -0.15, 0.05, 0.025, -0.075;
+  B << 0.1, 0.0, 0.0, 0.05;
+  const Eigen::Vector2d x(5.0, 3.0);
+  const Eigen::Vector2d q = -B.inverse() * A * x;
+  const ScenarioRun run(load_scenario(kZones));
+  const OperatingPoint op = operating_point(run);
+  REQUIRE(op.state.has_value());
+  CHECK((*op.state)(0) == Approx(x(0)).margin(1e-12));
+  CHECK((*op.state)(1) == Approx(x(1)).margin(1e-12));
+  REQUIRE(op.inputs.size() == 2);
+  CHECK(op.inputs[0].value == Approx(q(0)).margin(1e-12));
+  CHECK(op.inputs[1].value == Approx(q(1)).margin(1e-12));
+  CHECK(op.inputs[1].source == "holds rooms.T2 at the set-point zone2's final value");
 }
 
 TEST_CASE("several plant inputs' and set-points' wiring errors name the file, line and key",
