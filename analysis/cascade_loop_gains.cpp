@@ -66,6 +66,16 @@ std::string refusal(const std::vector<SampledController>& controllers, std::size
   }
   const SampledController& broken = controllers[k];
   for (std::size_t j = 0; j < controllers.size(); ++j) {
+    const std::optional<SampledController::SensorTicks>& sensor = controllers[j].sensor_ticks;
+    if ((j == k || sides.ticking[j]) && sensor && broken.period % sensor->period != 0) {
+      return "the sensor '" + sensor->name + "' (every " +
+             number_text(simtime_to_seconds(sensor->period)) + " s) that " +
+             controller_called(controllers[j]) + " reads does not tick in step with " +
+             controller_called(broken) + " (" + period_text(broken) +
+             "): the loop would not repeat over each of its periods";
+    }
+  }
+  for (std::size_t j = 0; j < controllers.size(); ++j) {
     if (!sides.ticking[j]) continue;
     const SampledController& closed = controllers[j];
     if (broken.period % closed.period != 0) {

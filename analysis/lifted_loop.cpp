@@ -16,10 +16,6 @@ std::string lifting_refusal(const SampledController& c) {
   if (c.delay != 0) return controller_called(c) + " has a computation delay";
   if (c.jittered) return controller_called(c) + " has tick jitter";
   if (c.varying_execution) return controller_called(c) + " has an execution time that varies";
-  if (!c.reads_between_ticks_of.empty()) {
-    return controller_called(c) + " reads the sensor '" + c.reads_between_ticks_of +
-           "' between the sensor's ticks";
-  }
   if (c.hold != HoldKind::zero_order)
     return controller_called(c) + " has a " + std::string(hold_name(c.hold)) + " hold";
   if (!c.law || !c.law->error_feedback)
@@ -58,7 +54,11 @@ LiftedLoop::LiftedLoop(const LinearLoop& loop) : controllers_(loop.controllers) 
     }
   }
   holds_ = at;
-  size_ = at + m;
+  at += m;
+  for (const SampledController& c : controllers_) {
+    readings_.push_back(c.sensor_ticks ? std::optional(at++) : std::nullopt);
+  }
+  size_ = at;
 }
 
 Eigen::RowVectorXd LiftedLoop::measurement(std::size_t j) const {
@@ -70,12 +70,23 @@ Eigen::RowVectorXd LiftedLoop::measurement(std::size_t j) const {
   return y;
 }
 
-// Controller j's tick: its law's state and its hold, from its measurement and reference.
+Eigen::RowVectorXd LiftedLoop::fed_back(std::size_t j) const {
+  if (!readings_[j]) return measurement(j);
+  return Eigen::RowVectorXd::Unit(size_, *readings_[j]);
+}
+
+Eigen::MatrixXd LiftedLoop::sense(std::size_t j) const {
+  Eigen::MatrixXd S = Eigen::MatrixXd::Identity(size_, size_);
+  S.row(*readings_[j]) = measurement(j);
+  return S;
+}
+
+// Controller j's tick: its law's state and its hold, from what it reads and its reference.
 Eigen::MatrixXd LiftedLoop::tick(std::size_t j) const {
   const StateSpace& law = *laws_[j];
   const Eigen::Index xc = law_states_[j], nc = law.states();
   // e = reference - y_j, as a row over the state.
-  Eigen::RowVectorXd e = -measurement(j);
+  Eigen::RowVectorXd e = -fed_back(j);
   if (const std::optional<std::size_t> source = controllers_[j].reference) e(hold(*source)) += 1.0;
   Eigen::MatrixXd S = Eigen::MatrixXd::Identity(size_, size_);
   // Both rows from the state before the tick: u = C_c x_c + D_c e, x_c' = A_c x_c + B_c e.
@@ -111,13 +122,21 @@ std::vector<Eigen::Index> LiftedLoop::moved_states(const std::vector<bool>& tick
   for (std::size_t j = 0; j < controllers_.size(); ++j) {
     if (ticking[j]) moved.push_back(hold(j));
   }
+  for (const std::optional<Eigen::Index>& reading : readings_) {
+    if (reading) moved.push_back(*reading);
+  }
   return moved;
 }
 
 Eigen::MatrixXd LiftedLoop::across(SimTime span, const std::vector<bool>& ticking) {
-  // t = 0 and every ticking controller's tick in [0, span), in time order, each once.
+  // t = 0 and every ticking controller's and every sensor's tick in [0, span), in time
+  // order, each once.
   std::vector<SimTime> instants{0};
   for (std::size_t j = 0; j < controllers_.size(); ++j) {
+    if (readings_[j]) {
+      for (SimTime t = 0; t < span; t += controllers_[j].sensor_ticks->period)
+        instants.push_back(t);
+    }
     if (!ticking[j]) continue;
     for (SimTime t = 0; t < span; t += controllers_[j].period) instants.push_back(t);
   }
@@ -125,6 +144,10 @@ Eigen::MatrixXd LiftedLoop::across(SimTime span, const std::vector<bool>& tickin
   instants.erase(std::unique(instants.begin(), instants.end()), instants.end());
   Eigen::MatrixXd map = Eigen::MatrixXd::Identity(size_, size_);
   for (std::size_t i = 0; i < instants.size(); ++i) {
+    for (std::size_t j = 0; j < controllers_.size(); ++j) {
+      if (readings_[j] && instants[i] % controllers_[j].sensor_ticks->period == 0)
+        map = sense(j) * map;
+    }
     for (std::size_t j = 0; j < controllers_.size(); ++j) {
       if (ticking[j] && instants[i] % controllers_[j].period == 0) map = tick(j) * map;
     }

@@ -4,9 +4,12 @@
 // each loop over its own period with the loops inside it closed). The state is the
 // plant's (minimal from the driven inputs to the measured outputs, as loop_poles takes it:
 // a mode the loop can neither move nor see is no part of it), every controller's
-// realization of C(z) (lti to_state_space) and every held output. At each tick instant,
-// in time order, the due controllers run in task order, as the Simulator runs them:
-// measure y = C x + D u (the commands as held just before the instant), e = reference - y
+// realization of C(z) (lti to_state_space), every held output and the held reading of
+// each controller that reads a sensor ticking on its own (SampledController::sensor_ticks;
+// its offset is 0, as it is not after its reader's, and an offset is refused). At each tick
+// instant, in time order, the sensors that tick there read y = C x + D u first, then the
+// due controllers run in task order, as the Simulator runs them: measure y (the commands
+// as held just before the instant; or take the sensor's held reading), e = reference - y
 // with the reference the set-point (0) or an earlier controller's hold as just written,
 // update the law's state, write the hold; then the plant moves exactly to the next instant
 // under the held commands (lti c2d, zoh).
@@ -43,26 +46,31 @@ class LiftedLoop {
   // Controller j's measurement y_j = C_j x + D_j u (u the held commands) as a row over the
   // state.
   Eigen::RowVectorXd measurement(std::size_t j) const;
+  // What controller j's law reads at its tick: its sensor's held reading when it has one of
+  // those, else its measurement.
+  Eigen::RowVectorXd fed_back(std::size_t j) const;
 
-  // The states that ticking the controllers j with ticking[j] moves: the plant's, and
-  // those controllers' law states and holds, in the state's order.
+  // The states that ticking the controllers j with ticking[j] moves: the plant's, those
+  // controllers' law states and holds, and the sensors' readings, in the state's order.
   std::vector<Eigen::Index> moved_states(const std::vector<bool>& ticking) const;
 
   // The state just before t = span from the state just before t = 0, the controllers j
   // with ticking[j] ticking at their ticks in [0, span) (in task order at a common tick)
-  // and the others not at all: their law states and holds stay as they are. Each ticking
-  // period divides span.
+  // and the others not at all: their law states and holds stay as they are. The sensors
+  // tick at theirs whichever controllers do. Each ticking period divides span.
   Eigen::MatrixXd across(SimTime span, const std::vector<bool>& ticking);
 
  private:
   Eigen::MatrixXd tick(std::size_t j) const;
+  Eigen::MatrixXd sense(std::size_t j) const;  // controller j's sensor reads y_j
   Eigen::MatrixXd advance(SimTime h);
 
   const std::vector<SampledController>& controllers_;
   std::vector<std::size_t> drivers_;  // the controllers that drive a plant input: B's columns
   StateSpace plant_;
-  std::vector<std::optional<StateSpace>> laws_;  // none without a law C(z)
-  std::vector<Eigen::Index> law_states_;         // where each law's state starts
+  std::vector<std::optional<StateSpace>> laws_;        // none without a law C(z)
+  std::vector<Eigen::Index> law_states_;               // where each law's state starts
+  std::vector<std::optional<Eigen::Index>> readings_;  // where each held reading is, if any
   Eigen::Index holds_ = 0, size_ = 0;
   std::map<SimTime, StateSpace> steps_;  // the plant's ZOH model per interval length [ns]
 };

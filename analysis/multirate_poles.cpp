@@ -10,13 +10,19 @@ namespace cosim {
 
 namespace {
 
-// The least common multiple of the periods, none when it spans more than kMaxLiftedTicks
-// ticks of the shortest (periods a nanosecond apart have an enormous one).
+// The least common multiple of the controllers' and their sensors' periods, none when it
+// spans more than kMaxLiftedTicks ticks of the shortest (periods a nanosecond apart have an
+// enormous one).
 std::optional<SimTime> common_period(const std::vector<SampledController>& controllers) {
-  SimTime shortest = controllers.front().period, T = 1;
-  for (const SampledController& c : controllers) shortest = std::min(shortest, c.period);
+  std::vector<SimTime> periods;
   for (const SampledController& c : controllers) {
-    const SimTime factor = c.period / std::gcd(T, c.period);
+    periods.push_back(c.period);
+    if (c.sensor_ticks) periods.push_back(c.sensor_ticks->period);
+  }
+  const SimTime shortest = *std::min_element(periods.begin(), periods.end());
+  SimTime T = 1;
+  for (const SimTime period : periods) {
+    const SimTime factor = period / std::gcd(T, period);
     if (static_cast<double>(T) * static_cast<double>(factor) >
         kMaxLiftedTicks * static_cast<double>(shortest)) {
       return std::nullopt;

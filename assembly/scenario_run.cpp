@@ -404,13 +404,15 @@ nlohmann::json describe_controller(const ControllerSpec& c, const ControllerBuil
   return d;
 }
 
-// The named sensor c reads when some of c's ticks fall between that sensor's own ticks;
-// "" when c samples at its ticks. Its first tick must not come before the sensor's.
-std::string reads_between_ticks_of(const Scenario& s, const ControllerSpec& c,
-                                   const AssembledController& a) {
-  if (!a.route || !a.route->sensor) return "";
+// The ticks of the named sensor c reads, when that sensor ticks on its own and some of c's
+// ticks fall between the sensor's; none when c samples at its ticks. Its first tick must not
+// come before the sensor's.
+std::optional<SampledController::SensorTicks> sensor_ticks(const Scenario& s,
+                                                           const ControllerSpec& c,
+                                                           const AssembledController& a) {
+  if (!a.route || !a.route->sensor) return std::nullopt;
   const SensorSpec& sensor = s.sensors[*a.route->sensor];
-  if (sensor.period_s == 0.0) return "";
+  if (sensor.period_s == 0.0) return std::nullopt;
   const SimTime period = seconds_to_simtime(sensor.period_s);
   const SimTime offset = seconds_to_simtime(sensor.offset_s);
   const SimTime reader_offset = seconds_to_simtime(c.offset_s);
@@ -423,7 +425,8 @@ std::string reads_between_ticks_of(const Scenario& s, const ControllerSpec& c,
   }
   const bool on_ticks = !c.jitter.active() && seconds_to_simtime(c.period_s) % period == 0 &&
                         (reader_offset - offset) % period == 0;
-  return on_ticks ? "" : sensor.name;
+  if (on_ticks) return std::nullopt;
+  return SampledController::SensorTicks{sensor.name, period, offset};
 }
 
 // c as the lifted analysis reads it, following the task `reference` (none: a set-point),
@@ -442,7 +445,7 @@ SampledController sampled_controller(const Scenario& s, const ControllerSpec& c,
           a.fed_back,
           reference,
           c.hold,
-          reads_between_ticks_of(s, c, a)};
+          sensor_ticks(s, c, a)};
 }
 
 // The task of the controller `name` of a controllers: list: the outer loops in file

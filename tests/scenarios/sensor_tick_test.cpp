@@ -3,12 +3,16 @@
 // at most of its ticks the heater reads the value the sensor took before. Every log point
 // against the recursion written here on the 0.25 s grid all ticks fall on: the zones by
 // Eigen's expm over 0.25 s, heater 1 every 2 steps, heater 2 every 4, the sensor every 3
-// (and first, at a common instant), each PI a Tustin difference equation.
+// (and first, at a common instant), each PI a Tustin difference equation; and the lifted
+// poles, over the 3 s all three periods repeat in, against that recursion's monodromy.
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <complex>
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
+#include "cosim/analysis/cascade_loop_gains.hpp"
 #include "cosim/analysis/multirate_poles.hpp"
 #include "cosim/core/error.hpp"
 #include "tests/scenarios/finished_run.hpp"
@@ -27,17 +31,25 @@ std::vector<std::string> ticking_sensor(const std::string& timing) {
   return {"sensors={zone2: {output: rooms.T2, " + timing + "}}", "controllers.0.feedback=zone2"};
 }
 
+// The zones over one grid step under held heat flows: expm of [[A, B], [0, 0]] 0.25 s.
+struct GridStep {
+  Eigen::Matrix2d Ad, Bd;
+};
+GridStep grid_step() {
+  Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
+  M.block<2, 2>(0, 0) << -0.15, 0.05, 0.025, -0.075;
+  M.block<2, 2>(0, 2) << 0.1, 0.0, 0.0, 0.05;
+  const Eigen::Matrix4d E = (M * kStep_s).exp();
+  return {E.block<2, 2>(0, 0), E.block<2, 2>(0, 2)};
+}
+
 }  // namespace
 
 TEST_CASE("a controller reads the value its sensor took at the sensor's last tick",
           "[scenarios][sensors]") {
   const test::FinishedRun r = test::run_to_end(kZones, ticking_sensor("period: 0.75"));
   const MemoryLog& log = r.trace;
-  Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
-  M.block<2, 2>(0, 0) << -0.15, 0.05, 0.025, -0.075;
-  M.block<2, 2>(0, 2) << 0.1, 0.0, 0.0, 0.05;
-  const Eigen::Matrix4d E = (M * kStep_s).exp();
-  const Eigen::Matrix2d Ad = E.block<2, 2>(0, 0), Bd = E.block<2, 2>(0, 2);
+  const auto [Ad, Bd] = grid_step();
 
   TustinPi heater1(3.0, 0.45, 0.5), heater2(6.0, 0.45, 1.0);
   Eigen::Vector2d x = Eigen::Vector2d::Zero();
@@ -80,18 +92,66 @@ TEST_CASE("a sensor ticking at its readers' ticks changes nothing they read",
   CHECK(multirate_loop_poles(on_ticks.linear_loop()).refusal.empty());
 }
 
-TEST_CASE("the analysis refuses a loop that reads its sensor between the sensor's ticks",
+TEST_CASE("the loop lifted over 3 s with the sensor's ticks has the recursion's poles",
           "[scenarios][sensors]") {
+  // The autonomous loop (set-points 0) over 12 steps of the grid, the common period of
+  // 1 s, 0.5 s and 0.75 s: [T1, T2, the held reading, heater1's u and e, heater2's].
+  const auto [Ad, Bd] = grid_step();
+  const auto period = [&](const Eigen::VectorXd& s) {
+    Eigen::Vector2d x = s.head<2>();
+    double reading = s(2);
+    TustinPi heater1(3.0, 0.45, 0.5), heater2(6.0, 0.45, 1.0);
+    heater1.u = s(3), heater1.e = s(4), heater2.u = s(5), heater2.e = s(6);
+    for (int k = 0; k < 12; ++k) {
+      if (k % 3 == 0) reading = x(1);
+      if (k % 4 == 0) heater2.update(-reading);
+      if (k % 2 == 0) heater1.update(-x(0));
+      x = Ad * x + Bd * Eigen::Vector2d(heater1.u, heater2.u);
+    }
+    Eigen::VectorXd next(7);
+    next << x, reading, heater1.u, heater1.e, heater2.u, heater2.e;
+    return next;
+  };
+  Eigen::MatrixXd monodromy(7, 7);
+  for (Eigen::Index i = 0; i < 7; ++i) monodromy.col(i) = period(Eigen::VectorXd::Unit(7, i));
+  std::vector<std::complex<double>> dynamic;  // without the poles at 0 of no dynamics
+  for (const std::complex<double>& z : Eigen::VectorXcd(monodromy.eigenvalues())) {
+    if (std::abs(z) > 1e-9) dynamic.push_back(z);
+  }
   const ScenarioRun run(load_scenario(kZones, ticking_sensor("period: 0.75")));
-  CHECK(multirate_loop_poles(run.linear_loop()).refusal ==
-        "the controller 'heater2' reads the sensor 'zone2' between the sensor's ticks");
-  // One controller alone is lifted then too: its sampled model would read the wrong value.
+  const MultirateLoopPoles lifted = multirate_loop_poles(run.linear_loop());
+  REQUIRE(lifted.refusal.empty());
+  CHECK(lifted.poles->period_s == 3.0);
+  REQUIRE(lifted.poles->poles.size() == dynamic.size());
+  for (const std::complex<double>& z : lifted.poles->poles) {
+    const auto nearest = std::min_element(dynamic.begin(), dynamic.end(), [&](auto a, auto b) {
+      return std::abs(a - z) < std::abs(b - z);
+    });
+    INFO("lifted pole " << z);
+    CHECK(std::abs(*nearest - z) < 1e-9);
+  }
+  // Heater 2's loop gain would change from tick to tick with the reading's age.
+  const std::vector<CascadeLoopGain> loops = cascade_loop_gains(run.linear_loop());
+  REQUIRE(loops.size() == 2);
+  CHECK_FALSE(loops[0].gain.has_value());
+  CHECK(loops[0].refusal ==
+        "the sensor 'zone2' (every 0.75 s) that the controller 'heater2' reads does not tick in "
+        "step with the controller 'heater2' (1 s): the loop would not repeat over each of its "
+        "periods");
+}
+
+TEST_CASE("one controller reading its sensor between the sensor's ticks is analysed lifted",
+          "[scenarios][sensors]") {
   const ScenarioRun alone(load_scenario(
       COSIM_SOURCE_DIR "/scenarios/generic/pid_second_order.yaml",
       {"sensors={probe: {output: plant.y, period: 0.003}}", "controller.feedback=probe"}));
   CHECK(alone.linear_loop().lifted());
-  CHECK(multirate_loop_poles(alone.linear_loop()).refusal ==
-        "the controller reads the sensor 'probe' between the sensor's ticks");
+  const MultirateLoopPoles lifted = multirate_loop_poles(alone.linear_loop());
+  REQUIRE(lifted.refusal.empty());
+  CHECK(lifted.poles->period_s == Approx(0.03).margin(1e-15));
+  const std::vector<CascadeLoopGain> loops = cascade_loop_gains(alone.linear_loop());
+  REQUIRE(loops.size() == 1);
+  CHECK_FALSE(loops[0].gain.has_value());
 }
 
 TEST_CASE("a sensor's ticks' errors name the file, the line and the key", "[scenarios][sensors]") {

@@ -36,9 +36,14 @@ struct SampledController {
   // The earlier controller whose held output is its reference; none: the set-point.
   std::optional<std::size_t> reference;
   HoldKind hold = HoldKind::zero_order;  // between its writes
-  // The sensor it reads when some of its ticks fall between that sensor's own ticks (it
-  // then reads an older value); "" when it samples at its ticks.
-  std::string reads_between_ticks_of;
+  // The named sensor it reads when that sensor ticks on its own and some of the
+  // controller's ticks fall between the sensor's (it then reads the value of the sensor's
+  // last tick); none when it samples at its ticks.
+  struct SensorTicks {
+    std::string name;
+    SimTime period = 0, offset = 0;
+  };
+  std::optional<SensorTicks> sensor_ticks;
 };
 
 // The loop's linear pieces, for the analysis: the plant alone (an analog controller is
@@ -74,10 +79,10 @@ struct LinearLoop {
   double u_max = std::numeric_limits<double>::infinity();
 
   // The loop is analysed lifted (analysis/multirate_poles.hpp): several controllers, or one
-  // that reads a sensor between the sensor's ticks, as no single-rate model has it.
+  // that reads a sensor between the sensor's ticks, which no single-rate model has.
   bool lifted() const {
     return controllers.size() > 1 ||
-           (controllers.size() == 1 && !controllers.front().reads_between_ticks_of.empty());
+           (controllers.size() == 1 && controllers.front().sensor_ticks.has_value());
   }
 };
 
