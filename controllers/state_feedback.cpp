@@ -11,19 +11,45 @@
 
 namespace cosim {
 
-StateFeedback::StateFeedback(Eigen::RowVectorXd K, double kr) : K_(std::move(K)), kr_(kr) {
+StateFeedback::StateFeedback(Eigen::RowVectorXd K, double kr)
+    : StateFeedback(Eigen::MatrixXd(K), Eigen::VectorXd::Constant(1, kr)) {}
+
+StateFeedback::StateFeedback(Eigen::MatrixXd K, Eigen::VectorXd kr)
+    : K_(std::move(K)), kr_(std::move(kr)) {
   if (K_.size() == 0) throw InputError("state feedback: K is empty");
-  if (!K_.allFinite() || !std::isfinite(kr_))
+  if (kr_.size() != K_.rows()) {
+    throw InputError("state feedback: " + std::to_string(kr_.size()) + " kr for " +
+                     std::to_string(K_.rows()) + " commands");
+  }
+  if (!K_.allFinite() || !kr_.allFinite())
     throw InputError("state feedback: K and kr must be finite");
 }
 
 double StateFeedback::update(double reference, std::span<const double> states) {
-  const Eigen::Map<const Eigen::VectorXd> x(states.data(), K_.size());
-  return -K_.dot(x) + kr_ * reference;
+  const Eigen::Map<const Eigen::VectorXd> x(states.data(), K_.cols());
+  return -K_.row(0).dot(x) + kr_[0] * reference;
+}
+
+void StateFeedback::update_commands(double reference, std::span<const double> states,
+                                    std::span<double> commands) {
+  const Eigen::Map<const Eigen::VectorXd> x(states.data(), K_.cols());
+  for (Eigen::Index i = 0; i < K_.rows(); ++i) {
+    commands[static_cast<std::size_t>(i)] = -K_.row(i).dot(x) + kr_[i] * reference;
+  }
 }
 
 nlohmann::json StateFeedback::describe() const {
-  return {{"type", "state_feedback"}, {"K", to_vector(K_.transpose())}, {"kr", kr_}};
+  if (K_.rows() == 1) {
+    return {{"type", "state_feedback"}, {"K", to_vector(K_.row(0).transpose())}, {"kr", kr_[0]}};
+  }
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < K_.rows(); ++i) rows.push_back(to_vector(K_.row(i).transpose()));
+  return {{"type", "state_feedback"}, {"K", rows}, {"kr", to_vector(kr_)}};
+}
+
+std::optional<ControlLaw> StateFeedback::control_law() const {
+  if (K_.rows() != 1) return std::nullopt;
+  return ControlLaw{{}, Eigen::RowVectorXd(K_.row(0)), kr_[0]};
 }
 
 namespace {

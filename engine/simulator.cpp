@@ -159,12 +159,32 @@ std::size_t Simulator::add_control_task(ControlTask task) {
         "a feedback loop around a discrete plant with direct feedthrough (b_0 or D not 0): "
         "y(k) would depend on u(k), which depends on y(k)");
   }
+  const std::size_t commands = task.controller->command_count();
+  if (commands == 0) throw InputError("a controller gives no command");
+  if (commands > 1 && (!task.command_input || task.further_inputs.size() != commands - 1)) {
+    throw InputError("a controller with " + std::to_string(commands) +
+                     " commands drives a plant input with each");
+  }
+  if (commands == 1 && !task.further_inputs.empty()) {
+    throw InputError("a controller with one command drives one plant input");
+  }
+  if (commands > 1 && !plant_) throw InputError("a discrete plant has one input");
+  std::vector<std::size_t> inputs;
+  if (task.command_input) inputs.push_back(*task.command_input);
+  inputs.insert(inputs.end(), task.further_inputs.begin(), task.further_inputs.end());
+  std::vector<std::size_t> sorted = inputs;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
+    throw InputError("a controller drives a plant input with two of its commands");
+  }
   const std::size_t n = task.samplers.size();
   tasks_.push_back({std::move(task),
-                    Hold(),
+                    std::vector<Hold>(commands),
+                    std::move(inputs),
                     0,
                     0,
                     std::vector<double>(n, 0.0),
+                    std::vector<double>(commands, 0.0),
                     std::nullopt,
                     nullptr,
                     0.0,
@@ -199,6 +219,9 @@ void Simulator::set_task_reference(std::size_t task, std::size_t source) {
   if (task >= tasks_.size() || source >= task) {
     throw InputError("a task's reference must be the command of a task added before it");
   }
+  if (tasks_[source].holds.size() > 1) {
+    throw InputError("a task's reference is the one command of another task, not one of several");
+  }
   tasks_[task].reference_task = source;
 }
 
@@ -214,8 +237,11 @@ void Simulator::set_task_hold(std::size_t task, HoldKind kind) {
     throw InputError("a discrete plant takes its input at its samples: only a zero-order hold");
   }
   TaskState& ts = tasks_[task];
-  ts.hold = Hold(kind, simtime_to_seconds(ts.task.schedule.period()));
-  ramped_holds_ |= kind != HoldKind::zero_order && ts.task.command_input.has_value();
+  if (ts.holds.size() > 1 && kind != HoldKind::zero_order) {
+    throw InputError("a controller with several commands holds them by zero-order holds");
+  }
+  ts.holds.front() = Hold(kind, simtime_to_seconds(ts.task.schedule.period()));
+  ramped_holds_ |= kind != HoldKind::zero_order && !ts.inputs.empty();
 }
 
 void Simulator::set_task_feedback(std::size_t task, std::size_t plant_output, Measurement* sensor) {
@@ -252,7 +278,12 @@ void check_task_columns(const std::vector<std::string>& names, std::size_t tasks
 }  // namespace
 
 void Simulator::add_command_columns(std::vector<std::string> names) {
-  check_task_columns(names, tasks_.size(), "command");
+  std::size_t commands = 0;
+  for (const TaskState& ts : tasks_) commands += ts.holds.size();
+  if (names.size() != commands) {
+    throw InputError(std::to_string(names.size()) + " command column names for " +
+                     std::to_string(commands) + " commands");
+  }
   command_columns_ = std::move(names);
 }
 
@@ -300,14 +331,16 @@ void Simulator::update_inputs(double t_s, const std::optional<std::int64_t>& sam
   // Only the driven inputs are cleared, one by one: the rest stay 0 from construction.
   // After a memset, the sums' loads stalled at every event (its stores do not forward).
   for (const TaskState& ts : tasks_) {
-    if (!ts.task.command_input) continue;
-    held_inputs_[*ts.task.command_input] = 0.0;
-    held_slopes_[*ts.task.command_input] = 0.0;
+    for (const std::size_t input : ts.inputs) {
+      held_inputs_[input] = 0.0;
+      held_slopes_[input] = 0.0;
+    }
   }
   for (const TaskState& ts : tasks_) {
-    if (!ts.task.command_input) continue;
-    held_inputs_[*ts.task.command_input] += ts.hold.value_at(t_s);
-    if (ramped_holds_) held_slopes_[*ts.task.command_input] += ts.hold.slope();
+    for (std::size_t i = 0; i < ts.inputs.size(); ++i) {
+      held_inputs_[ts.inputs[i]] += ts.holds[i].value_at(t_s);
+      if (ramped_holds_) held_slopes_[ts.inputs[i]] += ts.holds[i].slope();
+    }
   }
   held_at_s_ = t_s;
   add_input_signals(t_s);
@@ -506,10 +539,9 @@ RunStats Simulator::run() {
 
     // 1. Scenario events due at t.
     for (TaskState& ts : tasks_) {
-      if (ts.pending && ts.pending->first == t) {
-        // A command that only sets a reference changes no plant input.
-        jumped |= ts.hold.write(t_s, ts.pending->second) && ts.task.command_input;
-        ts.pending.reset();
+      if (ts.pending_at == t) {
+        jumped |= write_holds(ts, t_s);
+        ts.pending_at.reset();
       }
     }
     while (next_breakpoint < breakpoints.size() && breakpoints[next_breakpoint].time <= t) {
@@ -571,19 +603,26 @@ RunStats Simulator::run() {
       for (std::size_t i = 0; i < ts.task.samplers.size(); ++i) {
         ts.measurements[i] = ts.task.samplers[i].sample(states, outputs, ts.y_meas);
       }
-      const double reference = ts.reference_task ? tasks_[*ts.reference_task].hold.value_at(t_s)
-                               : ts.setpoint     ? ts.setpoint->value(t_s)
-                                                 : r;
-      const double command = ts.task.controller->update(reference, ts.measurements);
-      if (!std::isfinite(command)) {
-        throw SimulationError(
-            "controller produced a non-finite command at t = " + time_text(t_s) + " s", t_s);
+      const double reference = ts.reference_task
+                                   ? tasks_[*ts.reference_task].holds.front().value_at(t_s)
+                               : ts.setpoint ? ts.setpoint->value(t_s)
+                                             : r;
+      if (ts.commands.size() == 1) {
+        ts.commands.front() = ts.task.controller->update(reference, ts.measurements);
+      } else {
+        ts.task.controller->update_commands(reference, ts.measurements, ts.commands);
+      }
+      for (const double command : ts.commands) {
+        if (!std::isfinite(command)) {
+          throw SimulationError(
+              "controller produced a non-finite command at t = " + time_text(t_s) + " s", t_s);
+        }
       }
       const SimTime computing = ts.task.computation_delay + ts.execution.of_job(ts.next_tick);
       if (computing == 0) {
-        held_changed |= ts.hold.write(t_s, command) && ts.task.command_input;
+        held_changed |= write_holds(ts, t_s);
       } else {
-        ts.pending.emplace(t + computing, command);
+        ts.pending_at = t + computing;
       }
       ts.due = next_job(ts, t + computing, end, stats.overruns[task]);
       ++stats.overruns[task].jobs;
@@ -627,7 +666,7 @@ RunStats Simulator::run() {
     SimTime next = integrates ? end : std::min(end, log_task_.tick(next_log_));
     for (const TaskState& ts : tasks_) {
       next = std::min(next, ts.due);
-      if (ts.pending) next = std::min(next, ts.pending->first);
+      if (ts.pending_at) next = std::min(next, *ts.pending_at);
     }
     for (const SensorTask& st : sensor_tasks_) next = std::min(next, st.due);
     if (next_breakpoint < breakpoints.size()) {
@@ -680,6 +719,14 @@ RunStats Simulator::run() {
   return stats;
 }
 
+bool Simulator::write_holds(TaskState& ts, double t_s) {
+  bool changed = false;
+  for (std::size_t i = 0; i < ts.holds.size(); ++i)
+    changed |= ts.holds[i].write(t_s, ts.commands[i]);
+  // A command that only sets a reference changes no plant input.
+  return changed && !ts.inputs.empty();
+}
+
 SimTime Simulator::next_job(TaskState& ts, SimTime done, SimTime end, TaskOverruns& counts) {
   const PeriodicTask& schedule = ts.task.schedule;
   SimTime release = schedule.tick(++ts.next_tick);
@@ -726,7 +773,9 @@ void Simulator::record(double t_s, double r, std::span<const double> outputs,
     // Copied into the scratch row allocated before the run.
     auto column = std::copy(states.begin(), states.end(), columns_.begin());
     if (!command_columns_.empty()) {
-      for (const TaskState& ts : tasks_) *column++ = ts.hold.value_at(t_s);
+      for (const TaskState& ts : tasks_) {
+        for (const Hold& hold : ts.holds) *column++ = hold.value_at(t_s);
+      }
     }
     if (!reading_columns_.empty()) {
       for (const TaskState& ts : tasks_) *column++ = ts.y_meas;

@@ -1,6 +1,7 @@
 // A controller that runs at its own sample ticks: it reads the set-point and the sampled
 // measurements and returns the command that the zero-order hold applies until the
-// next tick. Implementations keep their own discrete state.
+// next tick (or gives several commands, one hold each: command_count, update_commands).
+// Implementations keep their own discrete state.
 #pragma once
 
 #include <Eigen/Dense>
@@ -37,8 +38,18 @@ class DiscreteController {
   virtual ~DiscreteController() = default;
   // How many measurements update() expects, in the order the scenario lists them.
   virtual std::size_t measurement_count() const = 0;
-  // One tick: set-point r and the measurements sampled at this tick.
+  // One tick: set-point r and the measurements sampled at this tick; the command, or the
+  // first of several.
   virtual double update(double reference, std::span<const double> measurements) = 0;
+  // How many commands a tick gives, each to a hold of its own.
+  virtual std::size_t command_count() const { return 1; }
+  // One tick of a controller with several commands: all command_count() of them, in its
+  // order, into `commands`. The engine calls it instead of update() when there are several;
+  // by default it is update()'s one command.
+  virtual void update_commands(double reference, std::span<const double> measurements,
+                               std::span<double> commands) {
+    commands[0] = update(reference, measurements);
+  }
   // The design as computed or given (gains, coefficients), for summaries.
   virtual nlohmann::json describe() const = 0;
   // The linear law, for the loop's poles and margins; nullopt when it has none.

@@ -56,6 +56,9 @@ struct ControlTask {
   // The plant input the hold drives; none when the command only sets other tasks'
   // references (the outer loop of a cascade, Simulator::set_task_reference).
   std::optional<std::size_t> command_input;
+  // A controller with several commands (DiscreteController::command_count()) drives
+  // command_input with the first and these plant inputs with the others, one each.
+  std::vector<std::size_t> further_inputs = {};
 };
 
 // Which path advances a continuous plant, and why (for the run's summary).
@@ -100,9 +103,10 @@ class Simulator final : private OdeSystem, private ForcedLinearSystem, private D
   void set_command_output(std::size_t plant_output);
   // Adds signal(t) to a plant input (a load torque, or the set-point in open loop).
   void add_input_signal(std::size_t plant_input, SignalPtr signal);
-  // Returns the task's index. Throws InputError for a bad delay or wiring, and for a
-  // controller around a discrete plant with direct feedthrough (y(k) would need u(k),
-  // which is computed from it).
+  // Returns the task's index. Throws InputError for a bad delay or wiring (a controller
+  // with several commands needs a plant input for each, a continuous plant and a zero-order
+  // hold), and for a controller around a discrete plant with direct feedthrough (y(k)
+  // would need u(k), which is computed from it).
   std::size_t add_control_task(ControlTask task);
   // The reference of `task` is the held command of task `source` instead of the
   // set-point (a cascade: the outer loop's output is the inner loop's set-point). Tasks
@@ -139,8 +143,8 @@ class Simulator final : private OdeSystem, private ForcedLinearSystem, private D
   // late, per execution.overrun (execution_time.hpp). Not for a discrete plant; call
   // before run().
   void set_task_execution(std::size_t task, ExecutionSpread execution);
-  // Every task's held command as a column after the plant's, named names[i] for task i
-  // (the trace's u.NAME columns); one name per task, given once every task is added.
+  // Every task's held commands as columns after the plant's, in task order (the trace's
+  // u.NAME columns); one name per command, given once every task is added.
   void add_command_columns(std::vector<std::string> names);
   // Every task's last reading of the output it feeds back (NaN before its first tick) as a
   // column after the command columns, named names[i] for task i (the trace's y_meas.NAME).
@@ -172,15 +176,17 @@ class Simulator final : private OdeSystem, private ForcedLinearSystem, private D
  private:
   struct TaskState {
     ControlTask task;
-    Hold hold;
+    std::vector<Hold> holds;          // one per command; holds[0] is a reader's reference
+    std::vector<std::size_t> inputs;  // the plant input each hold drives; empty: none
     std::int64_t next_tick = 0;
-    SimTime due = 0;                   // the time of next_tick (with its jitter), computed once
-    std::vector<double> measurements;  // scratch, one per sampler
-    std::optional<std::pair<SimTime, double>> pending;  // a delayed hold write
-    std::unique_ptr<Measurement> sensor;                // its own measurement path; null: exact
-    double y_meas = 0.0;                                // its last reading (NaN before the first)
-    std::optional<std::size_t> reference_task;          // whose command is its reference
-    SignalPtr setpoint;                                 // else this signal; null: r
+    SimTime due = 0;                      // the time of next_tick (with its jitter), computed once
+    std::vector<double> measurements;     // scratch, one per sampler
+    std::vector<double> commands;         // a tick's, one per hold; until pending_at if delayed
+    std::optional<SimTime> pending_at;    // a delayed write of the holds
+    std::unique_ptr<Measurement> sensor;  // its own measurement path; null: exact
+    double y_meas = 0.0;                  // its last reading (NaN before the first)
+    std::optional<std::size_t> reference_task;  // whose command is its reference
+    SignalPtr setpoint;                         // else this signal; null: r
     // The output it feeds back (set_task_feedback), read through feedback_sensor (null:
     // exactly); none: y's measured output through y's sensor.
     std::optional<std::size_t> feedback_output;
@@ -225,6 +231,8 @@ class Simulator final : private OdeSystem, private ForcedLinearSystem, private D
   // A log point between two events, while the stepper advances (DenseOutput).
   double next_output_s() const override;
   void output(double t_s, std::span<const double> x) override;
+  // Writes the task's commands to its holds at t_s; true when a held plant input changed.
+  static bool write_holds(TaskState& ts, double t_s);
   // Hands the observers the row at t_s.
   void record(double t_s, double r, std::span<const double> outputs, std::span<const double> states,
               bool logged);
