@@ -16,6 +16,7 @@ std::string lifting_refusal(const SampledController& c) {
   if (c.delay != 0) return controller_called(c) + " has a computation delay";
   if (c.jittered) return controller_called(c) + " has tick jitter";
   if (c.varying_execution) return controller_called(c) + " has an execution time that varies";
+  if (c.commands > 1) return controller_called(c) + " has several commands: not lifted yet";
   if (c.hold != HoldKind::zero_order)
     return controller_called(c) + " has a " + std::string(hold_name(c.hold)) + " hold";
   if (!c.law || !c.law->error_feedback)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "analysis/lifted_loop.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/lti/minimal_realization.hpp"
@@ -90,6 +91,12 @@ std::optional<std::vector<HeldOutput>> held_outputs(const ScenarioRun& run, Oper
                                                     Index y) {
   const Scenario& s = run.scenario();
   const LinearLoop& loop = run.linear_loop();
+  for (const SampledController& c : loop.controllers) {
+    if (c.commands == 1) continue;
+    op.notes.push_back("no equilibrium modelled: " + controller_called(c) +
+                       " gives several commands");
+    return std::nullopt;
+  }
   std::vector<HeldOutput> held;
   for (std::size_t i = 0; i < s.outer_controllers.size(); ++i) {
     const ControllerSpec& c = s.outer_controllers[i];

@@ -170,7 +170,9 @@ void print_controller(std::ostream& out, const ControllerModel& c,
   } else if (d.contains("K")) {
     line(out, "K", d["K"].dump());
   }
-  if (d.contains("kr")) line(out, "kr", number_text(d["kr"]));
+  // One kr, or one per command with several.
+  if (d.contains("kr"))
+    line(out, "kr", d["kr"].is_number() ? number_text(d["kr"]) : d["kr"].dump());
 }
 
 // lifted: several controllers' loop, over their common period (multirate_poles.hpp).
@@ -211,10 +213,12 @@ void print_loop_gain(std::ostream& out, const LoopGainAnalysis& g) {
 
 // Loop k of several, broken at its command with the loops inside and beside it closed and
 // those outside it open (cascade_loop_gains.hpp).
+// A single controller lifted (it has no name) is headed by its gain alone.
 void print_cascade_loop(std::ostream& out, const CascadeLoopAnalysis& l) {
-  if (!l.loop_gain) return title(out, "loop gain", l.name + ": none: " + l.refusal);
+  const std::string head = l.name.empty() ? "" : l.name + ": ";
+  if (!l.loop_gain) return title(out, "loop gain", head + "none: " + l.refusal);
   title(out, "loop gain",
-        l.name + ": L(z) = " + l.loop_gain->gain.form + " at T = " + number_text(l.period_s) +
+        head + "L(z) = " + l.loop_gain->gain.form + " at T = " + number_text(l.period_s) +
             " s, negative feedback, broken at its command, the loops inside and beside "
             "closed, the loops outside open");
   print_loop_gain_lines(out, *l.loop_gain);

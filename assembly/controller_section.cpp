@@ -59,13 +59,33 @@ ControllerSpec parse_common(ParameterMap m, const Scenario& s, bool drives_plant
   m.require_within("period", Limit::controller_ticks, ticks_of(c, s.duration_s),
                    "controller ticks (duration " + time_text(s.duration_s) + " s / period " +
                        time_text(c.period_s) + " s + 1)");
-  if (drives_plant || m.has("command")) {
+  if (m.has("commands")) {
+    if (m.has("command")) m.fail("commands", "give command or commands, not both");
+    std::vector<std::string> commands = m.strings("commands");
+    if (commands.size() < 2) {
+      m.fail("commands",
+             "lists the plant inputs of a controller with several commands, two or "
+             "more (for one, give command)");
+    }
+    for (std::size_t i = 0; i < commands.size(); ++i) {
+      if (!s.plant.has_input(commands[i])) {
+        m.fail("commands", "'" + commands[i] + "' is not one of plant.inputs");
+      }
+      if (std::find(commands.begin(), commands.begin() + static_cast<std::ptrdiff_t>(i),
+                    commands[i]) != commands.begin() + static_cast<std::ptrdiff_t>(i)) {
+        m.fail("commands", "'" + commands[i] + "' is listed twice");
+      }
+    }
+    c.command = commands.front();
+    c.further_commands.assign(commands.begin() + 1, commands.end());
+  } else if (drives_plant || m.has("command")) {
     const std::vector<PlantInput>& inputs = s.plant.inputs;
     c.command = m.optional_string("command").value_or(inputs.empty() ? "" : inputs[0].name);
     if (!s.plant.has_input(c.command)) {
       m.fail("command", "'" + c.command + "' is not one of plant.inputs");
     }
   }
+  m.allow("commands");
   c.hold = parse_hold(m);
   if (c.hold != HoldKind::zero_order && c.delay_s != 0.0) {
     m.fail("hold", "a " + std::string(hold_name(c.hold)) +
@@ -94,11 +114,15 @@ void check_name(ParameterMap& m, const std::string& name, const std::vector<Cont
 // A plant input takes one controller's command.
 void check_command(ParameterMap& m, const ControllerSpec& c,
                    const std::vector<ControllerSpec>& before) {
-  for (std::size_t i = 0; i < before.size(); ++i) {
-    if (c.command.empty() || before[i].command != c.command) continue;
-    m.fail("command", "the plant input '" + c.command + "' is driven by controllers." +
-                          std::to_string(i) + " ('" + before[i].name +
-                          "') already: an input takes one controller's command");
+  const char* key = c.further_commands.empty() ? "command" : "commands";
+  for (const std::string& input : c.commands()) {
+    for (std::size_t i = 0; i < before.size(); ++i) {
+      const std::vector<std::string> taken = before[i].commands();
+      if (std::find(taken.begin(), taken.end(), input) == taken.end()) continue;
+      m.fail(key, "the plant input '" + input + "' is driven by controllers." + std::to_string(i) +
+                      " ('" + before[i].name +
+                      "') already: an input takes one controller's command");
+    }
   }
 }
 
@@ -135,6 +159,11 @@ void parse_controller_list(ParameterMap& root, Scenario& s) {
                                 "(outer loops come first; known: " +
                                 joined(known) + ")");
       }
+      if (!source->further_commands.empty()) {
+        m.fail("reference", "'" + reference +
+                                "' gives several commands, each to a plant input: none is a "
+                                "reference");
+      }
       c.reference = reference;
       read[static_cast<std::size_t>(source - list.begin())] = true;
     }
@@ -161,6 +190,13 @@ void parse_controller_list(ParameterMap& root, Scenario& s) {
   s.controller = std::move(list.back());
   list.pop_back();
   s.outer_controllers = std::move(list);
+}
+
+std::vector<std::string> ControllerSpec::commands() const {
+  if (command.empty()) return {};
+  std::vector<std::string> all{command};
+  all.insert(all.end(), further_commands.begin(), further_commands.end());
+  return all;
 }
 
 std::optional<std::size_t> setpoint_index(const Scenario& s, const std::string& name) {

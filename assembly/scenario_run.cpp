@@ -386,8 +386,9 @@ nlohmann::json describe_controller(const ControllerSpec& c, const ControllerBuil
   if (!c.name.empty()) {
     d["name"] = c.name;
     d["reference"] = c.reference.empty() ? "setpoint" : c.reference;
-    if (!c.command.empty()) d["command"] = c.command;
+    if (!c.command.empty() && c.further_commands.empty()) d["command"] = c.command;
   }
+  if (!c.further_commands.empty()) d["commands"] = c.commands();
   if (!c.feedback.empty()) d["feedback"] = c.feedback;
   d["period"] = c.period_s;
   // Only when set, so that the common case reads as before; the response figure
@@ -445,7 +446,8 @@ SampledController sampled_controller(const Scenario& s, const ControllerSpec& c,
           a.fed_back,
           reference,
           c.hold,
-          sensor_ticks(s, c, a)};
+          sensor_ticks(s, c, a),
+          1 + c.further_commands.size()};
 }
 
 // The task of the controller `name` of a controllers: list: the outer loops in file
@@ -467,10 +469,23 @@ std::optional<std::size_t> reference_task(const Scenario& s, const ControllerSpe
 // One for each loop the specs name. A row holds the tasks' outputs after the plant's
 // states, in task order (Simulator::add_command_columns), then their readings and the
 // named set-points (add_reading_columns, add_signal_columns).
+// The trace column of task `task`'s first command: after the states, the commands of the
+// tasks before it (Simulator::add_command_columns).
+std::size_t command_column(const Scenario& s, std::size_t states, std::size_t task) {
+  std::size_t column = states;
+  // One held output each, a plant input's or a reference; more with several commands.
+  for (std::size_t i = 0; i < task; ++i)
+    column += 1 + s.outer_controllers[i].further_commands.size();
+  return column;
+}
+
 std::vector<std::unique_ptr<LoopPoints>> make_loop_points(const Scenario& s, const Plant& plant) {
   std::vector<std::unique_ptr<LoopPoints>> loops;
   const std::size_t states = plant.state_count();
-  const std::size_t setpoints = states + 2 * (s.outer_controllers.size() + 1);
+  const std::size_t tasks = s.outer_controllers.size() + 1;
+  const std::size_t readings =
+      command_column(s, states, tasks - 1) + 1 + s.controller->further_commands.size();
+  const std::size_t setpoints = readings + tasks;
   for (const SpecCheck& spec : s.specs) {
     const bool made = std::any_of(loops.begin(), loops.end(),
                                   [&](const auto& l) { return l->loop() == spec.loop; });
@@ -484,19 +499,38 @@ std::vector<std::unique_ptr<LoopPoints>> make_loop_points(const Scenario& s, con
     const std::optional<std::size_t> setpoint = setpoint_index(s, c.reference);
     const std::optional<std::size_t> source = reference_task(s, c);
     const LoopColumns columns{setpoint ? std::optional(setpoints + *setpoint)
-                              : source ? std::optional(states + *source)
+                              : source ? std::optional(command_column(s, states, *source))
                                        : std::nullopt,
-                              route ? std::optional(route->output) : std::nullopt, states + task};
+                              route ? std::optional(route->output) : std::nullopt,
+                              command_column(s, states, task)};
     loops.push_back(std::make_unique<LoopPoints>(spec.loop, columns));
   }
   return loops;
 }
 
 ControlTask control_task(const ControllerSpec& c, ControllerBuild&& b,
-                         std::optional<std::size_t> command_input) {
+                         std::optional<std::size_t> command_input, const Plant& plant) {
+  std::vector<std::size_t> further_inputs;
+  for (const std::string& input : c.further_commands) {
+    further_inputs.push_back(*plant.find_input(input));
+  }
   return {PeriodicTask(seconds_to_simtime(c.period_s), seconds_to_simtime(c.offset_s), c.jitter),
-          seconds_to_simtime(c.delay_s), std::move(b.controller), std::move(b.samplers),
-          command_input};
+          seconds_to_simtime(c.delay_s),
+          std::move(b.controller),
+          std::move(b.samplers),
+          command_input,
+          std::move(further_inputs)};
+}
+
+// The trace's names of c's commands: u.NAME for its one (u.INPUT for the single controller
+// of several commands), u.NAME.INPUT for each of several in a controllers: list.
+std::vector<std::string> command_column_names(const ControllerSpec& c) {
+  if (c.further_commands.empty()) return {"u." + c.name};
+  std::vector<std::string> names;
+  for (const std::string& input : c.commands()) {
+    names.push_back("u." + (c.name.empty() ? input : c.name + "." + input));
+  }
+  return names;
 }
 
 }  // namespace
@@ -636,7 +670,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
       linear_loop_.controllers.push_back(
           sampled_controller(s, c, a, reference, drives ? plant_->input_names()[*drives] : ""));
       const std::size_t task =
-          simulator_->add_control_task(control_task(c, std::move(a.build), drives));
+          simulator_->add_control_task(control_task(c, std::move(a.build), drives, *plant_));
       if (reference) simulator_->set_task_reference(task, *reference);
       if (const std::optional<std::size_t> setpoint = setpoint_index(s, c.reference)) {
         simulator_->set_task_setpoint(task, s.setpoints[*setpoint].second);
@@ -657,7 +691,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
     for (std::size_t i = 0; i < outer.size(); ++i) {
       const ControllerSpec& c = s.outer_controllers[i];
       loops.push_back(describe_controller(c, outer[i].build));
-      command_columns.push_back("u." + c.name);
+      for (std::string& name : command_column_names(c)) command_columns.push_back(std::move(name));
       reading_columns.push_back("y_meas." + c.name);
       add_task(c, outer[i], c.command.empty() ? std::nullopt : plant_->find_input(c.command));
     }
@@ -679,10 +713,13 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
       linear_loop_.output_feedback = law->output_feedback;
     }
     add_task(c, *controller, command_input);
+    if (outer.empty() && !c.further_commands.empty()) {
+      simulator_->add_command_columns(command_column_names(c));
+    }
     if (!outer.empty()) {
       loops.push_back(std::move(controller_description_));
       controller_description_ = {{"loops", std::move(loops)}};
-      command_columns.push_back("u." + c.name);
+      for (std::string& name : command_column_names(c)) command_columns.push_back(std::move(name));
       reading_columns.push_back("y_meas." + c.name);
       simulator_->add_command_columns(std::move(command_columns));
       simulator_->add_reading_columns(std::move(reading_columns));

@@ -6,6 +6,7 @@
 #include "cosim/controllers/observer_feedback.hpp"
 #include "cosim/core/eigen_conversions.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/core/parameter_matrix.hpp"
 #include "cosim/lti/pole_placement.hpp"
 #include "roots_json.hpp"
 
@@ -218,12 +219,45 @@ ControllerBuild with_observer(ControllerContext& context, const std::vector<Samp
   return b;
 }
 
+// state_feedback with several commands: K a matrix given by rows, one per command, and kr
+// a list, one per command. A design by poles is refused: over several inputs the poles do
+// not fix K.
+ControllerBuild with_several_commands(ControllerContext& context, std::vector<Sampler> samplers) {
+  ParameterMap& p = context.parameters;
+  for (const char* key : {"poles", "poles_s", "observer"}) {
+    if (p.has(key)) {
+      p.fail(key, std::string("with several commands, give K by rows: ") +
+                      (std::string(key) == "observer"
+                           ? "an observer acts on one command"
+                           : "the poles do not fix a gain over several inputs"));
+    }
+  }
+  if (!p.has("K")) p.fail_here("give K, a row of gains per command");
+  const Eigen::MatrixXd K = parameter_matrix(p, "K", PlainList::row);
+  const auto commands = static_cast<Eigen::Index>(context.commands);
+  if (K.rows() != commands || K.cols() != static_cast<Eigen::Index>(samplers.size())) {
+    p.fail("K", "is " + std::to_string(K.rows()) + " x " + std::to_string(K.cols()) + ": " +
+                    std::to_string(commands) + " commands x " + std::to_string(samplers.size()) +
+                    " states expected");
+  }
+  const std::vector<double> kr = p.numbers("kr");
+  if (kr.size() != context.commands) {
+    p.fail("kr", "has " + std::to_string(kr.size()) + " gains for " +
+                     std::to_string(context.commands) + " commands");
+  }
+  ControllerBuild b;
+  b.samplers = std::move(samplers);
+  b.controller = std::make_unique<StateFeedback>(K, to_eigen(kr));
+  return b;
+}
+
 }  // namespace
 
 ControllerBuild make_state_feedback(ControllerContext& context) {
   ParameterMap& p = context.parameters;
   const std::vector<Sampler> state_samplers_listed =
       state_samplers(p, "states", context.plant.state_names);
+  if (context.commands > 1) return with_several_commands(context, state_samplers_listed);
   Gains gains = state_feedback_gains(p, context, state_samplers_listed);
   ControllerBuild b;
   b.design = std::move(gains.design);

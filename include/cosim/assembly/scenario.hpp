@@ -82,6 +82,12 @@ struct ControllerSpec {
   // controller.execution: how much longer than delay_s (then its `min`) each computation
   // takes, and the overrun policy; inactive by default.
   ExecutionSpread execution;
+  // With `commands: [a, b, ...]` instead of `command`: command is a, and these are the
+  // others, each driven by a command of its own (a state_feedback's row of K each).
+  std::vector<std::string> further_commands = {};
+
+  // Every plant input it drives, command first; none when command is "".
+  std::vector<std::string> commands() const;
 };
 
 struct SensorNoiseSpec {

@@ -44,6 +44,7 @@ struct SampledController {
     SimTime period = 0, offset = 0;
   };
   std::optional<SensorTicks> sensor_ticks;
+  std::size_t commands = 1;  // with several, drives is the first's input
 };
 
 // The loop's linear pieces, for the analysis: the plant alone (an analog controller is
@@ -79,10 +80,12 @@ struct LinearLoop {
   double u_max = std::numeric_limits<double>::infinity();
 
   // The loop is analysed lifted (analysis/multirate_poles.hpp): several controllers, or one
-  // that reads a sensor between the sensor's ticks, which no single-rate model has.
+  // that reads a sensor between the sensor's ticks or gives several commands, which no
+  // single-input model has.
   bool lifted() const {
     return controllers.size() > 1 ||
-           (controllers.size() == 1 && controllers.front().sensor_ticks.has_value());
+           (controllers.size() == 1 &&
+            (controllers.front().sensor_ticks.has_value() || controllers.front().commands > 1));
   }
 };
 

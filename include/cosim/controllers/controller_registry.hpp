@@ -44,6 +44,9 @@ struct ControllerContext {
   double delay_s;            // its computation delay: the hold is written delay_s after a tick
   ParameterMap& parameters;  // its keys; type, period, offset, delay and command already read
   const ControlledPlant& plant;
+  // How many plant inputs it drives (`commands`), one command each; plant is the model from
+  // the first.
+  std::size_t commands = 1;
 
   // The plant models for a design from them (pole placement, deadbeat, an observer's
   // model); throws InputError at the controller's section when they are not what it acts
