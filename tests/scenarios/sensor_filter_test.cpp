@@ -4,10 +4,8 @@
 // written here: the zones and the filter, df/dt = wc (T2 + n - f) with wc = 2 pi 0.2 rad/s,
 // by Eigen's expm over each 0.5 s tick, heater 2's PI acting on f; and the lifted poles
 // against that recursion's monodromy, so the analysis sees the filter too.
-#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <complex>
 #include <numbers>
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
@@ -18,6 +16,7 @@
 #include "tests/scenarios/finished_run.hpp"
 #include "tests/scenarios/trace_column.hpp"
 #include "tests/scenarios/tustin_pi.hpp"
+#include "tests/scenarios/two_zones.hpp"
 
 using namespace cosim;
 using test::column;
@@ -98,21 +97,10 @@ TEST_CASE("the lifted poles of a loop through a filtered sensor include the filt
   };
   Eigen::MatrixXd monodromy(7, 7);
   for (Eigen::Index i = 0; i < 7; ++i) monodromy.col(i) = period(Eigen::VectorXd::Unit(7, i));
-  std::vector<std::complex<double>> dynamic;  // without each PI form's pole at 0
-  for (const std::complex<double>& z : Eigen::VectorXcd(monodromy.eigenvalues())) {
-    if (std::abs(z) > 1e-9) dynamic.push_back(z);
-  }
   const ScenarioRun run(load_scenario(kZones, kFiltered));
   const MultirateLoopPoles lifted = multirate_loop_poles(run.linear_loop());
   REQUIRE(lifted.refusal.empty());
-  REQUIRE(lifted.poles->poles.size() == dynamic.size());
-  for (const std::complex<double>& z : lifted.poles->poles) {
-    const auto nearest = std::min_element(dynamic.begin(), dynamic.end(), [&](auto a, auto b) {
-      return std::abs(a - z) < std::abs(b - z);
-    });
-    INFO("lifted pole " << z);
-    CHECK(std::abs(*nearest - z) < 1e-9);
-  }
+  test::check_poles_of_monodromy(lifted.poles->poles, monodromy);
 }
 
 TEST_CASE("a named sensor's filter errors name the file, the line and the key",

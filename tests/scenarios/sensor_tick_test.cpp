@@ -5,11 +5,8 @@
 // Eigen's expm over 0.25 s, heater 1 every 2 steps, heater 2 every 4, the sensor every 3
 // (and first, at a common instant), each PI a Tustin difference equation; and the lifted
 // poles, over the 3 s all three periods repeat in, against that recursion's monodromy.
-#include <algorithm>
 #include <catch2/catch.hpp>
-#include <complex>
 #include <string>
-#include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
 #include "cosim/analysis/cascade_loop_gains.hpp"
@@ -18,6 +15,7 @@
 #include "tests/scenarios/finished_run.hpp"
 #include "tests/scenarios/trace_column.hpp"
 #include "tests/scenarios/tustin_pi.hpp"
+#include "tests/scenarios/two_zones.hpp"
 
 using namespace cosim;
 using test::column;
@@ -31,25 +29,13 @@ std::vector<std::string> ticking_sensor(const std::string& timing) {
   return {"sensors={zone2: {output: rooms.T2, " + timing + "}}", "controllers.0.feedback=zone2"};
 }
 
-// The zones over one grid step under held heat flows: expm of [[A, B], [0, 0]] 0.25 s.
-struct GridStep {
-  Eigen::Matrix2d Ad, Bd;
-};
-GridStep grid_step() {
-  Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
-  M.block<2, 2>(0, 0) << -0.15, 0.05, 0.025, -0.075;
-  M.block<2, 2>(0, 2) << 0.1, 0.0, 0.0, 0.05;
-  const Eigen::Matrix4d E = (M * kStep_s).exp();
-  return {E.block<2, 2>(0, 0), E.block<2, 2>(0, 2)};
-}
-
 }  // namespace
 
 TEST_CASE("a controller reads the value its sensor took at the sensor's last tick",
           "[scenarios][sensors]") {
   const test::FinishedRun r = test::run_to_end(kZones, ticking_sensor("period: 0.75"));
   const MemoryLog& log = r.trace;
-  const auto [Ad, Bd] = grid_step();
+  const auto [Ad, Bd] = test::zones_over(kStep_s);
 
   TustinPi heater1(3.0, 0.45, 0.5), heater2(6.0, 0.45, 1.0);
   Eigen::Vector2d x = Eigen::Vector2d::Zero();
@@ -96,7 +82,7 @@ TEST_CASE("the loop lifted over 3 s with the sensor's ticks has the recursion's 
           "[scenarios][sensors]") {
   // The autonomous loop (set-points 0) over 12 steps of the grid, the common period of
   // 1 s, 0.5 s and 0.75 s: [T1, T2, the held reading, heater1's u and e, heater2's].
-  const auto [Ad, Bd] = grid_step();
+  const auto [Ad, Bd] = test::zones_over(kStep_s);
   const auto period = [&](const Eigen::VectorXd& s) {
     Eigen::Vector2d x = s.head<2>();
     double reading = s(2);
@@ -114,22 +100,11 @@ TEST_CASE("the loop lifted over 3 s with the sensor's ticks has the recursion's 
   };
   Eigen::MatrixXd monodromy(7, 7);
   for (Eigen::Index i = 0; i < 7; ++i) monodromy.col(i) = period(Eigen::VectorXd::Unit(7, i));
-  std::vector<std::complex<double>> dynamic;  // without the poles at 0 of no dynamics
-  for (const std::complex<double>& z : Eigen::VectorXcd(monodromy.eigenvalues())) {
-    if (std::abs(z) > 1e-9) dynamic.push_back(z);
-  }
   const ScenarioRun run(load_scenario(kZones, ticking_sensor("period: 0.75")));
   const MultirateLoopPoles lifted = multirate_loop_poles(run.linear_loop());
   REQUIRE(lifted.refusal.empty());
   CHECK(lifted.poles->period_s == 3.0);
-  REQUIRE(lifted.poles->poles.size() == dynamic.size());
-  for (const std::complex<double>& z : lifted.poles->poles) {
-    const auto nearest = std::min_element(dynamic.begin(), dynamic.end(), [&](auto a, auto b) {
-      return std::abs(a - z) < std::abs(b - z);
-    });
-    INFO("lifted pole " << z);
-    CHECK(std::abs(*nearest - z) < 1e-9);
-  }
+  test::check_poles_of_monodromy(lifted.poles->poles, monodromy);
   // Heater 2's loop gain would change from tick to tick with the reading's age.
   const std::vector<CascadeLoopGain> loops = cascade_loop_gains(run.linear_loop());
   REQUIRE(loops.size() == 2);

@@ -4,13 +4,13 @@
 // errors of a controller with several commands, at their file, line and key.
 #include <catch2/catch.hpp>
 #include <string>
-#include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
 #include "cosim/analysis/multirate_poles.hpp"
 #include "cosim/core/error.hpp"
 #include "tests/scenarios/finished_run.hpp"
 #include "tests/scenarios/trace_column.hpp"
+#include "tests/scenarios/two_zones.hpp"
 
 using namespace cosim;
 using test::column;
@@ -26,11 +26,7 @@ constexpr double T = 0.5, kSetpoint = 5.0;  // s, K
 TEST_CASE("one state feedback drives both heaters as the exact recursion does",
           "[scenarios][mimo]") {
   const test::FinishedRun r = test::run_to_end(kFile);
-  Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
-  M.block<2, 2>(0, 0) << -0.15, 0.05, 0.025, -0.075;
-  M.block<2, 2>(0, 2) << 0.1, 0.0, 0.0, 0.05;
-  const Eigen::Matrix4d E = (M * T).exp();
-  const Eigen::Matrix2d Ad = E.block<2, 2>(0, 0), Bd = E.block<2, 2>(0, 2);
+  const auto [Ad, Bd] = test::zones_over(T);
   Eigen::Matrix2d K;
   K << 3.5, 0.5, 0.5, 8.5;
   const Eigen::Vector2d kr(5.0, 10.0);

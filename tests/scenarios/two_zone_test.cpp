@@ -11,7 +11,6 @@
 #include <cmath>
 #include <complex>
 #include <string>
-#include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
 #include "cosim/analysis/cascade_loop_gains.hpp"
@@ -23,6 +22,7 @@
 #include "tests/scenarios/finished_run.hpp"
 #include "tests/scenarios/trace_column.hpp"
 #include "tests/scenarios/tustin_pi.hpp"
+#include "tests/scenarios/two_zones.hpp"
 
 using namespace cosim;
 using test::column;
@@ -34,25 +34,13 @@ const std::string kZones = COSIM_SOURCE_DIR "/scenarios/generic/two_zone_tempera
 constexpr double h = 0.5;          // s, heater 1's period; heater 2's is 2 h
 constexpr double kStep2_s = 60.0;  // zone 2's set-point steps from 0 to 3 K here
 
-// The zones over one heater 1 period h under held heat flows: expm of [[A, B], [0, 0]] h.
-struct ZoneStep {
-  Eigen::Matrix2d Ad, Bd;
-};
-ZoneStep zone_step() {
-  Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
-  M.block<2, 2>(0, 0) << -0.15, 0.05, 0.025, -0.075;
-  M.block<2, 2>(0, 2) << 0.1, 0.0, 0.0, 0.05;
-  const Eigen::Matrix4d E = (M * h).exp();
-  return {E.block<2, 2>(0, 0), E.block<2, 2>(0, 2)};
-}
-
 }  // namespace
 
 TEST_CASE("two heaters on two set-points follow the lifted discrete model of both loops",
           "[scenarios][mimo]") {
   const test::FinishedRun r = test::run_to_end(kZones);
   const MemoryLog& log = r.trace;
-  const Eigen::Matrix2d Ad = zone_step().Ad, Bd = zone_step().Bd;
+  const Eigen::Matrix2d Ad = test::zones_over(h).Ad, Bd = test::zones_over(h).Bd;
 
   TustinPi heater1(3.0, 0.45, h), heater2(6.0, 0.45, 2.0 * h);
   Eigen::Vector2d x = Eigen::Vector2d::Zero(), q = Eigen::Vector2d::Zero();
@@ -84,7 +72,7 @@ TEST_CASE("both loops lifted over 1 s have the poles of the test's own recursion
           "[scenarios][mimo]") {
   // The autonomous loop (set-points 0) over one common period, as the recursion above
   // runs it: state [T1, T2, heater1's u and e, heater2's u and e]; the holds are the u.
-  const Eigen::Matrix2d Ad = zone_step().Ad, Bd = zone_step().Bd;
+  const Eigen::Matrix2d Ad = test::zones_over(h).Ad, Bd = test::zones_over(h).Bd;
   const auto period = [&](const Eigen::VectorXd& s) {
     Eigen::Vector2d x = s.head<2>();
     TustinPi heater1(3.0, 0.45, h), heater2(6.0, 0.45, 2.0 * h);
@@ -100,27 +88,12 @@ TEST_CASE("both loops lifted over 1 s have the poles of the test's own recursion
   };
   Eigen::MatrixXd monodromy(6, 6);
   for (Eigen::Index i = 0; i < 6; ++i) monodromy.col(i) = period(Eigen::VectorXd::Unit(6, i));
-  const Eigen::VectorXcd expected = monodromy.eigenvalues();
-
   const ScenarioRun run(load_scenario(kZones));
   const MultirateLoopPoles lifted = multirate_loop_poles(run.linear_loop());
   REQUIRE(lifted.refusal.empty());
   REQUIRE(lifted.poles.has_value());
   CHECK(lifted.poles->period_s == 2.0 * h);
-  // The recursion's form of each PI (u and e) has one state more than its realization: a
-  // pole at 0 of no dynamics each. The rest are the lifted poles.
-  std::vector<std::complex<double>> dynamic;
-  for (const std::complex<double>& z : expected) {
-    if (std::abs(z) > 1e-9) dynamic.push_back(z);
-  }
-  REQUIRE(lifted.poles->poles.size() == dynamic.size());
-  for (const std::complex<double>& z : lifted.poles->poles) {
-    const auto nearest = std::min_element(dynamic.begin(), dynamic.end(), [&](auto a, auto b) {
-      return std::abs(a - z) < std::abs(b - z);
-    });
-    INFO("lifted pole " << z);
-    CHECK(std::abs(*nearest - z) < 1e-9);
-  }
+  test::check_poles_of_monodromy(lifted.poles->poles, monodromy);
   const test::FinishedRun r = test::run_to_end(kZones);
   CHECK_THAT(run_stability(*r.run).verdict(), Catch::StartsWith("closed loop stable"));
 }
@@ -129,7 +102,7 @@ TEST_CASE("heater2's loop broken at its command, heater1's closed, has the test 
           "[scenarios][mimo]") {
   // Over heater2's period (two heater 1 ticks), from q2 held to T2 at heater2's next
   // tick: s' = F s + G q2 on s = [T1, T2, heater1's u and e], y = T2.
-  const Eigen::Matrix2d Ad = zone_step().Ad, Bd = zone_step().Bd;
+  const Eigen::Matrix2d Ad = test::zones_over(h).Ad, Bd = test::zones_over(h).Bd;
   const auto period = [&](const Eigen::Vector4d& s, double q2) {
     Eigen::Vector2d x = s.head<2>();
     TustinPi heater1(3.0, 0.45, h);
