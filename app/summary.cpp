@@ -93,6 +93,45 @@ std::string controller_label(const ControllerSpec& c) {
   return c.name.empty() ? "controller" : "controller '" + c.name + "'";
 }
 
+// A named sensor as the run reads it: its output, its ticks, filter, noise and step; the
+// keys that do not apply are null.
+nlohmann::json sensor_json(const SensorSpec& sensor) {
+  const auto given = [](bool set, double value) {
+    return set ? nlohmann::json(value) : nlohmann::json(nullptr);
+  };
+  return {{"name", sensor.name},
+          {"output", sensor.output.value},
+          {"period", given(sensor.period_s > 0.0, sensor.period_s)},
+          {"offset", given(sensor.period_s > 0.0, sensor.offset_s)},
+          {"anti_aliasing_cutoff_hz", given(sensor.anti_aliasing_cutoff_hz.has_value(),
+                                            sensor.anti_aliasing_cutoff_hz.value_or(0.0))},
+          {"noise_std", sensor.noise.std},
+          {"noise_signal", sensor.noise.signal != nullptr},
+          {"seed", sensor.noise.seed},
+          {"quantization", sensor.quantization_step}};
+}
+
+// "shunt: motor.i at its readers' ticks, noise std 0.002 (seed 3)".
+std::string sensor_text(const SensorSpec& sensor) {
+  std::string text = sensor.name + ": " + sensor.output.value;
+  text += sensor.period_s > 0.0
+              ? ", every " + number_text(sensor.period_s) + " s" +
+                    (sensor.offset_s > 0.0 ? " from " + number_text(sensor.offset_s) + " s" : "")
+              : " at its readers' ticks";
+  if (sensor.anti_aliasing_cutoff_hz) {
+    text += ", anti-aliasing filter " + number_text(*sensor.anti_aliasing_cutoff_hz) + " Hz";
+  }
+  if (sensor.noise.signal) text += ", a noise signal";
+  if (sensor.noise.std > 0.0) {
+    text += ", noise std " + number_text(sensor.noise.std) + " (seed " +
+            std::to_string(sensor.noise.seed) + ")";
+  }
+  if (sensor.quantization_step > 0.0) {
+    text += ", quantization " + number_text(sensor.quantization_step);
+  }
+  return text;
+}
+
 }  // namespace
 
 nlohmann::json summary_json(const Scenario& scenario, const RunEvaluation& evaluation,
@@ -108,6 +147,9 @@ nlohmann::json summary_json(const Scenario& scenario, const RunEvaluation& evalu
                             {"integrator", integrator_json(stats)}};
   // Only for a scenario with events, so that other summaries read as before.
   if (!scenario.events.empty()) add_events_json(summary, scenario, stats);
+  // Only for named sensors, likewise.
+  for (const SensorSpec& sensor : scenario.sensors)
+    summary["sensors"].push_back(sensor_json(sensor));
   // Only for controllers with an execution time, likewise.
   for (const auto& [c, counts] : timed_controllers(scenario, stats)) {
     summary["overruns"].push_back({{"controller", c->name},
@@ -170,6 +212,8 @@ void print_summary(std::ostream& out, const Scenario& scenario, const RunEvaluat
   if (!scenario.description.empty()) out << ": " << scenario.description;
   out << "\n";
   if (!controller.is_null()) out << "controller  " << controller.dump() << "\n";
+  for (const SensorSpec& sensor : scenario.sensors)
+    out << "sensor      " << sensor_text(sensor) << "\n";
   if (scenario.discrete_plant) {
     out << "integrator  none: a discrete plant, run sample by sample; " << stats.controller_ticks
         << " controller ticks\n";
