@@ -127,7 +127,8 @@ std::optional<std::vector<HeldOutput>> held_outputs(const ScenarioRun& run, Oper
 std::optional<Eigen::VectorXd> equilibrium(const ScenarioRun& run, OperatingPoint& op,
                                            const std::vector<std::string>& input_names,
                                            const std::vector<Index>& kept,
-                                           const std::vector<Index>& columns, Index y) {
+                                           const std::vector<Index>& columns,
+                                           const std::optional<std::vector<HeldOutput>>& held) {
   const Scenario& s = run.scenario();
   const StateSpace& m = op.model;
   const Index n = m.states();
@@ -142,7 +143,6 @@ std::optional<Eigen::VectorXd> equilibrium(const ScenarioRun& run, OperatingPoin
     }
     return Eigen::VectorXd(m.A.fullPivLu().solve(-m.B * u));
   }
-  const std::optional<std::vector<HeldOutput>> held = held_outputs(run, op, input_names, y);
   if (!held) return std::nullopt;
   const auto h = static_cast<Index>(held->size());
   for (const HeldOutput& o : *held) u[o.input] = 0.0;
@@ -211,13 +211,6 @@ OperatingPoint operating_point(const ScenarioRun& run) {
   const LinearLoop& loop = run.linear_loop();
   const LinearBlock& full = loop.model;
   const auto y = static_cast<Index>(index_of(loop.output_names, s.plant.output.value));
-  // The outputs the controllers hold, whose states are not at rest either.
-  std::vector<Index> held{y};
-  for (std::size_t i = 0; i < s.outer_controllers.size(); ++i) {
-    if (!s.outer_controllers[i].command.empty())
-      held.push_back(static_cast<Index>(loop.controllers[i].measured));
-  }
-  const std::vector<Index> kept = states_at_rest(full, held);
 
   OperatingPoint op;
   op.output = s.plant.output.value;
@@ -230,6 +223,14 @@ OperatingPoint operating_point(const ScenarioRun& run) {
     columns.push_back(static_cast<Index>(index_of(loop.input_names, input.name)));
   }
   op.inputs = constant_inputs(s, names);
+  // The outputs the controllers hold, whose states are not at rest either.
+  const std::optional<std::vector<HeldOutput>> held =
+      s.controller ? held_outputs(run, op, names, y) : std::nullopt;
+  std::vector<Index> held_rows{y};
+  if (held) {
+    for (const HeldOutput& o : *held) held_rows.push_back(o.output);
+  }
+  const std::vector<Index> kept = states_at_rest(full, held_rows);
   const auto k = static_cast<Index>(kept.size());
   const auto m = static_cast<Index>(columns.size());
   op.model = StateSpace{Eigen::MatrixXd(k, k), Eigen::MatrixXd(k, m), Eigen::MatrixXd(1, k),
@@ -243,7 +244,7 @@ OperatingPoint operating_point(const ScenarioRun& run) {
     op.model.C(0, i) = full.C(y, kept[i]);
     for (Index j = 0; j < k; ++j) op.model.A(i, j) = full.A(kept[i], kept[j]);
   }
-  op.state = equilibrium(run, op, names, kept, columns, y);
+  op.state = equilibrium(run, op, names, kept, columns, held);
 
   Eigen::VectorXd u(static_cast<Index>(op.inputs.size()));
   for (std::size_t i = 0; i < op.inputs.size(); ++i) u[static_cast<Index>(i)] = op.inputs[i].value;

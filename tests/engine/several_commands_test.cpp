@@ -4,7 +4,6 @@
 // plant's exact discretization by Eigen's expm, with the holds written at the tick and,
 // with a computation delay, both at t + delay.
 #include <catch2/catch.hpp>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "cosim/controllers/state_feedback.hpp"
 #include "cosim/core/error.hpp"
@@ -12,14 +11,15 @@
 #include "cosim/engine/simulator.hpp"
 #include "cosim/models/lti_component.hpp"
 #include "tests/engine/run_options.hpp"
+#include "tests/scenarios/two_zones.hpp"
 
 using namespace cosim;
 
 namespace {
 
 constexpr double T = 0.5;  // s
-const Eigen::Matrix2d kA = (Eigen::Matrix2d() << -0.15, 0.05, 0.025, -0.075).finished();
-const Eigen::Matrix2d kB = (Eigen::Matrix2d() << 0.1, 0.0, 0.0, 0.05).finished();
+const Eigen::Matrix2d kA = test::zones_A();
+const Eigen::Matrix2d kB = test::zones_B();
 // Both zones' continuous poles at -0.5 1/s, K = B^-1 (A + 0.5 I), and unit DC gain there.
 const Eigen::Matrix2d kK = kB.inverse() * (kA + 0.5 * Eigen::Matrix2d::Identity());
 const Eigen::Vector2d kKr(5.0, 10.0);
@@ -47,15 +47,6 @@ ControlTask heaters_task(const Zones& z, double delay_s) {
   return task;
 }
 
-// The zones over h under held heat flows: expm of [[A, B], [0, 0]] h.
-std::pair<Eigen::Matrix2d, Eigen::Matrix2d> zones_over(double h) {
-  Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
-  M.topLeftCorner<2, 2>() = kA;
-  M.topRightCorner<2, 2>() = kB;
-  const Eigen::Matrix4d E = (M * h).exp();
-  return {E.topLeftCorner<2, 2>(), E.topRightCorner<2, 2>()};
-}
-
 }  // namespace
 
 TEST_CASE("a controller's several commands each drive their own plant input", "[engine][mimo]") {
@@ -73,8 +64,8 @@ TEST_CASE("a controller's several commands each drive their own plant input", "[
   const RunStats stats = sim.run();
   CHECK(stats.controller_ticks == 41);
 
-  const auto [Ad_delay, Bd_delay] = zones_over(delay_s);
-  const auto [Ad_rest, Bd_rest] = zones_over(T - delay_s);
+  const auto [Ad_delay, Bd_delay] = test::zones_over(delay_s);
+  const auto [Ad_rest, Bd_rest] = test::zones_over(T - delay_s);
   Eigen::Vector2d x = Eigen::Vector2d::Zero(), held = Eigen::Vector2d::Zero();
   REQUIRE(log.t_s.size() == 41);
   const std::size_t u1 = 2, u2 = 3;  // the command columns after the two states
