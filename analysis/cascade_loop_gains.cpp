@@ -60,6 +60,10 @@ std::string refusal(const std::vector<SampledController>& controllers, std::size
     if (j != k && !sides.ticking[j]) continue;
     if (std::string why = lifting_refusal(controllers[j]); !why.empty()) return why;
   }
+  if (controllers[k].command_count() > 1) {
+    return controller_called(controllers[k]) +
+           " gives several commands: broken at all of them, its loop gain is a matrix";
+  }
   if (!sides.reaches_input) {
     return "no chain of controllers inside " + controller_called(controllers[k]) +
            " takes its output as reference: it drives nothing";
@@ -93,7 +97,8 @@ std::string refusal(const std::vector<SampledController>& controllers, std::size
 }
 
 // P_k over one T_k: k's tick writes its hold u (its old value gone), then the closed loops
-// (inside and beside it) run over [0, T_k); y is what k measures at its next tick. On the states
+// (inside and beside it) run over [0, T_k); y is what k feeds back at its next tick, its
+// measurement (C(z) acts on -y) or a state feedback's K x (u = -K x). On the states
 // that moves only: the frozen ones (the outer loops', k's law state) stay at rest from rest, and
 // left in they would be modes at z = 1 beside an integrator's, which the minimal realization cannot
 // then tell apart from it.
@@ -106,8 +111,9 @@ TransferFunction inner_closed_plant(LiftedLoop& lifted, const SampledController&
   const auto hold_column = static_cast<Eigen::Index>(at - moved.begin());
   Eigen::MatrixXd A = after(moved, moved);
   A.col(hold_column).setZero();  // after (I - e_hold e_hold'): the tick overwrites the hold
-  const StateSpace P{A, after(moved, hold), lifted.measurement(k)(moved),
-                     Eigen::MatrixXd::Zero(1, 1), c.law->error_feedback->period_s};
+  const Eigen::RowVectorXd y = c.state_gain ? lifted.state_feedback(k, 0) : lifted.measurement(k);
+  const StateSpace P{A, after(moved, hold), y(moved), Eigen::MatrixXd::Zero(1, 1),
+                     simtime_to_seconds(c.period)};
   return minimal_transfer_function(P);
 }
 
@@ -127,9 +133,11 @@ std::vector<CascadeLoopGain> cascade_loop_gains(const LinearLoop& loop) {
       if (!lifted) lifted.emplace(loop);
       const bool alone = std::none_of(sides.ticking.begin(), sides.ticking.end(),
                                       [](bool closed) { return closed; });
-      gain.gain =
-          LoopGain{series(*c.law->error_feedback, inner_closed_plant(*lifted, c, k, sides.ticking)),
-                   alone ? "C(z) P_zoh(z)" : "C(z) P_inner(z)"};
+      TransferFunction plant = inner_closed_plant(*lifted, c, k, sides.ticking);
+      gain.gain = c.state_gain
+                      ? LoopGain{std::move(plant), alone ? "K (zI - Ad)^-1 Bd" : "K P_inner(z)"}
+                      : LoopGain{series(*c.law->error_feedback, plant),
+                                 alone ? "C(z) P_zoh(z)" : "C(z) P_inner(z)"};
     }
     loops.push_back(std::move(gain));
   }

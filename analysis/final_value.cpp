@@ -187,9 +187,14 @@ SteadyOutcome steady_state(const ScenarioRun& run, const Stability& stability) {
     return not_exact("the closed loop is not known to be stable");
   }
   if (const DiscreteScenario* d = run.discrete()) return discrete_steady_state(*d, *r);
-  // SteadyState solves one controller's rest state; several rest together (not modelled).
-  if (run.linear_loop().controllers.size() > 1) {
+  // SteadyState solves one controller's rest state with one command; several rest together
+  // (not modelled).
+  const std::vector<SampledController>& controllers = run.linear_loop().controllers;
+  if (controllers.size() > 1) {
     return not_exact("the steady state of several controllers is not modelled");
+  }
+  if (!controllers.empty() && controllers.front().command_count() > 1) {
+    return not_exact("the steady state of a controller with several commands is not modelled");
   }
 
   if (s.quantization_step > 0.0) return not_exact("the sensor quantizes");

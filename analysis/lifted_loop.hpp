@@ -2,17 +2,19 @@
 // the loop's state over a span of whole periods: what the lifted analyses share
 // (multirate_poles.hpp: the closed loop over the common period; cascade_loop_gains.hpp:
 // each loop over its own period with the loops inside it closed). The state is the
-// plant's (minimal from the driven inputs to the measured outputs, as loop_poles takes it:
-// a mode the loop can neither move nor see is no part of it), every controller's
-// realization of C(z) (lti to_state_space), every held output and the held reading of
-// each controller that reads a sensor ticking on its own (SampledController::sensor_ticks;
-// its offset is 0, as it is not after its reader's, and an offset is refused). At each tick
-// instant, in time order, the sensors that tick there read y = C x + D u first, then the
-// due controllers run in task order, as the Simulator runs them: measure y (the commands
-// as held just before the instant; or take the sensor's held reading), e = reference - y
-// with the reference the set-point (0) or an earlier controller's hold as just written,
-// update the law's state, write the hold; then the plant moves exactly to the next instant
-// under the held commands (lti c2d, zoh).
+// plant's (minimal from the driven inputs to the measured outputs and the state feedbacks'
+// K x, as loop_poles takes it: a mode the loop can neither move nor see is no part of it),
+// every controller's realization of C(z) (lti to_state_space; a state feedback has none),
+// every held command and the held reading of each controller that reads a sensor ticking
+// on its own (SampledController::sensor_ticks; its offset is 0, as it is not after its
+// reader's, and an offset is refused). At each tick instant, in time order, the sensors
+// that tick there read y = C x + D u first, then the due controllers run in task order, as
+// the Simulator runs them: an error feedback measures y (the commands as held just before
+// the instant; or takes the sensor's held reading), e = reference - y with the reference
+// the set-point (0) or an earlier controller's hold as just written, updates the law's
+// state and writes its hold; a state feedback writes each of its holds u_i = -K_i x +
+// kr_i reference. Then the plant moves exactly to the next instant under the held commands
+// (lti c2d, zoh).
 #pragma once
 
 #include <Eigen/Dense>
@@ -30,8 +32,9 @@ namespace cosim {
 std::string controller_called(const SampledController& c);
 
 // Why the lifted loop does not cover c, "" when it does: an offset, a computation delay,
-// jitter, an execution time that varies, a first-order or triangle hold, no error-feedback
-// law C(z). Several controllers may each drive a plant input of their own.
+// jitter, an execution time that varies, a first-order or triangle hold, no linear law
+// (error feedback C(z), or state feedback over every plant state). Several controllers may
+// each drive plant inputs of their own.
 std::string lifting_refusal(const SampledController& c);
 
 class LiftedLoop {
@@ -41,11 +44,13 @@ class LiftedLoop {
   explicit LiftedLoop(const LinearLoop& loop);
 
   Eigen::Index size() const { return size_; }
-  // Where controller j's held output is in the state.
-  Eigen::Index hold(std::size_t j) const { return holds_ + static_cast<Eigen::Index>(j); }
+  // Where controller j's held output (its first command, or its i-th) is in the state.
+  Eigen::Index hold(std::size_t j, Eigen::Index i = 0) const { return holds_[j] + i; }
   // Controller j's measurement y_j = C_j x + D_j u (u the held commands) as a row over the
   // state.
   Eigen::RowVectorXd measurement(std::size_t j) const;
+  // What a state feedback j feeds back for its i-th command, K_i x, as a row over the state.
+  Eigen::RowVectorXd state_feedback(std::size_t j, Eigen::Index i) const;
   // What controller j's law reads at its tick: its sensor's held reading when it has one of
   // those, else its measurement.
   Eigen::RowVectorXd fed_back(std::size_t j) const;
@@ -66,12 +71,16 @@ class LiftedLoop {
   Eigen::MatrixXd advance(SimTime h);
 
   const std::vector<SampledController>& controllers_;
-  std::vector<std::size_t> drivers_;  // the controllers that drive a plant input: B's columns
+  // The plant's outputs: each controller's measurement (row j), then each state feedback's
+  // K rows from gain_rows_[j] on; its inputs the driven plant inputs, behind these holds.
   StateSpace plant_;
+  std::vector<Eigen::Index> gain_rows_;
+  std::vector<Eigen::Index> driving_holds_;            // B's columns' holds
   std::vector<std::optional<StateSpace>> laws_;        // none without a law C(z)
   std::vector<Eigen::Index> law_states_;               // where each law's state starts
+  std::vector<Eigen::Index> holds_;                    // where each controller's holds start
   std::vector<std::optional<Eigen::Index>> readings_;  // where each held reading is, if any
-  Eigen::Index holds_ = 0, size_ = 0;
+  Eigen::Index size_ = 0;
   std::map<SimTime, StateSpace> steps_;  // the plant's ZOH model per interval length [ns]
 };
 

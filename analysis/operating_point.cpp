@@ -92,7 +92,7 @@ std::optional<std::vector<HeldOutput>> held_outputs(const ScenarioRun& run, Oper
   const Scenario& s = run.scenario();
   const LinearLoop& loop = run.linear_loop();
   for (const SampledController& c : loop.controllers) {
-    if (c.commands == 1) continue;
+    if (c.command_count() == 1) continue;
     op.notes.push_back("no equilibrium modelled: " + controller_called(c) +
                        " gives several commands");
     return std::nullopt;

@@ -249,16 +249,18 @@ std::vector<double> initial_state(const Plant& plant, const PlantSpec& spec) {
   return x0;
 }
 
-// K of a state-feedback law in the plant's state order, when it feeds back every state (the
-// controller holds K in the order of its samplers).
-std::optional<Eigen::RowVectorXd> feedback_gain(const Plant& plant, const ControlLaw& law,
-                                                const std::vector<Sampler>& samplers) {
-  const Eigen::RowVectorXd& K = *law.state_gain;
-  if (samplers.size() != plant.state_count()) return std::nullopt;
-  Eigen::RowVectorXd K_plant = Eigen::RowVectorXd::Zero(K.size());
+// K of a state-feedback law in the plant's state order, a row per command, when it feeds
+// back every state (the controller holds K in the order of its samplers); none otherwise.
+std::optional<Eigen::MatrixXd> feedback_gain(const Plant& plant,
+                                             const std::optional<ControlLaw>& law,
+                                             const std::vector<Sampler>& samplers) {
+  if (!law || !law->state_gain || samplers.size() != plant.state_count()) return std::nullopt;
+  const Eigen::MatrixXd& K = *law->state_gain;
+  Eigen::MatrixXd K_plant = Eigen::MatrixXd::Zero(K.rows(), K.cols());
   for (std::size_t i = 0; i < samplers.size(); ++i) {
     if (samplers[i].source() != Sampler::Source::state) return std::nullopt;
-    K_plant[static_cast<Eigen::Index>(samplers[i].index())] = K[static_cast<Eigen::Index>(i)];
+    K_plant.col(static_cast<Eigen::Index>(samplers[i].index())) =
+        K.col(static_cast<Eigen::Index>(i));
   }
   return K_plant;
 }
@@ -432,22 +434,25 @@ std::optional<SampledController::SensorTicks> sensor_ticks(const Scenario& s,
 
 // c as the lifted analysis reads it, following the task `reference` (none: a set-point),
 // driving the plant input `drives` ("" for none).
+// drives: whether c drives a plant input (its commands), or only another's reference.
 SampledController sampled_controller(const Scenario& s, const ControllerSpec& c,
-                                     const AssembledController& a,
-                                     std::optional<std::size_t> reference, std::string drives) {
+                                     const AssembledController& a, const Plant& plant,
+                                     std::optional<std::size_t> reference, bool drives) {
+  std::optional<ControlLaw> law = a.build.controller->control_law();
+  std::optional<Eigen::MatrixXd> state_gain = feedback_gain(plant, law, a.build.samplers);
   return {c.name,
           seconds_to_simtime(c.period_s),
           seconds_to_simtime(c.offset_s),
           seconds_to_simtime(c.delay_s),
           c.jitter.active(),
           c.execution.active(),
-          std::move(drives),
-          a.build.controller->control_law(),
+          drives ? c.commands() : std::vector<std::string>{},
+          std::move(law),
+          std::move(state_gain),
           a.fed_back,
           reference,
           c.hold,
-          sensor_ticks(s, c, a),
-          1 + c.further_commands.size()};
+          sensor_ticks(s, c, a)};
 }
 
 // The task of the controller `name` of a controllers: list: the outer loops in file
@@ -668,7 +673,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
                               std::optional<std::size_t> drives) {
       const std::optional<std::size_t> reference = reference_task(s, c);
       linear_loop_.controllers.push_back(
-          sampled_controller(s, c, a, reference, drives ? plant_->input_names()[*drives] : ""));
+          sampled_controller(s, c, a, *plant_, reference, drives.has_value()));
       const std::size_t task =
           simulator_->add_control_task(control_task(c, std::move(a.build), drives, *plant_));
       if (reference) simulator_->set_task_reference(task, *reference);
@@ -703,9 +708,11 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
         outer.empty() ? controller->build.controller->control_law() : std::nullopt;
     if (law) {
       linear_loop_.controller = law->error_feedback;
-      if (law->state_gain) {
-        linear_loop_.feedback_gain = feedback_gain(*plant_, *law, controller->build.samplers);
-        linear_loop_.reference_gain = law->reference_gain;
+      // With several commands the loop is lifted, from linear_loop_.controllers.
+      if (law->state_gain && law->state_gain->rows() == 1) {
+        if (const auto K = feedback_gain(*plant_, law, controller->build.samplers))
+          linear_loop_.feedback_gain = K->row(0);
+        linear_loop_.reference_gain = law->reference_gain[0];
       }
       linear_loop_.u_min = law->u_min;
       linear_loop_.u_max = law->u_max;

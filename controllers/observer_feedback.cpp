@@ -119,7 +119,6 @@ std::optional<ControlLaw> ObserverFeedback::control_law() const {
   Eigen::MatrixXd closed(2 * n, 2 * n);
   closed << Ad - Bd * c.D * Cd, -Bd * c.C, c.B * Cd, c.A;
   ControlLaw law;
-  law.reference_gain = kr_;
   law.closed_loop = std::move(closed);
   law.output_feedback = to_transfer_function(c);
   return law;

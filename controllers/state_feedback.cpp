@@ -49,8 +49,7 @@ nlohmann::json StateFeedback::describe() const {
 }
 
 std::optional<ControlLaw> StateFeedback::control_law() const {
-  if (K_.rows() != 1) return std::nullopt;
-  return ControlLaw{{}, Eigen::RowVectorXd(K_.row(0)), kr_[0]};
+  return ControlLaw{{}, Eigen::MatrixXd(K_), kr_};
 }
 
 namespace {

@@ -55,7 +55,7 @@ class PiFeedforward final : public cosim::DiscreteController {
     return cosim::ControlLaw{cosim::make_transfer_function(Eigen::Vector2d(p_.Kp + KiT_, -p_.Kp),
                                                            Eigen::Vector2d(1.0, -1.0), p_.period_s),
                              {},
-                             0.0};
+                             {}};
   }
 
   double integral() const { return integral_; }

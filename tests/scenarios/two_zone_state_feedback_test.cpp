@@ -1,15 +1,23 @@
 // scenarios/generic/two_zone_state_feedback.yaml: one state feedback driving both heaters
 // of the two zones. Every tick against the recursion written here on the zones' exact
-// discretization by Eigen's expm over 0.5 s, q = -K T + kr r written to both holds; and the
-// errors of a controller with several commands, at their file, line and key.
+// discretization by Eigen's expm over 0.5 s, q = -K T + kr r written to both holds, and the
+// lifted poles against that recursion's; a state feedback at 1 s beside a PI at 0.5 s
+// (two_zone_temperature.yaml's heater2 replaced), its trace, lifted poles and loop gain
+// against the recursion of both; and the errors of a controller with several commands, at
+// their file, line and key.
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <complex>
 #include <string>
 #include <vector>
 
+#include "cosim/analysis/cascade_loop_gains.hpp"
 #include "cosim/analysis/multirate_poles.hpp"
+#include "cosim/analysis/stability.hpp"
 #include "cosim/core/error.hpp"
 #include "tests/scenarios/finished_run.hpp"
 #include "tests/scenarios/trace_column.hpp"
+#include "tests/scenarios/tustin_pi.hpp"
 #include "tests/scenarios/two_zones.hpp"
 
 using namespace cosim;
@@ -53,9 +61,108 @@ TEST_CASE("one state feedback drives both heaters as the exact recursion does",
     INFO(v.spec.metric << " = " << v.value);
     CHECK(v.pass);
   }
-  // The loop over two inputs is not lifted yet: the analysis says so.
-  CHECK(multirate_loop_poles(r.run->linear_loop()).refusal ==
-        "the controller has several commands: not lifted yet");
+}
+
+TEST_CASE("the loop over both heaters lifted has the poles of Ad - Bd K", "[scenarios][mimo]") {
+  // One tick moves [T1, T2] by Ad T + Bd q with q = -K T (r = 0): the sampled closed loop.
+  const auto [Ad, Bd] = test::zones_over(T);
+  Eigen::Matrix2d K;
+  K << 3.5, 0.5, 0.5, 8.5;
+  const ScenarioRun run(load_scenario(kFile));
+  const MultirateLoopPoles lifted = multirate_loop_poles(run.linear_loop());
+  REQUIRE(lifted.refusal.empty());
+  REQUIRE(lifted.poles.has_value());
+  CHECK(lifted.poles->period_s == T);
+  test::check_poles_of_monodromy(lifted.poles->poles, Ad - Bd * K);
+  const test::FinishedRun r = test::run_to_end(kFile);
+  CHECK_THAT(run_stability(*r.run).verdict(), Catch::StartsWith("closed loop stable"));
+  // Broken at both commands its gain would be a matrix: none is given.
+  const std::vector<CascadeLoopGain> loops = cascade_loop_gains(run.linear_loop());
+  REQUIRE(loops.size() == 1);
+  CHECK_FALSE(loops[0].gain.has_value());
+  CHECK(loops[0].refusal ==
+        "the controller gives several commands: broken at all of them, its loop gain is a matrix");
+}
+
+TEST_CASE("a state feedback at 1 s beside a PI at 0.5 s follows, and lifts as, the recursion",
+          "[scenarios][mimo]") {
+  // two_zone_temperature.yaml with heater2 a state feedback q2 = -K2 T + kr2 r2 from both
+  // zones, every 1 s; heater1 the Tustin PI on zone 1 every 0.5 s (heater2 first at a common
+  // tick: it is listed first).
+  const Eigen::RowVector2d K2(0.5, 8.5);
+  constexpr double kr2 = 10.0, h = 0.5;
+  const std::vector<std::string> heater2 = {
+      "controllers.0={name: heater2, type: state_feedback, period: 1.0, reference: zone2, "
+      "command: q2, states: [rooms.T1, rooms.T2], K: [0.5, 8.5], kr: 10.0}",
+      "specs=[]"};
+  const auto [Ad, Bd] = test::zones_over(h);
+
+  const test::FinishedRun r = test::run_to_end(kZones, heater2);
+  const MemoryLog& log = r.trace;
+  const std::span<const double> T1 = column(log, "rooms.T1"), T2 = column(log, "rooms.T2");
+  const std::span<const double> q2 = column(log, "u.heater2");
+  REQUIRE(log.t_s.size() == 241);
+  test::TustinPi heater1(3.0, 0.45, h);
+  Eigen::Vector2d x = Eigen::Vector2d::Zero(), q = Eigen::Vector2d::Zero();
+  for (std::size_t n = 0; n < log.t_s.size(); ++n) {
+    const double t = static_cast<double>(n) * h;
+    INFO("t = " << t << " s");
+    if (n % 2 == 0) q(1) = -K2.dot(x) + kr2 * (t >= 60.0 ? 3.0 : 0.0);
+    q(0) = heater1.update(5.0 - x(0));
+    CHECK(T1[n] == Approx(x(0)).margin(1e-9));
+    CHECK(T2[n] == Approx(x(1)).margin(1e-9));
+    CHECK(q2[n] == Approx(q(1)).margin(1e-9));
+    x = Ad * x + Bd * q;
+  }
+
+  // The autonomous loop over 1 s on [T1, T2, heater1's u and e, q2].
+  const auto period = [&](const Eigen::VectorXd& s, bool heater2_ticks) {
+    Eigen::Vector2d z = s.head<2>();
+    test::TustinPi pi(3.0, 0.45, h);
+    pi.u = s(2), pi.e = s(3);
+    double u2 = s(4);
+    for (int n = 0; n < 2; ++n) {
+      if (n == 0 && heater2_ticks) u2 = -K2.dot(z);
+      pi.update(-z(0));
+      z = Ad * z + Bd * Eigen::Vector2d(pi.u, u2);
+    }
+    Eigen::VectorXd next(5);
+    next << z, pi.u, pi.e, u2;
+    return next;
+  };
+  Eigen::MatrixXd monodromy(5, 5);
+  for (Eigen::Index i = 0; i < 5; ++i) monodromy.col(i) = period(Eigen::VectorXd::Unit(5, i), true);
+  const MultirateLoopPoles lifted = multirate_loop_poles(r.run->linear_loop());
+  REQUIRE(lifted.refusal.empty());
+  REQUIRE(lifted.poles.has_value());
+  test::check_poles_of_monodromy(lifted.poles->poles, monodromy);
+
+  // Broken at q2 with heater1 closed: from q2 held over 1 s to K2 T at the next tick, on
+  // [T1, T2, heater1's u and e] (q2 the input): L(z) = K2 (zI - F)^-1 G.
+  Eigen::Matrix4d F;
+  Eigen::Vector4d G;
+  for (Eigen::Index i = 0; i < 5; ++i) {
+    Eigen::VectorXd s = Eigen::VectorXd::Zero(5);
+    s(i) = 1.0;
+    const Eigen::Vector4d next = period(s, false).head<4>();
+    if (i < 4)
+      F.col(i) = next;
+    else
+      G = next;
+  }
+  const std::vector<CascadeLoopGain> loops = cascade_loop_gains(r.run->linear_loop());
+  REQUIRE(loops.size() == 2);
+  REQUIRE(loops[0].gain.has_value());
+  CHECK(loops[0].gain->form == "K P_inner(z)");
+  for (const double w : {0.05, 0.3, 1.0, 3.0}) {  // rad/s, up to pi / T
+    const std::complex<double> z = std::polar(1.0, w * 1.0);
+    const Eigen::Vector4cd s = (z * Eigen::Matrix4cd::Identity() - F.cast<std::complex<double>>())
+                                   .partialPivLu()
+                                   .solve(G.cast<std::complex<double>>());
+    const std::complex<double> L = K2(0) * s(0) + K2(1) * s(1);
+    INFO("w = " << w << " rad/s");
+    CHECK(std::abs(evaluate(loops[0].gain->L, z) - L) < 1e-9 * std::abs(L));
+  }
 }
 
 TEST_CASE("a controller's commands' errors name the file, the line and the key",

@@ -17,7 +17,8 @@
 // feedback does not show, as the frozen outer loops', is no part of it). k measures
 // before it writes, so P_k is strictly proper. A loop with none closed around it (the
 // innermost of a cascade) has P_k the plant from its input to its feedback through the
-// hold: L = C(z) P_zoh(z).
+// hold: L = C(z) P_zoh(z). A state feedback k feeds back K x (u = -K x + kr r): P_k runs to
+// K x at its next tick, and L_k = P_k (K (zI - Ad)^-1 Bd with none closed around it).
 #pragma once
 
 #include <optional>
@@ -39,7 +40,8 @@ struct CascadeLoopGain {
 
 // One per controller of loop.controllers, in its order. A loop has none when it or a
 // loop closed around it has an offset, a computation delay, jitter, a first-order or
-// triangle hold or no error-feedback law C(z) (as multirate_loop_poles refuses them),
+// triangle hold or no linear law (as multirate_loop_poles refuses them), when k gives several
+// commands (broken at all of them, its gain is a matrix),
 // when a closed loop's period does not divide T_k (it would not repeat over each T_k) or
 // when T_k spans more than kMaxLiftedTicks ticks of the shortest closed period.
 std::vector<CascadeLoopGain> cascade_loop_gains(const LinearLoop& loop);

@@ -3,10 +3,13 @@
 // the registries. Building is what `cosim validate` checks; run() is what `cosim run` does.
 #pragma once
 
+#include <algorithm>
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "cosim/assembly/discrete_scenario.hpp"
 #include "cosim/assembly/registries.hpp"
@@ -28,10 +31,13 @@ struct SampledController {
   SimTime period = 0, offset = 0, delay = 0;
   bool jittered = false;
   bool varying_execution = false;  // its computation time varies from job to job
-  // The plant input its hold drives (the model's input name); "" when its output is only
-  // another controller's reference (an outer loop of a cascade).
-  std::string drives;
+  // The plant inputs its holds drive (the model's input names), one per command; none when
+  // its one output is only another controller's reference (an outer loop of a cascade).
+  std::vector<std::string> drives;
   std::optional<ControlLaw> law;
+  // A state-feedback law's K over the plant model's states, a row per command, when the
+  // controller samples every plant state; none otherwise.
+  std::optional<Eigen::MatrixXd> state_gain;
   std::size_t measured = 0;  // the model's output (row of its C and D) that it reads
   // The earlier controller whose held output is its reference; none: the set-point.
   std::optional<std::size_t> reference;
@@ -44,7 +50,8 @@ struct SampledController {
     SimTime period = 0, offset = 0;
   };
   std::optional<SensorTicks> sensor_ticks;
-  std::size_t commands = 1;  // with several, drives is the first's input
+
+  std::size_t command_count() const { return std::max<std::size_t>(1, drives.size()); }
 };
 
 // The loop's linear pieces, for the analysis: the plant alone (an analog controller is
@@ -84,8 +91,8 @@ struct LinearLoop {
   // single-input model has.
   bool lifted() const {
     return controllers.size() > 1 ||
-           (controllers.size() == 1 &&
-            (controllers.front().sensor_ticks.has_value() || controllers.front().commands > 1));
+           (controllers.size() == 1 && (controllers.front().sensor_ticks.has_value() ||
+                                        controllers.front().command_count() > 1));
   }
 };
 

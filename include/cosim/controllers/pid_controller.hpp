@@ -48,7 +48,7 @@ class PidController final : public DiscreteController {
   double update(double reference, std::span<const double> measurement) override;
   nlohmann::json describe() const override;
   std::optional<ControlLaw> control_law() const override {
-    return ControlLaw{transfer_function(), {}, 0.0, parameters_.u_min, parameters_.u_max};
+    return ControlLaw{transfer_function(), {}, {}, parameters_.u_min, parameters_.u_max};
   }
 
   // The unlimited controller Kp + I(z) + D(z) as one C(z), for the loop's linear model.

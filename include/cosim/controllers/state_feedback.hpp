@@ -27,7 +27,6 @@ class StateFeedback final : public DiscreteController {
   void update_commands(double reference, std::span<const double> states,
                        std::span<double> commands) override;
   nlohmann::json describe() const override;
-  // One command's law; none with several (ControlLaw is single-input).
   std::optional<ControlLaw> control_law() const override;
 
  private:

@@ -21,7 +21,7 @@ class TransferFunctionController final : public DiscreteController {
   std::size_t measurement_count() const override { return 1; }
   double update(double reference, std::span<const double> measurement) override;
   nlohmann::json describe() const override;
-  std::optional<ControlLaw> control_law() const override { return ControlLaw{c_of_z_, {}, 0.0}; }
+  std::optional<ControlLaw> control_law() const override { return ControlLaw{c_of_z_, {}, {}}; }
 
  private:
   TransferFunction c_of_z_;

@@ -16,12 +16,13 @@ namespace cosim {
 
 // The linear part of a controller, as the loop analysis reads it: one of
 //  - error feedback u = C(z) e on e = r - y (y its one measurement), C with its period;
-//  - state feedback u = -K m + kr r on its measurements m, in its own order.
+//  - state feedback u = -K m + kr r on its measurements m, in its own order: a row of K
+//    and an entry of kr per command.
 // Limits and other nonlinear parts are left out; u_min and u_max say where the law holds.
 struct ControlLaw {
   std::optional<TransferFunction> error_feedback;
-  std::optional<Eigen::RowVectorXd> state_gain;
-  double reference_gain = 0.0;  // kr, with state_gain
+  std::optional<Eigen::MatrixXd> state_gain;  // K: commands x measurements
+  Eigen::VectorXd reference_gain = {};        // kr, one per row of state_gain
   // The limits u is clamped to: the law is the controller while u stays strictly inside.
   double u_min = -std::numeric_limits<double>::infinity();
   double u_max = std::numeric_limits<double>::infinity();
