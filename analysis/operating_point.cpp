@@ -46,10 +46,10 @@ std::vector<OperatingInput> constant_inputs(const Scenario& s,
   return inputs;
 }
 
-// States whose column of A and of the outputs' rows of C is zero feed nothing: they
-// integrate the others (a rotor angle) and are left out, repeatedly, so that a chain of
-// them goes too.
-std::vector<Index> states_at_rest(const LinearBlock& m, const std::vector<Index>& outputs) {
+// States whose column of A and of the held rows (over the states) is zero feed nothing:
+// they integrate the others (a rotor angle) and are left out, repeatedly, so that a chain
+// of them goes too.
+std::vector<Index> states_at_rest(const LinearBlock& m, const Eigen::MatrixXd& held_rows) {
   std::vector<Index> kept(static_cast<std::size_t>(m.A.rows()));
   for (std::size_t i = 0; i < kept.size(); ++i) kept[i] = static_cast<Index>(i);
   for (bool removed = true; removed;) {
@@ -57,7 +57,7 @@ std::vector<Index> states_at_rest(const LinearBlock& m, const std::vector<Index>
     for (auto j = kept.begin(); j != kept.end(); ++j) {
       const bool feeds =
           std::any_of(kept.begin(), kept.end(), [&](Index i) { return m.A(i, *j) != 0.0; }) ||
-          std::any_of(outputs.begin(), outputs.end(), [&](Index o) { return m.C(o, *j) != 0.0; });
+          !held_rows.col(*j).isZero(0.0);
       if (!feeds) {
         kept.erase(j);
         removed = true;
@@ -72,32 +72,54 @@ std::size_t index_of(const std::vector<std::string>& names, const std::string& n
   return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
 }
 
-// A controller's hold on the equilibrium: it drives plant input `input` (a column of the
-// operating model) so that the model's output `output` (a row of the full model's C) is
-// `value`.
-struct HeldOutput {
+// A controller's hold on the equilibrium: the plant input `input` (a column of the
+// operating model) takes the value that makes on_state x + on_inputs u = value, on_state
+// over the full model's states and on_inputs over the scenario's plant inputs.
+struct HeldInput {
   Index input;
-  Index output;
+  Eigen::RowVectorXd on_state, on_inputs;
   double value;
   std::string source;  // for the report: "holds rooms.T2 at the set-point zone2's final value"
 };
 
-// Every plant input a controller drives, with the output it holds there: the scenario's
-// command holds plant.output at the set-point, any other controller's command its own
-// feedback at its set-point. Empty, with a note, when a controller driving an input follows
-// another controller (a cascade on a second input, not modelled here).
-std::optional<std::vector<HeldOutput>> held_outputs(const ScenarioRun& run, OperatingPoint& op,
-                                                    const std::vector<std::string>& names,
-                                                    Index y) {
+// The hold that keeps the model's output `output` at `value`: C_y x + D_y u = value.
+HeldInput holding_output(const LinearBlock& full, const std::vector<Index>& columns, Index input,
+                         Index output, double value, std::string source) {
+  return {input, full.C.row(output), full.D(output, columns), value, std::move(source)};
+}
+
+// The holds of a state feedback's commands at set-point r: u_i + K_i x = kr_i r each.
+void add_state_feedback(const SampledController& c, double r, const std::string& setpoint,
+                        const std::vector<std::string>& names, std::vector<HeldInput>& held) {
+  const auto inputs = static_cast<Index>(names.size());
+  for (std::size_t i = 0; i < c.drives.size(); ++i) {
+    const auto row = static_cast<Index>(i);
+    const auto input = static_cast<Index>(index_of(names, c.drives[i]));
+    held.push_back({input, c.state_gain->row(row), Eigen::RowVectorXd::Unit(inputs, input),
+                    c.law->reference_gain[row] * r,
+                    "u = -K x + kr r of " + controller_called(c) + " at the set-point" + setpoint +
+                        "'s final value"});
+  }
+}
+
+// Every plant input a controller drives, with what holds it there: a state feedback's law;
+// the scenario's command holds plant.output at the set-point, any other controller's command
+// its own feedback at its set-point. Empty, with a note, when a controller driving an input
+// follows another controller (a cascade on a second input, not modelled here), or gives
+// several commands from a law other than a state feedback over every state.
+std::optional<std::vector<HeldInput>> held_inputs(const ScenarioRun& run, OperatingPoint& op,
+                                                  const std::vector<std::string>& names,
+                                                  const std::vector<Index>& columns, Index y) {
   const Scenario& s = run.scenario();
   const LinearLoop& loop = run.linear_loop();
   for (const SampledController& c : loop.controllers) {
-    if (c.command_count() == 1) continue;
+    if (c.command_count() == 1 || c.state_gain) continue;
     op.notes.push_back("no equilibrium modelled: " + controller_called(c) +
                        " gives several commands");
     return std::nullopt;
   }
-  std::vector<HeldOutput> held;
+  const LinearBlock& full = loop.model;
+  std::vector<HeldInput> held;
   for (std::size_t i = 0; i < s.outer_controllers.size(); ++i) {
     const ControllerSpec& c = s.outer_controllers[i];
     if (c.command.empty()) continue;
@@ -107,28 +129,36 @@ std::optional<std::vector<HeldOutput>> held_outputs(const ScenarioRun& run, Oper
                          c.command + " follows the controller '" + c.reference + "'");
       return std::nullopt;
     }
-    const Signal& r = setpoint ? *s.setpoints[*setpoint].second : *s.setpoint;
-    const std::size_t output = loop.controllers[i].measured;
-    held.push_back({static_cast<Index>(index_of(names, c.command)), static_cast<Index>(output),
-                    r.value(s.duration_s),
-                    "holds " + loop.output_names[output] + " at the set-point" +
-                        (setpoint ? " " + s.setpoints[*setpoint].first : std::string()) +
-                        "'s final value"});
+    const double r = (setpoint ? *s.setpoints[*setpoint].second : *s.setpoint).value(s.duration_s);
+    const std::string named = setpoint ? " " + s.setpoints[*setpoint].first : std::string();
+    const SampledController& sampled = loop.controllers[i];
+    if (sampled.state_gain) {
+      add_state_feedback(sampled, r, named, names, held);
+      continue;
+    }
+    const std::size_t output = sampled.measured;
+    held.push_back(holding_output(
+        full, columns, static_cast<Index>(index_of(names, c.command)), static_cast<Index>(output),
+        r, "holds " + loop.output_names[output] + " at the set-point" + named + "'s final value"));
   }
-  held.push_back({static_cast<Index>(index_of(names, s.controller->command)), y,
-                  s.setpoint->value(s.duration_s),
-                  "holds " + op.output + " at the set-point's final value"});
+  const double r = s.setpoint->value(s.duration_s);
+  if (!loop.controllers.empty() && loop.controllers.back().state_gain) {
+    add_state_feedback(loop.controllers.back(), r, "", names, held);
+  } else {
+    held.push_back(holding_output(full, columns,
+                                  static_cast<Index>(index_of(names, s.controller->command)), y, r,
+                                  "holds " + op.output + " at the set-point's final value"));
+  }
   return held;
 }
 
 // Solves A x + B u = 0 for x (open loop), or with the driven inputs unknown and each
-// controller's C_i x + D_i u = r_i added (it holds its output at its set-point). Empty,
-// with a note, when the system is singular.
+// controller's row added (it holds its output at its set-point, or its state feedback's law
+// at rest). Empty, with a note, when the system is singular.
 std::optional<Eigen::VectorXd> equilibrium(const ScenarioRun& run, OperatingPoint& op,
                                            const std::vector<std::string>& input_names,
                                            const std::vector<Index>& kept,
-                                           const std::vector<Index>& columns,
-                                           const std::optional<std::vector<HeldOutput>>& held) {
+                                           const std::optional<std::vector<HeldInput>>& held) {
   const Scenario& s = run.scenario();
   const StateSpace& m = op.model;
   const Index n = m.states();
@@ -145,30 +175,23 @@ std::optional<Eigen::VectorXd> equilibrium(const ScenarioRun& run, OperatingPoin
   }
   if (!held) return std::nullopt;
   const auto h = static_cast<Index>(held->size());
-  for (const HeldOutput& o : *held) u[o.input] = 0.0;
-  // Unknowns [x, the driven inputs]; rows [A x + B u = 0, each held output].
-  const LinearBlock& full = run.linear_loop().model;
+  for (const HeldInput& o : *held) u[o.input] = 0.0;
+  // Unknowns [x, the driven inputs]; rows [A x + B u = 0, each held row].
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + h, n + h);
   Eigen::VectorXd rhs(n + h);
   M.topLeftCorner(n, n) = m.A;
   rhs.head(n) = -m.B * u;
   for (Index i = 0; i < h; ++i) {
-    const HeldOutput& o = (*held)[static_cast<std::size_t>(i)];
+    const HeldInput& o = (*held)[static_cast<std::size_t>(i)];
     M.block(0, n + i, n, 1) = m.B.col(o.input);
-    double feedthrough = 0.0;
-    for (Index j = 0; j < n; ++j) M(n + i, j) = full.C(o.output, kept[static_cast<std::size_t>(j)]);
-    for (Index j = 0; j < h; ++j) {
-      M(n + i, n + j) = full.D(
-          o.output, columns[static_cast<std::size_t>((*held)[static_cast<std::size_t>(j)].input)]);
-    }
-    for (Index j = 0; j < u.size(); ++j) {
-      feedthrough += full.D(o.output, columns[static_cast<std::size_t>(j)]) * u[j];
-    }
-    rhs[n + i] = o.value - feedthrough;
+    M.row(n + i).head(n) = o.on_state(kept);
+    for (Index j = 0; j < h; ++j)
+      M(n + i, n + j) = o.on_inputs((*held)[static_cast<std::size_t>(j)].input);
+    rhs[n + i] = o.value - o.on_inputs.dot(u);
   }
   if (numerical_rank(M) < n + h) {
     std::string driven;
-    for (const HeldOutput& o : *held) {
+    for (const HeldInput& o : *held) {
       driven += (driven.empty() ? "" : ", ") + input_names[static_cast<std::size_t>(o.input)];
     }
     op.notes.push_back(
@@ -179,7 +202,7 @@ std::optional<Eigen::VectorXd> equilibrium(const ScenarioRun& run, OperatingPoin
   }
   const Eigen::VectorXd xu = M.fullPivLu().solve(rhs);
   for (Index i = 0; i < h; ++i) {
-    const HeldOutput& o = (*held)[static_cast<std::size_t>(i)];
+    const HeldInput& o = (*held)[static_cast<std::size_t>(i)];
     op.inputs[static_cast<std::size_t>(o.input)].value = xu[n + i];
     op.inputs[static_cast<std::size_t>(o.input)].source = o.source;
   }
@@ -223,12 +246,13 @@ OperatingPoint operating_point(const ScenarioRun& run) {
     columns.push_back(static_cast<Index>(index_of(loop.input_names, input.name)));
   }
   op.inputs = constant_inputs(s, names);
-  // The outputs the controllers hold, whose states are not at rest either.
-  const std::optional<std::vector<HeldOutput>> held =
-      s.controller ? held_outputs(run, op, names, y) : std::nullopt;
-  std::vector<Index> held_rows{y};
-  if (held) {
-    for (const HeldOutput& o : *held) held_rows.push_back(o.output);
+  // The rows the controllers hold, whose states are not at rest either.
+  const std::optional<std::vector<HeldInput>> held =
+      s.controller ? held_inputs(run, op, names, columns, y) : std::nullopt;
+  Eigen::MatrixXd held_rows(1 + (held ? held->size() : 0), full.A.cols());
+  held_rows.row(0) = full.C.row(y);
+  for (std::size_t i = 0; held && i < held->size(); ++i) {
+    held_rows.row(static_cast<Index>(i) + 1) = (*held)[i].on_state;
   }
   const std::vector<Index> kept = states_at_rest(full, held_rows);
   const auto k = static_cast<Index>(kept.size());
@@ -244,7 +268,7 @@ OperatingPoint operating_point(const ScenarioRun& run) {
     op.model.C(0, i) = full.C(y, kept[i]);
     for (Index j = 0; j < k; ++j) op.model.A(i, j) = full.A(kept[i], kept[j]);
   }
-  op.state = equilibrium(run, op, names, kept, columns, held);
+  op.state = equilibrium(run, op, names, kept, held);
 
   Eigen::VectorXd u(static_cast<Index>(op.inputs.size()));
   for (std::size_t i = 0; i < op.inputs.size(); ++i) u[static_cast<Index>(i)] = op.inputs[i].value;

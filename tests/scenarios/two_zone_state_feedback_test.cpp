@@ -1,10 +1,10 @@
 // scenarios/generic/two_zone_state_feedback.yaml: one state feedback driving both heaters
 // of the two zones. Every tick against the recursion written here on the zones' exact
 // discretization by Eigen's expm over 0.5 s, q = -K T + kr r written to both holds, and the
-// lifted poles against that recursion's; a state feedback at 1 s beside a PI at 0.5 s
-// (two_zone_temperature.yaml's heater2 replaced), its trace, lifted poles and loop gain
-// against the recursion of both; and the errors of a controller with several commands, at
-// their file, line and key.
+// lifted poles against that recursion's, the equilibrium against the law at rest; a state feedback
+// at 1 s beside a PI at 0.5 s (two_zone_temperature.yaml's heater2 replaced), its trace, lifted
+// poles and loop gain against the recursion of both; and the errors of a controller with several
+// commands, at their file, line and key.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
@@ -13,6 +13,7 @@
 
 #include "cosim/analysis/cascade_loop_gains.hpp"
 #include "cosim/analysis/multirate_poles.hpp"
+#include "cosim/analysis/operating_point.hpp"
 #include "cosim/analysis/stability.hpp"
 #include "cosim/core/error.hpp"
 #include "tests/scenarios/finished_run.hpp"
@@ -82,6 +83,34 @@ TEST_CASE("the loop over both heaters lifted has the poles of Ad - Bd K", "[scen
   CHECK_FALSE(loops[0].gain.has_value());
   CHECK(loops[0].refusal ==
         "the controller gives several commands: broken at all of them, its loop gain is a matrix");
+}
+
+TEST_CASE("the equilibrium is the state feedback's law at rest on both heaters",
+          "[scenarios][mimo]") {
+  // A T + B q = 0 with q = -K T + kr r: T = -(A - B K)^-1 B kr r.
+  const Eigen::Matrix2d A = test::zones_A(), B = test::zones_B();
+  Eigen::Matrix2d K;
+  K << 3.5, 0.5, 0.5, 8.5;
+  const Eigen::Vector2d kr(5.0, 10.0);
+  const Eigen::Vector2d x = -(A - B * K).partialPivLu().solve(B * kr * kSetpoint);
+  const Eigen::Vector2d q = -K * x + kr * kSetpoint;
+  const ScenarioRun run(load_scenario(kFile));
+  const OperatingPoint op = operating_point(run);
+  REQUIRE(op.state.has_value());
+  CHECK((*op.state)(0) == Approx(x(0)).epsilon(1e-12));
+  CHECK((*op.state)(1) == Approx(x(1)).epsilon(1e-12));
+  REQUIRE(op.inputs.size() == 2);
+  CHECK(op.inputs[0].value == Approx(q(0)).epsilon(1e-12));
+  CHECK(op.inputs[1].value == Approx(q(1)).epsilon(1e-12));
+  CHECK_THAT(op.inputs[1].source, Catch::StartsWith("u = -K x + kr r"));
+  // And a kr that leaves zone 2 short moves the rest with it, not onto the set-point.
+  const ScenarioRun short_kr(load_scenario(kFile, {"controller.kr=[5.0, 5.0]"}));
+  const Eigen::Vector2d kr_short(5.0, 5.0);
+  const Eigen::Vector2d x_short = -(A - B * K).partialPivLu().solve(B * kr_short * kSetpoint);
+  const OperatingPoint op_short = operating_point(short_kr);
+  REQUIRE(op_short.state.has_value());
+  CHECK((*op_short.state)(1) == Approx(x_short(1)).epsilon(1e-12));
+  CHECK(std::abs(x_short(1) - kSetpoint) > 1.0);
 }
 
 TEST_CASE("a state feedback at 1 s beside a PI at 0.5 s follows, and lifts as, the recursion",
