@@ -89,8 +89,12 @@ LoopTrace loop_trace(const Scenario& scenario, const std::string& name, const Na
   const auto c = std::find_if(outer.begin(), outer.end(),
                               [&](const ControllerSpec& o) { return o.name == name; });
   const ControllerSpec& controller = c != outer.end() ? *c : *scenario.controller;
-  return {loops.points(name), controller.reference.empty() ? scenario.setpoint.get() : nullptr,
-          false};
+  // A loop from the set-point to plant.output is the scenario's (a cascade's outermost).
+  const bool follows_setpoint = controller.reference.empty();
+  const bool reads_output =
+      controller.feedback.empty() || controller.feedback == scenario.plant.output.value;
+  return {loops.points(name), follows_setpoint ? scenario.setpoint.get() : nullptr,
+          follows_setpoint && reads_output};
 }
 
 // The same metrics, each NaN.

@@ -780,17 +780,42 @@ void ScenarioRun::LinearWatch::begin(const std::vector<std::string>&) {
   from_s = run.scenario_.duration_s * (1.0 - kLinearTail);
   linear = true;
   inputs.assign(run.plant_->input_count(), 0.0);
+  held.clear();
+  const std::vector<SampledController>& controllers = run.linear_loop_.controllers;
+  // The trace has a column per held output after the states (Simulator::add_command_columns)
+  // only with several controllers or commands; else row.u is the one command.
+  if (controllers.size() < 2 && (controllers.empty() || controllers.front().command_count() == 1))
+    return;
+  std::size_t column = run.plant_->state_count();
+  for (const SampledController& c : controllers) {
+    const double u_min = c.law ? c.law->u_min : -std::numeric_limits<double>::infinity();
+    const double u_max = c.law ? c.law->u_max : std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < c.command_count(); ++i) {
+      held.push_back({column++, u_min, u_max,
+                      i < c.drives.size() ? run.plant_->find_input(c.drives[i]) : std::nullopt});
+    }
+  }
 }
 
 void ScenarioRun::LinearWatch::record(const TraceRow& row) {
   if (!linear || row.t_s < from_s) return;
   const LinearLoop& loop = run.linear_loop_;
-  if (run.held_command_input_ && !(loop.u_min < row.u && row.u < loop.u_max)) {
-    linear = false;
-    return;
-  }
   std::fill(inputs.begin(), inputs.end(), 0.0);
-  if (run.held_command_input_) inputs[*run.held_command_input_] = row.u;
+  for (const HeldColumn& h : held) {
+    const double u = row.x[h.column];
+    if (!(h.u_min < u && u < h.u_max)) {
+      linear = false;
+      return;
+    }
+    if (h.input) inputs[*h.input] = u;
+  }
+  if (held.empty() && run.held_command_input_) {
+    if (!(loop.u_min < row.u && row.u < loop.u_max)) {
+      linear = false;
+      return;
+    }
+    inputs[*run.held_command_input_] = row.u;
+  }
   for (const auto& [input, signal] : run.input_signals_) inputs[input] += signal->value(row.t_s);
   linear = run.plant_->acts_linearly(row.t_s, row.x, inputs);
 }

@@ -1,10 +1,10 @@
 // scenarios/generic/two_zone_state_feedback.yaml: one state feedback driving both heaters
 // of the two zones. Every tick against the recursion written here on the zones' exact
-// discretization by Eigen's expm over 0.5 s, q = -K T + kr r written to both holds, and the
-// lifted poles against that recursion's, the equilibrium against the law at rest; a state feedback
-// at 1 s beside a PI at 0.5 s (two_zone_temperature.yaml's heater2 replaced), its trace, lifted
-// poles and loop gain against the recursion of both; and the errors of a controller with several
-// commands, at their file, line and key.
+// discretization by Eigen's expm over 0.5 s, q = -K T + kr r written to both holds; the
+// lifted poles against that recursion's; the equilibrium and the final value against the
+// law at rest; a state feedback at 1 s beside a PI at 0.5 s (two_zone_temperature.yaml's
+// heater2 replaced), its trace, lifted poles and loop gain against the recursion of both;
+// and the errors of a controller with several commands, at their file, line and key.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cosim/analysis/cascade_loop_gains.hpp"
+#include "cosim/analysis/final_value.hpp"
 #include "cosim/analysis/multirate_poles.hpp"
 #include "cosim/analysis/operating_point.hpp"
 #include "cosim/analysis/stability.hpp"
@@ -111,6 +112,13 @@ TEST_CASE("the equilibrium is the state feedback's law at rest on both heaters",
   REQUIRE(op_short.state.has_value());
   CHECK((*op_short.state)(1) == Approx(x_short(1)).epsilon(1e-12));
   CHECK(std::abs(x_short(1) - kSetpoint) > 1.0);
+  // The run's final value is that rest too: zone 1's.
+  const test::FinishedRun r = test::run_to_end(kFile, {"controller.kr=[5.0, 5.0]", "specs=[]"});
+  const FinalValue end = final_value(*r.run, run_stability(*r.run));
+  INFO(end.reason);
+  CHECK(end.exact);
+  CHECK(end.value == Approx(x_short(0)).epsilon(1e-12));
+  CHECK(r.trace.y.back() == Approx(x_short(0)).margin(1e-4));
 }
 
 TEST_CASE("a state feedback at 1 s beside a PI at 0.5 s follows, and lifts as, the recursion",

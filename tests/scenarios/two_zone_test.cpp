@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cosim/analysis/cascade_loop_gains.hpp"
+#include "cosim/analysis/final_value.hpp"
 #include "cosim/analysis/loop_analysis.hpp"
 #include "cosim/analysis/multirate_poles.hpp"
 #include "cosim/analysis/operating_point.hpp"
@@ -169,6 +170,45 @@ TEST_CASE("the equilibrium holds each zone at its own set-point's final value, b
   CHECK(op.inputs[0].value == Approx(q(0)).margin(1e-12));
   CHECK(op.inputs[1].value == Approx(q(1)).margin(1e-12));
   CHECK(op.inputs[1].source == "holds rooms.T2 at the set-point zone2's final value");
+}
+
+TEST_CASE("two proportional heaters at two rates rest where the loop's equations say",
+          "[scenarios][mimo]") {
+  // With Ki = 0: q1 = 3 (5 - T1), q2 = 6 (3 - T2), and A T + B q = 0, whatever the rates.
+  const Eigen::Matrix2d A = test::zones_A(), B = test::zones_B();
+  const Eigen::Matrix2d Kp = Eigen::Vector2d(3.0, 6.0).asDiagonal();
+  const Eigen::Vector2d r(5.0, 3.0);
+  const Eigen::Vector2d x = (A - B * Kp).partialPivLu().solve(-B * Kp * r);
+  const test::FinishedRun p_only = test::run_to_end(
+      kZones, {"controllers.0.Ki=0.0", "controllers.1.Ki=0.0", "duration=240.0", "specs=[]"});
+  const FinalValue end = final_value(*p_only.run, run_stability(*p_only.run));
+  INFO(end.reason);
+  CHECK(end.exact);
+  CHECK(end.value == Approx(x(0)).epsilon(1e-12));
+  CHECK(std::abs(x(0) - 5.0) > 0.5);  // no integral action: short of the set-point
+  // The run goes there: zone 1 at the end of 240 s (the slowest pole 0.86 per second).
+  CHECK(p_only.trace.y.back() == Approx(x(0)).margin(1e-6));
+  // With the PIs, both zones end on their set-points, as the integrators demand.
+  const test::FinishedRun pi = test::run_to_end(kZones);
+  const FinalValue pi_end = final_value(*pi.run, run_stability(*pi.run));
+  CHECK(pi_end.exact);
+  CHECK(pi_end.value == Approx(5.0).epsilon(1e-12));
+  // heater2's limits: the rest needs q2 = 2 kW (the equilibrium below). Inside 10 kW, and
+  // saturating only at zone 2's step (60 s, before the last quarter), the end is the rest;
+  // stepped at 100 s, heater2 still saturates in the last quarter; below 2 kW there is no
+  // rest inside its limits.
+  const auto end_with = [](const std::vector<std::string>& overrides) {
+    const test::FinishedRun limited = test::run_to_end(kZones, overrides);
+    return final_value(*limited.run, run_stability(*limited.run));
+  };
+  const FinalValue inside = end_with({"controllers.0.u_max=10.0"});
+  INFO(inside.reason);
+  CHECK(inside.exact);
+  CHECK(end_with({"controllers.0.u_max=10.0", "setpoints.zone2.time=100.0"}).reason ==
+        "the loop is not linear over the last quarter of the run (the controller's output "
+        "limits)");
+  CHECK(end_with({"controllers.0.u_max=1.0"}).reason ==
+        "the linear loop's steady state is outside the controller's limits");
 }
 
 TEST_CASE("several plant inputs' and set-points' wiring errors name the file, line and key",

@@ -128,8 +128,8 @@ class ScenarioRun {
   // The last quarter of the run, where acts_linearly_at_end() looks.
   static constexpr double kLinearTail = 0.25;
   // After run(): true when at every output point of the last kLinearTail of the run the
-  // plant acts linearly (Plant::acts_linearly) and a digital controller's command is
-  // strictly inside its limits, so that from there on the run is its linear loop. A
+  // plant acts linearly (Plant::acts_linearly) and every digital controller's held output
+  // is strictly inside its limits, so that from there on the run is its linear loop. A
   // continuous plant only.
   bool acts_linearly_at_end() const { return linear_watch_.linear; }
 
@@ -153,6 +153,14 @@ class ScenarioRun {
     double from_s = 0.0;
     bool linear = true;
     std::vector<double> inputs;  // scratch, one per plant input
+    // With the held outputs in the trace (several controllers, or several commands): each
+    // one's column of TraceRow::x, its limits and the plant input it drives, if any.
+    struct HeldColumn {
+      std::size_t column;
+      double u_min, u_max;
+      std::optional<std::size_t> input;
+    };
+    std::vector<HeldColumn> held;
   };
   PointFile points_;
   std::vector<std::unique_ptr<LoopPoints>> loop_points_;  // one per loop the specs name
