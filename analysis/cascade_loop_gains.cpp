@@ -60,6 +60,10 @@ std::string refusal(const std::vector<SampledController>& controllers, std::size
     if (j != k && !sides.ticking[j]) continue;
     if (std::string why = lifting_refusal(controllers[j]); !why.empty()) return why;
   }
+  if (controllers[k].delay != 0) {
+    return controller_called(controllers[k]) +
+           " has a computation delay: its own loop gain is not lifted yet";
+  }
   if (controllers[k].command_count() > 1) {
     return controller_called(controllers[k]) +
            " gives several commands: broken at all of them, its loop gain is a matrix";
@@ -97,14 +101,14 @@ std::string refusal(const std::vector<SampledController>& controllers, std::size
 }
 
 // P_k over one T_k: k's tick writes its hold u (its old value gone), then the closed loops
-// (inside and beside it) run over [0, T_k); y is what k feeds back at its next tick, its
+// (inside and beside it) run over [t_k, t_k + T_k); y is what k feeds back at its next tick, its
 // measurement (C(z) acts on -y) or a state feedback's K x (u = -K x). On the states
 // that moves only: the frozen ones (the outer loops', k's law state) stay at rest from rest, and
 // left in they would be modes at z = 1 beside an integrator's, which the minimal realization cannot
 // then tell apart from it.
 TransferFunction inner_closed_plant(LiftedLoop& lifted, const SampledController& c, std::size_t k,
                                     const std::vector<bool>& ticking) {
-  const Eigen::MatrixXd after = lifted.across(c.period, ticking);
+  const Eigen::MatrixXd after = lifted.across(c.offset, c.period, ticking);
   const Eigen::Index hold = lifted.hold(k);
   std::vector<Eigen::Index> moved = lifted.moved_states(ticking);
   const auto at = moved.insert(std::lower_bound(moved.begin(), moved.end(), hold), hold);

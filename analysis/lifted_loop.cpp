@@ -12,8 +12,6 @@ std::string controller_called(const SampledController& c) {
 }
 
 std::string lifting_refusal(const SampledController& c) {
-  if (c.offset != 0) return controller_called(c) + " ticks at an offset";
-  if (c.delay != 0) return controller_called(c) + " has a computation delay";
   if (c.jittered) return controller_called(c) + " has tick jitter";
   if (c.varying_execution) return controller_called(c) + " has an execution time that varies";
   if (c.hold != HoldKind::zero_order)
@@ -76,6 +74,10 @@ LiftedLoop::LiftedLoop(const LinearLoop& loop) : controllers_(loop.controllers) 
   }
   for (const Eigen::Index k : driving) driving_holds_.push_back(holds_.front() + k);
   for (const SampledController& c : controllers_) {
+    pending_.push_back(c.delay != 0 ? std::optional(at) : std::nullopt);
+    if (c.delay != 0) at += static_cast<Eigen::Index>(c.command_count());
+  }
+  for (const SampledController& c : controllers_) {
     readings_.push_back(c.sensor_ticks ? std::optional(at++) : std::nullopt);
   }
   size_ = at;
@@ -97,40 +99,56 @@ Eigen::RowVectorXd LiftedLoop::state_feedback(std::size_t j, Eigen::Index i) con
   return Kx;
 }
 
-Eigen::RowVectorXd LiftedLoop::fed_back(std::size_t j) const {
-  if (!readings_[j]) return measurement(j);
-  return Eigen::RowVectorXd::Unit(size_, *readings_[j]);
-}
+namespace {
 
-Eigen::MatrixXd LiftedLoop::sense(std::size_t j) const {
-  Eigen::MatrixXd S = Eigen::MatrixXd::Identity(size_, size_);
-  S.row(*readings_[j]) = measurement(j);
-  return S;
-}
+// Whether t is one of offset + k period (k any integer).
+bool on_series(SimTime t, SimTime offset, SimTime period) { return (t - offset) % period == 0; }
 
-// Controller j's tick: its law's state and its holds, from what it reads and its reference.
-Eigen::MatrixXd LiftedLoop::tick(std::size_t j) const {
+}  // namespace
+
+// Controller j's tick: its law's state and its command, from what it reads and its
+// reference. `instant` holds the state as it is so far at t (earlier writes and ticks
+// there) over the state just before t, from which the plant's outputs are measured.
+void LiftedLoop::tick(std::size_t j, Eigen::MatrixXd& instant) const {
   const SampledController& c = controllers_[j];
-  // The reference as a row over the state: the set-point's (0) or an earlier hold.
+  // The reference as a row: the set-point's (0), or an earlier hold as it is at t.
   Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(size_);
-  if (c.reference) r(hold(*c.reference)) = 1.0;
-  Eigen::MatrixXd S = Eigen::MatrixXd::Identity(size_, size_);
+  if (c.reference) r = instant.row(hold(*c.reference));
+  const Eigen::Index written = pending_[j] ? *pending_[j] : hold(j);
   if (c.state_gain) {
-    // u_i = -K_i x + kr_i r, every command from the state before the tick.
+    // u_i = -K_i x + kr_i r: x is continuous, the same before t and at t.
     for (Eigen::Index i = 0; i < c.state_gain->rows(); ++i) {
-      S.row(hold(j, i)) = c.law->reference_gain[i] * r - state_feedback(j, i);
+      instant.row(written + i) = c.law->reference_gain[i] * r - state_feedback(j, i);
     }
-    return S;
+    return;
   }
   const StateSpace& law = *laws_[j];
   const Eigen::Index xc = law_states_[j], nc = law.states();
-  const Eigen::RowVectorXd e = r - fed_back(j);
-  // Both rows from the state before the tick: u = C_c x_c + D_c e, x_c' = A_c x_c + B_c e.
-  S.row(hold(j)) = law.D(0, 0) * e;
-  S.block(hold(j), xc, 1, nc) += law.C;
-  S.middleRows(xc, nc) = law.B * e;
-  S.block(xc, xc, nc, nc) += law.A;
-  return S;
+  const Eigen::RowVectorXd e = r - (readings_[j] ? instant.row(*readings_[j]) : measurement(j));
+  // Both from the law's state before the tick: u = C_c x_c + D_c e, x_c' = A_c x_c + B_c e.
+  const Eigen::MatrixXd before = instant.middleRows(xc, nc);
+  instant.row(written) = law.C * before + law.D(0, 0) * e;
+  instant.middleRows(xc, nc) = law.A * before + law.B * e;
+}
+
+Eigen::MatrixXd LiftedLoop::at(SimTime t, const std::vector<bool>& ticking) const {
+  Eigen::MatrixXd instant = Eigen::MatrixXd::Identity(size_, size_);
+  for (std::size_t j = 0; j < controllers_.size(); ++j) {
+    const SampledController& c = controllers_[j];
+    if (!ticking[j] || !pending_[j] || !on_series(t, c.offset + c.delay, c.period)) continue;
+    const auto commands = static_cast<Eigen::Index>(c.command_count());
+    instant.middleRows(hold(j), commands) = instant.middleRows(*pending_[j], commands);
+  }
+  for (std::size_t j = 0; j < controllers_.size(); ++j) {
+    const std::optional<SampledController::SensorTicks>& sensor = controllers_[j].sensor_ticks;
+    if (readings_[j] && on_series(t, sensor->offset, sensor->period))
+      instant.row(*readings_[j]) = measurement(j);
+  }
+  for (std::size_t j = 0; j < controllers_.size(); ++j) {
+    const SampledController& c = controllers_[j];
+    if (ticking[j] && on_series(t, c.offset, c.period)) tick(j, instant);
+  }
+  return instant;
 }
 
 // The plant over h ns under the held commands; the controllers and holds stay.
@@ -160,36 +178,38 @@ std::vector<Eigen::Index> LiftedLoop::moved_states(const std::vector<bool>& tick
     for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(controllers_[j].command_count()); ++i)
       moved.push_back(hold(j, i));
   }
+  for (std::size_t j = 0; j < controllers_.size(); ++j) {
+    if (!ticking[j] || !pending_[j]) continue;
+    for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(controllers_[j].command_count()); ++i)
+      moved.push_back(*pending_[j] + i);
+  }
   for (const std::optional<Eigen::Index>& reading : readings_) {
     if (reading) moved.push_back(*reading);
   }
   return moved;
 }
 
-Eigen::MatrixXd LiftedLoop::across(SimTime span, const std::vector<bool>& ticking) {
-  // t = 0 and every ticking controller's and every sensor's tick in [0, span), in time
-  // order, each once.
-  std::vector<SimTime> instants{0};
+Eigen::MatrixXd LiftedLoop::across(SimTime start, SimTime span, const std::vector<bool>& ticking) {
+  // start and every instant of [start, start + span) where a ticking controller ticks or
+  // writes, or a sensor ticks, in time order, each once.
+  std::vector<SimTime> instants{start};
+  const auto add_series = [&](SimTime offset, SimTime period) {
+    const SimTime phase = ((offset - start) % period + period) % period;
+    for (SimTime t = start + phase; t < start + span; t += period) instants.push_back(t);
+  };
   for (std::size_t j = 0; j < controllers_.size(); ++j) {
-    if (readings_[j]) {
-      for (SimTime t = 0; t < span; t += controllers_[j].sensor_ticks->period)
-        instants.push_back(t);
-    }
+    const SampledController& c = controllers_[j];
+    if (readings_[j]) add_series(c.sensor_ticks->offset, c.sensor_ticks->period);
     if (!ticking[j]) continue;
-    for (SimTime t = 0; t < span; t += controllers_[j].period) instants.push_back(t);
+    add_series(c.offset, c.period);
+    if (c.delay != 0) add_series(c.offset + c.delay, c.period);
   }
   std::sort(instants.begin(), instants.end());
   instants.erase(std::unique(instants.begin(), instants.end()), instants.end());
   Eigen::MatrixXd map = Eigen::MatrixXd::Identity(size_, size_);
   for (std::size_t i = 0; i < instants.size(); ++i) {
-    for (std::size_t j = 0; j < controllers_.size(); ++j) {
-      if (readings_[j] && instants[i] % controllers_[j].sensor_ticks->period == 0)
-        map = sense(j) * map;
-    }
-    for (std::size_t j = 0; j < controllers_.size(); ++j) {
-      if (ticking[j] && instants[i] % controllers_[j].period == 0) map = tick(j) * map;
-    }
-    const SimTime next = i + 1 < instants.size() ? instants[i + 1] : span;
+    map = at(instants[i], ticking) * map;
+    const SimTime next = i + 1 < instants.size() ? instants[i + 1] : start + span;
     map = advance(next - instants[i]) * map;
   }
   return map;

@@ -5,16 +5,20 @@
 // plant's (minimal from the driven inputs to the measured outputs and the state feedbacks'
 // K x, as loop_poles takes it: a mode the loop can neither move nor see is no part of it),
 // every controller's realization of C(z) (lti to_state_space; a state feedback has none),
-// every held command and the held reading of each controller that reads a sensor ticking
-// on its own (SampledController::sensor_ticks; its offset is 0, as it is not after its
-// reader's, and an offset is refused). At each tick instant, in time order, the sensors
-// that tick there read y = C x + D u first, then the due controllers run in task order, as
-// the Simulator runs them: an error feedback measures y (the commands as held just before
-// the instant; or takes the sensor's held reading), e = reference - y with the reference
-// the set-point (0) or an earlier controller's hold as just written, updates the law's
-// state and writes its hold; a state feedback writes each of its holds u_i = -K_i x +
-// kr_i reference. Then the plant moves exactly to the next instant under the held commands
-// (lti c2d, zoh).
+// every held command, the commands a controller with a computation delay has computed and
+// not yet written, and the held reading of each controller that reads a sensor ticking on
+// its own (SampledController::sensor_ticks).
+//
+// A controller ticks at offset + k period and, with a delay, writes its holds delay later.
+// At each instant, as the Simulator runs it (docs/timing.md): the delayed commands due are
+// written to their holds; the sensors that tick there read y = C x + D u with the holds as
+// they were just before the instant; then the due controllers run in task order: an error
+// feedback measures y as the sensors do (or takes its sensor's held reading), e =
+// reference - y with the reference the set-point (0) or an earlier controller's hold as it
+// is at the instant (written there or before), updates its law's state and writes its
+// command (to its hold, or to its pending command with a delay); a state feedback writes
+// u_i = -K_i x + kr_i reference for each of its commands. Then the plant moves exactly to
+// the next instant under the held commands (lti c2d, zoh).
 #pragma once
 
 #include <Eigen/Dense>
@@ -31,8 +35,8 @@ namespace cosim {
 // "the controller 'speed'", or "the controller" for a single one without a name.
 std::string controller_called(const SampledController& c);
 
-// Why the lifted loop does not cover c, "" when it does: an offset, a computation delay,
-// jitter, an execution time that varies, a first-order or triangle hold, no linear law
+// Why the lifted loop does not cover c, "" when it does: jitter, an execution time that
+// varies, a first-order or triangle hold, no linear law
 // (error feedback C(z), or state feedback over every plant state). Several controllers may
 // each drive plant inputs of their own.
 std::string lifting_refusal(const SampledController& c);
@@ -56,18 +60,23 @@ class LiftedLoop {
   Eigen::RowVectorXd fed_back(std::size_t j) const;
 
   // The states that ticking the controllers j with ticking[j] moves: the plant's, those
-  // controllers' law states and holds, and the sensors' readings, in the state's order.
+  // controllers' law states, holds and pending commands, and the sensors' readings, in the
+  // state's order.
   std::vector<Eigen::Index> moved_states(const std::vector<bool>& ticking) const;
 
-  // The state just before t = span from the state just before t = 0, the controllers j
-  // with ticking[j] ticking at their ticks in [0, span) (in task order at a common tick)
-  // and the others not at all: their law states and holds stay as they are. The sensors
-  // tick at theirs whichever controllers do. Each ticking period divides span.
-  Eigen::MatrixXd across(SimTime span, const std::vector<bool>& ticking);
+  // The state just before t = start + span from the state just before t = start [ns], the
+  // controllers j with ticking[j] ticking at their ticks in [start, start + span) and writing
+  // their delayed commands there, and the others not at all: their law states, holds and
+  // pending commands stay as they are. The sensors tick at theirs whichever controllers
+  // do. Each ticking period divides span.
+  Eigen::MatrixXd across(SimTime start, SimTime span, const std::vector<bool>& ticking);
 
  private:
-  Eigen::MatrixXd tick(std::size_t j) const;
-  Eigen::MatrixXd sense(std::size_t j) const;  // controller j's sensor reads y_j
+  // The state just after instant t from the state just before it.
+  Eigen::MatrixXd at(SimTime t, const std::vector<bool>& ticking) const;
+  // Controller j's tick into the instant's map so far (rows: the state after what came
+  // before at t, over the state just before t).
+  void tick(std::size_t j, Eigen::MatrixXd& instant) const;
   Eigen::MatrixXd advance(SimTime h);
 
   const std::vector<SampledController>& controllers_;
@@ -79,6 +88,7 @@ class LiftedLoop {
   std::vector<std::optional<StateSpace>> laws_;        // none without a law C(z)
   std::vector<Eigen::Index> law_states_;               // where each law's state starts
   std::vector<Eigen::Index> holds_;                    // where each controller's holds start
+  std::vector<std::optional<Eigen::Index>> pending_;   // and its pending commands, with a delay
   std::vector<std::optional<Eigen::Index>> readings_;  // where each held reading is, if any
   Eigen::Index size_ = 0;
   std::map<SimTime, StateSpace> steps_;  // the plant's ZOH model per interval length [ns]

@@ -1,6 +1,8 @@
 #include "cosim/analysis/multirate_poles.hpp"
 
 #include <algorithm>
+#include <complex>
+#include <limits>
 #include <numeric>
 
 #include "analysis/lifted_loop.hpp"
@@ -33,7 +35,9 @@ std::optional<SimTime> common_period(const std::vector<SampledController>& contr
 }
 
 // The eigenvalues of M without its zero columns: with the zero columns' states last, M is
-// [[M_ll, 0], [M_dl, 0]], whose eigenvalues are M_ll's and a 0 for each zero column.
+// [[M_ll, 0], [M_dl, 0]], whose eigenvalues are M_ll's and a 0 for each zero column. One
+// within n eps |M_ll| of 0 is 0 to working precision (a hold overwritten within the
+// period leaves one), and is given as 0.
 Roots eigenvalues_of_live_states(const Eigen::MatrixXd& M) {
   std::vector<Eigen::Index> live;
   for (Eigen::Index j = 0; j < M.cols(); ++j) {
@@ -41,7 +45,11 @@ Roots eigenvalues_of_live_states(const Eigen::MatrixXd& M) {
   }
   const Eigen::MatrixXd M_ll = M(live, live);
   const Eigen::VectorXcd eig = M_ll.eigenvalues();
-  return Roots(eig.data(), eig.data() + eig.size());
+  const double rounding =
+      static_cast<double>(M_ll.rows()) * std::numeric_limits<double>::epsilon() * M_ll.norm();
+  Roots roots;
+  for (const std::complex<double>& z : eig) roots.push_back(std::abs(z) <= rounding ? 0.0 : z);
+  return roots;
 }
 
 }  // namespace
@@ -58,7 +66,8 @@ MultirateLoopPoles multirate_loop_poles(const LinearLoop& loop) {
                               number_text(kMaxLiftedTicks) + " ticks of the shortest"};
   }
   LiftedLoop lifted(loop);
-  const Eigen::MatrixXd monodromy = lifted.across(*T, std::vector<bool>(controllers.size(), true));
+  const Eigen::MatrixXd monodromy =
+      lifted.across(0, *T, std::vector<bool>(controllers.size(), true));
   return {LoopPoles{eigenvalues_of_live_states(monodromy), true, simtime_to_seconds(*T)}, ""};
 }
 

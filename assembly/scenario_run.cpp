@@ -432,9 +432,8 @@ std::optional<SampledController::SensorTicks> sensor_ticks(const Scenario& s,
   return SampledController::SensorTicks{sensor.name, period, offset};
 }
 
-// c as the lifted analysis reads it, following the task `reference` (none: a set-point),
-// driving the plant input `drives` ("" for none).
-// drives: whether c drives a plant input (its commands), or only another's reference.
+// c as the lifted analysis reads it, following the task `reference` (none: a set-point);
+// drives: whether c drives plant inputs (its commands'), or is only another's reference.
 SampledController sampled_controller(const Scenario& s, const ControllerSpec& c,
                                      const AssembledController& a, const Plant& plant,
                                      std::optional<std::size_t> reference, bool drives) {
@@ -629,6 +628,7 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
   simulator_->set_reference(s.setpoint);
   simulator_->set_output(*plant_->find_output(s.plant.output.value), sensor_.get());
   simulator_->set_measured_output(*plant_->find_output(measured_output(s)));
+  std::vector<std::string> sensor_columns;  // a column per sensor ticking on its own
   for (std::size_t i = 0; i < s.sensors.size(); ++i) {
     const SensorSpec& named = s.sensors[i];
     sensor_tasks_.push_back(
@@ -637,7 +637,9 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
                                     PeriodicTask(seconds_to_simtime(named.period_s),
                                                  seconds_to_simtime(named.offset_s)),
                                     *plant_->find_output(read_output(named)), *named_sensors_[i])));
+    if (sensor_tasks_.back()) sensor_columns.push_back("sensor." + named.name);
   }
+  if (!sensor_columns.empty()) simulator_->add_sensor_columns(std::move(sensor_columns));
   // Every signal the simulator adds to a plant input, kept for the linear watch.
   const auto drive = [&](std::size_t input, const SignalPtr& signal) {
     simulator_->add_input_signal(input, signal);

@@ -292,6 +292,14 @@ void Simulator::add_reading_columns(std::vector<std::string> names) {
   reading_columns_ = std::move(names);
 }
 
+void Simulator::add_sensor_columns(std::vector<std::string> names) {
+  if (names.size() != sensor_tasks_.size()) {
+    throw InputError(std::to_string(names.size()) + " sensor column names for " +
+                     std::to_string(sensor_tasks_.size()) + " sensor tasks");
+  }
+  sensor_columns_ = std::move(names);
+}
+
 void Simulator::add_signal_columns(std::vector<std::string> names, std::vector<SignalPtr> signals) {
   if (names.size() != signals.size()) {
     throw InputError(std::to_string(names.size()) + " signal column names for " +
@@ -524,6 +532,7 @@ RunStats Simulator::run() {
   column_names.insert(column_names.end(), command_columns_.begin(), command_columns_.end());
   column_names.insert(column_names.end(), reading_columns_.begin(), reading_columns_.end());
   column_names.insert(column_names.end(), signal_columns_.begin(), signal_columns_.end());
+  column_names.insert(column_names.end(), sensor_columns_.begin(), sensor_columns_.end());
   for (const std::size_t o : output_columns_) column_names.push_back(plant_->output_names()[o]);
   columns_.assign(column_names.size(), 0.0);
   for (Observer* o : observers_) o->begin(column_names);
@@ -781,6 +790,9 @@ void Simulator::record(double t_s, double r, std::span<const double> outputs,
       for (const TaskState& ts : tasks_) *column++ = ts.y_meas;
     }
     for (const SignalPtr& signal : column_signals_) *column++ = signal->value(t_s);
+    if (!sensor_columns_.empty()) {
+      for (const SensorTask& st : sensor_tasks_) *column++ = st.reading;
+    }
     for (const std::size_t o : output_columns_) *column++ = outputs[o];
     columns = columns_;
   }

@@ -190,13 +190,24 @@ TEST_CASE(
 
 TEST_CASE("a cascade's loop without a loop gain says why", "[analysis][cascade]") {
   {
-    // An inner loop's offset spoils every loop around it; the loops inside it keep theirs.
-    const std::vector<CascadeLoopGain> loops = loops_of({"controllers.1.offset=1.0e-4"});
-    CHECK(loops[0].refusal == "the controller 'speed' ticks at an offset");
+    // An inner loop's jitter spoils every loop around it; the loops inside it keep theirs.
+    const std::vector<CascadeLoopGain> loops = loops_of({"controllers.1.jitter={max: 1.0e-5}"});
+    CHECK(loops[0].refusal == "the controller 'speed' has tick jitter");
     CHECK(!loops[0].gain);
-    CHECK(loops[1].refusal == "the controller 'speed' ticks at an offset");
+    CHECK(loops[1].refusal == "the controller 'speed' has tick jitter");
     CHECK(loops[2].gain);
     CHECK(loops[2].refusal.empty());
+  }
+  {
+    // The speed loop's computation delay is modelled where it is closed (inside the
+    // position loop), but its own gain is not lifted with it; an offset is modelled.
+    const std::vector<CascadeLoopGain> delayed = loops_of({"controllers.1.delay=1.0e-4"});
+    CHECK(delayed[0].gain);
+    CHECK(delayed[1].refusal ==
+          "the controller 'speed' has a computation delay: its own loop gain is not lifted yet");
+    CHECK(delayed[2].gain);
+    const std::vector<CascadeLoopGain> offset = loops_of({"controllers.1.offset=1.0e-4"});
+    for (const CascadeLoopGain& loop : offset) CHECK(loop.gain);
   }
   {
     // An outer loop's hold is outside the loops inside it.

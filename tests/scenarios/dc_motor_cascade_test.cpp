@@ -297,12 +297,13 @@ TEST_CASE("the cascade's lifted poles say why they are not there",
           "[scenarios][cascade][multirate]") {
   const auto refusal = [](const std::string& assignment) {
     const ScenarioRun run(load_scenario(kCascade, {assignment}));
-    CHECK(!loop_poles(run));
-    return multirate_loop_poles(run.linear_loop()).refusal;
+    const std::string why = multirate_loop_poles(run.linear_loop()).refusal;
+    CHECK(loop_poles(run).has_value() == why.empty());
+    return why;
   };
-  CHECK(refusal("controllers.1.offset=1.0e-4") == "the controller 'speed' ticks at an offset");
-  CHECK(refusal("controllers.2.delay=1.0e-5") ==
-        "the controller 'current' has a computation delay");
+  // Offsets and delays are lifted (tests/scenarios/lifted_timing_test.cpp).
+  CHECK(refusal("controllers.1.offset=1.0e-4").empty());
+  CHECK(refusal("controllers.2.delay=1.0e-5").empty());
   CHECK(refusal("controllers.0.jitter={max: 1.0e-4}") ==
         "the controller 'position' has tick jitter");
   CHECK(refusal("controllers.1.hold=foh") == "the controller 'speed' has a foh hold");

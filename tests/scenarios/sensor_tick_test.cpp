@@ -3,7 +3,8 @@
 // at most of its ticks the heater reads the value the sensor took before. Every log point
 // against the recursion written here on the 0.25 s grid all ticks fall on: the zones by
 // Eigen's expm over 0.25 s, heater 1 every 2 steps, heater 2 every 4, the sensor every 3
-// (and first, at a common instant), each PI a Tustin difference equation; and the lifted
+// (and first, at a common instant), each PI a Tustin difference equation, the sensor's own
+// column its reading from its last tick; and the lifted
 // poles, over the 3 s all three periods repeat in, against that recursion's monodromy.
 #include <catch2/catch.hpp>
 #include <string>
@@ -42,6 +43,7 @@ TEST_CASE("a controller reads the value its sensor took at the sensor's last tic
   double reading = 0.0;
   const std::span<const double> T1 = column(log, "rooms.T1"), T2 = column(log, "rooms.T2");
   const std::span<const double> heard = column(log, "y_meas.heater2");
+  const std::span<const double> sensed = column(log, "sensor.zone2");
   const std::span<const double> q1 = column(log, "u.heater1"), q2 = column(log, "u.heater2");
   REQUIRE(log.t_s.size() == 241);  // a row at every heater 1 tick
   std::size_t row = 0;
@@ -58,6 +60,7 @@ TEST_CASE("a controller reads the value its sensor took at the sensor's last tic
       CHECK(q1[row] == Approx(heater1.u).margin(1e-9));
       CHECK(q2[row] == Approx(heater2.u).margin(1e-9));
       if (k % 4 == 0) CHECK(heard[row] == Approx(reading).margin(1e-9));
+      CHECK(sensed[row] == Approx(reading).margin(1e-9));  // the sensor's own column
       ++row;
     }
     x = Ad * x + Bd * Eigen::Vector2d(heater1.u, heater2.u);

@@ -33,15 +33,19 @@ inline ZoneStep zones_over(double h) {
 }
 
 // Each lifted pole is an eigenvalue of the recursion's monodromy, to 1e-9, and they are as
-// many: the recursion's poles at 0 of no dynamics (a PI's difference form has a state more
-// than its realization; a reading overwritten before it is read) aside.
+// many: the poles at 0 of no dynamics on either side (a PI's difference form has a state
+// more than its realization; a reading overwritten before it is read; a hold overwritten
+// within the period) aside.
 inline void check_poles_of_monodromy(const Roots& lifted, const Eigen::MatrixXd& monodromy) {
-  std::vector<std::complex<double>> dynamic;
+  std::vector<std::complex<double>> dynamic, lifted_dynamic;
   for (const std::complex<double>& z : Eigen::VectorXcd(monodromy.eigenvalues())) {
     if (std::abs(z) > 1e-9) dynamic.push_back(z);
   }
-  REQUIRE(lifted.size() == dynamic.size());
   for (const std::complex<double>& z : lifted) {
+    if (std::abs(z) > 1e-9) lifted_dynamic.push_back(z);
+  }
+  REQUIRE(lifted_dynamic.size() == dynamic.size());
+  for (const std::complex<double>& z : lifted_dynamic) {
     const auto nearest = std::min_element(dynamic.begin(), dynamic.end(), [&](auto a, auto b) {
       return std::abs(a - z) < std::abs(b - z);
     });

@@ -25,9 +25,9 @@ struct MultirateLoopPoles {
 };
 
 // The loop of loop.controllers around loop.model, the last controller driving
-// loop.command and any other its own plant input. Refused: a controller with an offset, a
-// computation delay, jitter, an execution time that varies, a first-order or triangle
-// hold, or without a linear law (an error feedback C(z), or a state feedback u = -K x +
+// loop.command and any other its own plant input, with their offsets and computation
+// delays. Refused: a controller with jitter, an execution time that varies, a first-order
+// or triangle hold, or without a linear law (an error feedback C(z), or a state feedback u = -K x +
 // kr r over every plant state, with one command or several); a common period of more than
 // kMaxLiftedTicks ticks.
 MultirateLoopPoles multirate_loop_poles(const LinearLoop& loop);

@@ -152,6 +152,10 @@ class Simulator final : private OdeSystem, private ForcedLinearSystem, private D
   // signals[i](t) as a column named names[i] after the reading columns (the trace's
   // r.NAME: the named set-points).
   void add_signal_columns(std::vector<std::string> names, std::vector<SignalPtr> signals);
+  // Every sensor task's held reading (NaN before its first tick) as a column after the
+  // signal columns, named names[i] for sensor task i (the trace's sensor.NAME). Call
+  // after the sensor tasks are added.
+  void add_sensor_columns(std::vector<std::string> names);
   // These plant outputs as the last columns, by their names (the scenario's log.outputs).
   // Throws InputError for an index out of range.
   void add_output_columns(std::vector<std::size_t> plant_outputs);
@@ -274,8 +278,9 @@ class Simulator final : private OdeSystem, private ForcedLinearSystem, private D
   std::vector<std::string> reading_columns_;  // and of their reading columns
   std::vector<std::string> signal_columns_;   // and of the signal columns
   std::vector<SignalPtr> column_signals_;     // their signals
+  std::vector<std::string> sensor_columns_;   // the names of the sensor tasks' columns
   std::vector<std::size_t> output_columns_;   // the plant outputs logged as columns
-  std::vector<double> columns_;      // scratch: a row's states, commands, readings and outputs
+  std::vector<double> columns_;      // scratch: a row's states, commands, readings, ... outputs
   std::vector<double> held_inputs_;  // the holds' part of the plant inputs, per event
   std::vector<double> held_slopes_;  // and its slope [units / s], with ramped holds
   double held_at_s_ = 0.0;           // the event time they were collected at
