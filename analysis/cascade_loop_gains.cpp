@@ -60,10 +60,6 @@ std::string refusal(const std::vector<SampledController>& controllers, std::size
     if (j != k && !sides.ticking[j]) continue;
     if (std::string why = lifting_refusal(controllers[j]); !why.empty()) return why;
   }
-  if (controllers[k].delay != 0) {
-    return controller_called(controllers[k]) +
-           " has a computation delay: its own loop gain is not lifted yet";
-  }
   if (controllers[k].command_count() > 1) {
     return controller_called(controllers[k]) +
            " gives several commands: broken at all of them, its loop gain is a matrix";
@@ -100,23 +96,30 @@ std::string refusal(const std::vector<SampledController>& controllers, std::size
   return "";
 }
 
-// P_k over one T_k: k's tick writes its hold u (its old value gone), then the closed loops
-// (inside and beside it) run over [t_k, t_k + T_k); y is what k feeds back at its next tick, its
-// measurement (C(z) acts on -y) or a state feedback's K x (u = -K x). On the states
+// P_k over one T_k: k's tick writes u to its hold, or with a computation delay to its
+// pending command, written to the hold at t_k + delay (the old value gone either way), then
+// the closed loops (inside and beside it) run over [t_k, t_k + T_k); y is what k feeds back
+// at its next tick, its measurement (C(z) acts on -y) or a state feedback's K x (u = -K x).
+// With the delay, the hold's old value is a state of P_k. On the states
 // that moves only: the frozen ones (the outer loops', k's law state) stay at rest from rest, and
 // left in they would be modes at z = 1 beside an integrator's, which the minimal realization cannot
 // then tell apart from it.
 TransferFunction inner_closed_plant(LiftedLoop& lifted, const SampledController& c, std::size_t k,
                                     const std::vector<bool>& ticking) {
-  const Eigen::MatrixXd after = lifted.across(c.offset, c.period, ticking);
-  const Eigen::Index hold = lifted.hold(k);
+  const Eigen::MatrixXd after = lifted.across(c.offset, c.period, ticking, k);
+  // Where the tick writes u: the hold, or the pending command with a delay.
+  const Eigen::Index written = lifted.pending(k).value_or(lifted.hold(k));
   std::vector<Eigen::Index> moved = lifted.moved_states(ticking);
-  const auto at = moved.insert(std::lower_bound(moved.begin(), moved.end(), hold), hold);
-  const auto hold_column = static_cast<Eigen::Index>(at - moved.begin());
+  for (const Eigen::Index i : {lifted.hold(k), written}) {
+    if (!std::binary_search(moved.begin(), moved.end(), i))
+      moved.insert(std::lower_bound(moved.begin(), moved.end(), i), i);
+  }
+  const auto written_column = static_cast<Eigen::Index>(
+      std::lower_bound(moved.begin(), moved.end(), written) - moved.begin());
   Eigen::MatrixXd A = after(moved, moved);
-  A.col(hold_column).setZero();  // after (I - e_hold e_hold'): the tick overwrites the hold
+  A.col(written_column).setZero();  // after (I - e_w e_w'): the tick overwrites it
   const Eigen::RowVectorXd y = c.state_gain ? lifted.state_feedback(k, 0) : lifted.measurement(k);
-  const StateSpace P{A, after(moved, hold), y(moved), Eigen::MatrixXd::Zero(1, 1),
+  const StateSpace P{A, after(moved, written), y(moved), Eigen::MatrixXd::Zero(1, 1),
                      simtime_to_seconds(c.period)};
   return minimal_transfer_function(P);
 }

@@ -131,11 +131,13 @@ void LiftedLoop::tick(std::size_t j, Eigen::MatrixXd& instant) const {
   instant.middleRows(xc, nc) = law.A * before + law.B * e;
 }
 
-Eigen::MatrixXd LiftedLoop::at(SimTime t, const std::vector<bool>& ticking) const {
+Eigen::MatrixXd LiftedLoop::at(SimTime t, const std::vector<bool>& ticking,
+                               std::optional<std::size_t> writes) const {
   Eigen::MatrixXd instant = Eigen::MatrixXd::Identity(size_, size_);
   for (std::size_t j = 0; j < controllers_.size(); ++j) {
     const SampledController& c = controllers_[j];
-    if (!ticking[j] || !pending_[j] || !on_series(t, c.offset + c.delay, c.period)) continue;
+    if (!(ticking[j] || writes == j) || !pending_[j] || !on_series(t, c.offset + c.delay, c.period))
+      continue;
     const auto commands = static_cast<Eigen::Index>(c.command_count());
     instant.middleRows(hold(j), commands) = instant.middleRows(*pending_[j], commands);
   }
@@ -189,7 +191,8 @@ std::vector<Eigen::Index> LiftedLoop::moved_states(const std::vector<bool>& tick
   return moved;
 }
 
-Eigen::MatrixXd LiftedLoop::across(SimTime start, SimTime span, const std::vector<bool>& ticking) {
+Eigen::MatrixXd LiftedLoop::across(SimTime start, SimTime span, const std::vector<bool>& ticking,
+                                   std::optional<std::size_t> writes) {
   // start and every instant of [start, start + span) where a ticking controller ticks or
   // writes, or a sensor ticks, in time order, each once.
   std::vector<SimTime> instants{start};
@@ -200,15 +203,14 @@ Eigen::MatrixXd LiftedLoop::across(SimTime start, SimTime span, const std::vecto
   for (std::size_t j = 0; j < controllers_.size(); ++j) {
     const SampledController& c = controllers_[j];
     if (readings_[j]) add_series(c.sensor_ticks->offset, c.sensor_ticks->period);
-    if (!ticking[j]) continue;
-    add_series(c.offset, c.period);
-    if (c.delay != 0) add_series(c.offset + c.delay, c.period);
+    if (ticking[j]) add_series(c.offset, c.period);
+    if ((ticking[j] || writes == j) && c.delay != 0) add_series(c.offset + c.delay, c.period);
   }
   std::sort(instants.begin(), instants.end());
   instants.erase(std::unique(instants.begin(), instants.end()), instants.end());
   Eigen::MatrixXd map = Eigen::MatrixXd::Identity(size_, size_);
   for (std::size_t i = 0; i < instants.size(); ++i) {
-    map = at(instants[i], ticking) * map;
+    map = at(instants[i], ticking, writes) * map;
     const SimTime next = i + 1 < instants.size() ? instants[i + 1] : start + span;
     map = advance(next - instants[i]) * map;
   }

@@ -67,13 +67,18 @@ class LiftedLoop {
   // The state just before t = start + span from the state just before t = start [ns], the
   // controllers j with ticking[j] ticking at their ticks in [start, start + span) and writing
   // their delayed commands there, and the others not at all: their law states, holds and
-  // pending commands stay as they are. The sensors tick at theirs whichever controllers
-  // do. Each ticking period divides span.
-  Eigen::MatrixXd across(SimTime start, SimTime span, const std::vector<bool>& ticking);
+  // pending commands stay as they are, but for the controller `writes`, which writes its
+  // pending command at its write instants without ticking (a loop broken at it). The
+  // sensors tick at theirs whichever controllers do. Each ticking period divides span.
+  Eigen::MatrixXd across(SimTime start, SimTime span, const std::vector<bool>& ticking,
+                         std::optional<std::size_t> writes = std::nullopt);
+  // Where controller j's pending commands are, with a computation delay.
+  std::optional<Eigen::Index> pending(std::size_t j) const { return pending_[j]; }
 
  private:
   // The state just after instant t from the state just before it.
-  Eigen::MatrixXd at(SimTime t, const std::vector<bool>& ticking) const;
+  Eigen::MatrixXd at(SimTime t, const std::vector<bool>& ticking,
+                     std::optional<std::size_t> writes) const;
   // Controller j's tick into the instant's map so far (rows: the state after what came
   // before at t, over the state just before t).
   void tick(std::size_t j, Eigen::MatrixXd& instant) const;

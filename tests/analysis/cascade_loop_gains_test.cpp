@@ -199,15 +199,11 @@ TEST_CASE("a cascade's loop without a loop gain says why", "[analysis][cascade]"
     CHECK(loops[2].refusal.empty());
   }
   {
-    // The speed loop's computation delay is modelled where it is closed (inside the
-    // position loop), but its own gain is not lifted with it; an offset is modelled.
-    const std::vector<CascadeLoopGain> delayed = loops_of({"controllers.1.delay=1.0e-4"});
-    CHECK(delayed[0].gain);
-    CHECK(delayed[1].refusal ==
-          "the controller 'speed' has a computation delay: its own loop gain is not lifted yet");
-    CHECK(delayed[2].gain);
-    const std::vector<CascadeLoopGain> offset = loops_of({"controllers.1.offset=1.0e-4"});
-    for (const CascadeLoopGain& loop : offset) CHECK(loop.gain);
+    // A computation delay and an offset are modelled (tests/scenarios/lifted_timing_test.cpp).
+    for (const char* timing : {"controllers.1.delay=1.0e-4", "controllers.1.offset=1.0e-4"}) {
+      INFO(timing);
+      for (const CascadeLoopGain& loop : loops_of({timing})) CHECK(loop.gain);
+    }
   }
   {
     // An outer loop's hold is outside the loops inside it.

@@ -375,9 +375,9 @@ TEST_CASE("analyze on a cascade reports each loop's gain and margins, broken at 
     CHECK(loops[i].at("gain_margin_db").get<double>() > 0.0);
     CHECK(loops[i].at("gain_crossover_rad_s").get<double>() > 0.0);
   }
-  const json refused = analyze_json("../dc_motor/cascade.yaml", {"controllers.1.delay=1.0e-4"});
-  CHECK(refused.at("loop_gains").at(1).at("refusal") ==
-        "the controller 'speed' has a computation delay: its own loop gain is not lifted yet");
+  const json refused =
+      analyze_json("../dc_motor/cascade.yaml", {"controllers.1.jitter={max: 1.0e-5}"});
+  CHECK(refused.at("loop_gains").at(1).at("refusal") == "the controller 'speed' has tick jitter");
   CHECK(refused.at("loop_gains").at(2).contains("transfer_function"));
   // One controller: no loop_gains key, as before.
   CHECK(!analyze_json("lead_discretization.yaml").contains("loop_gains"));

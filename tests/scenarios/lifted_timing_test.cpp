@@ -5,7 +5,8 @@
 // equation; at an instant the delayed write first, then the ticks in task order, as
 // docs/timing.md orders them), and the lifted poles over 1 s against that recursion's
 // monodromy; heater2's loop gain, broken at its offset ticks with heater1 closed, against the
-// recursion broken at q2.
+// recursion broken at q2, and heater1's, broken at its delayed command, against the recursion
+// broken at its pending command.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
@@ -30,17 +31,22 @@ const std::vector<std::string> kTiming = {"controllers.0.offset=0.25", "controll
 constexpr double kStep_s = 0.05;
 constexpr int kHeater1 = 10, kWrite1 = 2, kHeater2 = 20, kOffset2 = 5;  // in grid steps
 
-// The loop on the grid: state [T1, T2], both PIs, heater1's pending command and both holds.
+// The loop on the grid: state [T1, T2], both PIs, heater1's pending command and both holds;
+// heater2 every `heater2_steps`.
 struct Recursion {
+  explicit Recursion(int heater2_every = kHeater2)
+      : heater2_steps(heater2_every), heater2{6.0, 0.45, heater2_every * kStep_s} {}
+  int heater2_steps;
   Eigen::Vector2d x = Eigen::Vector2d::Zero();
-  TustinPi heater1{3.0, 0.45, 0.5}, heater2{6.0, 0.45, 1.0};
+  TustinPi heater1{3.0, 0.45, 0.5}, heater2;
   double pending1 = 0.0, q1 = 0.0, q2 = 0.0;
 
-  // The events of grid instant n (set-points r1, r2), then the plant to n + 1.
-  void step(int n, double r1, double r2, bool heater2_ticks = true) {
+  // The events of grid instant n (set-points r1, r2): the delayed write, then the ticks of
+  // the heaters that tick.
+  void step(int n, double r1, double r2, bool heater1_ticks = true, bool heater2_ticks = true) {
     if (n % kHeater1 == kWrite1) q1 = pending1;
-    if (heater2_ticks && n % kHeater2 == kOffset2) q2 = heater2.update(r2 - x(1));
-    if (n % kHeater1 == 0) pending1 = heater1.update(r1 - x(0));
+    if (heater2_ticks && n % heater2_steps == kOffset2) q2 = heater2.update(r2 - x(1));
+    if (heater1_ticks && n % kHeater1 == 0) pending1 = heater1.update(r1 - x(0));
   }
   void advance(const test::ZoneStep& zones) {
     x = zones.Ad * x + zones.Bd * Eigen::Vector2d(q1, q2);
@@ -51,8 +57,8 @@ struct Recursion {
     s << x, heater1.u, heater1.e, heater2.u, heater2.e, pending1, q1, q2;
     return s;
   }
-  static Recursion from(const Eigen::VectorXd& s) {
-    Recursion r;
+  static Recursion from(const Eigen::VectorXd& s, int heater2_every = kHeater2) {
+    Recursion r(heater2_every);
     r.x = s.head<2>();
     r.heater1.u = s(2), r.heater1.e = s(3), r.heater2.u = s(4), r.heater2.e = s(5);
     r.pending1 = s(6), r.q1 = s(7), r.q2 = s(8);
@@ -97,7 +103,7 @@ TEST_CASE("the lifted poles with an offset and a delay are the grid recursion's"
   const auto period = [&](const Eigen::VectorXd& s, bool heater2_ticks) {
     Recursion loop = Recursion::from(s);
     for (int n = 0; n < kHeater2; ++n) {
-      loop.step(n, 0.0, 0.0, heater2_ticks);
+      loop.step(n, 0.0, 0.0, true, heater2_ticks);
       loop.advance(zones);
     }
     return loop.state();
@@ -116,7 +122,7 @@ TEST_CASE("the lifted poles with an offset and a delay are the grid recursion's"
   const auto broken = [&](const Eigen::VectorXd& s) {
     Recursion loop = Recursion::from(s);
     for (int n = kOffset2; n < kOffset2 + kHeater2; ++n) {
-      loop.step(n, 0.0, 0.0, false);
+      loop.step(n, 0.0, 0.0, true, false);
       loop.advance(zones);
     }
     return loop.state();
@@ -142,7 +148,46 @@ TEST_CASE("the lifted poles with an offset and a delay are the grid recursion's"
     INFO("w = " << w << " rad/s");
     CHECK(std::abs(evaluate(loops[0].gain->L, z) - L) < 1e-9 * std::abs(L));
   }
-  // heater1's own loop has the delay: not lifted yet.
-  CHECK(loops[1].refusal ==
-        "the controller 'heater1' has a computation delay: its own loop gain is not lifted yet");
+  // heater1's own loop would have heater2's close around it every other period.
+  CHECK_FALSE(loops[1].gain.has_value());
+}
+
+TEST_CASE("a loop broken at a delayed command has the grid recursion's gain", "[scenarios][mimo]") {
+  // heater2 every 0.5 s too (at 0.25 + k 0.5 s), so heater1's loop has a gain: broken at its
+  // tick at 0, its command goes to its pending command, written at 0.1 s; heater2 closed.
+  // On [T1, T2, heater2's u and e, q1, q2] (q1 the old hold, a state with the delay) with
+  // the pending command the input: L = C_1(z) T1 (zI - F)^-1 G.
+  std::vector<std::string> timing = kTiming;
+  timing.push_back("controllers.0.period=0.5");
+  const test::ZoneStep zones = test::zones_over(kStep_s);
+  const auto broken = [&](const Eigen::VectorXd& s) {
+    Recursion loop = Recursion::from(s, kHeater1);
+    for (int n = 0; n < kHeater1; ++n) {
+      loop.step(n, 0.0, 0.0, false, true);
+      loop.advance(zones);
+    }
+    return loop.state();
+  };
+  const std::vector<Eigen::Index> states = {0, 1, 4, 5, 7, 8};
+  Eigen::MatrixXd F(6, 6);
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    F.col(static_cast<Eigen::Index>(i)) = broken(Eigen::VectorXd::Unit(9, states[i]))(states);
+  }
+  const Eigen::VectorXd G = broken(Eigen::VectorXd::Unit(9, 6))(states);  // pending1 = 1
+  const ScenarioRun run(load_scenario(kZones, timing));
+  const std::vector<CascadeLoopGain> loops = cascade_loop_gains(run.linear_loop());
+  REQUIRE(loops.size() == 2);
+  REQUIRE(loops[1].gain.has_value());
+  CHECK(loops[1].period_s == 0.5);
+  const TustinPi heater1(3.0, 0.45, 0.5);
+  for (const double w : {0.05, 0.3, 1.0, 3.0, 6.0}) {  // rad/s, up to pi / T
+    const std::complex<double> z = std::polar(1.0, w * 0.5);
+    const Eigen::VectorXcd s =
+        (z * Eigen::MatrixXcd::Identity(6, 6) - F.cast<std::complex<double>>())
+            .partialPivLu()
+            .solve(G.cast<std::complex<double>>());
+    const std::complex<double> L = (heater1.b0 * z + heater1.b1) / (z - 1.0) * s(0);
+    INFO("w = " << w << " rad/s");
+    CHECK(std::abs(evaluate(loops[1].gain->L, z) - L) < 1e-9 * std::abs(L));
+  }
 }

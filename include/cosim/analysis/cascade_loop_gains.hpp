@@ -41,9 +41,8 @@ struct CascadeLoopGain {
 // One per controller of loop.controllers, in its order; loop k over [t_k, t_k + T_k) from
 // a tick t_k of its own (its offset). A loop has none when it or a loop closed around it has
 // jitter, an execution time that varies, a first-order or triangle hold or no linear law
-// (as multirate_loop_poles refuses them), when k has a computation delay (the closed loops'
-// delays are modelled) or gives several commands (broken at all of them, its gain is a
-// matrix),
+// (as multirate_loop_poles refuses them), when k gives several commands (broken at all of
+// them, its gain is a matrix),
 // when a closed loop's period does not divide T_k (it would not repeat over each T_k) or
 // when T_k spans more than kMaxLiftedTicks ticks of the shortest closed period.
 std::vector<CascadeLoopGain> cascade_loop_gains(const LinearLoop& loop);
