@@ -15,6 +15,7 @@
 
 #include "cosim/analysis/cascade_loop_gains.hpp"
 #include "cosim/analysis/multirate_poles.hpp"
+#include "tests/scenarios/broken_loop.hpp"
 #include "tests/scenarios/finished_run.hpp"
 #include "tests/scenarios/trace_column.hpp"
 #include "tests/scenarios/tustin_pi.hpp"
@@ -128,26 +129,14 @@ TEST_CASE("the lifted poles with an offset and a delay are the grid recursion's"
     return loop.state();
   };
   // The states heater1's loop and the plant move: T1, T2, heater1's u and e, pending1, q1.
-  const std::vector<Eigen::Index> moved = {0, 1, 2, 3, 6, 7};
-  Eigen::MatrixXd F(6, 6);
-  for (std::size_t i = 0; i < moved.size(); ++i) {
-    F.col(static_cast<Eigen::Index>(i)) = broken(Eigen::VectorXd::Unit(9, moved[i]))(moved);
-  }
-  const Eigen::VectorXd G = broken(Eigen::VectorXd::Unit(9, 8))(moved);  // q2 = 1 held
+  const test::BrokenLoop P = test::broken_loop(broken, 9, {0, 1, 2, 3, 6, 7}, 8);  // q2 held
   const std::vector<CascadeLoopGain> loops = cascade_loop_gains(run.linear_loop());
   REQUIRE(loops.size() == 2);
   REQUIRE(loops[0].gain.has_value());
   const TustinPi heater2(6.0, 0.45, 1.0);
-  for (const double w : {0.05, 0.3, 1.0, 3.0}) {  // rad/s, up to pi / T
-    const std::complex<double> z = std::polar(1.0, w * 1.0);
-    const Eigen::VectorXcd s =
-        (z * Eigen::MatrixXcd::Identity(6, 6) - F.cast<std::complex<double>>())
-            .partialPivLu()
-            .solve(G.cast<std::complex<double>>());
-    const std::complex<double> L = (heater2.b0 * z + heater2.b1) / (z - 1.0) * s(1);
-    INFO("w = " << w << " rad/s");
-    CHECK(std::abs(evaluate(loops[0].gain->L, z) - L) < 1e-9 * std::abs(L));
-  }
+  test::check_loop_gain(loops[0].gain->L, P, Eigen::RowVectorXd::Unit(6, 1),
+                        [&](std::complex<double> z) { return heater2.at(z); }, 1.0,
+                        {0.05, 0.3, 1.0, 3.0});  // rad/s, up to pi / T
   // heater1's own loop would have heater2's close around it every other period.
   CHECK_FALSE(loops[1].gain.has_value());
 }
@@ -168,26 +157,14 @@ TEST_CASE("a loop broken at a delayed command has the grid recursion's gain", "[
     }
     return loop.state();
   };
-  const std::vector<Eigen::Index> states = {0, 1, 4, 5, 7, 8};
-  Eigen::MatrixXd F(6, 6);
-  for (std::size_t i = 0; i < states.size(); ++i) {
-    F.col(static_cast<Eigen::Index>(i)) = broken(Eigen::VectorXd::Unit(9, states[i]))(states);
-  }
-  const Eigen::VectorXd G = broken(Eigen::VectorXd::Unit(9, 6))(states);  // pending1 = 1
+  const test::BrokenLoop P = test::broken_loop(broken, 9, {0, 1, 4, 5, 7, 8}, 6);  // pending1
   const ScenarioRun run(load_scenario(kZones, timing));
   const std::vector<CascadeLoopGain> loops = cascade_loop_gains(run.linear_loop());
   REQUIRE(loops.size() == 2);
   REQUIRE(loops[1].gain.has_value());
   CHECK(loops[1].period_s == 0.5);
   const TustinPi heater1(3.0, 0.45, 0.5);
-  for (const double w : {0.05, 0.3, 1.0, 3.0, 6.0}) {  // rad/s, up to pi / T
-    const std::complex<double> z = std::polar(1.0, w * 0.5);
-    const Eigen::VectorXcd s =
-        (z * Eigen::MatrixXcd::Identity(6, 6) - F.cast<std::complex<double>>())
-            .partialPivLu()
-            .solve(G.cast<std::complex<double>>());
-    const std::complex<double> L = (heater1.b0 * z + heater1.b1) / (z - 1.0) * s(0);
-    INFO("w = " << w << " rad/s");
-    CHECK(std::abs(evaluate(loops[1].gain->L, z) - L) < 1e-9 * std::abs(L));
-  }
+  test::check_loop_gain(loops[1].gain->L, P, Eigen::RowVectorXd::Unit(6, 0),
+                        [&](std::complex<double> z) { return heater1.at(z); }, 0.5,
+                        {0.05, 0.3, 1.0, 3.0, 6.0});  // rad/s, up to pi / T
 }

@@ -3,6 +3,8 @@
 // `pid` controllers of a lifted loop command.
 #pragma once
 
+#include <complex>
+
 namespace cosim::test {
 
 struct TustinPi {
@@ -14,6 +16,8 @@ struct TustinPi {
     e = error;
     return u;
   }
+  // Its transfer function C(z) = (b0 z + b1) / (z - 1) at z.
+  std::complex<double> at(std::complex<double> z) const { return (b0 * z + b1) / (z - 1.0); }
 };
 
 }  // namespace cosim::test

@@ -17,6 +17,7 @@
 #include "cosim/analysis/operating_point.hpp"
 #include "cosim/analysis/stability.hpp"
 #include "cosim/core/error.hpp"
+#include "tests/scenarios/broken_loop.hpp"
 #include "tests/scenarios/finished_run.hpp"
 #include "tests/scenarios/trace_column.hpp"
 #include "tests/scenarios/tustin_pi.hpp"
@@ -97,12 +98,7 @@ TEST_CASE("the equilibrium is the state feedback's law at rest on both heaters",
   const Eigen::Vector2d q = -K * x + kr * kSetpoint;
   const ScenarioRun run(load_scenario(kFile));
   const OperatingPoint op = operating_point(run);
-  REQUIRE(op.state.has_value());
-  CHECK((*op.state)(0) == Approx(x(0)).epsilon(1e-12));
-  CHECK((*op.state)(1) == Approx(x(1)).epsilon(1e-12));
-  REQUIRE(op.inputs.size() == 2);
-  CHECK(op.inputs[0].value == Approx(q(0)).epsilon(1e-12));
-  CHECK(op.inputs[1].value == Approx(q(1)).epsilon(1e-12));
+  test::check_rest(op, x, q);
   CHECK_THAT(op.inputs[1].source, Catch::StartsWith("u = -K x + kr r"));
   // And a kr that leaves zone 2 short moves the rest with it, not onto the set-point.
   const ScenarioRun short_kr(load_scenario(kFile, {"controller.kr=[5.0, 5.0]"}));
@@ -176,30 +172,16 @@ TEST_CASE("a state feedback at 1 s beside a PI at 0.5 s follows, and lifts as, t
 
   // Broken at q2 with heater1 closed: from q2 held over 1 s to K2 T at the next tick, on
   // [T1, T2, heater1's u and e] (q2 the input): L(z) = K2 (zI - F)^-1 G.
-  Eigen::Matrix4d F;
-  Eigen::Vector4d G;
-  for (Eigen::Index i = 0; i < 5; ++i) {
-    Eigen::VectorXd s = Eigen::VectorXd::Zero(5);
-    s(i) = 1.0;
-    const Eigen::Vector4d next = period(s, false).head<4>();
-    if (i < 4)
-      F.col(i) = next;
-    else
-      G = next;
-  }
+  const test::BrokenLoop P = test::broken_loop(
+      [&](const Eigen::VectorXd& s) { return period(s, false); }, 5, {0, 1, 2, 3}, 4);
   const std::vector<CascadeLoopGain> loops = cascade_loop_gains(r.run->linear_loop());
   REQUIRE(loops.size() == 2);
   REQUIRE(loops[0].gain.has_value());
   CHECK(loops[0].gain->form == "K P_inner(z)");
-  for (const double w : {0.05, 0.3, 1.0, 3.0}) {  // rad/s, up to pi / T
-    const std::complex<double> z = std::polar(1.0, w * 1.0);
-    const Eigen::Vector4cd s = (z * Eigen::Matrix4cd::Identity() - F.cast<std::complex<double>>())
-                                   .partialPivLu()
-                                   .solve(G.cast<std::complex<double>>());
-    const std::complex<double> L = K2(0) * s(0) + K2(1) * s(1);
-    INFO("w = " << w << " rad/s");
-    CHECK(std::abs(evaluate(loops[0].gain->L, z) - L) < 1e-9 * std::abs(L));
-  }
+  Eigen::RowVectorXd K2_on_state = Eigen::RowVectorXd::Zero(4);
+  K2_on_state.head<2>() = K2;
+  test::check_loop_gain(loops[0].gain->L, P, K2_on_state, [](std::complex<double>) { return 1.0; },
+                        1.0, {0.05, 0.3, 1.0, 3.0});  // rad/s, up to pi / T
 }
 
 TEST_CASE("a controller's commands' errors name the file, the line and the key",

@@ -20,6 +20,7 @@
 #include "cosim/analysis/operating_point.hpp"
 #include "cosim/analysis/stability.hpp"
 #include "cosim/core/error.hpp"
+#include "tests/scenarios/broken_loop.hpp"
 #include "tests/scenarios/finished_run.hpp"
 #include "tests/scenarios/trace_column.hpp"
 #include "tests/scenarios/tustin_pi.hpp"
@@ -104,19 +105,20 @@ TEST_CASE("heater2's loop broken at its command, heater1's closed, has the test 
   // Over heater2's period (two heater 1 ticks), from q2 held to T2 at heater2's next
   // tick: s' = F s + G q2 on s = [T1, T2, heater1's u and e], y = T2.
   const Eigen::Matrix2d Ad = test::zones_over(h).Ad, Bd = test::zones_over(h).Bd;
-  const auto period = [&](const Eigen::Vector4d& s, double q2) {
+  // On [T1, T2, heater1's u and e, q2], q2 held.
+  const auto period = [&](const Eigen::VectorXd& s) {
     Eigen::Vector2d x = s.head<2>();
     TustinPi heater1(3.0, 0.45, h);
     heater1.u = s(2), heater1.e = s(3);
     for (int n = 0; n < 2; ++n) {
       heater1.update(-x(0));
-      x = Ad * x + Bd * Eigen::Vector2d(heater1.u, q2);
+      x = Ad * x + Bd * Eigen::Vector2d(heater1.u, s(4));
     }
-    return Eigen::Vector4d(x(0), x(1), heater1.u, heater1.e);
+    Eigen::VectorXd next(5);
+    next << x, heater1.u, heater1.e, s(4);
+    return next;
   };
-  Eigen::Matrix4d F;
-  for (Eigen::Index i = 0; i < 4; ++i) F.col(i) = period(Eigen::Vector4d::Unit(i), 0.0);
-  const Eigen::Vector4d G = period(Eigen::Vector4d::Zero(), 1.0);
+  const test::BrokenLoop P = test::broken_loop(period, 5, {0, 1, 2, 3}, 4);
   const TustinPi heater2(6.0, 0.45, 2.0 * h);
 
   const ScenarioRun run(load_scenario(kZones));
@@ -125,16 +127,9 @@ TEST_CASE("heater2's loop broken at its command, heater1's closed, has the test 
   REQUIRE(loops[0].gain.has_value());
   CHECK(loops[0].period_s == 2.0 * h);
   CHECK(loops[0].gain->form == "C(z) P_inner(z)");
-  for (const double w : {0.05, 0.3, 1.0, 3.0}) {  // rad/s, up to pi / T
-    const std::complex<double> z = std::polar(1.0, w * 2.0 * h);
-    const std::complex<double> P =
-        (z * Eigen::Matrix4cd::Identity() - F.cast<std::complex<double>>())
-            .partialPivLu()
-            .solve(G.cast<std::complex<double>>())(1);
-    const std::complex<double> L = (heater2.b0 * z + heater2.b1) / (z - 1.0) * P;
-    INFO("w = " << w << " rad/s");
-    CHECK(std::abs(evaluate(loops[0].gain->L, z) - L) < 1e-9 * std::abs(L));
-  }
+  test::check_loop_gain(loops[0].gain->L, P, Eigen::RowVectorXd::Unit(4, 1),
+                        [&](std::complex<double> z) { return heater2.at(z); }, 2.0 * h,
+                        {0.05, 0.3, 1.0, 3.0});  // rad/s, up to pi / T
   // The spec on heater2's loop reads that gain, in the analysis as in the run.
   const std::vector<FrequencySpecResult> specs = analyze_loop(run).specs;
   REQUIRE(specs.size() == 1);
@@ -156,19 +151,11 @@ TEST_CASE("heater2's loop broken at its command, heater1's closed, has the test 
 TEST_CASE("the equilibrium holds each zone at its own set-point's final value, by its heater",
           "[scenarios][mimo]") {
   // A x + B q = 0 at x = (5, 3) K: q = -B^-1 A x.
-  Eigen::Matrix2d A, B;
-  A << -0.15, 0.05, 0.025, -0.075;
-  B << 0.1, 0.0, 0.0, 0.05;
   const Eigen::Vector2d x(5.0, 3.0);
-  const Eigen::Vector2d q = -B.inverse() * A * x;
+  const Eigen::Vector2d q = -test::zones_B().inverse() * test::zones_A() * x;
   const ScenarioRun run(load_scenario(kZones));
   const OperatingPoint op = operating_point(run);
-  REQUIRE(op.state.has_value());
-  CHECK((*op.state)(0) == Approx(x(0)).margin(1e-12));
-  CHECK((*op.state)(1) == Approx(x(1)).margin(1e-12));
-  REQUIRE(op.inputs.size() == 2);
-  CHECK(op.inputs[0].value == Approx(q(0)).margin(1e-12));
-  CHECK(op.inputs[1].value == Approx(q(1)).margin(1e-12));
+  test::check_rest(op, x, q);
   CHECK(op.inputs[1].source == "holds rooms.T2 at the set-point zone2's final value");
 }
 

@@ -1,6 +1,6 @@
 // The two coupled thermal zones of scenarios/generic/two_zone_temperature.yaml (and of the
-// scenarios and tests built on them), written out for the tests' own recursions, and the
-// check of lifted poles against such a recursion's monodromy.
+// scenarios and tests built on them), written out for the tests' own recursions, the check
+// of their rest and of lifted poles against such a recursion's monodromy.
 #pragma once
 
 #include <Eigen/Dense>
@@ -10,6 +10,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
+#include "cosim/analysis/operating_point.hpp"
 #include "cosim/lti/polynomial.hpp"
 
 namespace cosim::test {
@@ -30,6 +31,18 @@ inline ZoneStep zones_over(double h) {
   M.topRightCorner<2, 2>() = zones_B();
   const Eigen::Matrix4d E = (M * h).exp();
   return {E.topLeftCorner<2, 2>(), E.topRightCorner<2, 2>()};
+}
+
+// The operating point's rest, both zones' temperatures and heat flows, against x and q [K,
+// kW] to 1e-12.
+inline void check_rest(const OperatingPoint& op, const Eigen::Vector2d& x,
+                       const Eigen::Vector2d& q) {
+  REQUIRE(op.state.has_value());
+  CHECK((*op.state)(0) == Approx(x(0)).epsilon(1e-12));
+  CHECK((*op.state)(1) == Approx(x(1)).epsilon(1e-12));
+  REQUIRE(op.inputs.size() == 2);
+  CHECK(op.inputs[0].value == Approx(q(0)).epsilon(1e-12));
+  CHECK(op.inputs[1].value == Approx(q(1)).epsilon(1e-12));
 }
 
 // Each lifted pole is an eigenvalue of the recursion's monodromy, to 1e-9, and they are as
