@@ -55,9 +55,6 @@ class LiftedLoop {
   Eigen::RowVectorXd measurement(std::size_t j) const;
   // What a state feedback j feeds back for its i-th command, K_i x, as a row over the state.
   Eigen::RowVectorXd state_feedback(std::size_t j, Eigen::Index i) const;
-  // What controller j's law reads at its tick: its sensor's held reading when it has one of
-  // those, else its measurement.
-  Eigen::RowVectorXd fed_back(std::size_t j) const;
 
   // The states that ticking the controllers j with ticking[j] moves: the plant's, those
   // controllers' law states, holds and pending commands, and the sensors' readings, in the
