@@ -231,6 +231,7 @@ class SteadyState {
     return minimal_realization(outputs);
   }
 
+  // In this order: seen_plant reads controllers_ and fills gain_row_ as seen_ is built.
   std::vector<RestController> controllers_;
   std::vector<Eigen::Index> gain_row_;  // where each state feedback's K rows start in seen_
   StateSpace seen_;
