@@ -60,10 +60,6 @@ std::string refusal(const std::vector<SampledController>& controllers, std::size
     if (j != k && !sides.ticking[j]) continue;
     if (std::string why = lifting_refusal(controllers[j]); !why.empty()) return why;
   }
-  if (controllers[k].command_count() > 1) {
-    return controller_called(controllers[k]) +
-           " gives several commands: broken at all of them, its loop gain is a matrix";
-  }
   if (!sides.reaches_input) {
     return "no chain of controllers inside " + controller_called(controllers[k]) +
            " takes its output as reference: it drives nothing";
@@ -96,29 +92,43 @@ std::string refusal(const std::vector<SampledController>& controllers, std::size
   return "";
 }
 
-// P_k over one T_k: k's tick writes u to its hold, or with a computation delay to its
-// pending command, written to the hold at t_k + delay (the old value gone either way), then
-// the closed loops (inside and beside it) run over [t_k, t_k + T_k); y is what k feeds back
-// at its next tick, its measurement (C(z) acts on -y) or a state feedback's K x (u = -K x).
-// With the delay, the hold's old value is a state of P_k. On the states
+// P_k over one T_k, broken at k's command i: k's tick writes u to that command's hold, or
+// with a computation delay to its pending command, written to the hold at t_k + delay (the
+// old value gone either way), then the closed loops (inside and beside it, and k's other
+// commands) run over [t_k, t_k + T_k); y is what k feeds back at its next tick, its
+// measurement (C(z) acts on -y) or a state feedback's K_i x (u_i = -K_i x). With the delay,
+// the hold's old value is a state of P_k. On the states
 // that moves only: the frozen ones (the outer loops', k's law state) stay at rest from rest, and
 // left in they would be modes at z = 1 beside an integrator's, which the minimal realization cannot
 // then tell apart from it.
 TransferFunction inner_closed_plant(LiftedLoop& lifted, const SampledController& c, std::size_t k,
-                                    const std::vector<bool>& ticking) {
-  const Eigen::MatrixXd after = lifted.across(c.offset, c.period, ticking, k);
+                                    std::vector<bool> ticking, Eigen::Index command) {
+  // With several commands k ticks for the others.
+  ticking[k] = c.command_count() > 1;
+  const Eigen::MatrixXd after =
+      lifted.across(c.offset, c.period, ticking, BrokenCommand{k, command});
   // Where the tick writes u: the hold, or the pending command with a delay.
-  const Eigen::Index written = lifted.pending(k).value_or(lifted.hold(k));
+  const Eigen::Index hold = lifted.hold(k, command);
+  const Eigen::Index written = lifted.pending(k) ? *lifted.pending(k) + command : hold;
   std::vector<Eigen::Index> moved = lifted.moved_states(ticking);
-  for (const Eigen::Index i : {lifted.hold(k), written}) {
+  for (const Eigen::Index i : {hold, written}) {
     if (!std::binary_search(moved.begin(), moved.end(), i))
       moved.insert(std::lower_bound(moved.begin(), moved.end(), i), i);
   }
+  // k's other commands as written at its tick, before anything reads them (no delay): their
+  // old values act on nothing, and left in they would be poles at 0 that rounding keeps
+  // from cancelling.
+  const Eigen::RowVectorXd y =
+      c.state_gain ? lifted.state_feedback(k, command) : lifted.measurement(k);
+  std::erase_if(moved, [&](Eigen::Index m) {
+    const bool other_command = m != written && m >= lifted.hold(k) &&
+                               m < lifted.hold(k) + static_cast<Eigen::Index>(c.command_count());
+    return other_command && after.col(m).isZero(0.0) && y(m) == 0.0;
+  });
   const auto written_column = static_cast<Eigen::Index>(
       std::lower_bound(moved.begin(), moved.end(), written) - moved.begin());
   Eigen::MatrixXd A = after(moved, moved);
   A.col(written_column).setZero();  // after (I - e_w e_w'): the tick overwrites it
-  const Eigen::RowVectorXd y = c.state_gain ? lifted.state_feedback(k, 0) : lifted.measurement(k);
   const StateSpace P{A, after(moved, written), y(moved), Eigen::MatrixXd::Zero(1, 1),
                      simtime_to_seconds(c.period)};
   return minimal_transfer_function(P);
@@ -134,19 +144,25 @@ std::vector<CascadeLoopGain> cascade_loop_gains(const LinearLoop& loop) {
   for (std::size_t k = 0; k < controllers.size(); ++k) {
     const SampledController& c = controllers[k];
     const LoopSides sides = sides_of(controllers, k, reaches);
-    CascadeLoopGain gain{c.name, simtime_to_seconds(c.period), std::nullopt,
-                         refusal(controllers, k, sides)};
-    if (gain.refusal.empty()) {
-      if (!lifted) lifted.emplace(loop);
-      const bool alone = std::none_of(sides.ticking.begin(), sides.ticking.end(),
-                                      [](bool closed) { return closed; });
-      TransferFunction plant = inner_closed_plant(*lifted, c, k, sides.ticking);
-      gain.gain = c.state_gain
-                      ? LoopGain{std::move(plant), alone ? "K (zI - Ad)^-1 Bd" : "K P_inner(z)"}
-                      : LoopGain{series(*c.law->error_feedback, plant),
-                                 alone ? "C(z) P_zoh(z)" : "C(z) P_inner(z)"};
+    const std::string why = refusal(controllers, k, sides);
+    // One loop per command, broken there with the others closed (one, for an outer loop).
+    for (std::size_t i = 0; i < c.command_count(); ++i) {
+      CascadeLoopGain gain{c.name, simtime_to_seconds(c.period), std::nullopt, why,
+                           c.command_count() > 1 ? c.drives[i] : std::string()};
+      if (why.empty()) {
+        if (!lifted) lifted.emplace(loop);
+        const bool alone =
+            c.command_count() == 1 && std::none_of(sides.ticking.begin(), sides.ticking.end(),
+                                                   [](bool closed) { return closed; });
+        TransferFunction plant =
+            inner_closed_plant(*lifted, c, k, sides.ticking, static_cast<Eigen::Index>(i));
+        gain.gain = c.state_gain
+                        ? LoopGain{std::move(plant), alone ? "K (zI - Ad)^-1 Bd" : "K P_inner(z)"}
+                        : LoopGain{series(*c.law->error_feedback, plant),
+                                   alone ? "C(z) P_zoh(z)" : "C(z) P_inner(z)"};
+      }
+      loops.push_back(std::move(gain));
     }
-    loops.push_back(std::move(gain));
   }
   return loops;
 }

@@ -109,7 +109,8 @@ bool on_series(SimTime t, SimTime offset, SimTime period) { return (t - offset) 
 // Controller j's tick: its law's state and its command, from what it reads and its
 // reference. `instant` holds the state as it is so far at t (earlier writes and ticks
 // there) over the state just before t, from which the plant's outputs are measured.
-void LiftedLoop::tick(std::size_t j, Eigen::MatrixXd& instant) const {
+void LiftedLoop::tick(std::size_t j, Eigen::MatrixXd& instant,
+                      std::optional<Eigen::Index> open) const {
   const SampledController& c = controllers_[j];
   // The reference as a row: the set-point's (0), or an earlier hold as it is at t.
   Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(size_);
@@ -118,7 +119,7 @@ void LiftedLoop::tick(std::size_t j, Eigen::MatrixXd& instant) const {
   if (c.state_gain) {
     // u_i = -K_i x + kr_i r: x is continuous, the same before t and at t.
     for (Eigen::Index i = 0; i < c.state_gain->rows(); ++i) {
-      instant.row(written + i) = c.law->reference_gain[i] * r - state_feedback(j, i);
+      if (i != open) instant.row(written + i) = c.law->reference_gain[i] * r - state_feedback(j, i);
     }
     return;
   }
@@ -132,11 +133,13 @@ void LiftedLoop::tick(std::size_t j, Eigen::MatrixXd& instant) const {
 }
 
 Eigen::MatrixXd LiftedLoop::at(SimTime t, const std::vector<bool>& ticking,
-                               std::optional<std::size_t> writes) const {
+                               const std::optional<BrokenCommand>& broken) const {
+  const auto is_broken = [&](std::size_t j) { return broken && broken->controller == j; };
   Eigen::MatrixXd instant = Eigen::MatrixXd::Identity(size_, size_);
   for (std::size_t j = 0; j < controllers_.size(); ++j) {
     const SampledController& c = controllers_[j];
-    if (!(ticking[j] || writes == j) || !pending_[j] || !on_series(t, c.offset + c.delay, c.period))
+    if (!(ticking[j] || is_broken(j)) || !pending_[j] ||
+        !on_series(t, c.offset + c.delay, c.period))
       continue;
     const auto commands = static_cast<Eigen::Index>(c.command_count());
     instant.middleRows(hold(j), commands) = instant.middleRows(*pending_[j], commands);
@@ -148,7 +151,9 @@ Eigen::MatrixXd LiftedLoop::at(SimTime t, const std::vector<bool>& ticking,
   }
   for (std::size_t j = 0; j < controllers_.size(); ++j) {
     const SampledController& c = controllers_[j];
-    if (ticking[j] && on_series(t, c.offset, c.period)) tick(j, instant);
+    if (ticking[j] && on_series(t, c.offset, c.period)) {
+      tick(j, instant, is_broken(j) ? std::optional(broken->command) : std::nullopt);
+    }
   }
   return instant;
 }
@@ -192,7 +197,7 @@ std::vector<Eigen::Index> LiftedLoop::moved_states(const std::vector<bool>& tick
 }
 
 Eigen::MatrixXd LiftedLoop::across(SimTime start, SimTime span, const std::vector<bool>& ticking,
-                                   std::optional<std::size_t> writes) {
+                                   std::optional<BrokenCommand> broken) {
   // start and every instant of [start, start + span) where a ticking controller ticks or
   // writes, or a sensor ticks, in time order, each once.
   std::vector<SimTime> instants{start};
@@ -204,13 +209,14 @@ Eigen::MatrixXd LiftedLoop::across(SimTime start, SimTime span, const std::vecto
     const SampledController& c = controllers_[j];
     if (readings_[j]) add_series(c.sensor_ticks->offset, c.sensor_ticks->period);
     if (ticking[j]) add_series(c.offset, c.period);
-    if ((ticking[j] || writes == j) && c.delay != 0) add_series(c.offset + c.delay, c.period);
+    const bool writes = ticking[j] || (broken && broken->controller == j);
+    if (writes && c.delay != 0) add_series(c.offset + c.delay, c.period);
   }
   std::sort(instants.begin(), instants.end());
   instants.erase(std::unique(instants.begin(), instants.end()), instants.end());
   Eigen::MatrixXd map = Eigen::MatrixXd::Identity(size_, size_);
   for (std::size_t i = 0; i < instants.size(); ++i) {
-    map = at(instants[i], ticking, writes) * map;
+    map = at(instants[i], ticking, broken) * map;
     const SimTime next = i + 1 < instants.size() ? instants[i + 1] : start + span;
     map = advance(next - instants[i]) * map;
   }

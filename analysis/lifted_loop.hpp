@@ -41,6 +41,14 @@ std::string controller_called(const SampledController& c);
 // each drive plant inputs of their own.
 std::string lifting_refusal(const SampledController& c);
 
+// A loop broken at one command of a controller: that command's hold (or, with a delay,
+// its pending command) is the input. The controller writes its delayed commands whether it
+// ticks or not; ticking, it writes all its commands but this one.
+struct BrokenCommand {
+  std::size_t controller;
+  Eigen::Index command = 0;
+};
+
 class LiftedLoop {
  public:
   // A controller that ticks in across() must be covered (lifting_refusal ""); one that does
@@ -64,21 +72,20 @@ class LiftedLoop {
   // The state just before t = start + span from the state just before t = start [ns], the
   // controllers j with ticking[j] ticking at their ticks in [start, start + span) and writing
   // their delayed commands there, and the others not at all: their law states, holds and
-  // pending commands stay as they are, but for the controller `writes`, which writes its
-  // pending command at its write instants without ticking (a loop broken at it). The
+  // pending commands stay as they are; a broken command is as BrokenCommand says. The
   // sensors tick at theirs whichever controllers do. Each ticking period divides span.
   Eigen::MatrixXd across(SimTime start, SimTime span, const std::vector<bool>& ticking,
-                         std::optional<std::size_t> writes = std::nullopt);
+                         std::optional<BrokenCommand> broken = std::nullopt);
   // Where controller j's pending commands are, with a computation delay.
   std::optional<Eigen::Index> pending(std::size_t j) const { return pending_[j]; }
 
  private:
   // The state just after instant t from the state just before it.
   Eigen::MatrixXd at(SimTime t, const std::vector<bool>& ticking,
-                     std::optional<std::size_t> writes) const;
+                     const std::optional<BrokenCommand>& broken) const;
   // Controller j's tick into the instant's map so far (rows: the state after what came
-  // before at t, over the state just before t).
-  void tick(std::size_t j, Eigen::MatrixXd& instant) const;
+  // before at t, over the state just before t), leaving command `open` as it is.
+  void tick(std::size_t j, Eigen::MatrixXd& instant, std::optional<Eigen::Index> open) const;
   Eigen::MatrixXd advance(SimTime h);
 
   const std::vector<SampledController>& controllers_;

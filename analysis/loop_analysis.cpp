@@ -36,10 +36,13 @@ std::vector<FrequencySpecResult> frequency_specs(const std::vector<SpecCheck>& s
     if (!is_frequency_spec(spec)) continue;
     const std::optional<LoopGainAnalysis>* read = &gain;
     std::string refusal = "the loop has no loop gain";
+    static const std::optional<LoopGainAnalysis> kNone;
     for (const CascadeLoopAnalysis& loop : loops) {
       if (spec.loop.empty() || loop.name != spec.loop) continue;
-      read = &loop.loop_gain;
-      refusal = loop.refusal;
+      read = loop.command.empty() ? &loop.loop_gain : &kNone;
+      refusal = loop.command.empty() ? loop.refusal
+                                     : "the controller gives several commands: a gain per "
+                                       "command, broken one at a time (cosim analyze)";
     }
     const FrequencySpecValue v = *read ? evaluate_frequency_spec(spec, (*read)->gain.L)
                                        : FrequencySpecValue{std::nan(""), std::nullopt, refusal};
@@ -75,8 +78,8 @@ LoopAnalysis analyze_loop(const ScenarioRun& run) {
     for (CascadeLoopGain& l : cascade_loop_gains(loop)) {
       std::optional<LoopGainAnalysis> analysed;
       if (l.gain) analysed = LoopGainAnalysis{*l.gain, stability_margins(l.gain->L)};
-      a.cascade_loops.push_back(
-          {std::move(l.name), l.period_s, std::move(analysed), std::move(l.refusal)});
+      a.cascade_loops.push_back({std::move(l.name), l.period_s, std::move(analysed),
+                                 std::move(l.refusal), std::move(l.command)});
     }
   } else {
     a.closed_loop = loop_poles(run);

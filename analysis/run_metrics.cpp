@@ -234,7 +234,7 @@ NamedLoops named_loops(const ScenarioRun& run) {
   return {[&run](const std::string& loop) -> const OutputPoints& { return run.loop_points(loop); },
           [gains](const std::string& loop) -> std::optional<TransferFunction> {
             for (const CascadeLoopGain& g : *gains) {
-              if (g.name == loop && g.gain) return g.gain->L;
+              if (g.name == loop && g.command.empty() && g.gain) return g.gain->L;
             }
             return std::nullopt;
           }};

@@ -103,6 +103,7 @@ json loop_gain_json(const LoopGainAnalysis& g) {
 json cascade_loop_json(const CascadeLoopAnalysis& l) {
   json j = l.loop_gain ? loop_gain_json(*l.loop_gain) : json{{"refusal", l.refusal}};
   j["name"] = l.name;
+  if (!l.command.empty()) j["command"] = l.command;
   j["period"] = l.period_s;
   return j;
 }

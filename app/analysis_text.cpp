@@ -213,14 +213,20 @@ void print_loop_gain(std::ostream& out, const LoopGainAnalysis& g) {
 
 // Loop k of several, broken at its command with the loops inside and beside it closed and
 // those outside it open (cascade_loop_gains.hpp).
-// A single controller lifted (it has no name) is headed by its gain alone.
+// A single controller lifted (it has no name) is headed by its gain alone; one of several
+// commands by the command, after the controller's name.
 void print_cascade_loop(std::ostream& out, const CascadeLoopAnalysis& l) {
-  const std::string head = l.name.empty() ? "" : l.name + ": ";
+  const std::string called =
+      l.name.empty() || l.command.empty() ? l.name + l.command : l.name + "." + l.command;
+  const std::string head = called.empty() ? "" : called + ": ";
   if (!l.loop_gain) return title(out, "loop gain", head + "none: " + l.refusal);
+  const std::string broken =
+      l.command.empty() ? "broken at its command, the loops inside and beside closed"
+                        : "broken at its command " + l.command +
+                              ", its other commands and the loops inside and beside closed";
   title(out, "loop gain",
         head + "L(z) = " + l.loop_gain->gain.form + " at T = " + number_text(l.period_s) +
-            " s, negative feedback, broken at its command, the loops inside and beside "
-            "closed, the loops outside open");
+            " s, negative feedback, " + broken + ", the loops outside open");
   print_loop_gain_lines(out, *l.loop_gain);
 }
 

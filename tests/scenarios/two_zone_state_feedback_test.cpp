@@ -13,6 +13,7 @@
 
 #include "cosim/analysis/cascade_loop_gains.hpp"
 #include "cosim/analysis/final_value.hpp"
+#include "cosim/analysis/loop_analysis.hpp"
 #include "cosim/analysis/multirate_poles.hpp"
 #include "cosim/analysis/operating_point.hpp"
 #include "cosim/analysis/stability.hpp"
@@ -79,12 +80,44 @@ TEST_CASE("the loop over both heaters lifted has the poles of Ad - Bd K", "[scen
   test::check_poles_of_monodromy(lifted.poles->poles, Ad - Bd * K);
   const test::FinishedRun r = test::run_to_end(kFile);
   CHECK_THAT(run_stability(*r.run).verdict(), Catch::StartsWith("closed loop stable"));
-  // Broken at both commands its gain would be a matrix: none is given.
+}
+
+TEST_CASE("each heater's loop broken at its command, the other closed, has the closed form's gain",
+          "[scenarios][mimo]") {
+  // Broken at q_i, the other command q_j = -K_j T closed at each tick: T' = (Ad - Bd_j K_j) T +
+  // Bd_i q_i, and the law feeds back K_i T: L_i(z) = K_i (zI - Ad + Bd_j K_j)^-1 Bd_i.
+  const auto [Ad, Bd] = test::zones_over(T);
+  Eigen::Matrix2d K;
+  K << 3.5, 0.5, 0.5, 8.5;
+  const ScenarioRun run(load_scenario(kFile));
   const std::vector<CascadeLoopGain> loops = cascade_loop_gains(run.linear_loop());
-  REQUIRE(loops.size() == 1);
-  CHECK_FALSE(loops[0].gain.has_value());
-  CHECK(loops[0].refusal ==
-        "the controller gives several commands: broken at all of them, its loop gain is a matrix");
+  REQUIRE(loops.size() == 2);
+  for (Eigen::Index i = 0; i < 2; ++i) {
+    const Eigen::Index j = 1 - i;
+    const CascadeLoopGain& loop = loops[static_cast<std::size_t>(i)];
+    INFO("broken at q" << i + 1);
+    CHECK(loop.command == (i == 0 ? "q1" : "q2"));
+    REQUIRE(loop.gain.has_value());
+    CHECK(loop.gain->form == "K P_inner(z)");
+    const test::BrokenLoop P{Ad - Bd.col(j) * K.row(j), Bd.col(i)};
+    test::check_loop_gain(loop.gain->L, P, K.row(i), [](std::complex<double>) { return 1.0; }, T,
+                          {0.05, 0.3, 1.0, 3.0, 6.0});  // rad/s, up to pi / T
+  }
+  // A spec on the controller's loop has no one gain to read: each command has its own. (In
+  // a list, under an outer loop on zone 2's set-point, as named set-points need two.)
+  const test::FinishedRun r = test::run_to_end(
+      kZones, {"controllers=[{name: outer, type: pid, period: 1.0, Kp: 1.0, discretize: tustin, "
+               "reference: zone2, feedback: rooms.T2}, {name: both, type: state_feedback, "
+               "period: 0.5, reference: outer, commands: [q1, q2], states: [rooms.T1, "
+               "rooms.T2], K: [[3.5, 0.5], [0.5, 8.5]], kr: [5.0, 10.0]}]",
+               "specs=[{metric: phase_margin_min, min: 30, loop: both}]"});
+  REQUIRE(r.verdicts.size() == 1);
+  CHECK_FALSE(r.verdicts[0].pass);
+  const LoopAnalysis a = analyze_loop(*r.run);
+  REQUIRE(a.specs.size() == 1);
+  CHECK(a.specs[0].value.note ==
+        "the controller gives several commands: a gain per command, broken one at a time "
+        "(cosim analyze)");
 }
 
 TEST_CASE("the equilibrium is the state feedback's law at rest on both heaters",

@@ -36,13 +36,17 @@ struct CascadeLoopGain {
   double period_s = 0.0;         // T_k [s], z's period
   std::optional<LoopGain> gain;  // L_k(z), negative feedback
   std::string refusal;           // why there is none
+  // With several commands, the one (its plant input) the loop is broken at, the others
+  // closed; "" with one.
+  std::string command = {};
 };
 
-// One per controller of loop.controllers, in its order; loop k over [t_k, t_k + T_k) from
+// One per controller of loop.controllers, in its order, and one per command for a controller
+// with several (each broken at its command, the others closed: loop-at-a-time, as a MIMO
+// controller's margins are read channel by channel); loop k over [t_k, t_k + T_k) from
 // a tick t_k of its own (its offset). A loop has none when it or a loop closed around it has
 // jitter, an execution time that varies, a first-order or triangle hold or no linear law
-// (as multirate_loop_poles refuses them), when k gives several commands (broken at all of
-// them, its gain is a matrix),
+// (as multirate_loop_poles refuses them),
 // when a closed loop's period does not divide T_k (it would not repeat over each T_k) or
 // when T_k spans more than kMaxLiftedTicks ticks of the shortest closed period.
 std::vector<CascadeLoopGain> cascade_loop_gains(const LinearLoop& loop);

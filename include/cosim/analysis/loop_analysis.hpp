@@ -64,6 +64,7 @@ struct CascadeLoopAnalysis {
   double period_s = 0.0;                      // its period [s], z's
   std::optional<LoopGainAnalysis> loop_gain;  // none: refusal says why
   std::string refusal;
+  std::string command = {};  // CascadeLoopGain::command
 };
 
 struct LoopAnalysis {
