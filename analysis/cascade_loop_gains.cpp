@@ -115,15 +115,13 @@ TransferFunction inner_closed_plant(LiftedLoop& lifted, const SampledController&
     if (!std::binary_search(moved.begin(), moved.end(), i))
       moved.insert(std::lower_bound(moved.begin(), moved.end(), i), i);
   }
-  // k's other commands as written at its tick, before anything reads them (no delay): their
-  // old values act on nothing, and left in they would be poles at 0 that rounding keeps
-  // from cancelling.
+  // A state whose old value acts on nothing over the period and is not fed back (a hold
+  // written at k's tick before anything reads it, as k's other commands are) is no state of
+  // P_k: left in, it would be a pole at 0 that rounding keeps from cancelling.
   const Eigen::RowVectorXd y =
       c.state_gain ? lifted.state_feedback(k, command) : lifted.measurement(k);
   std::erase_if(moved, [&](Eigen::Index m) {
-    const bool other_command = m != written && m >= lifted.hold(k) &&
-                               m < lifted.hold(k) + static_cast<Eigen::Index>(c.command_count());
-    return other_command && after.col(m).isZero(0.0) && y(m) == 0.0;
+    return m != written && after.col(m).isZero(0.0) && y(m) == 0.0;
   });
   const auto written_column = static_cast<Eigen::Index>(
       std::lower_bound(moved.begin(), moved.end(), written) - moved.begin());

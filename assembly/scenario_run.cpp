@@ -704,24 +704,23 @@ ScenarioRun::ScenarioRun(Scenario scenario, const Registries& registries)
     }
     const ControllerSpec& c = *s.controller;
     controller_description_ = describe_controller(c, controller->build);
-    // One controller's law is the loop's; a cascade's controllers are lifted together
-    // (analysis/multirate_poles.hpp), from linear_loop_.controllers.
-    const std::optional<ControlLaw> law =
-        outer.empty() ? controller->build.controller->control_law() : std::nullopt;
-    if (law) {
-      linear_loop_.controller = law->error_feedback;
-      // With several commands the loop is lifted, from linear_loop_.controllers.
-      if (law->state_gain && law->state_gain->rows() == 1) {
-        if (const auto K = feedback_gain(*plant_, law, controller->build.samplers))
-          linear_loop_.feedback_gain = K->row(0);
-        linear_loop_.reference_gain = law->reference_gain[0];
-      }
-      linear_loop_.u_min = law->u_min;
-      linear_loop_.u_max = law->u_max;
-      linear_loop_.closed_loop = law->closed_loop;
-      linear_loop_.output_feedback = law->output_feedback;
-    }
     add_task(c, *controller, command_input);
+    // One controller's law is the loop's (as add_task read it, with K over the plant's
+    // states); a cascade's controllers, or several commands, are lifted together
+    // (analysis/multirate_poles.hpp), from linear_loop_.controllers.
+    const SampledController& sampled = linear_loop_.controllers.back();
+    if (outer.empty() && sampled.law) {
+      const ControlLaw& law = *sampled.law;
+      linear_loop_.controller = law.error_feedback;
+      if (sampled.state_gain && sampled.state_gain->rows() == 1) {
+        linear_loop_.feedback_gain = sampled.state_gain->row(0);
+        linear_loop_.reference_gain = law.reference_gain[0];
+      }
+      linear_loop_.u_min = law.u_min;
+      linear_loop_.u_max = law.u_max;
+      linear_loop_.closed_loop = law.closed_loop;
+      linear_loop_.output_feedback = law.output_feedback;
+    }
     if (outer.empty() && !c.further_commands.empty()) {
       simulator_->add_command_columns(command_column_names(c));
     }
