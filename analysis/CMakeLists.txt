@@ -16,6 +16,7 @@ cosim_add_library(analysis
   operating_point.cpp
   run_metrics.cpp
   stability.cpp
+  steady_state.cpp
   sweep.cpp
   sweep_statistics.cpp
   work_queue.cpp

@@ -17,6 +17,7 @@
 #include "cosim/analysis/loop_gain.hpp"
 #include "cosim/analysis/loop_poles.hpp"
 #include "cosim/analysis/multirate_poles.hpp"
+#include "cosim/analysis/operating_point.hpp"
 #include "cosim/core/error.hpp"
 #include "tests/scenarios/finished_run.hpp"
 #include "tests/scenarios/tustin_pi.hpp"
@@ -188,6 +189,36 @@ TEST_CASE("the shipped cascade meets its specs with the encoder's noise, and say
     ++n;
   }
   CHECK(std::sqrt(sum_squares / static_cast<double>(n)) == Approx(1.0e-4).epsilon(0.2));
+}
+
+TEST_CASE("the cascade's equilibrium: each loop at rest on the one outside it",
+          "[scenarios][cascade][analyze]") {
+  // The load's mean over the run, 2 mN m from 0.25 s of 0.4 s. At rest w = 0, k i = tau and
+  // v = R i. The current PI holds i at the speed loop's output Kp_s (w_ref - w) + its
+  // integral; with the speed PI that holds w at w_ref, theta rests at r = 1. With the speed
+  // loop proportional (Ki = 0), w_ref = tau / (k Kp_s) and the position loop's P rests
+  // w_ref / Kp_p off the set-point.
+  const double tau = load_Nm * 0.15 / 0.4, speed_gain = 4.2e-3;
+  for (const bool proportional : {false, true}) {
+    INFO((proportional ? "speed P" : "speed PI"));
+    const ScenarioRun run(
+        load_scenario(kCascade, proportional ? std::vector<std::string>{"controllers.1.Ki=0"}
+                                             : std::vector<std::string>{}));
+    const OperatingPoint op = operating_point(run);
+    REQUIRE(op.state);
+    const auto at = [&](const std::string& name) {
+      const auto it = std::find(op.state_names.begin(), op.state_names.end(), name);
+      REQUIRE(it != op.state_names.end());
+      return (*op.state)[it - op.state_names.begin()];
+    };
+    const double theta = proportional ? 1.0 - tau / (k * speed_gain * position_gain) : 1.0;
+    CHECK(at("rotor.theta") == Approx(theta).epsilon(1e-12));
+    CHECK(at("rotor.w") == Approx(0.0).margin(1e-12));
+    CHECK(at("motor.i") == Approx(tau / k).epsilon(1e-12));
+    CHECK(op.inputs[0].value == Approx(R * tau / k).epsilon(1e-12));
+    CHECK(op.inputs[1].value == Approx(tau).epsilon(1e-12));
+    CHECK(op.inputs[0].source == "holds motor.i at the output of the controller 'speed'");
+  }
 }
 
 TEST_CASE("a controllers list's wiring errors name the file, the line and the key",

@@ -552,6 +552,31 @@ TEST_CASE("dc motor analyze: equilibrium, both inputs' models, Gv and Gtau again
   CHECK(20.0 * std::log10(std::abs(gt.static_gain)) == Approx(69.12).margin(0.005));
 }
 
+TEST_CASE("dc motor analyze: a proportional speed loop rests off the set-point by the load",
+          "[scenarios][dc_motor][analyze]") {
+  // v = Kp (r - w) with no integral action: at rest R i + k w = v and k i = b w + tau give
+  // w = (Kp k r - R tau) / (Kp k + k^2 + b R), worked from the parameters. Analog (C(0) =
+  // Kp) and through Tustin (C(1) = Kp), with a constant 2 mN m load under the sine.
+  const double kp = 0.5, tau_N_m = 2.0e-3;
+  const double w = (kp * kK * kStep_rad_s - kR_ohm * tau_N_m) / (kp * kK + kK * kK + kB * kR_ohm);
+  const double v = kp * (kStep_rad_s - w), c = (kB * w + tau_N_m) / kK;
+  for (const std::string discretize : {"none", "tustin"}) {
+    const ScenarioRun run(
+        load_scenario(kScenarios + "load_disturbance.yaml",
+                      {"disturbances.inputs.tau_load.offset=0.002", "controller.num=[0.5]",
+                       "controller.den=[1.0]", "controller.discretize=" + discretize}));
+    const OperatingPoint op = operating_point(run);
+    INFO(discretize);
+    REQUIRE(op.state);
+    CHECK((*op.state)[index_of(op.state_names, "rotor.w")] == Approx(w).epsilon(1e-12));
+    CHECK((*op.state)[index_of(op.state_names, "motor.i")] == Approx(c).epsilon(1e-12));
+    CHECK(op.inputs[0].value == Approx(v).epsilon(1e-12));
+    CHECK(op.inputs[1].value == Approx(tau_N_m).epsilon(1e-12));
+    CHECK_THAT(op.inputs[0].source,
+               Catch::Matchers::Contains(discretize == "none" ? "C(0) = 0.5" : "C(1) = 0.5"));
+  }
+}
+
 TEST_CASE("dc motor analyze: an open-loop plant with an integrator has no equilibrium",
           "[scenarios][dc_motor][analyze]") {
   // Output theta, no controller: the angle now feeds the output, so it cannot be set aside

@@ -51,8 +51,9 @@ struct OperatingPoint {
 };
 
 // Constant inputs: a disturbance's mean over the run; the set-point's final value on the
-// input it drives in open loop; with a controller, the command that holds the output at
-// the set-point's final value.
+// input it drives in open loop; with controllers, the commands of every controller at rest
+// together with the plant (analysis/steady_state.hpp), each on its own measurement and
+// reference: integral action holds it there, a law without rests at u = C(1) e.
 OperatingPoint operating_point(const ScenarioRun& run);
 
 }  // namespace cosim
