@@ -215,9 +215,7 @@ class TreeBuilder final : public YAML::EventHandler {
   std::size_t values_ = 0;
 };
 
-// Where each document starts, and nothing else: the pass that finds yaml-cpp's syntax
-// errors before any value is built (a malformed text gives events that would otherwise be
-// refused for what they seem to say, "[-1, -2" for a key that is a list).
+// Where each document starts, and nothing else (check_syntax below).
 class DocumentStarts final : public YAML::EventHandler {
  public:
   std::vector<YAML::Mark> marks;
@@ -236,6 +234,26 @@ class DocumentStarts final : public YAML::EventHandler {
   void OnMapEnd() override {}
 };
 
+// The pass that finds yaml-cpp's syntax errors and a second document, building nothing:
+// run only when the one pass that builds the tree refused a value (a malformed text gives
+// events that would otherwise be refused for what they seem to say) or met a second
+// document, so that a valid scenario is parsed once. Throws what it finds.
+void check_syntax(const std::string& text, const Source& source) {
+  std::istringstream in(text);
+  YAML::Parser syntax(in);
+  DocumentStarts documents;
+  // Two documents are enough to refuse the text. yaml-cpp reports a text that starts
+  // with a ',' (after comments) as endless empty documents at that same place.
+  while (documents.marks.size() < 2 && syntax.HandleNextDocument(documents)) {
+  }
+  if (documents.marks.size() > 1) {
+    if (documents.marks[1].pos == documents.marks[0].pos) {
+      source.fail(documents.marks[1], "not valid YAML: nothing can be read from here on");
+    }
+    source.fail(documents.marks[1], "a second YAML document: a scenario is one document");
+  }
+}
+
 ParameterNode parse(const std::string& text, const Source& source, const ResourceLimits& limits) {
   if (const std::optional<std::size_t> bad = invalid_utf8_at(text)) {
     throw InputError(source.at(line_at(text, *bad)) +
@@ -244,21 +262,16 @@ ParameterNode parse(const std::string& text, const Source& source, const Resourc
   }
   TreeBuilder builder(text, source, limits);
   try {
-    std::istringstream syntax_text(text);
-    YAML::Parser syntax(syntax_text);
-    DocumentStarts documents;
-    // Two documents are enough to refuse the text. yaml-cpp reports a text that starts
-    // with a ',' (after comments) as endless empty documents at that same place.
-    while (documents.marks.size() < 2 && syntax.HandleNextDocument(documents)) {
-    }
-    if (documents.marks.size() > 1) {
-      if (documents.marks[1].pos == documents.marks[0].pos) {
-        source.fail(documents.marks[1], "not valid YAML: nothing can be read from here on");
-      }
-      source.fail(documents.marks[1], "a second YAML document: a scenario is one document");
-    }
     std::istringstream in(text);
-    YAML::Parser(in).HandleNextDocument(builder);
+    YAML::Parser parser(in);
+    try {
+      parser.HandleNextDocument(builder);
+    } catch (const InputError&) {
+      check_syntax(text, source);  // a syntax error behind the refused value is the one to say
+      throw;
+    }
+    DocumentStarts next;
+    if (parser.HandleNextDocument(next)) check_syntax(text, source);  // says which it is
   } catch (const YAML::DeepRecursion& e) {
     source.fail(e.mark, "lists and mappings nested deeper than " +
                             std::to_string(kMaxNestingDepth) + " levels");
