@@ -47,19 +47,61 @@ void write_bode_csv(const LoopBode& bode, const std::filesystem::path& file) {
   write_file_atomically(file, csv.str());
 }
 
-// Where bode.csv goes, the folder created; throws InputError when there is no loop gain.
-std::filesystem::path bode_file(const AnalyzeRequest& request, const ScenarioRun& run,
-                                const std::optional<LoopGainAnalysis>& gain) {
-  if (!gain) {
-    throw InputError(request.scenario_file.string() + (request.plot ? ": --plot" : ": --bode") +
-                     ": the scenario's loop has no loop gain (no controller, or state feedback "
-                     "over part of the states)");
+// A Bode table to write: the loop's gain with the bounds of the loop-gain specs on it.
+struct BodeTable {
+  std::string file;  // bode.csv, or bode_NAME.csv for a loop of several
+  const TransferFunction* L;
+  std::vector<SpecCheck> specs;
+};
+
+// The scenario's loop's bode.csv; with the loop lifted (several controllers, or one with
+// several commands), bode_NAME.csv for each loop that has a gain, NAME its controller's
+// name (NAME.INPUT, or INPUT for the single controller:, when broken at one of several
+// commands; its specs' bounds are none, as no spec names such a loop). Throws InputError
+// when there is none, or for --plot on a lifted loop, whose figures are of one loop.
+std::vector<BodeTable> bode_tables(const AnalyzeRequest& request, const LoopAnalysis& a,
+                                   const std::vector<SpecCheck>& specs) {
+  const std::string option = request.plot ? ": --plot" : ": --bode";
+  if (a.cascade_loops.empty()) {
+    if (!a.loop_gain) {
+      throw InputError(request.scenario_file.string() + option +
+                       ": the scenario's loop has no loop gain (no controller, or state feedback "
+                       "over part of the states)");
+    }
+    return {{"bode.csv", &a.loop_gain->gain.L, specs}};
   }
+  if (request.plot) {
+    throw InputError(request.scenario_file.string() + option +
+                     ": the figures are of one loop, and this scenario's loops are analysed "
+                     "lifted, each with its own gain: --bode writes bode_NAME.csv for each");
+  }
+  std::vector<BodeTable> tables;
+  for (const CascadeLoopAnalysis& loop : a.cascade_loops) {
+    if (!loop.loop_gain) continue;
+    std::vector<SpecCheck> on_loop;
+    for (const SpecCheck& spec : specs) {
+      if (loop.command.empty() && spec.loop == loop.name) on_loop.push_back(spec);
+    }
+    const std::string name =
+        loop.command.empty() ? loop.name
+                             : (loop.name.empty() ? loop.command : loop.name + "." + loop.command);
+    tables.push_back({name.empty() ? "bode.csv" : "bode_" + name + ".csv", &loop.loop_gain->gain.L,
+                      std::move(on_loop)});
+  }
+  if (tables.empty()) {
+    throw InputError(request.scenario_file.string() + option +
+                     ": none of the scenario's loops has a loop gain (cosim analyze says why)");
+  }
+  return tables;
+}
+
+// Where the Bode tables go, the folder created and the earlier analyze files removed.
+std::filesystem::path bode_folder(const AnalyzeRequest& request, const ScenarioRun& run) {
   const std::filesystem::path dir =
       request.out_dir.value_or(std::filesystem::path("results") / run.scenario().name);
   create_output_folder(dir);
   remove_previous_results(dir, ResultsOf::analyze);
-  return dir / "bode.csv";
+  return dir;
 }
 
 // A discrete plant's report is text and JSON only.
@@ -86,21 +128,27 @@ int analyze_command(const AnalyzeRequest& request, std::ostream& out) {
   print_warnings(run.scenario());
   if (run.discrete()) return analyze_discrete_plant(request, run, out);
   const LoopAnalysis analysis = analyze_loop(run);
-  std::optional<std::filesystem::path> bode;
+  std::optional<std::filesystem::path> dir;
+  std::vector<std::filesystem::path> written;
   if (request.bode || request.plot) {
-    bode = bode_file(request, run, analysis.loop_gain);
-    write_bode_csv(loop_bode(analysis.loop_gain->gain.L, run.scenario().specs), *bode);
+    const std::vector<BodeTable> tables = bode_tables(request, analysis, run.scenario().specs);
+    dir = bode_folder(request, run);
+    for (const BodeTable& table : tables) {
+      written.push_back(*dir / table.file);
+      write_bode_csv(loop_bode(*table.L, table.specs), written.back());
+    }
   }
   if (request.json) {
     out << analysis_json(analysis).dump(2) << "\n";
   } else {
     print_analysis(out, analysis);
-    if (bode) out << "wrote        " << bode->string() << "\n";
+    for (const std::filesystem::path& file : written)
+      out << "wrote        " << file.string() << "\n";
   }
   if (request.plot && can_draw_figures("figures")) {
     // The figures' line would break the one JSON object --json prints.
     std::ostringstream quiet;
-    write_analyze_figures(analysis, bode->parent_path(), request.json ? quiet : out);
+    write_analyze_figures(analysis, *dir, request.json ? quiet : out);
   }
   // As `cosim run` does: an unstable closed loop fails.
   return analysis.closed_loop && !analysis.closed_loop->stable() ? kExitSpecFailed : 0;

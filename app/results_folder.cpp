@@ -77,10 +77,26 @@ void remove_run_folders(const std::filesystem::path& runs) {
   remove_if_empty(runs);
 }
 
+// The Bode tables of a lifted loop's loops, bode_NAME.csv (analyze --bode), whose names
+// depend on the scenario that wrote them.
+void remove_loop_bode_tables(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return;
+  std::vector<std::filesystem::path> tables;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && name.starts_with("bode_") && name.ends_with(".csv")) {
+      tables.push_back(entry.path());
+    }
+  }
+  for (const std::filesystem::path& table : tables) remove_file(table);
+}
+
 }  // namespace
 
 void remove_previous_results(const std::filesystem::path& dir, ResultsOf command) {
   for (const std::string& name : files_of(command)) remove_file(dir / name);
+  if (command == ResultsOf::run || command == ResultsOf::analyze) remove_loop_bode_tables(dir);
   if (command == ResultsOf::compare) remove_run_folders(dir / "variants");
   if (command == ResultsOf::sweep) remove_run_folders(dir / "traces");
 }

@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -381,4 +382,52 @@ TEST_CASE("analyze on a cascade reports each loop's gain and margins, broken at 
   CHECK(refused.at("loop_gains").at(2).contains("transfer_function"));
   // One controller: no loop_gains key, as before.
   CHECK(!analyze_json("lead_discretization.yaml").contains("loop_gains"));
+}
+
+TEST_CASE("analyze --bode on a cascade writes each loop's bode_NAME.csv; --plot is refused",
+          "[app][analyze][cascade]") {
+  const cosim::test::TempDir dir;
+  { std::ofstream(dir.path() / "bode_elevation.csv") << "an earlier scenario's loop\n"; }
+  std::ostringstream out;
+  AnalyzeRequest request = request_for("../dc_motor/cascade.yaml", {}, true);
+  request.bode = true;
+  request.out_dir = dir.path();
+  REQUIRE(analyze_command(request, out) == 0);
+  const json a = json::parse(out.str());
+  CHECK(!std::filesystem::exists(dir.path() / "bode.csv"));
+  CHECK(!std::filesystem::exists(dir.path() / "bode_elevation.csv"));
+  for (const json& loop : a.at("loop_gains")) {
+    const std::string name = loop.at("name");
+    INFO(name);
+    std::ifstream csv(dir.path() / ("bode_" + name + ".csv"));
+    REQUIRE(csv);
+    std::string line;
+    std::getline(csv, line);
+    CHECK(line == "frequency_rad_s,magnitude_db,phase_deg");
+    std::vector<std::array<double, 3>> rows;
+    for (char comma; std::getline(csv, line);) {
+      std::istringstream fields(line);
+      std::array<double, 3> row{};
+      fields >> row[0] >> comma >> row[1] >> comma >> row[2];
+      rows.push_back(row);
+    }
+    // Five decades up to the loop's own Nyquist frequency; a row against its printed L(z).
+    const double T = loop.at("period");
+    REQUIRE(rows.size() == 501);
+    CHECK(rows.back()[0] == Approx(std::numbers::pi / T).epsilon(1e-12));
+    const auto& [w, db, phase] = rows[250];
+    const std::complex<double> L = tf_at(loop.at("transfer_function"), on_unit_circle(w, T));
+    CHECK(db == Approx(20.0 * std::log10(std::abs(L))).epsilon(1e-9));
+    CHECK(std::remainder(phase - std::arg(L) * 180.0 / std::numbers::pi, 360.0) ==
+          Approx(0.0).margin(1e-7));
+  }
+  CHECK(a.at("loop_gains").size() == 3);
+
+  const cosim::test::TempDir plot_dir;
+  request.plot = true;
+  request.out_dir = plot_dir.path() / "figures";
+  CHECK_THROWS_WITH(analyze_command(request, out),
+                    Catch::Contains("--plot: the figures are of one loop") &&
+                        Catch::Contains("--bode writes bode_NAME.csv for each"));
+  CHECK(!std::filesystem::exists(plot_dir.path() / "figures"));
 }
