@@ -115,6 +115,29 @@ std::complex<double> on_unit_circle(double w_rad_s, double period_s) {
   return std::exp(std::complex<double>(0.0, w_rad_s * period_s));
 }
 
+// The rows of a bode CSV without bound columns: frequency_rad_s, magnitude_db, phase_deg.
+std::vector<std::array<double, 3>> bode_rows(const std::filesystem::path& file) {
+  std::ifstream csv(file);
+  std::string line;
+  std::getline(csv, line);
+  CHECK(line == "frequency_rad_s,magnitude_db,phase_deg");
+  std::vector<std::array<double, 3>> rows;
+  for (char comma; std::getline(csv, line);) {
+    std::istringstream fields(line);
+    std::array<double, 3> row{};
+    fields >> row[0] >> comma >> row[1] >> comma >> row[2];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// A bode row against L evaluated by hand at its frequency: 20 log10 |L| and arg L (mod 360).
+void check_bode_row(const std::array<double, 3>& row, std::complex<double> L) {
+  CHECK(row[1] == Approx(20.0 * std::log10(std::abs(L))).epsilon(1e-9));
+  CHECK(std::remainder(row[2] - std::arg(L) * 180.0 / std::numbers::pi, 360.0) ==
+        Approx(0.0).margin(1e-7));
+}
+
 }  // namespace
 
 TEST_CASE("analyze: the antenna plant's continuous model is the seed's", "[analyze]") {
@@ -294,27 +317,13 @@ TEST_CASE("analyze --bode writes the loop gain's bode.csv up to Nyquist", "[anal
   request.out_dir = dir.path();
   REQUIRE(analyze_command(request, out) == 0);
   const json a = json::parse(out.str());
-  std::ifstream csv(dir.path() / "bode.csv");
-  std::string line;
-  std::getline(csv, line);
-  CHECK(line == "frequency_rad_s,magnitude_db,phase_deg");
-  std::vector<std::array<double, 3>> rows;
-  for (char comma; std::getline(csv, line);) {
-    std::istringstream fields(line);
-    std::array<double, 3> row{};
-    fields >> row[0] >> comma >> row[1] >> comma >> row[2];
-    rows.push_back(row);
-  }
+  const std::vector<std::array<double, 3>> rows = bode_rows(dir.path() / "bode.csv");
   REQUIRE(rows.size() == 501);  // five decades, 100 points each
   CHECK(rows.back()[0] == Approx(std::numbers::pi / 0.1).epsilon(1e-12));
   // A row against L = C(z) P_zoh(z) evaluated by hand from the printed coefficients.
-  const auto& [w, db, phase] = rows[400];
-  const std::complex<double> z = on_unit_circle(w, 0.1);
-  const std::complex<double> L = tf_at(a.at("controller").at("transfer_function"), z) *
-                                 tf_at(a.at("zoh").at("transfer_function"), z);
-  CHECK(db == Approx(20.0 * std::log10(std::abs(L))).epsilon(1e-9));
-  CHECK(std::remainder(phase - std::arg(L) * 180.0 / std::numbers::pi, 360.0) ==
-        Approx(0.0).margin(1e-7));
+  const std::complex<double> z = on_unit_circle(rows[400][0], 0.1);
+  check_bode_row(rows[400], tf_at(a.at("controller").at("transfer_function"), z) *
+                                tf_at(a.at("zoh").at("transfer_function"), z));
 }
 
 TEST_CASE("analyze --bode writes the specs' bounds as columns, nan where they do not reach",
@@ -399,27 +408,13 @@ TEST_CASE("analyze --bode on a cascade writes each loop's bode_NAME.csv; --plot 
   for (const json& loop : a.at("loop_gains")) {
     const std::string name = loop.at("name");
     INFO(name);
-    std::ifstream csv(dir.path() / ("bode_" + name + ".csv"));
-    REQUIRE(csv);
-    std::string line;
-    std::getline(csv, line);
-    CHECK(line == "frequency_rad_s,magnitude_db,phase_deg");
-    std::vector<std::array<double, 3>> rows;
-    for (char comma; std::getline(csv, line);) {
-      std::istringstream fields(line);
-      std::array<double, 3> row{};
-      fields >> row[0] >> comma >> row[1] >> comma >> row[2];
-      rows.push_back(row);
-    }
+    const std::vector<std::array<double, 3>> rows =
+        bode_rows(dir.path() / ("bode_" + name + ".csv"));
     // Five decades up to the loop's own Nyquist frequency; a row against its printed L(z).
     const double T = loop.at("period");
     REQUIRE(rows.size() == 501);
     CHECK(rows.back()[0] == Approx(std::numbers::pi / T).epsilon(1e-12));
-    const auto& [w, db, phase] = rows[250];
-    const std::complex<double> L = tf_at(loop.at("transfer_function"), on_unit_circle(w, T));
-    CHECK(db == Approx(20.0 * std::log10(std::abs(L))).epsilon(1e-9));
-    CHECK(std::remainder(phase - std::arg(L) * 180.0 / std::numbers::pi, 360.0) ==
-          Approx(0.0).margin(1e-7));
+    check_bode_row(rows[250], tf_at(loop.at("transfer_function"), on_unit_circle(rows[250][0], T)));
   }
   CHECK(a.at("loop_gains").size() == 3);
 
