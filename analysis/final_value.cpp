@@ -107,8 +107,6 @@ SteadyOutcome steady_state(const ScenarioRun& run, const Stability& stability) {
     noise.push_back(at_end.noise);
   }
   const LinearLoop& loop = run.linear_loop();
-  if (loop.closed_loop)
-    return not_exact("the steady state of an observer-based loop is not modelled");
   Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(loop.input_names.size()));
   for (const auto& [input, signal] : loop.input_signals) {
     const std::optional<double> end = end_value(*signal, s.duration_s);

@@ -58,13 +58,15 @@ constexpr double kIntegralActionRatio = 1e-12;
 
 // What holds a controller's command at rest, for the report: a state feedback's law, an
 // error feedback's measurement held at its reference (integral action, or assumed for a law
-// the analysis cannot read), or its law's DC gain C(1) (C(0) when analog) on the error.
+// the analysis cannot read), its law's DC gain C(1) (C(0) when analog) on the error, or a
+// law over the reference and the measurement (an observer-based one; `law` null).
 std::string held_by(const RestController& c, const TransferFunction* law,
                     const std::string& measured, const std::string& reference,
                     const std::string& called) {
   if (c.K) return "u = -K x + kr r of " + called + " at " + reference;
   if (c.assumed_holding)
     return "holds " + measured + " at " + reference + " (assumed: no linear law to read)";
+  if (!law) return "its law at rest on r and " + measured + " (an observer's), r " + reference;
   const double at_rest = law->is_discrete() ? 1.0 : 0.0;
   const double num = poly_evaluate(law->num, at_rest).real();
   const double den = poly_evaluate(law->den, at_rest).real();

@@ -48,6 +48,15 @@ const Signal& setpoint_of(const Scenario& s, const ControllerSpec& c) {
   return named ? *s.setpoints[*named].second : *s.setpoint;
 }
 
+// An error feedback C on e = reference - m as a law over [reference, m]: [C, -C].
+StateSpace over_reference_and_measurement(const TransferFunction& C) {
+  const StateSpace c = to_state_space(C);
+  StateSpace law{c.A, Eigen::MatrixXd(c.states(), 2), c.C, Eigen::MatrixXd(1, 2), c.period_s};
+  law.B << c.B, -c.B;
+  law.D << c.D(0, 0), -c.D(0, 0);
+  return law;
+}
+
 }  // namespace
 
 Index name_index(const std::vector<std::string>& names, const std::string& name) {
@@ -61,7 +70,8 @@ std::variant<std::vector<RestController>, std::string> rest_controllers(
   const LinearLoop& loop = run.linear_loop();
   if (loop.controllers.empty()) {
     RestController c;
-    if (loop.controller) c.law = to_state_space(*loop.controller);  // analog; else open loop
+    // Analog; else open loop.
+    if (loop.controller) c.law = over_reference_and_measurement(*loop.controller);
     c.measured = name_index(loop.output_names, loop.measured);
     c.noise = terms.noise.front();
     const std::optional<double> r = terms.constant(*s.setpoint);
@@ -78,7 +88,9 @@ std::variant<std::vector<RestController>, std::string> rest_controllers(
       c.K = sampled.state_gain;
       c.kr = sampled.law->reference_gain;
     } else if (sampled.law && sampled.law->error_feedback) {
-      c.law = to_state_space(*sampled.law->error_feedback);
+      c.law = over_reference_and_measurement(*sampled.law->error_feedback);
+    } else if (sampled.law && sampled.law->reference_and_output) {
+      c.law = sampled.law->reference_and_output;
     } else if (terms.assume_lawless_holding && sampled.command_count() == 1) {
       c.assumed_holding = true;
     } else {
@@ -151,28 +163,30 @@ std::optional<SteadyState::Rest> SteadyState::solve(const Eigen::VectorXd& w) co
       }
       continue;
     }
-    // e = e0 + E z, E = -C_m x - D_mu u (+ the reference's u)
-    const Index m = measured_row(j);
-    const double e0 = reference - c.noise - P.D.row(m).dot(w);
-    Eigen::RowVectorXd E = -row_over(P.C.row(m), P.D.row(m), u_at, size);
-    if (c.reference) E(u_at[*c.reference]) += 1.0;
-    if (c.assumed_holding) {  // e = 0
-      M.row(ui) = E;
-      b(ui) = -e0;
+    // The measurement m = m0 + Y z (Y = C_m x + D_mu u) and the reference rho = rho0 + R z
+    // (R on the outer controller's u).
+    const Index measured = measured_row(j);
+    const double m0 = c.noise + P.D.row(measured).dot(w);
+    const Eigen::RowVectorXd Y = row_over(P.C.row(measured), P.D.row(measured), u_at, size);
+    Eigen::RowVectorXd R = Eigen::RowVectorXd::Zero(size);
+    if (c.reference) R(u_at[*c.reference]) = 1.0;
+    if (c.assumed_holding) {  // m = rho
+      M.row(ui) = Y - R;
+      b(ui) = reference - m0;
       continue;
     }
     const StateSpace& C = *c.law;
     const Index xc = law_at[j], nc = C.states();
-    // At rest: x_c = A_c x_c + B_c e in z, 0 = A_c x_c + B_c e in s.
+    // At rest: x_c = A_c x_c + B_r rho + B_m m in z, 0 = A_c x_c + B_r rho + B_m m in s.
     M.block(xc, xc, nc, nc) = C.A;
     if (C.is_discrete()) M.block(xc, xc, nc, nc).diagonal().array() -= 1.0;
-    M.middleRows(xc, nc) += C.B * E;
-    b.segment(xc, nc) = -C.B * e0;
-    // u - C_c x_c - D_c e = 0
-    M.row(ui) -= C.D(0, 0) * E;
+    M.middleRows(xc, nc) += C.B.col(0) * R + C.B.col(1) * Y;
+    b.segment(xc, nc) = -(C.B.col(0) * reference + C.B.col(1) * m0);
+    // u - C_c x_c - D_r rho - D_m m = 0
+    M.row(ui) -= C.D(0, 0) * R + C.D(0, 1) * Y;
     M.block(ui, xc, 1, nc) -= C.C;
     M(ui, ui) += 1.0;
-    b(ui) = C.D(0, 0) * e0;
+    b(ui) = C.D(0, 0) * reference + C.D(0, 1) * m0;
   }
   const double y_offset = P.D.row(kOutput).dot(w);
 

@@ -4,8 +4,9 @@
 //
 // Solved for z = [x; x_c; u] (plant states, every controller's states, every command) from
 //   A x + B_u u = -B w                 (the plant at rest, w the other inputs' constants)
-//   each error feedback at rest on e = reference - n - y_m, y_m = C_m x + D_mu u + D_m w,
-//   and u = C(z) e there (C(s) when analog)
+//   each linear law at rest on its reference and its measurement m = y_m + n, y_m = C_m x +
+//   D_mu u + D_m w (n its sensor's noise): an error feedback's u = C(z) e on e = reference - m
+//   (C(s) when analog), or a law over both, as an observer-based one is
 //   each state feedback's u_i = -K_i x + kr_i reference
 //   each controller without a linear law, assumed to hold y_m at its reference (as
 //   integral action does; the operating point only)
@@ -26,12 +27,12 @@
 
 namespace cosim {
 
-// A controller at rest: an error feedback u = C e on e = reference - n - y_m (its law C, in
-// z or in s when analog), a state feedback u_i = -K_i x + kr_i reference, a controller
-// assumed to hold y_m at its reference, or none of these in open loop, where the set-point
-// is the command.
+// A controller at rest: a linear law from [reference, m] to u, m = y_m + n (in z, or in s
+// when analog; an error feedback C e on e = reference - m is [C, -C]), a state feedback u_i
+// = -K_i x + kr_i reference, a controller assumed to hold y_m at its reference, or none of
+// these in open loop, where the set-point is the command.
 struct RestController {
-  std::optional<StateSpace> law;     // C's realization, error feedback
+  std::optional<StateSpace> law;     // from [reference, m] to u
   std::optional<Eigen::MatrixXd> K;  // state feedback, over the model's states, a row per command
   Eigen::VectorXd kr;
   bool assumed_holding = false;          // no linear law: assumed to hold y_m at its reference

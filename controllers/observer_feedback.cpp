@@ -104,7 +104,8 @@ std::optional<ControlLaw> ObserverFeedback::control_law() const {
   const Eigen::RowVectorXd Cd = zoh_.C.row(0);
   const Eigen::MatrixXd BK = Bd * K_;
   const Eigen::MatrixXd LC = L_ * Cd;
-  // The compensator from y to -u = K x_hat, over the observer's own state x_c.
+  // The compensator from y to -u = K x_hat, over the observer's own state x_c; r adds
+  // kr r to u, and Bd kr r to the state's update.
   StateSpace c;
   if (form_ == ObserverForm::predictive) {
     // x_c = x_hat: x_hat+ = (Ad - Bd K - L C) x_hat + L y.
@@ -114,6 +115,9 @@ std::optional<ControlLaw> ObserverFeedback::control_law() const {
     const Eigen::MatrixXd I_LC = Eigen::MatrixXd::Identity(n, n) - LC;
     c = {(Ad - BK) * I_LC, (Ad - BK) * L_, K_ * I_LC, K_ * L_, zoh_.period_s};
   }
+  StateSpace from_r_and_y{c.A, Eigen::MatrixXd(n, 2), -c.C, Eigen::MatrixXd(1, 2), c.period_s};
+  from_r_and_y.B << Bd * kr_, c.B;
+  from_r_and_y.D << kr_, -c.D(0, 0);
   // Around the plant, u = -(C_c x_c + D_c C x): x+ = (Ad - Bd D_c C) x - Bd C_c x_c and
   // x_c+ = A_c x_c + B_c C x.
   Eigen::MatrixXd closed(2 * n, 2 * n);
@@ -121,6 +125,7 @@ std::optional<ControlLaw> ObserverFeedback::control_law() const {
   ControlLaw law;
   law.closed_loop = std::move(closed);
   law.output_feedback = to_transfer_function(c);
+  law.reference_and_output = std::move(from_r_and_y);
   return law;
 }
 

@@ -17,12 +17,15 @@
 #include <vector>
 
 #include "cosim/analysis/comparison.hpp"
+#include "cosim/analysis/final_value.hpp"
 #include "cosim/analysis/loop_gain.hpp"
 #include "cosim/analysis/loop_poles.hpp"
+#include "cosim/analysis/operating_point.hpp"
 #include "cosim/analysis/run_metrics.hpp"
 #include "cosim/analysis/stability.hpp"
 #include "cosim/assembly/scenario.hpp"
 #include "cosim/assembly/scenario_run.hpp"
+#include "cosim/core/text.hpp"
 #include "cosim/lti/polynomial.hpp"
 #include "tests/scenarios/finished_run.hpp"
 #include "tests/seed_references.hpp"
@@ -493,4 +496,89 @@ TEST_CASE("an observer is refused with a computation delay, and names its keys",
                     Catch::Contains("controller.observer.form: unknown form 'late'"));
   CHECK_THROWS_WITH(run_scenario("observer_feedback.yaml", {"controller.observer.L=[1, 2]"}),
                     Catch::Contains("give exactly one of L, poles (z) and poles_s (s)"));
+}
+
+TEST_CASE("an observer-based loop rests at r and off it by a constant load",
+          "[scenarios][design][observer]") {
+  // The antenna from its parameters over the observer's states [u_conv, theta, w]: the
+  // converter (tau 0.1 s), the motor (R 0.3, k 1.2, L 0: i = (u - k w) / R) and the rotor (J
+  // 20, b 240), a load torque tau on it. The ZOH model from this test's own expm at T =
+  // 0.1 s. At rest, with K, kr and L as the run designed them:
+  //   A x + B u + E tau = 0,  u = -K x_hat + kr r,
+  //   current:    x_hat = x_bar + L C (x - x_bar),  x_bar = Ad x_hat + Bd u
+  //   predictive: x_hat = Ad x_hat + Bd u + L C (x - x_hat)
+  // solved here for [x, the observer's state, u]. With no load kr's unit DC gain rests theta
+  // at r; a load biases the estimate, and theta rests off r.
+  const double T = 0.1, J = 20.0, b = 240.0, R = 0.3, k = 1.2, tau_s = 0.1;
+  Eigen::Matrix3d A;
+  A << -1.0 / tau_s, 0.0, 0.0, 0.0, 0.0, 1.0, k / (R * J), 0.0, -(b + k * k / R) / J;
+  const Eigen::Vector3d B(1.0 / tau_s, 0.0, 0.0), E(0.0, 0.0, -1.0 / J);
+  const Eigen::RowVector3d C(0.0, 1.0, 0.0);
+  Eigen::Matrix4d augmented = Eigen::Matrix4d::Zero();
+  augmented.topLeftCorner<3, 3>() = A * T;
+  augmented.topRightCorner<3, 1>() = B * T;
+  const Eigen::Matrix4d exact = augmented.exp();
+  const Eigen::Matrix3d Ad = exact.topLeftCorner<3, 3>();
+  const Eigen::Vector3d Bd = exact.topRightCorner<3, 1>();
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+
+  for (const std::string form : {"current", "predictive"}) {
+    for (const double load_N_m : {0.0, 100.0}) {
+      INFO("form " << form << ", load " << load_N_m << " N m");
+      const FinishedRun r = run_scenario("observer_feedback.yaml",
+                                         {"controller.observer.form=" + form,
+                                          "disturbances={inputs: {tau_load: {type: step, value: " +
+                                              number_text(load_N_m) + "}}}"});
+      const nlohmann::json design = controller_report(*r.run);
+      REQUIRE(design.at("states") ==
+              nlohmann::json::array({"converter.u", "rotor.theta", "rotor.w"}));
+      const auto K = Eigen::RowVector3d(design.at("K")[0], design.at("K")[1], design.at("K")[2]);
+      const nlohmann::json& l = design.at("observer").at("L");
+      const Eigen::Vector3d L(l[0], l[1], l[2]);
+      const double kr = design.at("kr"), rho = 1.0;
+      // Unknowns [x, x_o, u], x_o = x_bar (current) or x_hat (predictive).
+      Eigen::Matrix<double, 7, 7> M = Eigen::Matrix<double, 7, 7>::Zero();
+      Eigen::Matrix<double, 7, 1> rhs = Eigen::Matrix<double, 7, 1>::Zero();
+      M.block<3, 3>(0, 0) = A;
+      M.block<3, 1>(0, 6) = B;
+      rhs.head<3>() = -E * load_N_m;
+      // x_hat = H x_o + G x
+      const Eigen::Matrix3d H = form == "current" ? Eigen::Matrix3d(I - L * C) : I;
+      const Eigen::Matrix3d G =
+          form == "current" ? Eigen::Matrix3d(L * C) : Eigen::Matrix3d::Zero();
+      if (form == "current") {  // x_bar - Ad x_hat - Bd u = 0
+        M.block<3, 3>(3, 3) = I - Ad * H;
+        M.block<3, 3>(3, 0) = -Ad * G;
+      } else {  // x_hat - Ad x_hat - Bd u - L C x + L C x_hat = 0
+        M.block<3, 3>(3, 3) = I - Ad + L * C;
+        M.block<3, 3>(3, 0) = -L * C;
+      }
+      M.block<3, 1>(3, 6) = -Bd;
+      M.block<1, 3>(6, 3) = K * H;  // u + K x_hat = kr r
+      M.block<1, 3>(6, 0) = K * G;
+      M(6, 6) = 1.0;
+      rhs(6) = kr * rho;
+      const Eigen::Matrix<double, 7, 1> rest = M.fullPivLu().solve(rhs);
+      const double theta = rest(1);
+      if (load_N_m == 0.0) CHECK(theta == Approx(rho).epsilon(1e-12));
+
+      const FinalValue end = final_value(*r.run, run_stability(*r.run));
+      CHECK(end.exact);
+      CHECK(end.value == Approx(theta).epsilon(1e-10));
+      const OperatingPoint op = operating_point(*r.run);
+      REQUIRE(op.state);
+      REQUIRE(op.state_names.size() == 3);
+      for (Eigen::Index i = 0; i < 3; ++i) {
+        const auto name = design.at("states")[static_cast<std::size_t>(i)].get<std::string>();
+        const auto at = std::find(op.state_names.begin(), op.state_names.end(), name);
+        REQUIRE(at != op.state_names.end());
+        CHECK((*op.state)[at - op.state_names.begin()] ==
+              Approx(rest(i)).epsilon(1e-10).margin(1e-12));
+      }
+      CHECK(op.inputs[0].value == Approx(rest(6)).epsilon(1e-10).margin(1e-12));
+      CHECK_THAT(op.inputs[0].source, Catch::Contains("(an observer's)"));
+      // The run itself ends there: 5 s is 50 ticks of the slowest pole, 0.65.
+      CHECK(r.trace.y.back() == Approx(theta).epsilon(1e-7));
+    }
+  }
 }

@@ -10,6 +10,7 @@
 #include <optional>
 #include <span>
 
+#include "cosim/lti/state_space.hpp"
 #include "cosim/lti/transfer_function.hpp"
 
 namespace cosim {
@@ -32,6 +33,9 @@ struct ControlLaw {
   // And its map C(z) from the measured output to -u with r = 0 (u = -C(z) y): broken at
   // the plant input, the loop gain is C(z) P_zoh(z).
   std::optional<TransferFunction> output_feedback = std::nullopt;
+  // And its realization from [r, y] (the reference and the measured output) to u, which
+  // the loop's steady state reads: r enters such a law otherwise than through e = r - y.
+  std::optional<StateSpace> reference_and_output = std::nullopt;
 };
 
 class DiscreteController {
