@@ -154,10 +154,15 @@ std::vector<CascadeLoopGain> cascade_loop_gains(const LinearLoop& loop) {
                                                    [](bool closed) { return closed; });
         TransferFunction plant =
             inner_closed_plant(*lifted, c, k, sides.ticking, static_cast<Eigen::Index>(i));
-        gain.gain = c.state_gain
-                        ? LoopGain{std::move(plant), alone ? "K (zI - Ad)^-1 Bd" : "K P_inner(z)"}
-                        : LoopGain{series(*c.law->error_feedback, plant),
-                                   alone ? "C(z) P_zoh(z)" : "C(z) P_inner(z)"};
+        if (c.state_gain) {
+          gain.gain = LoopGain{std::move(plant), alone ? "K (zI - Ad)^-1 Bd" : "K P_inner(z)"};
+        } else if (c.law->error_feedback) {
+          gain.gain = LoopGain{series(*c.law->error_feedback, plant),
+                               alone ? "C(z) P_zoh(z)" : "C(z) P_inner(z)"};
+        } else {  // an observer-based law, from y to -u: u = -C_obs(z) y
+          gain.gain = LoopGain{series(*c.law->output_feedback, plant),
+                               alone ? "C_obs(z) P_zoh(z)" : "C_obs(z) P_inner(z)"};
+        }
       }
       loops.push_back(std::move(gain));
     }

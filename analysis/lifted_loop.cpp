@@ -11,6 +11,20 @@ std::string controller_called(const SampledController& c) {
   return c.name.empty() ? "the controller" : "the controller '" + c.name + "'";
 }
 
+StateSpace error_feedback_law(const TransferFunction& C) {
+  const StateSpace c = to_state_space(C);
+  StateSpace law{c.A, Eigen::MatrixXd(c.states(), 2), c.C, Eigen::MatrixXd(1, 2), c.period_s};
+  law.B << c.B, -c.B;
+  law.D << c.D(0, 0), -c.D(0, 0);
+  return law;
+}
+
+std::optional<StateSpace> reference_and_measurement_law(const ControlLaw& law) {
+  if (law.state_gain) return std::nullopt;
+  if (law.error_feedback) return error_feedback_law(*law.error_feedback);
+  return law.reference_and_output;
+}
+
 std::string lifting_refusal(const SampledController& c) {
   if (c.jittered) return controller_called(c) + " has tick jitter";
   if (c.varying_execution) return controller_called(c) + " has an execution time that varies";
@@ -19,10 +33,11 @@ std::string lifting_refusal(const SampledController& c) {
   if (c.law && c.law->state_gain && !c.state_gain)
     return controller_called(c) + " feeds back samples other than every plant state";
   if (c.state_gain) return "";
-  if (!c.law || !c.law->error_feedback)
-    return controller_called(c) + " has no linear law (C(z) on r - y, or u = -K x + kr r)";
+  if (!c.law || !reference_and_measurement_law(*c.law))
+    return controller_called(c) +
+           " has no linear law (C(z) on r - y, an observer's, or u = -K x + kr r)";
   if (c.command_count() > 1)
-    return controller_called(c) + " gives several commands from a law C(z) of one";
+    return controller_called(c) + " gives several commands from a law of one";
   return "";
 }
 
@@ -61,12 +76,8 @@ LiftedLoop::LiftedLoop(const LinearLoop& loop) : controllers_(loop.controllers) 
   Eigen::Index at = plant_.states();
   for (const SampledController& c : controllers_) {
     law_states_.push_back(at);
-    if (!c.state_gain && c.law && c.law->error_feedback) {
-      laws_.emplace_back(to_state_space(*c.law->error_feedback));
-      at += laws_.back()->states();
-    } else {
-      laws_.emplace_back();
-    }
+    laws_.push_back(!c.state_gain && c.law ? reference_and_measurement_law(*c.law) : std::nullopt);
+    if (laws_.back()) at += laws_.back()->states();
   }
   for (const SampledController& c : controllers_) {
     holds_.push_back(at);
@@ -125,11 +136,12 @@ void LiftedLoop::tick(std::size_t j, Eigen::MatrixXd& instant,
   }
   const StateSpace& law = *laws_[j];
   const Eigen::Index xc = law_states_[j], nc = law.states();
-  const Eigen::RowVectorXd e = r - (readings_[j] ? instant.row(*readings_[j]) : measurement(j));
-  // Both from the law's state before the tick: u = C_c x_c + D_c e, x_c' = A_c x_c + B_c e.
+  const Eigen::RowVectorXd m = readings_[j] ? instant.row(*readings_[j]) : measurement(j);
+  // Both from the law's state before the tick: u = C_c x_c + D_r r + D_m m, x_c' = A_c x_c +
+  // B_r r + B_m m.
   const Eigen::MatrixXd before = instant.middleRows(xc, nc);
-  instant.row(written) = law.C * before + law.D(0, 0) * e;
-  instant.middleRows(xc, nc) = law.A * before + law.B * e;
+  instant.row(written) = law.C * before + law.D(0, 0) * r + law.D(0, 1) * m;
+  instant.middleRows(xc, nc) = law.A * before + law.B.col(0) * r + law.B.col(1) * m;
 }
 
 Eigen::MatrixXd LiftedLoop::at(SimTime t, const std::vector<bool>& ticking,

@@ -35,10 +35,18 @@ namespace cosim {
 // "the controller 'speed'", or "the controller" for a single one without a name.
 std::string controller_called(const SampledController& c);
 
+// An error feedback C on e = reference - m as a law over [reference, m]: [C, -C].
+StateSpace error_feedback_law(const TransferFunction& C);
+
+// A law's realization over [reference, measured output] to its one command: an error
+// feedback's [C, -C], or an observer-based law's own (ControlLaw::reference_and_output);
+// none for a state feedback or a law without either.
+std::optional<StateSpace> reference_and_measurement_law(const ControlLaw& law);
+
 // Why the lifted loop does not cover c, "" when it does: jitter, an execution time that
-// varies, a first-order or triangle hold, no linear law
-// (error feedback C(z), or state feedback over every plant state). Several controllers may
-// each drive plant inputs of their own.
+// varies, a first-order or triangle hold, no linear law (one over the reference and the
+// measurement, or state feedback over every plant state). Several controllers may each
+// drive plant inputs of their own.
 std::string lifting_refusal(const SampledController& c);
 
 // A loop broken at one command of a controller: that command's hold (or, with a delay,
@@ -52,7 +60,7 @@ struct BrokenCommand {
 class LiftedLoop {
  public:
   // A controller that ticks in across() must be covered (lifting_refusal ""); one that does
-  // not may lack a law C(z).
+  // not may lack a linear law.
   explicit LiftedLoop(const LinearLoop& loop);
 
   Eigen::Index size() const { return size_; }

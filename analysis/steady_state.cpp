@@ -48,15 +48,6 @@ const Signal& setpoint_of(const Scenario& s, const ControllerSpec& c) {
   return named ? *s.setpoints[*named].second : *s.setpoint;
 }
 
-// An error feedback C on e = reference - m as a law over [reference, m]: [C, -C].
-StateSpace over_reference_and_measurement(const TransferFunction& C) {
-  const StateSpace c = to_state_space(C);
-  StateSpace law{c.A, Eigen::MatrixXd(c.states(), 2), c.C, Eigen::MatrixXd(1, 2), c.period_s};
-  law.B << c.B, -c.B;
-  law.D << c.D(0, 0), -c.D(0, 0);
-  return law;
-}
-
 }  // namespace
 
 Index name_index(const std::vector<std::string>& names, const std::string& name) {
@@ -71,7 +62,7 @@ std::variant<std::vector<RestController>, std::string> rest_controllers(
   if (loop.controllers.empty()) {
     RestController c;
     // Analog; else open loop.
-    if (loop.controller) c.law = over_reference_and_measurement(*loop.controller);
+    if (loop.controller) c.law = error_feedback_law(*loop.controller);
     c.measured = name_index(loop.output_names, loop.measured);
     c.noise = terms.noise.front();
     const std::optional<double> r = terms.constant(*s.setpoint);
@@ -87,10 +78,9 @@ std::variant<std::vector<RestController>, std::string> rest_controllers(
     if (sampled.state_gain) {
       c.K = sampled.state_gain;
       c.kr = sampled.law->reference_gain;
-    } else if (sampled.law && sampled.law->error_feedback) {
-      c.law = over_reference_and_measurement(*sampled.law->error_feedback);
-    } else if (sampled.law && sampled.law->reference_and_output) {
-      c.law = sampled.law->reference_and_output;
+    } else if (auto law = sampled.law ? reference_and_measurement_law(*sampled.law) : std::nullopt;
+               law) {
+      c.law = std::move(law);
     } else if (terms.assume_lawless_holding && sampled.command_count() == 1) {
       c.assumed_holding = true;
     } else {

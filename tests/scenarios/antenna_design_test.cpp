@@ -16,10 +16,12 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
+#include "cosim/analysis/cascade_loop_gains.hpp"
 #include "cosim/analysis/comparison.hpp"
 #include "cosim/analysis/final_value.hpp"
 #include "cosim/analysis/loop_gain.hpp"
 #include "cosim/analysis/loop_poles.hpp"
+#include "cosim/analysis/multirate_poles.hpp"
 #include "cosim/analysis/operating_point.hpp"
 #include "cosim/analysis/run_metrics.hpp"
 #include "cosim/analysis/stability.hpp"
@@ -27,6 +29,7 @@
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/text.hpp"
 #include "cosim/lti/polynomial.hpp"
+#include "tests/scenarios/broken_loop.hpp"
 #include "tests/scenarios/finished_run.hpp"
 #include "tests/seed_references.hpp"
 #include "tests/temp_dir.hpp"
@@ -498,30 +501,58 @@ TEST_CASE("an observer is refused with a computation delay, and names its keys",
                     Catch::Contains("give exactly one of L, poles (z) and poles_s (s)"));
 }
 
+namespace {
+
+// The antenna from its parameters over the observer's states [u_conv, theta, w]: the
+// converter (tau 0.1 s), the motor (R 0.3, k 1.2, L 0: i = (u - k w) / R) and the rotor (J
+// 20, b 240), a load torque on it (E); its ZOH model at T from this test's own expm.
+struct AntennaModel {
+  Eigen::Matrix3d A, Ad;
+  Eigen::Vector3d B, E, Bd;
+  Eigen::RowVector3d C;
+};
+
+AntennaModel antenna_model(double T) {
+  const double J = 20.0, b = 240.0, R = 0.3, k = 1.2, tau_s = 0.1;
+  AntennaModel m;
+  m.A << -1.0 / tau_s, 0.0, 0.0, 0.0, 0.0, 1.0, k / (R * J), 0.0, -(b + k * k / R) / J;
+  m.B << 1.0 / tau_s, 0.0, 0.0;
+  m.E << 0.0, 0.0, -1.0 / J;
+  m.C << 0.0, 1.0, 0.0;
+  Eigen::Matrix4d augmented = Eigen::Matrix4d::Zero();
+  augmented.topLeftCorner<3, 3>() = m.A * T;
+  augmented.topRightCorner<3, 1>() = m.B * T;
+  const Eigen::Matrix4d exact = augmented.exp();
+  m.Ad = exact.topLeftCorner<3, 3>();
+  m.Bd = exact.topRightCorner<3, 1>();
+  return m;
+}
+
+// K, L and kr as the run designed them, over [u_conv, theta, w].
+struct ObserverDesign {
+  Eigen::RowVector3d K;
+  Eigen::Vector3d L;
+  double kr;
+};
+
+ObserverDesign observer_design(const nlohmann::json& design) {
+  REQUIRE(design.at("states") == nlohmann::json::array({"converter.u", "rotor.theta", "rotor.w"}));
+  const nlohmann::json &K = design.at("K"), &L = design.at("observer").at("L");
+  return {Eigen::RowVector3d(K[0], K[1], K[2]), Eigen::Vector3d(L[0], L[1], L[2]), design.at("kr")};
+}
+
+}  // namespace
+
 TEST_CASE("an observer-based loop rests at r and off it by a constant load",
           "[scenarios][design][observer]") {
-  // The antenna from its parameters over the observer's states [u_conv, theta, w]: the
-  // converter (tau 0.1 s), the motor (R 0.3, k 1.2, L 0: i = (u - k w) / R) and the rotor (J
-  // 20, b 240), a load torque tau on it. The ZOH model from this test's own expm at T =
-  // 0.1 s. At rest, with K, kr and L as the run designed them:
+  // The antenna at rest, with K, kr and L as the run designed them:
   //   A x + B u + E tau = 0,  u = -K x_hat + kr r,
   //   current:    x_hat = x_bar + L C (x - x_bar),  x_bar = Ad x_hat + Bd u
   //   predictive: x_hat = Ad x_hat + Bd u + L C (x - x_hat)
   // solved here for [x, the observer's state, u]. With no load kr's unit DC gain rests theta
   // at r; a load biases the estimate, and theta rests off r.
-  const double T = 0.1, J = 20.0, b = 240.0, R = 0.3, k = 1.2, tau_s = 0.1;
-  Eigen::Matrix3d A;
-  A << -1.0 / tau_s, 0.0, 0.0, 0.0, 0.0, 1.0, k / (R * J), 0.0, -(b + k * k / R) / J;
-  const Eigen::Vector3d B(1.0 / tau_s, 0.0, 0.0), E(0.0, 0.0, -1.0 / J);
-  const Eigen::RowVector3d C(0.0, 1.0, 0.0);
-  Eigen::Matrix4d augmented = Eigen::Matrix4d::Zero();
-  augmented.topLeftCorner<3, 3>() = A * T;
-  augmented.topRightCorner<3, 1>() = B * T;
-  const Eigen::Matrix4d exact = augmented.exp();
-  const Eigen::Matrix3d Ad = exact.topLeftCorner<3, 3>();
-  const Eigen::Vector3d Bd = exact.topRightCorner<3, 1>();
+  const AntennaModel m = antenna_model(0.1);
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
-
   for (const std::string form : {"current", "predictive"}) {
     for (const double load_N_m : {0.0, 100.0}) {
       INFO("form " << form << ", load " << load_N_m << " N m");
@@ -530,12 +561,11 @@ TEST_CASE("an observer-based loop rests at r and off it by a constant load",
                                           "disturbances={inputs: {tau_load: {type: step, value: " +
                                               number_text(load_N_m) + "}}}"});
       const nlohmann::json design = controller_report(*r.run);
-      REQUIRE(design.at("states") ==
-              nlohmann::json::array({"converter.u", "rotor.theta", "rotor.w"}));
-      const auto K = Eigen::RowVector3d(design.at("K")[0], design.at("K")[1], design.at("K")[2]);
-      const nlohmann::json& l = design.at("observer").at("L");
-      const Eigen::Vector3d L(l[0], l[1], l[2]);
-      const double kr = design.at("kr"), rho = 1.0;
+      const auto [K, L, kr] = observer_design(design);
+      const Eigen::Matrix3d &A = m.A, &Ad = m.Ad;
+      const Eigen::Vector3d &B = m.B, &E = m.E, &Bd = m.Bd;
+      const Eigen::RowVector3d& C = m.C;
+      const double rho = 1.0;
       // Unknowns [x, x_o, u], x_o = x_bar (current) or x_hat (predictive).
       Eigen::Matrix<double, 7, 7> M = Eigen::Matrix<double, 7, 7>::Zero();
       Eigen::Matrix<double, 7, 1> rhs = Eigen::Matrix<double, 7, 1>::Zero();
@@ -581,4 +611,66 @@ TEST_CASE("an observer-based loop rests at r and off it by a constant load",
       CHECK(r.trace.y.back() == Approx(theta).epsilon(1e-7));
     }
   }
+}
+
+TEST_CASE("an observer-based loop inside a cascade is lifted with its observer",
+          "[scenarios][design][observer][multirate]") {
+  // observer_feedback.yaml's loop at 0.1 s under a proportional outer loop at 0.5 s (Kp
+  // 0.5) whose output is its reference. By separation, r moves x as full-state feedback
+  // does, x+ = Phi x + Gamma r (Phi = Ad - Bd K, Gamma = Bd kr), and never the estimation
+  // error (Ad - L C Ad, current form). Over the outer period r is held: Phi5 = Phi^5, Gamma5 =
+  // sum Phi^i Gamma. Outer loop: L(z) = Kp C (zI - Phi5)^-1 Gamma5; lifted poles:
+  // eig(Phi5 - Gamma5 Kp C) and the observer's 0.1^5, 0.15^5, 0.2^5. Inner loop, the outer
+  // open: 1 + C_obs(z) P_zoh(z) vanishes at the six placed poles.
+  const test::TempDir dir;
+  std::string text = test::read_text(kScenarios + "observer_feedback.yaml");
+  const std::size_t from = text.find("controller:\n"), to = text.find("setpoint:");
+  REQUIRE(from < to);
+  text.replace(from, to - from, R"(controllers:
+  - {name: outer, type: pid, period: 0.5, Kp: 0.5, discretize: tustin}
+  - name: inner
+    type: state_feedback
+    period: 0.1
+    reference: outer
+    command: v
+    states: [rotor.theta, rotor.w, converter.u]
+    poles: [0.35, 0.45, 0.65]
+    kr: auto
+    observer: {form: current, poles: [0.1, 0.15, 0.2]}
+)");
+  const ScenarioRun run(load_scenario(dir.write("observer_cascade.yaml", text)));
+  const double kp = 0.5;
+  const AntennaModel m = antenna_model(0.1);
+  const ObserverDesign d = observer_design(run.controller_description().at("loops")[1]);
+  const Eigen::Matrix3d Phi = m.Ad - m.Bd * d.K;
+  Eigen::Matrix3d Phi5 = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d Gamma5 = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 5; ++i) {
+    Gamma5 += Phi5 * m.Bd * d.kr;
+    Phi5 = Phi * Phi5;
+  }
+
+  const MultirateLoopPoles lifted = multirate_loop_poles(run.linear_loop());
+  REQUIRE(lifted.poles);
+  std::vector<std::complex<double>> expected;
+  const Eigen::VectorXcd loop = (Phi5 - kp * Gamma5 * m.C).eigenvalues();
+  expected.assign(loop.begin(), loop.end());
+  for (const double p : {0.1, 0.15, 0.2}) expected.emplace_back(std::pow(p, 5));
+  REQUIRE(lifted.poles->poles.size() == expected.size());
+  for (const std::complex<double>& p : expected) {
+    INFO("pole " << p);
+    CHECK(std::any_of(lifted.poles->poles.begin(), lifted.poles->poles.end(),
+                      [&](std::complex<double> q) { return std::abs(q - p) < 1e-9; }));
+  }
+
+  const std::vector<CascadeLoopGain> gains = cascade_loop_gains(run.linear_loop());
+  REQUIRE(gains.size() == 2);
+  REQUIRE(gains[0].gain);
+  test::check_loop_gain(gains[0].gain->L, test::BrokenLoop{Phi5, Gamma5}, m.C,
+                        [&](std::complex<double>) { return kp; }, 0.5, {0.1, 1.0, 3.0, 6.0});
+  REQUIRE(gains[1].gain);
+  CHECK(gains[1].gain->form == "C_obs(z) P_zoh(z)");
+  Eigen::VectorXd characteristic = gains[1].gain->L.den;
+  characteristic.tail(gains[1].gain->L.num.size()) += gains[1].gain->L.num;
+  check_placed_poles(poly_roots(characteristic), 1e-7);
 }

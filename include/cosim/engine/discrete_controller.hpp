@@ -34,7 +34,8 @@ struct ControlLaw {
   // the plant input, the loop gain is C(z) P_zoh(z).
   std::optional<TransferFunction> output_feedback = std::nullopt;
   // And its realization from [r, y] (the reference and the measured output) to u, which
-  // the loop's steady state reads: r enters such a law otherwise than through e = r - y.
+  // the loop's steady state and the lifted loop read: r enters such a law otherwise than
+  // through e = r - y. A law that gives it gives output_feedback too.
   std::optional<StateSpace> reference_and_output = std::nullopt;
 };
 
