@@ -1,6 +1,10 @@
 #include "cosim/analysis/cascade_loop_gains.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <numbers>
 
 #include "analysis/lifted_loop.hpp"
 #include "cosim/analysis/multirate_poles.hpp"
@@ -132,7 +136,106 @@ TransferFunction inner_closed_plant(LiftedLoop& lifted, const SampledController&
   return minimal_transfer_function(P);
 }
 
+// L(z) = Y (zI - F)^-1 G over a period: its return difference's least singular value.
+class ReturnDifferenceMap {
+ public:
+  ReturnDifferenceMap(Eigen::MatrixXd F, Eigen::MatrixXd G, Eigen::MatrixXd Y, double period_s)
+      : F_(std::move(F)), G_(std::move(G)), Y_(std::move(Y)), period_s_(period_s) {}
+
+  double least_singular_value(double w_rad_s) const {
+    using Complex = std::complex<double>;
+    const Complex z = std::polar(1.0, w_rad_s * period_s_);
+    const Eigen::Index n = F_.rows(), m = G_.cols();
+    const Eigen::MatrixXcd zI_F = z * Eigen::MatrixXcd::Identity(n, n) - F_.cast<Complex>();
+    const Eigen::MatrixXcd L = Y_.cast<Complex>() * zI_F.partialPivLu().solve(G_.cast<Complex>());
+    const Eigen::MatrixXcd I_L = Eigen::MatrixXcd::Identity(m, m) + L;
+    return Eigen::JacobiSVD<Eigen::MatrixXcd>(I_L).singularValues().minCoeff();
+  }
+
+ private:
+  Eigen::MatrixXd F_, G_, Y_;
+  double period_s_;
+};
+
+// The least s over (0, pi/T]: 100 frequencies a decade over the five decades below pi/T,
+// then a golden-section search in log w between the best one's neighbours.
+std::pair<double, double> least_over_frequency(const ReturnDifferenceMap& map, double period_s) {
+  constexpr int kPerDecade = 100, kDecades = 5;
+  const double nyquist = std::numbers::pi / period_s;
+  const auto w_at = [&](double i) { return nyquist * std::pow(10.0, i / kPerDecade - kDecades); };
+  int best = 0;
+  double least = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= kPerDecade * kDecades; ++i) {
+    const double s = map.least_singular_value(w_at(i));
+    if (s < least) least = s, best = i;
+  }
+  double low = std::max(0.0, best - 1.0), high = std::min(1.0 * kPerDecade * kDecades, best + 1.0);
+  const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
+  for (int iteration = 0; iteration < 60; ++iteration) {
+    const double a = high - ratio * (high - low), b = low + ratio * (high - low);
+    if (map.least_singular_value(w_at(a)) < map.least_singular_value(w_at(b))) {
+      high = b;
+    } else {
+      low = a;
+    }
+  }
+  const double w = w_at((low + high) / 2.0), s = map.least_singular_value(w);
+  return s < least ? std::pair{s, w} : std::pair{least, w_at(best)};
+}
+
 }  // namespace
+
+double ReturnDifference::gain_margin_low_db() const {
+  return -20.0 * std::log10(1.0 + *least_singular_value);
+}
+
+double ReturnDifference::gain_margin_high_db() const {
+  const double s = *least_singular_value;
+  return s >= 1.0 ? std::numeric_limits<double>::infinity() : -20.0 * std::log10(1.0 - s);
+}
+
+double ReturnDifference::phase_margin_deg() const {
+  const double s = *least_singular_value;
+  return s >= 2.0 ? 180.0 : 2.0 * std::asin(s / 2.0) * 180.0 / std::numbers::pi;
+}
+
+std::vector<ReturnDifference> return_differences(const LinearLoop& loop) {
+  const std::vector<SampledController>& controllers = loop.controllers;
+  std::vector<ReturnDifference> differences;
+  std::optional<LiftedLoop> lifted;  // built for the first controller that has one
+  const std::vector<bool> reaches = reaching_inputs(controllers);
+  for (std::size_t k = 0; k < controllers.size(); ++k) {
+    const SampledController& c = controllers[k];
+    if (c.command_count() == 1) continue;
+    const LoopSides sides = sides_of(controllers, k, reaches);
+    ReturnDifference d{c.name, simtime_to_seconds(c.period), std::nullopt, 0.0,
+                       refusal(controllers, k, sides)};
+    if (d.refusal.empty() && c.delay != 0) {
+      d.refusal = controller_called(c) +
+                  " has a computation delay: its commands are not broken together yet";
+    }
+    if (d.refusal.empty()) {
+      if (!lifted) lifted.emplace(loop);
+      // k does not tick: its holds keep the commands written at the break over the period.
+      std::vector<bool> ticking = sides.ticking;
+      ticking[k] = false;
+      const Eigen::MatrixXd after = lifted->across(c.offset, c.period, ticking, std::nullopt);
+      const std::vector<Eigen::Index> moved = lifted->moved_states(ticking);
+      const auto commands = static_cast<Eigen::Index>(c.command_count());
+      std::vector<Eigen::Index> holds;
+      Eigen::MatrixXd Y(commands, std::ssize(moved));
+      for (Eigen::Index i = 0; i < commands; ++i) {
+        holds.push_back(lifted->hold(k, i));
+        Y.row(i) = lifted->state_feedback(k, i)(moved);
+      }
+      const ReturnDifferenceMap map(after(moved, moved), after(moved, holds), std::move(Y),
+                                    d.period_s);
+      std::tie(d.least_singular_value, d.at_rad_s) = least_over_frequency(map, d.period_s);
+    }
+    differences.push_back(std::move(d));
+  }
+  return differences;
+}
 
 std::vector<CascadeLoopGain> cascade_loop_gains(const LinearLoop& loop) {
   const std::vector<SampledController>& controllers = loop.controllers;

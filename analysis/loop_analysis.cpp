@@ -81,6 +81,7 @@ LoopAnalysis analyze_loop(const ScenarioRun& run) {
       a.cascade_loops.push_back({std::move(l.name), l.period_s, std::move(analysed),
                                  std::move(l.refusal), std::move(l.command)});
     }
+    a.return_differences = return_differences(loop);
   } else {
     a.closed_loop = loop_poles(run);
   }

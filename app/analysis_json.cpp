@@ -108,6 +108,21 @@ json cascade_loop_json(const CascadeLoopAnalysis& l) {
   return j;
 }
 
+json return_difference_json(const ReturnDifference& d) {
+  json j{{"name", d.name}, {"period", d.period_s}};
+  if (!d.least_singular_value) {
+    j["refusal"] = d.refusal;
+    return j;
+  }
+  const double high = d.gain_margin_high_db();
+  j["least_singular_value"] = *d.least_singular_value;
+  j["at_rad_s"] = d.at_rad_s;
+  j["gain_margin_low_db"] = d.gain_margin_low_db();
+  j["gain_margin_high_db"] = std::isinf(high) ? json("infinite") : json(high);
+  j["phase_margin_deg"] = d.phase_margin_deg();
+  return j;
+}
+
 json frequency_specs_json(const std::vector<FrequencySpecResult>& specs) {
   json out = json::array();
   for (const FrequencySpecResult& s : specs) {
@@ -204,6 +219,11 @@ json analysis_json(const LoopAnalysis& a) {
     j["loop_gains"] = json::array();
     for (const CascadeLoopAnalysis& l : a.cascade_loops)
       j["loop_gains"].push_back(cascade_loop_json(l));
+  }
+  if (!a.return_differences.empty()) {
+    j["return_differences"] = json::array();
+    for (const ReturnDifference& d : a.return_differences)
+      j["return_differences"].push_back(return_difference_json(d));
   }
   return j;
 }

@@ -230,6 +230,23 @@ void print_cascade_loop(std::ostream& out, const CascadeLoopAnalysis& l) {
   print_loop_gain_lines(out, *l.loop_gain);
 }
 
+// A controller with several commands broken at all of them (cascade_loop_gains.hpp).
+void print_return_difference(std::ostream& out, const ReturnDifference& d) {
+  const std::string head = d.name.empty() ? "" : d.name + ": ";
+  if (!d.least_singular_value) return title(out, "return diff", head + "none: " + d.refusal);
+  title(out, "return diff",
+        head + "I + L(z) at T = " + number_text(d.period_s) +
+            " s, broken at all its commands at once, the loops inside and beside closed");
+  line(out, "least sigma",
+       number_text(*d.least_singular_value) + " at " + number_text(d.at_rad_s) + " rad/s");
+  const double high = d.gain_margin_high_db();
+  line(out, "margins",
+       "every command's gain within [" + number_text(d.gain_margin_low_db()) + ", " +
+           (std::isinf(high) ? std::string("inf") : number_text(high)) +
+           "] dB, or its phase within +-" + number_text(d.phase_margin_deg()) +
+           " deg, all at once");
+}
+
 void print_frequency_specs(std::ostream& out, const std::vector<FrequencySpecResult>& specs) {
   title(out, "specs", "frequency domain, on the loop gain");
   for (const FrequencySpecResult& s : specs) {
@@ -318,6 +335,7 @@ void print_analysis(std::ostream& out, const LoopAnalysis& a) {
           "none: several controllers have no one loop to break; each loop's own follows");
   }
   for (const CascadeLoopAnalysis& l : a.cascade_loops) print_cascade_loop(out, l);
+  for (const ReturnDifference& d : a.return_differences) print_return_difference(out, d);
   if (!a.specs.empty()) print_frequency_specs(out, a.specs);
 }
 

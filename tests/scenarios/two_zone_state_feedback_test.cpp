@@ -8,6 +8,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
+#include <limits>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -118,6 +120,49 @@ TEST_CASE("each heater's loop broken at its command, the other closed, has the c
   CHECK(a.specs[0].value.note ==
         "the controller gives several commands: a gain per command, broken one at a time "
         "(cosim analyze)");
+}
+
+TEST_CASE("both heaters broken at once: the return difference's least singular value",
+          "[scenarios][mimo]") {
+  // Broken at q1 and q2 together, L(z) = K (zI - Ad)^-1 Bd (2 x 2). The least singular value
+  // of I + L(exp(j w T)) over (0, pi/T]: the reported one must be sigma at its frequency, and
+  // a scan of 20000 frequencies finds none smaller; it bounds the simultaneous margins.
+  const auto [Ad, Bd] = test::zones_over(T);
+  Eigen::Matrix2d K;
+  K << 3.5, 0.5, 0.5, 8.5;
+  const auto sigma = [&](double w) {
+    const std::complex<double> z = std::polar(1.0, w * T);
+    const Eigen::Matrix2cd L =
+        K.cast<std::complex<double>>() *
+        (z * Eigen::Matrix2cd::Identity() - Ad.cast<std::complex<double>>()).inverse() *
+        Bd.cast<std::complex<double>>();
+    // sigma_min as the root of the least eigenvalue of (I + L)^H (I + L).
+    const Eigen::MatrixXcd I_L = Eigen::Matrix2cd::Identity() + L;
+    return std::sqrt(
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(I_L.adjoint() * I_L).eigenvalues()(0));
+  };
+  const ScenarioRun run(load_scenario(kFile));
+  const std::vector<ReturnDifference> d = return_differences(run.linear_loop());
+  REQUIRE(d.size() == 1);
+  REQUIRE(d[0].least_singular_value);
+  const double s = *d[0].least_singular_value;
+  CHECK(d[0].period_s == T);
+  CHECK(s == Approx(sigma(d[0].at_rad_s)).epsilon(1e-12));
+  const double nyquist = std::numbers::pi / T;
+  double scanned = std::numeric_limits<double>::infinity();
+  for (int i = 1; i <= 20000; ++i) scanned = std::min(scanned, sigma(nyquist * i / 20000.0));
+  CHECK(s <= scanned + 1e-12);
+  CHECK(s == Approx(scanned).epsilon(1e-6));
+  CHECK(d[0].gain_margin_low_db() == Approx(-20.0 * std::log10(1.0 + s)).epsilon(1e-12));
+  CHECK(d[0].phase_margin_deg() ==
+        Approx(2.0 * std::asin(s / 2.0) * 180.0 / std::numbers::pi).epsilon(1e-12));
+
+  // With a computation delay the commands would be broken at their pending values: refused.
+  const ScenarioRun delayed(load_scenario(kFile, {"controller.delay=0.1"}));
+  const std::vector<ReturnDifference> refused = return_differences(delayed.linear_loop());
+  REQUIRE(refused.size() == 1);
+  CHECK_FALSE(refused[0].least_singular_value);
+  CHECK_THAT(refused[0].refusal, Catch::Contains("computation delay"));
 }
 
 TEST_CASE("the equilibrium is the state feedback's law at rest on both heaters",

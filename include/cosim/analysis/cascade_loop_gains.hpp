@@ -51,4 +51,30 @@ struct CascadeLoopGain {
 // when T_k spans more than kMaxLiftedTicks ticks of the shortest closed period.
 std::vector<CascadeLoopGain> cascade_loop_gains(const LinearLoop& loop);
 
+// A controller with several commands broken at all of them at once, the loops inside and
+// beside it closed as above: L(z) = K P(z), commands x commands, from its held commands to
+// the K x it feeds back at its next tick. The least singular value s of the return
+// difference I + L(exp(j w T)) over (0, pi/T] says how far the loop is from instability in
+// every channel together, which loop-at-a-time margins cannot (Lehtomaki, Sandell and
+// Athans, IEEE TAC 1981): independent gains within [1/(1 + s), 1/(1 - s)], or phases
+// within +-2 asin(s/2), in all the commands at once keep the loop stable.
+struct ReturnDifference {
+  std::string name;                            // the controller's
+  double period_s = 0.0;                       // T [s], z's period
+  std::optional<double> least_singular_value;  // s; none: refusal says why
+  double at_rad_s = 0.0;                       // where s is reached
+  std::string refusal;
+
+  // The margins s guarantees for every command at once: gains in dB (low <= 0 <= high;
+  // high infinite for s >= 1) and phase in degrees (180 for s >= 2).
+  double gain_margin_low_db() const;
+  double gain_margin_high_db() const;
+  double phase_margin_deg() const;
+};
+
+// One per controller of loop.controllers with several commands. None for a controller
+// with a computation delay (its commands would be broken at its pending commands), or
+// where its loop-at-a-time gains have none.
+std::vector<ReturnDifference> return_differences(const LinearLoop& loop);
+
 }  // namespace cosim

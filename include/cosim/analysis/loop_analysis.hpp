@@ -82,6 +82,8 @@ struct LoopAnalysis {
   std::optional<LoopGainAnalysis> loop_gain;
   // Several controllers: each loop's own, outer loops first (the whole has none).
   std::vector<CascadeLoopAnalysis> cascade_loops;
+  // Each controller with several commands broken at all of them at once.
+  std::vector<ReturnDifference> return_differences;
   std::vector<FrequencySpecResult> specs;  // the scenario's frequency-domain ones, in order
 };
 
