@@ -75,6 +75,10 @@ bool is_frequency_spec(const SpecCheck& spec) {
   return std::find(names.begin(), names.end(), spec.metric) != names.end();
 }
 
+bool is_return_difference_spec(const SpecCheck& spec) {
+  return spec.metric == "return_difference_min";
+}
+
 FrequencySpecValue evaluate_frequency_spec(const SpecCheck& spec, const TransferFunction& L) {
   if (spec.metric != "phase_margin_min") return loop_gain_extreme(spec, L);
   const StabilityMargins m = stability_margins(L);

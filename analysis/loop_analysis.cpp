@@ -28,12 +28,31 @@ PlantModel plant_model(const ScenarioRun& run) {
 
 // Each frequency-domain spec on its loop's gain: the scenario's loop, or the loop of the
 // controller it names (spec.loop, one of `loops`).
+// return_difference_min on the return difference of the controller it names ("" for the
+// single controller:).
+FrequencySpecValue return_difference_value(const SpecCheck& spec,
+                                           const std::vector<ReturnDifference>& differences) {
+  for (const ReturnDifference& d : differences) {
+    if (d.name != spec.loop) continue;
+    if (!d.least_singular_value) return {std::nan(""), std::nullopt, d.refusal};
+    return {*d.least_singular_value, d.at_rad_s, {}};
+  }
+  return {std::nan(""), std::nullopt,
+          "the loop is no controller with several commands: it has no return difference"};
+}
+
 std::vector<FrequencySpecResult> frequency_specs(const std::vector<SpecCheck>& specs,
                                                  const std::optional<LoopGainAnalysis>& gain,
-                                                 const std::vector<CascadeLoopAnalysis>& loops) {
+                                                 const std::vector<CascadeLoopAnalysis>& loops,
+                                                 const std::vector<ReturnDifference>& differences) {
   std::vector<FrequencySpecResult> results;
   for (const SpecCheck& spec : specs) {
     if (!is_frequency_spec(spec)) continue;
+    if (is_return_difference_spec(spec)) {
+      const FrequencySpecValue v = return_difference_value(spec, differences);
+      results.push_back({spec, v, spec.passes(v.value)});
+      continue;
+    }
     const std::optional<LoopGainAnalysis>* read = &gain;
     std::string refusal = "the loop has no loop gain";
     static const std::optional<LoopGainAnalysis> kNone;
@@ -87,7 +106,8 @@ LoopAnalysis analyze_loop(const ScenarioRun& run) {
   }
   const std::optional<LoopGain> gain = loop_gain(run);
   if (gain) a.loop_gain = LoopGainAnalysis{*gain, stability_margins(gain->L)};
-  a.specs = frequency_specs(run.scenario().specs, a.loop_gain, a.cascade_loops);
+  a.specs =
+      frequency_specs(run.scenario().specs, a.loop_gain, a.cascade_loops, a.return_differences);
   return a;
 }
 

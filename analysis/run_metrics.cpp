@@ -62,9 +62,15 @@ RunMetrics trace_metrics(const Scenario& scenario, const LoopTrace& loop, const 
   return m;
 }
 
-// A frequency-domain spec on the scenario's loop gain, or on its loop's in a cascade.
+// A frequency-domain spec on the scenario's loop gain, or on its loop's in a cascade; a
+// return difference's on its controller's.
 double frequency_value(const SpecCheck& spec, const std::optional<TransferFunction>& loop_gain,
                        const NamedLoops& loops) {
+  if (is_return_difference_spec(spec)) {
+    const std::optional<double> s =
+        loops.least_singular_value ? loops.least_singular_value(spec.loop) : std::nullopt;
+    return s.value_or(kNaN);
+  }
   const std::optional<TransferFunction> L =
       spec.loop.empty() ? loop_gain : loops.loop_gain(spec.loop);
   return L ? evaluate_frequency_spec(spec, *L).value : kNaN;
@@ -223,18 +229,30 @@ RunStatus RunEvaluation::status() const {
 
 NamedLoops named_loops(const ScenarioRun& run) {
   const Scenario& s = run.scenario();
-  if (s.outer_controllers.empty()) return {};
-  // Every loop's gain at once (each is a lifting of the loops inside it), kept by the
-  // lookup; only when a spec reads one.
-  const bool reads_gains = std::any_of(s.specs.begin(), s.specs.end(), [](const SpecCheck& spec) {
-    return !spec.loop.empty() && is_frequency_spec(spec);
+  const auto any_spec = [&](auto reads) {
+    return std::any_of(s.specs.begin(), s.specs.end(), reads);
+  };
+  const bool reads_differences = any_spec(is_return_difference_spec);
+  if (s.outer_controllers.empty() && !reads_differences) return {};
+  // Every loop's gain at once (each is a lifting of the loops inside it), and every return
+  // difference, kept by the lookups; only when a spec reads one.
+  const bool reads_gains = any_spec([](const SpecCheck& spec) {
+    return !spec.loop.empty() && is_frequency_spec(spec) && !is_return_difference_spec(spec);
   });
   auto gains = std::make_shared<const std::vector<CascadeLoopGain>>(
       reads_gains ? cascade_loop_gains(run.linear_loop()) : std::vector<CascadeLoopGain>());
+  auto differences = std::make_shared<const std::vector<ReturnDifference>>(
+      reads_differences ? return_differences(run.linear_loop()) : std::vector<ReturnDifference>());
   return {[&run](const std::string& loop) -> const OutputPoints& { return run.loop_points(loop); },
           [gains](const std::string& loop) -> std::optional<TransferFunction> {
             for (const CascadeLoopGain& g : *gains) {
               if (g.name == loop && g.command.empty() && g.gain) return g.gain->L;
+            }
+            return std::nullopt;
+          },
+          [differences](const std::string& loop) -> std::optional<double> {
+            for (const ReturnDifference& d : *differences) {
+              if (d.name == loop) return d.least_singular_value;
             }
             return std::nullopt;
           }};

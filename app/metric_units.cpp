@@ -14,7 +14,7 @@ struct MetricUnit {
   Unit unit;
 };
 
-constexpr std::array<MetricUnit, 17> kUnits{{{"rise_time", Unit::seconds},
+constexpr std::array<MetricUnit, 18> kUnits{{{"rise_time", Unit::seconds},
                                              {"settling_time_5", Unit::seconds},
                                              {"settling_time_2", Unit::seconds},
                                              {"peak_time", Unit::seconds},
@@ -25,6 +25,7 @@ constexpr std::array<MetricUnit, 17> kUnits{{{"rise_time", Unit::seconds},
                                              {"loop_gain_min", Unit::decibels},
                                              {"loop_gain_max", Unit::decibels},
                                              {"amplitude_ratio", Unit::ratio},
+                                             {"return_difference_min", Unit::ratio},
                                              {"peak", Unit::of_y},
                                              {"steady_state_error", Unit::of_y},
                                              {"disturbance_peak", Unit::of_y},

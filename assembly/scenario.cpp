@@ -404,7 +404,8 @@ const std::vector<std::string>& parameterized_metric_names() {
 }
 
 const std::vector<std::string>& frequency_metric_names() {
-  static const std::vector<std::string> names{"loop_gain_min", "loop_gain_max", "phase_margin_min"};
+  static const std::vector<std::string> names{"loop_gain_min", "loop_gain_max", "phase_margin_min",
+                                              "return_difference_min"};
   return names;
 }
 

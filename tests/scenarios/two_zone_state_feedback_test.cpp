@@ -122,7 +122,7 @@ TEST_CASE("each heater's loop broken at its command, the other closed, has the c
         "(cosim analyze)");
 }
 
-TEST_CASE("both heaters broken at once: the return difference's least singular value",
+TEST_CASE("both heaters broken at once: the return difference's least singular value and its spec",
           "[scenarios][mimo]") {
   // Broken at q1 and q2 together, L(z) = K (zI - Ad)^-1 Bd (2 x 2). The least singular value
   // of I + L(exp(j w T)) over (0, pi/T]: the reported one must be sigma at its frequency, and
@@ -156,6 +156,30 @@ TEST_CASE("both heaters broken at once: the return difference's least singular v
   CHECK(d[0].gain_margin_low_db() == Approx(-20.0 * std::log10(1.0 + s)).epsilon(1e-12));
   CHECK(d[0].phase_margin_deg() ==
         Approx(2.0 * std::asin(s / 2.0) * 180.0 / std::numbers::pi).epsilon(1e-12));
+
+  // A spec on it, in the run's verdicts and in analyze's specs alike.
+  const test::FinishedRun r =
+      test::run_to_end(kFile, {"specs=[{metric: return_difference_min, min: 0.8}, "
+                               "{metric: return_difference_min, min: 0.95}]"});
+  REQUIRE(r.verdicts.size() == 2);
+  CHECK(r.verdicts[0].value == Approx(s).epsilon(1e-12));
+  CHECK(r.verdicts[0].pass);
+  CHECK_FALSE(r.verdicts[1].pass);
+  const LoopAnalysis a = analyze_loop(*r.run);
+  REQUIRE(a.specs.size() == 2);
+  CHECK(a.specs[0].value.value == Approx(s).epsilon(1e-12));
+  REQUIRE(a.specs[0].value.at_rad_s);
+  CHECK(*a.specs[0].value.at_rad_s == d[0].at_rad_s);
+  CHECK(a.specs[0].pass);
+  CHECK_FALSE(a.specs[1].pass);
+  // On a loop of one command there is none: it fails, saying so.
+  const test::FinishedRun one = test::run_to_end(
+      kZones, {"specs=[{metric: return_difference_min, min: 0.5, loop: heater2}]"});
+  REQUIRE(one.verdicts.size() == 1);
+  CHECK_FALSE(one.verdicts[0].pass);
+  const LoopAnalysis b = analyze_loop(*one.run);
+  REQUIRE(b.specs.size() == 1);
+  CHECK_THAT(b.specs[0].value.note, Catch::Contains("no controller with several commands"));
 
   // With a computation delay the commands would be broken at their pending values: refused.
   const ScenarioRun delayed(load_scenario(kFile, {"controller.delay=0.1"}));

@@ -1,7 +1,8 @@
 // The frequency-domain specs (docs/metrics.md), checked on the linear loop gain L rather
 // than on the trace: loop_gain_min (the least 20 log10 |L| over a frequency range),
 // loop_gain_max (the greatest) and phase_margin_min (the phase margin in deg). A discrete
-// loop is evaluated up to its Nyquist frequency pi/T only.
+// loop is evaluated up to its Nyquist frequency pi/T only. And return_difference_min, on a
+// several-command controller's return difference I + L(z) (cascade_loop_gains.hpp).
 #pragma once
 
 #include <optional>
@@ -20,6 +21,10 @@ struct FrequencySpecValue {
 };
 
 bool is_frequency_spec(const SpecCheck& spec);
+
+// return_difference_min: the least singular value of a several-command controller's return
+// difference (cascade_loop_gains.hpp), not a property of one L; evaluated where that is.
+bool is_return_difference_spec(const SpecCheck& spec);
 
 FrequencySpecValue evaluate_frequency_spec(const SpecCheck& spec, const TransferFunction& L);
 

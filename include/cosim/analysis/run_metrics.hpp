@@ -43,6 +43,9 @@ std::vector<std::string> reported_metric_names(const Scenario& scenario);
 struct NamedLoops {
   std::function<const OutputPoints&(const std::string& loop)> points;
   std::function<std::optional<TransferFunction>(const std::string& loop)> loop_gain;
+  // The least singular value of the return difference of the controller with several
+  // commands the spec names ("" for the single controller:); none without one.
+  std::function<std::optional<double>(const std::string& loop)> least_singular_value = nullptr;
 };
 
 // The frequency-domain specs read loop_gain (loop_gain(run)); without one they are NaN.
