@@ -170,13 +170,18 @@ std::pair<double, double> least_over_frequency(const ReturnDifferenceMap& map, d
     if (s < least) least = s, best = i;
   }
   double low = std::max(0.0, best - 1.0), high = std::min(1.0 * kPerDecade * kDecades, best + 1.0);
+  // Each step keeps one of the two inner points and its value: one evaluation a step.
   const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
+  const auto at = [&](double i) { return map.least_singular_value(w_at(i)); };
+  double a = high - ratio * (high - low), b = low + ratio * (high - low);
+  double sa = at(a), sb = at(b);
   for (int iteration = 0; iteration < 60; ++iteration) {
-    const double a = high - ratio * (high - low), b = low + ratio * (high - low);
-    if (map.least_singular_value(w_at(a)) < map.least_singular_value(w_at(b))) {
-      high = b;
+    if (sa < sb) {
+      high = b, b = a, sb = sa;
+      a = high - ratio * (high - low), sa = at(a);
     } else {
-      low = a;
+      low = a, a = b, sa = sb;
+      b = low + ratio * (high - low), sb = at(b);
     }
   }
   const double w = w_at((low + high) / 2.0), s = map.least_singular_value(w);
