@@ -12,6 +12,8 @@ endif()
 
 option(COSIM_WERROR "Treat compiler warnings as errors" OFF)
 option(COSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Line tables keep stack traces' file:line and build about a third faster than -g (CI uses it).
+option(COSIM_LINE_TABLES "Debug information as line tables only (-g1)" OFF)
 option(COSIM_BUILD_TESTS "Build the Catch2 tests" ON)
 option(COSIM_BUILD_BENCH "Build the benchmarks" ON)
 option(COSIM_BUILD_APP "Build the cosim command (OFF: only the libraries)" ON)
@@ -38,6 +40,10 @@ target_compile_options(cosim_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                                                -Wno-sign-conversion)
 if(COSIM_WERROR)
   target_compile_options(cosim_options INTERFACE -Werror)
+endif()
+if(COSIM_LINE_TABLES)
+  # Comes after the build type's -g, and the last -g level given wins.
+  target_compile_options(cosim_options INTERFACE -g1)
 endif()
 if(COSIM_SANITIZE)
   target_compile_options(cosim_options INTERFACE -fsanitize=address,undefined

@@ -12,6 +12,7 @@
 #                               clang++ and -DCOSIM_FUZZ=ON, no tests, no benchmarks
 #   environment: COSIM_BUILD_DIR (default build), COSIM_BUILD_TYPE, COSIM_WERROR=1,
 #                COSIM_SANITIZE=1 (AddressSanitizer + UndefinedBehaviorSanitizer),
+#                COSIM_LINE_TABLES=1 (debug information as line tables only: a faster build),
 #                COSIM_EXTRA_PACKAGES (more Debian packages, e.g. clang-format),
 #                COSIM_FUZZ_CMAKE_ARGS (more CMake options for build-fuzz/, e.g. a compiler launcher)
 set -euo pipefail
@@ -76,5 +77,6 @@ cmake -S "$root" -B "$build_dir" -G Ninja \
   -DCMAKE_BUILD_TYPE="${COSIM_BUILD_TYPE:-RelWithDebInfo}" \
   -DCOSIM_BUILD_TESTS="$tests" \
   -DCOSIM_WERROR="$([ "${COSIM_WERROR:-0}" = 1 ] && echo ON || echo OFF)" \
-  -DCOSIM_SANITIZE="$([ "${COSIM_SANITIZE:-0}" = 1 ] && echo ON || echo OFF)" >/dev/null
+  -DCOSIM_SANITIZE="$([ "${COSIM_SANITIZE:-0}" = 1 ] && echo ON || echo OFF)" \
+  -DCOSIM_LINE_TABLES="$([ "${COSIM_LINE_TABLES:-0}" = 1 ] && echo ON || echo OFF)" >/dev/null
 echo "setup: configured $build_dir ($([ "$tests" = ON ] && echo "with" || echo "without") the tests)"
