@@ -100,7 +100,8 @@ std::string refusal(const std::vector<SampledController>& controllers, std::size
 // with a computation delay to its pending command, written to the hold at t_k + delay (the
 // old value gone either way), then the closed loops (inside and beside it, and k's other
 // commands) run over [t_k, t_k + T_k); y is what k feeds back at its next tick, its
-// measurement (C(z) acts on -y) or a state feedback's K_i x (u_i = -K_i x). With the delay,
+// measurement (C(z) acts on -y), or with several commands or a state feedback what it feeds
+// back for command i, -u_i (LiftedLoop::fed_back: K_i x for a state feedback). With the delay,
 // the hold's old value is a state of P_k. On the states
 // that moves only: the frozen ones (the outer loops', k's law state) stay at rest from rest, and
 // left in they would be modes at z = 1 beside an integrator's, which the minimal realization cannot
@@ -123,7 +124,7 @@ TransferFunction inner_closed_plant(LiftedLoop& lifted, const SampledController&
   // written at k's tick before anything reads it, as k's other commands are) is no state of
   // P_k: left in, it would be a pole at 0 that rounding keeps from cancelling.
   const Eigen::RowVectorXd y =
-      c.state_gain ? lifted.state_feedback(k, command) : lifted.measurement(k);
+      c.state_gain || c.command_count() > 1 ? lifted.fed_back(k, command) : lifted.measurement(k);
   std::erase_if(moved, [&](Eigen::Index m) {
     return m != written && after.col(m).isZero(0.0) && y(m) == 0.0;
   });
@@ -221,18 +222,21 @@ std::vector<ReturnDifference> return_differences(const LinearLoop& loop) {
     }
     if (d.refusal.empty()) {
       if (!lifted) lifted.emplace(loop);
-      // k does not tick: its holds keep the commands written at the break over the period.
+      // k ticks with every command broken: its law's state (an observer's) moves, its holds
+      // keep the commands written at the break over the period.
       std::vector<bool> ticking = sides.ticking;
-      ticking[k] = false;
-      const Eigen::MatrixXd after = lifted->across(c.offset, c.period, ticking, std::nullopt);
-      const std::vector<Eigen::Index> moved = lifted->moved_states(ticking);
+      ticking[k] = true;
+      const Eigen::MatrixXd after =
+          lifted->across(c.offset, c.period, ticking, BrokenCommand{k, std::nullopt});
       const auto commands = static_cast<Eigen::Index>(c.command_count());
       std::vector<Eigen::Index> holds;
+      for (Eigen::Index i = 0; i < commands; ++i) holds.push_back(lifted->hold(k, i));
+      std::vector<Eigen::Index> moved = lifted->moved_states(ticking);
+      std::erase_if(moved, [&](Eigen::Index m) {
+        return std::find(holds.begin(), holds.end(), m) != holds.end();
+      });
       Eigen::MatrixXd Y(commands, std::ssize(moved));
-      for (Eigen::Index i = 0; i < commands; ++i) {
-        holds.push_back(lifted->hold(k, i));
-        Y.row(i) = lifted->state_feedback(k, i)(moved);
-      }
+      for (Eigen::Index i = 0; i < commands; ++i) Y.row(i) = lifted->fed_back(k, i)(moved);
       const ReturnDifferenceMap map(after(moved, moved), after(moved, holds), std::move(Y),
                                     d.period_s);
       std::tie(d.least_singular_value, d.at_rad_s) = least_over_frequency(map, d.period_s);
@@ -264,6 +268,8 @@ std::vector<CascadeLoopGain> cascade_loop_gains(const LinearLoop& loop) {
             inner_closed_plant(*lifted, c, k, sides.ticking, static_cast<Eigen::Index>(i));
         if (c.state_gain) {
           gain.gain = LoopGain{std::move(plant), alone ? "K (zI - Ad)^-1 Bd" : "K P_inner(z)"};
+        } else if (c.command_count() > 1) {  // the law's own states are in P_inner already
+          gain.gain = LoopGain{std::move(plant), "C_obs(z) P_inner(z)"};
         } else if (c.law->error_feedback) {
           gain.gain = LoopGain{series(*c.law->error_feedback, plant),
                                alone ? "C(z) P_zoh(z)" : "C(z) P_inner(z)"};

@@ -36,7 +36,8 @@ std::string lifting_refusal(const SampledController& c) {
   if (!c.law || !reference_and_measurement_law(*c.law))
     return controller_called(c) +
            " has no linear law (C(z) on r - y, an observer's, or u = -K x + kr r)";
-  if (c.command_count() > 1)
+  if (static_cast<std::size_t>(reference_and_measurement_law(*c.law)->outputs()) !=
+      c.command_count())
     return controller_called(c) + " gives several commands from a law of one";
   return "";
 }
@@ -110,6 +111,15 @@ Eigen::RowVectorXd LiftedLoop::state_feedback(std::size_t j, Eigen::Index i) con
   return Kx;
 }
 
+Eigen::RowVectorXd LiftedLoop::fed_back(std::size_t j, Eigen::Index i) const {
+  if (controllers_[j].state_gain) return state_feedback(j, i);
+  // -u_i = -(C_c,i x_c + D_m,i m) with r = 0.
+  const StateSpace& law = *laws_[j];
+  Eigen::RowVectorXd minus_u = -law.D(i, 1) * measurement(j);
+  minus_u.segment(law_states_[j], law.states()) -= law.C.row(i);
+  return minus_u;
+}
+
 namespace {
 
 // Whether t is one of offset + k period (k any integer).
@@ -121,8 +131,11 @@ bool on_series(SimTime t, SimTime offset, SimTime period) { return (t - offset) 
 // reference. `instant` holds the state as it is so far at t (earlier writes and ticks
 // there) over the state just before t, from which the plant's outputs are measured.
 void LiftedLoop::tick(std::size_t j, Eigen::MatrixXd& instant,
-                      std::optional<Eigen::Index> open) const {
+                      const std::optional<BrokenCommand>& broken) const {
   const SampledController& c = controllers_[j];
+  const auto is_open = [&](Eigen::Index i) {
+    return broken && broken->controller == j && (!broken->command || *broken->command == i);
+  };
   // The reference as a row: the set-point's (0), or an earlier hold as it is at t.
   Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(size_);
   if (c.reference) r = instant.row(hold(*c.reference));
@@ -130,7 +143,8 @@ void LiftedLoop::tick(std::size_t j, Eigen::MatrixXd& instant,
   if (c.state_gain) {
     // u_i = -K_i x + kr_i r: x is continuous, the same before t and at t.
     for (Eigen::Index i = 0; i < c.state_gain->rows(); ++i) {
-      if (i != open) instant.row(written + i) = c.law->reference_gain[i] * r - state_feedback(j, i);
+      if (!is_open(i))
+        instant.row(written + i) = c.law->reference_gain[i] * r - state_feedback(j, i);
     }
     return;
   }
@@ -140,7 +154,10 @@ void LiftedLoop::tick(std::size_t j, Eigen::MatrixXd& instant,
   // Both from the law's state before the tick: u = C_c x_c + D_r r + D_m m, x_c' = A_c x_c +
   // B_r r + B_m m.
   const Eigen::MatrixXd before = instant.middleRows(xc, nc);
-  instant.row(written) = law.C * before + law.D(0, 0) * r + law.D(0, 1) * m;
+  for (Eigen::Index i = 0; i < law.outputs(); ++i) {
+    if (!is_open(i))
+      instant.row(written + i) = law.C.row(i) * before + law.D(i, 0) * r + law.D(i, 1) * m;
+  }
   instant.middleRows(xc, nc) = law.A * before + law.B.col(0) * r + law.B.col(1) * m;
 }
 
@@ -164,7 +181,7 @@ Eigen::MatrixXd LiftedLoop::at(SimTime t, const std::vector<bool>& ticking,
   for (std::size_t j = 0; j < controllers_.size(); ++j) {
     const SampledController& c = controllers_[j];
     if (ticking[j] && on_series(t, c.offset, c.period)) {
-      tick(j, instant, is_broken(j) ? std::optional(broken->command) : std::nullopt);
+      tick(j, instant, broken);
     }
   }
   return instant;

@@ -38,7 +38,7 @@ std::string controller_called(const SampledController& c);
 // An error feedback C on e = reference - m as a law over [reference, m]: [C, -C].
 StateSpace error_feedback_law(const TransferFunction& C);
 
-// A law's realization over [reference, measured output] to its one command: an error
+// A law's realization over [reference, measured output] to its commands: an error
 // feedback's [C, -C], or an observer-based law's own (ControlLaw::reference_and_output);
 // none for a state feedback or a law without either.
 std::optional<StateSpace> reference_and_measurement_law(const ControlLaw& law);
@@ -49,12 +49,13 @@ std::optional<StateSpace> reference_and_measurement_law(const ControlLaw& law);
 // drive plant inputs of their own.
 std::string lifting_refusal(const SampledController& c);
 
-// A loop broken at one command of a controller: that command's hold (or, with a delay,
-// its pending command) is the input. The controller writes its delayed commands whether it
-// ticks or not; ticking, it writes all its commands but this one.
+// A loop broken at one command of a controller, or at all of them: that command's hold (or,
+// with a delay, its pending command) is the input. The controller writes its delayed
+// commands whether it ticks or not; ticking, it updates its law's state and writes all its
+// commands but the broken ones.
 struct BrokenCommand {
   std::size_t controller;
-  Eigen::Index command = 0;
+  std::optional<Eigen::Index> command = 0;  // none: every command
 };
 
 class LiftedLoop {
@@ -71,6 +72,10 @@ class LiftedLoop {
   Eigen::RowVectorXd measurement(std::size_t j) const;
   // What a state feedback j feeds back for its i-th command, K_i x, as a row over the state.
   Eigen::RowVectorXd state_feedback(std::size_t j, Eigen::Index i) const;
+  // What controller j feeds back for its i-th command, -u_i with the reference at 0, as a
+  // row over the state just before its tick: a state feedback's K_i x, a law's
+  // -(C_c,i x_c + D_m,i y_j).
+  Eigen::RowVectorXd fed_back(std::size_t j, Eigen::Index i) const;
 
   // The states that ticking the controllers j with ticking[j] moves: the plant's, those
   // controllers' law states, holds and pending commands, and the sensors' readings, in the
@@ -92,8 +97,9 @@ class LiftedLoop {
   Eigen::MatrixXd at(SimTime t, const std::vector<bool>& ticking,
                      const std::optional<BrokenCommand>& broken) const;
   // Controller j's tick into the instant's map so far (rows: the state after what came
-  // before at t, over the state just before t), leaving command `open` as it is.
-  void tick(std::size_t j, Eigen::MatrixXd& instant, std::optional<Eigen::Index> open) const;
+  // before at t, over the state just before t), leaving its broken commands as they are.
+  void tick(std::size_t j, Eigen::MatrixXd& instant,
+            const std::optional<BrokenCommand>& broken) const;
   Eigen::MatrixXd advance(SimTime h);
 
   const std::vector<SampledController>& controllers_;

@@ -172,11 +172,13 @@ std::optional<SteadyState::Rest> SteadyState::solve(const Eigen::VectorXd& w) co
     if (C.is_discrete()) M.block(xc, xc, nc, nc).diagonal().array() -= 1.0;
     M.middleRows(xc, nc) += C.B.col(0) * R + C.B.col(1) * Y;
     b.segment(xc, nc) = -(C.B.col(0) * reference + C.B.col(1) * m0);
-    // u - C_c x_c - D_r rho - D_m m = 0
-    M.row(ui) -= C.D(0, 0) * R + C.D(0, 1) * Y;
-    M.block(ui, xc, 1, nc) -= C.C;
-    M(ui, ui) += 1.0;
-    b(ui) = C.D(0, 0) * reference + C.D(0, 1) * m0;
+    // u_i - C_c,i x_c - D_r,i rho - D_m,i m = 0, a row per command
+    for (Index i = 0; i < C.outputs(); ++i) {
+      M.row(ui + i) -= C.D(i, 0) * R + C.D(i, 1) * Y;
+      M.block(ui + i, xc, 1, nc) -= C.C.row(i);
+      M(ui + i, ui + i) += 1.0;
+      b(ui + i) = C.D(i, 0) * reference + C.D(i, 1) * m0;
+    }
   }
   const double y_offset = P.D.row(kOutput).dot(w);
 

@@ -146,7 +146,9 @@ void print_controller(std::ostream& out, const ControllerModel& c,
   if (d.contains("loops")) return print_loops(out, d["loops"]);
   std::string text = d.at("type").get<std::string>();
   if (d.contains("period")) text += ", period " + number_text(d["period"]) + " s";
-  if (d.contains("design")) text += ", " + d["design"].at("method").get<std::string>();
+  // A design of K has a method; with K given only an observer's design may be there.
+  if (d.contains("design") && d["design"].contains("method"))
+    text += ", " + d["design"]["method"].get<std::string>();
   if (d.contains("discretize")) text += ", discretize " + d["discretize"].get<std::string>();
   title(out, "controller", text);
   const json& c_of_s = d.contains("design") ? d["design"].value("c_of_s", json()) : json();

@@ -333,20 +333,25 @@ struct AssembledController {
   std::optional<FeedbackRoute> route;
 };
 
-// A controller of s built for the plant from its command input to the output it feeds
-// back (to_measured: that model for the scenario's measured output, already made for the
-// loop). An outer loop of a cascade acts on the closed inner loops instead, which no model
-// here is: a design from the plant's model is refused for it (ControllerContext).
+// A controller of s built for the plant from its command input (or its several commands'
+// inputs) to the output it feeds back (to_measured: the model from the command input to
+// the scenario's measured output, already made for the loop). An outer loop of a cascade
+// acts on the closed inner loops instead, which no model here is: a design from the
+// plant's model is refused for it (ControllerContext).
 AssembledController build_controller(const Scenario& s, const ControllerSpec& c, const Plant& plant,
                                      std::size_t command_input, const StateSpace& to_measured,
                                      const ControllerRegistry& registry, bool outer_loop) {
   const std::optional<FeedbackRoute> route = feedback_route(s, c, plant);
   const std::size_t fed_back = route ? route->output : *plant.find_output(measured_output(s));
+  std::vector<std::size_t> inputs{command_input};
+  for (const std::string& further : c.further_commands)
+    inputs.push_back(*plant.find_input(further));
   const StateSpace continuous =
-      route ? siso_plant_model(plant, command_input, fed_back) : to_measured;
+      route || inputs.size() > 1 ? plant_model(plant, inputs, fed_back) : to_measured;
   const StateSpace zoh = c2d(continuous, c.period_s, DiscretizationMethod::zoh);
+  const StateSpace first_command{zoh.A, zoh.B.col(0), zoh.C, zoh.D.col(0), zoh.period_s};
   const ControlledPlant controlled{
-      plant.state_names(), continuous, zoh, minimal_transfer_function(zoh),
+      plant.state_names(), continuous, zoh, minimal_transfer_function(first_command),
       outer_loop ? "an outer loop of a cascade acts on the closed inner loops; give its gains"
                  : ""};
   ControllerBuild b = make_controller(c, controlled, registry);

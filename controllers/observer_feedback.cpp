@@ -6,6 +6,7 @@
 #include "cosim/core/error.hpp"
 #include "cosim/lti/pole_placement.hpp"
 #include "cosim/lti/state_space.hpp"
+#include "gains_json.hpp"
 #include "roots_json.hpp"
 
 namespace cosim {
@@ -43,7 +44,7 @@ Eigen::MatrixXd observer_error_matrix(const StateSpace& zoh, ObserverForm form,
 }
 
 ObserverFeedback::ObserverFeedback(StateSpace zoh, ObserverForm form, Eigen::VectorXd L,
-                                   Eigen::RowVectorXd K, double kr,
+                                   Eigen::MatrixXd K, Eigen::VectorXd kr,
                                    Eigen::VectorXd initial_estimate,
                                    std::vector<std::string> state_names)
     : zoh_(std::move(zoh)),
@@ -51,56 +52,72 @@ ObserverFeedback::ObserverFeedback(StateSpace zoh, ObserverForm form, Eigen::Vec
       form_(form),
       L_(std::move(L)),
       K_(std::move(K)),
-      kr_(kr),
+      kr_(std::move(kr)),
       x_hat_(std::move(initial_estimate)),
-      x_bar_(x_hat_.size()) {
+      x_bar_(x_hat_.size()),
+      u_(Eigen::VectorXd::Zero(K_.rows())) {
   const Eigen::Index n = zoh_.A.rows();
-  if (zoh_.B.cols() != 1 || zoh_.C.rows() != 1) {
-    throw InputError("observer: the plant model must have one input and one output");
+  if (zoh_.C.rows() != 1) throw InputError("observer: the plant model must have one output");
+  if (K_.rows() == 0 || zoh_.B.cols() != K_.rows() || kr_.size() != K_.rows()) {
+    throw InputError("observer: the plant model has " + std::to_string(zoh_.B.cols()) +
+                     " inputs, K " + std::to_string(K_.rows()) + " rows and kr " +
+                     std::to_string(kr_.size()) + " entries: one each per command");
   }
   if (!zoh_.D.isZero()) {
     throw InputError(
         "observer: the measured output depends on the command directly (feedthrough D), "
         "which the observer's model x(k+1) = Ad x + Bd u, y = C x leaves out");
   }
-  if (L_.size() != n || K_.size() != n || x_hat_.size() != n ||
+  if (L_.size() != n || K_.cols() != n || x_hat_.size() != n ||
       state_names_.size() != static_cast<std::size_t>(n)) {
     throw InputError(
         "observer: L, K, the initial estimate and the state names need one entry per state (" +
         std::to_string(n) + ")");
   }
-  if (!L_.allFinite() || !K_.allFinite() || !x_hat_.allFinite() || !std::isfinite(kr_)) {
+  if (!L_.allFinite() || !K_.allFinite() || !x_hat_.allFinite() || !kr_.allFinite()) {
     throw InputError("observer: L, K, kr and the initial estimate must be finite");
   }
 }
 
-double ObserverFeedback::update(double reference, std::span<const double> measured_output) {
-  const double y = measured_output[0];
+void ObserverFeedback::step(double reference, double y) {
   const auto C = zoh_.C.row(0);
   if (form_ == ObserverForm::current) {
     // x_bar(0) is the initial estimate itself: there is no command before the first tick.
     if (started_) {
       x_bar_.noalias() = zoh_.A * x_hat_;
-      x_bar_ += zoh_.B.col(0) * u_previous_;
+      x_bar_.noalias() += zoh_.B * u_;  // u_ is still u(k-1)
     } else {
       x_bar_ = x_hat_;
     }
     x_hat_ = x_bar_ + L_ * (y - C.dot(x_bar_));
-    u_previous_ = -K_.dot(x_hat_) + kr_ * reference;
+    u_.noalias() = -K_ * x_hat_;
+    u_ += kr_ * reference;
     started_ = true;
-    return u_previous_;
+    return;
   }
-  const double u = -K_.dot(x_hat_) + kr_ * reference;
+  u_.noalias() = -K_ * x_hat_;
+  u_ += kr_ * reference;
   const double innovation = y - C.dot(x_hat_);
   x_bar_.noalias() = zoh_.A * x_hat_;
-  x_hat_ = x_bar_ + zoh_.B.col(0) * u + L_ * innovation;
-  return u;
+  x_hat_.noalias() = zoh_.B * u_;
+  x_hat_ += x_bar_ + L_ * innovation;
+}
+
+double ObserverFeedback::update(double reference, std::span<const double> measured_output) {
+  step(reference, measured_output[0]);
+  return u_[0];
+}
+
+void ObserverFeedback::update_commands(double reference, std::span<const double> measured_output,
+                                       std::span<double> commands) {
+  step(reference, measured_output[0]);
+  for (Eigen::Index i = 0; i < u_.size(); ++i) commands[static_cast<std::size_t>(i)] = u_[i];
 }
 
 std::optional<ControlLaw> ObserverFeedback::control_law() const {
-  const Eigen::Index n = zoh_.A.rows();
+  const Eigen::Index n = zoh_.A.rows(), m = K_.rows();
   const Eigen::MatrixXd& Ad = zoh_.A;
-  const Eigen::VectorXd Bd = zoh_.B.col(0);
+  const Eigen::MatrixXd& Bd = zoh_.B;
   const Eigen::RowVectorXd Cd = zoh_.C.row(0);
   const Eigen::MatrixXd BK = Bd * K_;
   const Eigen::MatrixXd LC = L_ * Cd;
@@ -109,37 +126,36 @@ std::optional<ControlLaw> ObserverFeedback::control_law() const {
   StateSpace c;
   if (form_ == ObserverForm::predictive) {
     // x_c = x_hat: x_hat+ = (Ad - Bd K - L C) x_hat + L y.
-    c = {Ad - BK - LC, L_, K_, Eigen::MatrixXd::Zero(1, 1), zoh_.period_s};
+    c = {Ad - BK - LC, L_, K_, Eigen::MatrixXd::Zero(m, 1), zoh_.period_s};
   } else {
     // x_c = x_bar: x_hat = L y + (I - L C) x_bar, x_bar+ = (Ad - Bd K) x_hat.
     const Eigen::MatrixXd I_LC = Eigen::MatrixXd::Identity(n, n) - LC;
     c = {(Ad - BK) * I_LC, (Ad - BK) * L_, K_ * I_LC, K_ * L_, zoh_.period_s};
   }
-  StateSpace from_r_and_y{c.A, Eigen::MatrixXd(n, 2), -c.C, Eigen::MatrixXd(1, 2), c.period_s};
+  StateSpace from_r_and_y{c.A, Eigen::MatrixXd(n, 2), -c.C, Eigen::MatrixXd(m, 2), c.period_s};
   from_r_and_y.B << Bd * kr_, c.B;
-  from_r_and_y.D << kr_, -c.D(0, 0);
+  from_r_and_y.D << kr_, -c.D;
   // Around the plant, u = -(C_c x_c + D_c C x): x+ = (Ad - Bd D_c C) x - Bd C_c x_c and
   // x_c+ = A_c x_c + B_c C x.
   Eigen::MatrixXd closed(2 * n, 2 * n);
   closed << Ad - Bd * c.D * Cd, -Bd * c.C, c.B * Cd, c.A;
   ControlLaw law;
   law.closed_loop = std::move(closed);
-  law.output_feedback = to_transfer_function(c);
+  if (m == 1) law.output_feedback = to_transfer_function(c);
   law.reference_and_output = std::move(from_r_and_y);
   return law;
 }
 
 nlohmann::json ObserverFeedback::describe() const {
   const Eigen::VectorXcd poles = observer_error_matrix(zoh_, form_, L_).eigenvalues();
-  // K and L in the model's state order, which `states` names (the listed order may differ).
-  return {{"type", "state_feedback"},
-          {"states", state_names_},
-          {"K", to_vector(K_.transpose())},
-          {"kr", kr_},
-          {"observer",
-           {{"form", form_ == ObserverForm::current ? "current" : "predictive"},
-            {"L", to_vector(L_)},
-            {"poles", roots_json(Roots(poles.begin(), poles.end()))}}}};
+  // K and L in the model's state order, which `states` names (the listed order may differ);
+  // with several commands K by rows and kr a list, as the scenario gives them.
+  nlohmann::json d{{"type", "state_feedback"}, {"states", state_names_}};
+  write_gains(d, K_, kr_);
+  d["observer"] = {{"form", form_ == ObserverForm::current ? "current" : "predictive"},
+                   {"L", to_vector(L_)},
+                   {"poles", roots_json(Roots(poles.begin(), poles.end()))}};
+  return d;
 }
 
 }  // namespace cosim

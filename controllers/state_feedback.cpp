@@ -8,6 +8,7 @@
 #include "cosim/core/error.hpp"
 #include "cosim/core/parameter_matrix.hpp"
 #include "cosim/lti/pole_placement.hpp"
+#include "gains_json.hpp"
 #include "roots_json.hpp"
 
 namespace cosim {
@@ -40,12 +41,9 @@ void StateFeedback::update_commands(double reference, std::span<const double> st
 }
 
 nlohmann::json StateFeedback::describe() const {
-  if (K_.rows() == 1) {
-    return {{"type", "state_feedback"}, {"K", to_vector(K_.row(0).transpose())}, {"kr", kr_[0]}};
-  }
-  nlohmann::json rows = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < K_.rows(); ++i) rows.push_back(to_vector(K_.row(i).transpose()));
-  return {{"type", "state_feedback"}, {"K", rows}, {"kr", to_vector(kr_)}};
+  nlohmann::json d{{"type", "state_feedback"}};
+  write_gains(d, K_, kr_);
+  return d;
 }
 
 std::optional<ControlLaw> StateFeedback::control_law() const {
@@ -84,10 +82,11 @@ Roots desired_poles(ParameterMap& p, double period_s) {
   return poles;
 }
 
-// K in the order of `states` and kr, given or designed, with the design for reports.
+// K (a row per command, a column per listed state, in the order of `states`) and kr (one
+// per command), given or designed, with the design for reports.
 struct Gains {
-  Eigen::RowVectorXd K;
-  double kr = 0.0;
+  Eigen::MatrixXd K;
+  Eigen::VectorXd kr;
   nlohmann::json design;
 };
 
@@ -105,7 +104,7 @@ Gains state_feedback_gains(ParameterMap& p, const ControllerContext& context,
     if (kr_auto) p.fail("kr", "auto needs a design (poles or poles_s), not given gains K");
     p.allow("poles");
     p.allow("poles_s");
-    return {to_eigen(K).transpose(), kr, nullptr};
+    return {to_eigen(K).transpose(), Eigen::VectorXd::Constant(1, kr), nullptr};
   }
   p.allow("K");
   if (states.size() != plant_states.size()) {
@@ -131,21 +130,22 @@ Gains state_feedback_gains(ParameterMap& p, const ControllerContext& context,
   }
   // The requested z-plane poles, for the figures that mark them next to the achieved ones.
   return {K,
-          reference_gain_value,
+          Eigen::VectorXd::Constant(1, reference_gain_value),
           {{"method", "pole placement on the ZOH model"},
            {"states", states},
            {"requested_poles", roots_json(requested)}}};
 }
 
-// The entries of a row given in the order of `listed` (samplers of plant states), in the
+// The columns of `listed_columns`, one per listed state (a sampler of a plant state), in the
 // plant's state order.
-Eigen::VectorXd in_plant_order(const Eigen::VectorXd& listed_values,
+Eigen::MatrixXd in_plant_order(const Eigen::MatrixXd& listed_columns,
                                const std::vector<Sampler>& listed) {
-  Eigen::VectorXd v(listed_values.size());
+  Eigen::MatrixXd m(listed_columns.rows(), listed_columns.cols());
   for (std::size_t i = 0; i < listed.size(); ++i) {
-    v[static_cast<Eigen::Index>(listed[i].index())] = listed_values[static_cast<Eigen::Index>(i)];
+    m.col(static_cast<Eigen::Index>(listed[i].index())) =
+        listed_columns.col(static_cast<Eigen::Index>(i));
   }
-  return v;
+  return m;
 }
 
 // observer.initial_estimate: a mapping state -> value; the states not named start at 0.
@@ -165,7 +165,7 @@ Eigen::VectorXd initial_estimate(ParameterMap& m, const std::vector<std::string>
 }
 
 // state_feedback with an `observer`: the gains act on the estimates of every plant state,
-// and the controller samples the measured output alone.
+// and the controller samples the measured output alone. Its model has an input per command.
 ControllerBuild with_observer(ControllerContext& context, const std::vector<Sampler>& listed,
                               const Gains& gains, ControllerBuild b) {
   ParameterMap& p = context.parameters;
@@ -189,8 +189,8 @@ ControllerBuild with_observer(ControllerContext& context, const std::vector<Samp
   nlohmann::json observer_design{{"form", form_name}};
   require_one_of(m, "L");
   if (m.has("L")) {
-    const std::vector<double> given = gains_for(m, "L", listed.size());
-    L = in_plant_order(to_eigen(given), listed);
+    const Eigen::RowVectorXd given = to_eigen(gains_for(m, "L", listed.size())).transpose();
+    L = in_plant_order(given, listed).transpose();
     m.allow("poles");
     m.allow("poles_s");
   } else {
@@ -207,7 +207,7 @@ ControllerBuild with_observer(ControllerContext& context, const std::vector<Samp
   }
   const Eigen::VectorXd x0 = initial_estimate(m, plant_states);
   m.reject_unknown_keys();
-  const Eigen::RowVectorXd K = in_plant_order(gains.K.transpose(), listed).transpose();
+  const Eigen::MatrixXd K = in_plant_order(gains.K, listed);
   try {
     b.controller = std::make_unique<ObserverFeedback>(zoh, form, L, K, gains.kr, x0, plant_states);
   } catch (const InputError& e) {
@@ -221,22 +221,21 @@ ControllerBuild with_observer(ControllerContext& context, const std::vector<Samp
 // state_feedback with several commands: K a matrix given by rows, one per command, and kr
 // a list, one per command. A design by poles is refused: over several inputs the poles do
 // not fix K.
-ControllerBuild with_several_commands(ControllerContext& context, std::vector<Sampler> samplers) {
+Gains gains_by_rows(ControllerContext& context, std::size_t states) {
   ParameterMap& p = context.parameters;
-  for (const char* key : {"poles", "poles_s", "observer"}) {
+  for (const char* key : {"poles", "poles_s"}) {
     if (p.has(key)) {
-      p.fail(key, std::string("with several commands, give K by rows: ") +
-                      (std::string(key) == "observer"
-                           ? "an observer acts on one command"
-                           : "the poles do not fix a gain over several inputs"));
+      p.fail(key,
+             "with several commands, give K by rows: the poles do not fix a gain over "
+             "several inputs");
     }
   }
   if (!p.has("K")) p.fail_here("give K, a row of gains per command");
   const Eigen::MatrixXd K = parameter_matrix(p, "K", PlainList::row);
   const auto commands = static_cast<Eigen::Index>(context.commands);
-  if (K.rows() != commands || K.cols() != static_cast<Eigen::Index>(samplers.size())) {
+  if (K.rows() != commands || K.cols() != static_cast<Eigen::Index>(states)) {
     p.fail("K", "is " + std::to_string(K.rows()) + " x " + std::to_string(K.cols()) + ": " +
-                    std::to_string(commands) + " commands x " + std::to_string(samplers.size()) +
+                    std::to_string(commands) + " commands x " + std::to_string(states) +
                     " states expected");
   }
   const std::vector<double> kr = p.numbers("kr");
@@ -244,29 +243,25 @@ ControllerBuild with_several_commands(ControllerContext& context, std::vector<Sa
     p.fail("kr", "has " + std::to_string(kr.size()) + " gains for " +
                      std::to_string(context.commands) + " commands");
   }
-  ControllerBuild b;
-  b.samplers = std::move(samplers);
-  b.controller = std::make_unique<StateFeedback>(K, to_eigen(kr));
-  return b;
+  return {K, to_eigen(kr), nullptr};
 }
 
 }  // namespace
 
 ControllerBuild make_state_feedback(ControllerContext& context) {
   ParameterMap& p = context.parameters;
-  const std::vector<Sampler> state_samplers_listed =
-      state_samplers(p, "states", context.plant.state_names);
-  if (context.commands > 1) return with_several_commands(context, state_samplers_listed);
-  Gains gains = state_feedback_gains(p, context, state_samplers_listed);
+  const std::vector<Sampler> listed = state_samplers(p, "states", context.plant.state_names);
+  Gains gains = context.commands > 1 ? gains_by_rows(context, listed.size())
+                                     : state_feedback_gains(p, context, listed);
   ControllerBuild b;
   b.design = std::move(gains.design);
   if (!p.has("observer")) {
     p.allow("observer");
-    b.samplers = state_samplers_listed;
+    b.samplers = listed;
     b.controller = std::make_unique<StateFeedback>(gains.K, gains.kr);
     return b;
   }
-  return with_observer(context, state_samplers_listed, gains, std::move(b));
+  return with_observer(context, listed, gains, std::move(b));
 }
 
 }  // namespace cosim

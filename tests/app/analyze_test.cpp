@@ -393,6 +393,18 @@ TEST_CASE("analyze on a cascade reports each loop's gain and margins, broken at 
   CHECK(!analyze_json("lead_discretization.yaml").contains("loop_gains"));
 }
 
+TEST_CASE("analyze prints an observer's loop over two commands, its K given", "[app][analyze]") {
+  // The design holds only the observer's (K is given): the controller line has no method.
+  // The numbers are those tests/scenarios/two_zone_observer_test.cpp checks against the
+  // recursion of plant and observer.
+  const std::string text = analyze_text("../generic/two_zone_observer.yaml", {}, false);
+  CHECK_THAT(text,
+             Catch::Contains("controller   state_feedback, period 0.5 s\n") &&
+                 Catch::Contains("loop gain    q1: L(z) = C_obs(z) P_inner(z) at T = 0.5 s") &&
+                 Catch::Contains("loop gain    q2: L(z) = C_obs(z) P_inner(z) at T = 0.5 s") &&
+                 Catch::Contains("least sigma  0.117311 at 0.533678 rad/s"));
+}
+
 TEST_CASE("analyze --bode on a cascade writes each loop's bode_NAME.csv; --plot is refused",
           "[app][analyze][cascade]") {
   const cosim::test::TempDir dir;

@@ -83,8 +83,8 @@ TEST_CASE("the estimation error of a running loop follows the error matrix's pow
     const Eigen::MatrixXd Phi = form == ObserverForm::predictive
                                     ? Eigen::MatrixXd(zoh.A - L * zoh.C)
                                     : Eigen::MatrixXd(zoh.A - L * zoh.C * zoh.A);
-    ObserverFeedback controller(zoh, form, L, seed_K(), 171.6021, Eigen::Vector3d::Zero(),
-                                kStateNames);
+    ObserverFeedback controller(zoh, form, L, seed_K(), Eigen::VectorXd::Constant(1, 171.6021),
+                                Eigen::Vector3d::Zero(), kStateNames);
     Eigen::VectorXd x = x0;
     Eigen::VectorXd e0;
     Eigen::MatrixXd Phi_k = Eigen::MatrixXd::Identity(3, 3);
@@ -118,7 +118,59 @@ TEST_CASE("an unobservable plant or a model with feedthrough is refused", "[obse
                     Catch::Contains("not observable from the measured output"));
   StateSpace through = antenna_zoh();
   through.D(0, 0) = 0.5;
-  CHECK_THROWS_WITH(ObserverFeedback(through, ObserverForm::current, Eigen::Vector3d::Zero(),
-                                     seed_K(), 1.0, Eigen::Vector3d::Zero(), kStateNames),
-                    Catch::Contains("feedthrough D"));
+  CHECK_THROWS_WITH(
+      ObserverFeedback(through, ObserverForm::current, Eigen::Vector3d::Zero(), seed_K(),
+                       Eigen::VectorXd::Ones(1), Eigen::Vector3d::Zero(), kStateNames),
+      Catch::Contains("feedthrough D"));
+  // Two rows of K for a model of one input.
+  CHECK_THROWS_WITH(ObserverFeedback(antenna_zoh(), ObserverForm::current, Eigen::Vector3d::Zero(),
+                                     Eigen::MatrixXd::Zero(2, 3), Eigen::VectorXd::Ones(2),
+                                     Eigen::Vector3d::Zero(), kStateNames),
+                    Catch::Contains("one each per command"));
+}
+
+TEST_CASE("with two commands the estimation error still follows the error matrix's powers",
+          "[observer]") {
+  // The two thermal zones of scenarios/generic/two_zone_observer.yaml at T = 0.5 s, both
+  // heaters as inputs, y = T1: Ad, Bd from expm of [[A, B], [0, 0]] T.
+  constexpr double T = 0.5;
+  Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
+  M.topLeftCorner<2, 2>() << -0.15, 0.05, 0.025, -0.075;
+  M.topRightCorner<2, 2>() << 0.1, 0.0, 0.0, 0.05;
+  const Eigen::Matrix4d E = (M * T).exp();
+  const StateSpace zoh{E.topLeftCorner<2, 2>(), E.topRightCorner<2, 2>(),
+                       Eigen::RowVector2d(1.0, 0.0), Eigen::RowVector2d::Zero(), T};
+  const Eigen::Matrix2d K = (Eigen::Matrix2d() << 3.5, 0.5, 0.5, 8.5).finished();
+  const Eigen::Vector2d kr(5.0, 10.0);
+  const Roots poles{0.5, 0.6};
+  for (const ObserverForm form : {ObserverForm::predictive, ObserverForm::current}) {
+    const Eigen::VectorXd L = observer_gain(zoh, form, poles);
+    const Eigen::MatrixXd Phi = form == ObserverForm::predictive
+                                    ? Eigen::MatrixXd(zoh.A - L * zoh.C)
+                                    : Eigen::MatrixXd(zoh.A - L * zoh.C * zoh.A);
+    CHECK(eigenvalues(Phi)[0].real() == Approx(0.5).epsilon(1e-9));
+    CHECK(eigenvalues(Phi)[1].real() == Approx(0.6).epsilon(1e-9));
+    ObserverFeedback controller(zoh, form, L, K, kr, Eigen::Vector2d::Zero(), {"T1", "T2"});
+    REQUIRE(controller.command_count() == 2);
+    Eigen::Vector2d x(1.0, -1.0);  // K: the observer starts at 0
+    Eigen::VectorXd e0;
+    Eigen::MatrixXd Phi_k = Eigen::MatrixXd::Identity(2, 2);
+    for (int k = 0; k < 40; ++k) {
+      const double r = 5.0;  // K
+      const Eigen::VectorXd before = controller.estimate();
+      const std::vector<double> y{(zoh.C * x)(0)};
+      std::vector<double> u(2);
+      controller.update_commands(r, y, u);
+      const Eigen::VectorXd used =
+          form == ObserverForm::predictive ? before : controller.estimate();
+      const Eigen::VectorXd e = x - used;
+      if (k == 0) e0 = e;
+      CHECK((e - Phi_k * e0).norm() <= 1e-9 * e0.norm());
+      const Eigen::Vector2d expected = -K * used + kr * r;
+      CHECK(u[0] == Approx(expected(0)).margin(1e-9));
+      CHECK(u[1] == Approx(expected(1)).margin(1e-9));
+      Phi_k = Phi * Phi_k;
+      x = zoh.A * x + zoh.B * Eigen::Vector2d(u[0], u[1]);
+    }
+  }
 }

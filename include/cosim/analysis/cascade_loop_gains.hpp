@@ -18,7 +18,9 @@
 // before it writes, so P_k is strictly proper. A loop with none closed around it (the
 // innermost of a cascade) has P_k the plant from its input to its feedback through the
 // hold: L = C(z) P_zoh(z). A state feedback k feeds back K x (u = -K x + kr r): P_k runs to
-// K x at its next tick, and L_k = P_k (K (zI - Ad)^-1 Bd with none closed around it).
+// K x at its next tick, and L_k = P_k (K (zI - Ad)^-1 Bd with none closed around it). A
+// law with several commands (an observer's) ticks for the others, so its own state is in
+// P_k, which runs to -u_i at its next tick: L_k = P_k.
 #pragma once
 
 #include <optional>
@@ -53,8 +55,9 @@ std::vector<CascadeLoopGain> cascade_loop_gains(const LinearLoop& loop);
 
 // A controller with several commands broken at all of them at once, the loops inside and
 // beside it closed as above: L(z) = K P(z), commands x commands, from its held commands to
-// the K x it feeds back at its next tick. The least singular value s of the return
-// difference I + L(exp(j w T)) over (0, pi/T] says how far the loop is from instability in
+// the K x it feeds back at its next tick (an observer-based law updates its estimate and
+// writes nothing: L(z) = C_obs(z) P(z), to -u at its next tick). The least singular value s of the
+// return difference I + L(exp(j w T)) over (0, pi/T] says how far the loop is from instability in
 // every channel together, which loop-at-a-time margins cannot (Lehtomaki, Sandell and
 // Athans, IEEE TAC 1981): independent gains within [1/(1 + s), 1/(1 - s)], or phases
 // within +-2 asin(s/2), in all the commands at once keep the loop stable.

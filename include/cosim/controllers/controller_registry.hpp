@@ -20,18 +20,19 @@
 
 namespace cosim {
 
-// The plant as a controller's design sees it: the loop from the command input to the
-// measured output (through the sensor's anti-aliasing filter when there is one), computed
+// The plant as a controller's design sees it: the loop from the command input (or inputs) to
+// the measured output (through the sensor's anti-aliasing filter when there is one), computed
 // once by the assembly.
 struct ControlledPlant {
   std::vector<std::string> state_names;  // what a Sampler of Source::state indexes
   // The continuous model; absent for a plant in discrete time.
   std::optional<StateSpace> continuous;
   // The model at the controller period: the continuous one sampled through the zero-order
-  // hold, or the discrete plant itself. States in state_names order.
+  // hold, or the discrete plant itself. States in state_names order; an input per command
+  // (the first command's alone but with `commands`).
   StateSpace discrete;
-  // Its transfer function from the minimal realization (without the modes the output does
-  // not see), as the loop sees the plant (lti/minimal_realization.hpp).
+  // Its transfer function from the first command, from the minimal realization (without the
+  // modes the output does not see), as the loop sees the plant (lti/minimal_realization.hpp).
   TransferFunction discrete_loop;
   // Why these models are not what the controller acts on, when they are not: an outer
   // loop of a cascade acts on the closed inner loops. "" when they are.

@@ -1,7 +1,7 @@
-// State feedback u = -K x_hat + kr r on the estimates of a discrete Luenberger observer
-// that reads only the measured output (the scenario's output through the sensor), so that
-// a state-feedback design runs as on hardware, without sampling the plant's states. The
-// observer runs on the plant's exact ZOH model at the controller period,
+// State feedback u = -K x_hat + kr r (one command, or several) on the estimates of a discrete
+// Luenberger observer that reads only the measured output (the scenario's output through the
+// sensor), so that a state-feedback design runs as on hardware, without sampling the plant's
+// states. The observer runs on the plant's exact ZOH model at the controller period,
 //   x(k+1) = Ad x(k) + Bd u(k),  y(k) = C x(k),
 // in one of the two forms of Franklin, Powell & Workman (Digital Control of Dynamic
 // Systems, 8.2):
@@ -35,22 +35,27 @@ Eigen::MatrixXd observer_error_matrix(const StateSpace& zoh, ObserverForm form,
 
 class ObserverFeedback final : public DiscreteController {
  public:
-  // zoh: single input, single output, no feedthrough D (the sample at a tick sees the
-  // output before the hold changes, and the model would need u(k-1) there). K and L and
-  // initial_estimate have one entry per state of zoh, in its state order. Throws
-  // InputError when the sizes disagree or a value is not finite.
+  // zoh: one input per command (u = -K x_hat + kr r, a row of K and an entry of kr each),
+  // one output, no feedthrough D (the sample at a tick sees the output before the holds
+  // change, and the model would need u(k-1) there). L and initial_estimate have one entry
+  // per state of zoh, K one column per state, in its state order. Throws InputError when
+  // the sizes disagree or a value is not finite.
   // state_names (one per state, in the model's order) label K, L and the estimate in
   // describe().
-  ObserverFeedback(StateSpace zoh, ObserverForm form, Eigen::VectorXd L, Eigen::RowVectorXd K,
-                   double kr, Eigen::VectorXd initial_estimate,
+  ObserverFeedback(StateSpace zoh, ObserverForm form, Eigen::VectorXd L, Eigen::MatrixXd K,
+                   Eigen::VectorXd kr, Eigen::VectorXd initial_estimate,
                    std::vector<std::string> state_names);
 
   std::size_t measurement_count() const override { return 1; }
   double update(double reference, std::span<const double> measured_output) override;
+  std::size_t command_count() const override { return static_cast<std::size_t>(K_.rows()); }
+  void update_commands(double reference, std::span<const double> measured_output,
+                       std::span<double> commands) override;
   nlohmann::json describe() const override;
-  // The compensator from y to -u (the observer and K) and, around zoh with r = 0, the
-  // closed loop over [x; x_hat] (predictive) or [x; x_bar] (current): its eigenvalues are
-  // those of Ad - Bd K and of the error matrix (the separation principle).
+  // The law from [r, y] to u and, around zoh with r = 0, the closed loop over [x; x_hat]
+  // (predictive) or [x; x_bar] (current): its eigenvalues are those of Ad - Bd K and of the
+  // error matrix (the separation principle). With one command also the compensator C(z)
+  // from y to -u (the observer and K).
   std::optional<ControlLaw> control_law() const override;
 
   // x_hat(k) after the k-th update for the current form; the estimate the next update
@@ -61,12 +66,15 @@ class ObserverFeedback final : public DiscreteController {
   StateSpace zoh_;
   std::vector<std::string> state_names_;
   ObserverForm form_;
+  // One tick: the estimate and the commands u_ from y.
+  void step(double reference, double y);
+
   Eigen::VectorXd L_;
-  Eigen::RowVectorXd K_;
-  double kr_;
+  Eigen::MatrixXd K_;
+  Eigen::VectorXd kr_;
   Eigen::VectorXd x_hat_;
   Eigen::VectorXd x_bar_;  // the current form's prediction, kept to allocate nothing
-  double u_previous_ = 0.0;
+  Eigen::VectorXd u_;      // the commands of the last tick (the current form's u(k-1))
   bool started_ = false;
 };
 
