@@ -16,14 +16,19 @@ PluginController::~PluginController() { plugin_.destroy(plugin_.instance); }
 
 double PluginController::update(double reference, std::span<const double> measurements) {
   double command = 0.0;
+  update_commands(reference, measurements, {&command, 1});
+  return command;
+}
+
+void PluginController::update_commands(double reference, std::span<const double> measurements,
+                                       std::span<double> commands) {
   const std::int32_t status =
       plugin_.update(plugin_.instance, reference, measurements.data(),
-                     static_cast<std::uint32_t>(measurements.size()), &command, error_.data(),
-                     static_cast<std::uint32_t>(error_.size()));
+                     static_cast<std::uint32_t>(measurements.size()), commands.data(),
+                     error_.data(), static_cast<std::uint32_t>(error_.size()));
   if (status != COSIM_PLUGIN_OK) {
     throw SimulationError("controller " + label_ + ": update failed: " + plugin_message(error_));
   }
-  return command;
 }
 
 namespace {
@@ -45,8 +50,10 @@ ControllerBuild make_plugin_controller(ControllerContext& context) {
   const PluginEntry entry = find_plugin_entry(p);
   ControllerBuild b;
   b.samplers = plugin_samplers(p, context.plant);
+  // What the controller section and this factory read; the rest is the plugin's.
   const nlohmann::json parameters = plugin_parameters(
-      p, {"type", "library", "symbol", "period", "offset", "delay", "jitter", "command", "states"});
+      p, {"type", "library", "symbol", "name", "period", "offset", "delay", "execution", "jitter",
+          "hold", "reference", "feedback", "command", "commands", "states"});
 
   cosim_plugin_controller plugin{};
   std::array<char, 1024> error{};

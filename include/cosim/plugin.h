@@ -28,7 +28,7 @@
 /* The version of this header's structs and functions. Versioning rule: any change of a
  * struct's layout or of a function's meaning gives a new version; the host admits a
  * plugin only when the version the plugin was built with equals its own. */
-#define COSIM_PLUGIN_ABI_VERSION 1
+#define COSIM_PLUGIN_ABI_VERSION 2  /* 2: a controller gives command_count commands */
 
 #define COSIM_PLUGIN_OK 0
 #define COSIM_PLUGIN_FAILED 1
@@ -45,21 +45,27 @@ extern "C" {
 #endif
 
 /* A discrete controller: at each tick of its period it reads the set-point and its
- * measurements and returns the command the zero-order hold applies until the next tick. */
+ * measurements and writes its commands, one per plant input it drives, each held by a
+ * zero-order hold until the next tick. */
 typedef struct cosim_plugin_controller {
   /* COSIM_PLUGIN_ABI_VERSION as the plugin was built. The first field in every version:
    * the host reads it before anything else, even when the entry point failed. */
   uint32_t abi_version;
   /* How many measurements update reads, in the order the scenario lists them. */
   uint32_t measurement_count;
+  /* How many commands update writes: one per plant input the scenario's `command` (one)
+   * or `commands` (a list) names, in its order; the host refuses a count that differs.
+   * 0, as the struct comes zero-filled, counts as 1. */
+  uint32_t command_count;
   /* The plugin's own state, allocated and owned by the plugin; passed back to every
    * call. May be NULL when the plugin keeps none. */
   void* instance;
   /* One tick: `reference` the set-point r, `measurements` the `count` values sampled at
    * this tick (host-owned, valid during the call; count == measurement_count). Writes
-   * the command, in the units of the plant input it drives, into *command. Required. */
+   * the commands, each in the units of the plant input it drives, into commands[0] to
+   * commands[command_count - 1] (host-owned). Required. */
   int32_t (*update)(void* instance, double reference, const double* measurements, uint32_t count,
-                    double* command, char* error, uint32_t error_size);
+                    double* commands, char* error, uint32_t error_size);
   /* Frees the instance. Required. */
   void (*destroy)(void* instance);
 } cosim_plugin_controller;
@@ -113,7 +119,8 @@ typedef struct cosim_plugin_component {
  *   parameters_json   the scenario's mapping of this instance as JSON text (UTF-8,
  *                     NUL-terminated, host-owned, valid during the call), without the
  *                     keys cosim reads itself (type, library, symbol; for a controller
- *                     also period, offset, delay, command and states). Values that read
+ *                     also name, period, offset, delay, execution, jitter, hold,
+ *                     reference, feedback, command, commands and states). Values that read
  *                     as finite numbers are JSON numbers, other scalars JSON strings,
  *                     lists arrays, mappings objects. The plugin refuses keys it does
  *                     not know by failing: cosim cannot check them for it.

@@ -9,6 +9,15 @@
 //   };
 //   COSIM_PLUGIN_CONTROLLER(my_pi, MyPi)
 //
+//   class MyTwoHeaters {  // a controller with several commands (the scenario's commands:)
+//    public:
+//     MyTwoHeaters(const std::string& parameters_json, double period_s);
+//     std::uint32_t measurement_count() const;
+//     std::uint32_t command_count() const;  // its presence selects this update
+//     void update(double reference, const double* measurements, std::uint32_t count,
+//                 double* commands);        // writes command_count() of them
+//   };
+//
 //   class MyLag {  // a plant component
 //    public:
 //     explicit MyLag(const std::string& parameters_json);
@@ -84,12 +93,23 @@ void destroy(void* instance) noexcept {
   delete static_cast<T*>(instance);
 }
 
+template <typename T, typename = void>
+struct has_command_count : std::false_type {};
+template <typename T>
+struct has_command_count<T, std::void_t<decltype(std::declval<const T&>().command_count())>>
+    : std::true_type {};
+
 template <typename T>
 std::int32_t update(void* instance, double reference, const double* measurements,
-                    std::uint32_t count, double* command, char* error,
+                    std::uint32_t count, double* commands, char* error,
                     std::uint32_t error_size) noexcept {
   return guarded(error, error_size, [&] {
-    *command = static_cast<T*>(instance)->update(reference, measurements, count);
+    T& controller = *static_cast<T*>(instance);
+    if constexpr (has_command_count<T>::value) {
+      controller.update(reference, measurements, count, commands);
+    } else {
+      commands[0] = controller.update(reference, measurements, count);
+    }
   });
 }
 
@@ -161,6 +181,11 @@ std::int32_t create_controller(std::uint32_t host_abi_version, const char* param
   return detail::guarded(error, error_size, [&] {
     auto instance = std::make_unique<T>(std::string(parameters_json), period_s);
     controller->measurement_count = static_cast<std::uint32_t>(instance->measurement_count());
+    if constexpr (detail::has_command_count<T>::value) {
+      controller->command_count = static_cast<std::uint32_t>(instance->command_count());
+    } else {
+      controller->command_count = 1;
+    }
     controller->update = &detail::update<T>;
     controller->destroy = &detail::destroy<T>;
     controller->instance = instance.release();

@@ -40,6 +40,35 @@ TEST_CASE("a PI plugin gives the trace of the same PI as a transfer_function", "
   }
 }
 
+TEST_CASE("a plugin with two commands drives both heaters as the built-in state feedback does",
+          "[plugin]") {
+  const std::string file = COSIM_SOURCE_DIR "/scenarios/generic/two_zone_state_feedback.yaml";
+  const auto trace_of = [](const Scenario& s) {
+    ScenarioRun run(s);
+    MemoryLog trace;
+    run.run({&trace});
+    return trace;
+  };
+  const std::string plugin = "controller={type: plugin, period: 0.5, library: " + test_plugin() +
+                             ", symbol: state_feedback_rows, commands: [q1, q2], states: "
+                             "[rooms.T1, rooms.T2], K: [[3.5, 0.5], [0.5, 8.5]], kr: [5.0, 10.0]}";
+  const Scenario with_plugin = load_scenario(file, {plugin});
+  require_same_trace(trace_of(with_plugin), trace_of(load_scenario(file)));
+  // The plugin got its own keys only; the commands and states are cosim's.
+  const ScenarioRun run(with_plugin);
+  CHECK(run.controller_description()["parameters"] ==
+        nlohmann::json{{"K", {{3.5, 0.5}, {0.5, 8.5}}}, {"kr", {5.0, 10.0}}});
+  CHECK(run.controller_description()["commands"] == nlohmann::json{"q1", "q2"});
+  // A plugin of one command given two plant inputs is refused at its commands.
+  CHECK_THROWS_WITH(
+      ScenarioRun(
+          load_scenario(file, {"controller={type: plugin, period: 0.5, library: " + test_plugin() +
+                               ", symbol: pi_controller, commands: [q1, q2], "
+                               "Kp: 1.0, Ki: 1.0}"})),
+      Catch::Contains("controller.commands") &&
+          Catch::Contains("a 'plugin' controller gives 1 command, for 2 plant inputs"));
+}
+
 TEST_CASE("a plugin's library path is read from the scenario's folder", "[plugin]") {
   const TempDir dir;
   const std::string relative = std::filesystem::relative(test_plugin(), dir.path()).string();

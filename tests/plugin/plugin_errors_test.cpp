@@ -63,7 +63,7 @@ TEST_CASE("a plugin built for another ABI version is refused with both versions"
   CHECK_THROWS_WITH(
       ScenarioRun(load_scenario(w.file)),
       Catch::StartsWith(w.at("symbol:") + "controller.symbol: plugin 'future_controller' in '") &&
-          Catch::EndsWith("' was built for plugin ABI version 2; this cosim speaks version 1 "
+          Catch::EndsWith("' was built for plugin ABI version 3; this cosim speaks version 2 "
                           "(rebuild the plugin against its cosim/plugin.h)"));
 }
 

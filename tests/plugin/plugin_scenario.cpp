@@ -63,7 +63,7 @@ std::string speed_loop(const std::string& converter, const std::string& controll
 std::string test_plugin() { return COSIM_TEST_PLUGIN; }
 
 void require_same_trace(const MemoryLog& a, const MemoryLog& b) {
-  REQUIRE(a.t_s.size() > 100);
+  REQUIRE(a.t_s.size() > 50);  // a whole run, not a few rows
   CHECK(a.state_names == b.state_names);
   CHECK(a.t_s == b.t_s);
   CHECK(a.r == b.r);

@@ -125,9 +125,37 @@ class FailingLag : public Lag {
   }
 };
 
+// State feedback with a command per row of K: u_i = -K_i x + kr_i r on the states the
+// scenario lists, with the operations of the built-in `state_feedback` type with
+// `commands` (scenarios/generic/two_zone_state_feedback.yaml's twin).
+class StateFeedbackRows {
+ public:
+  StateFeedbackRows(const std::string& parameters_json, double /*period_s*/) {
+    const nlohmann::json p = read_parameters(parameters_json, {"K", "kr"});
+    K_ = p.at("K").get<std::vector<std::vector<double>>>();
+    kr_ = p.at("kr").get<std::vector<double>>();
+    if (K_.empty() || kr_.size() != K_.size())
+      throw std::invalid_argument("K needs a row and kr an entry per command");
+  }
+  std::uint32_t measurement_count() const { return static_cast<std::uint32_t>(K_[0].size()); }
+  std::uint32_t command_count() const { return static_cast<std::uint32_t>(K_.size()); }
+  void update(double reference, const double* states, std::uint32_t count, double* commands) {
+    for (std::size_t i = 0; i < K_.size(); ++i) {
+      double Kx = 0.0;
+      for (std::uint32_t j = 0; j < count; ++j) Kx += K_[i][j] * states[j];
+      commands[i] = -Kx + kr_[i] * reference;
+    }
+  }
+
+ private:
+  std::vector<std::vector<double>> K_;
+  std::vector<double> kr_;
+};
+
 }  // namespace
 
 COSIM_PLUGIN_CONTROLLER(pi_controller, PiController);
+COSIM_PLUGIN_CONTROLLER(state_feedback_rows, StateFeedbackRows);
 COSIM_PLUGIN_CONTROLLER(throws_in_create, ThrowsInCreate);
 COSIM_PLUGIN_CONTROLLER(throws_in_update, ThrowsInUpdate);
 COSIM_PLUGIN_COMPONENT(lag, Lag);

@@ -118,9 +118,10 @@ TEST_CASE("both heaters from an observer of zone 1 run as the exact recursion do
   }
 }
 
-TEST_CASE("the lifted loop of an observer with two commands has the design's and the observer's "
-          "poles",
-          "[scenarios][mimo][observer]") {
+TEST_CASE(
+    "the lifted loop of an observer with two commands has the design's and the observer's "
+    "poles",
+    "[scenarios][mimo][observer]") {
   const ScenarioRun run(load_scenario(kFile));
   const ObservedZones z = observed_zones(run);
   const MultirateLoopPoles lifted = multirate_loop_poles(run.linear_loop());
@@ -161,7 +162,8 @@ TEST_CASE("each heater's loop broken at its command has the recursion's gain, th
   }
 }
 
-TEST_CASE("both heaters broken at once: the observer's return difference", "[scenarios][mimo][observer]") {
+TEST_CASE("both heaters broken at once: the observer's return difference",
+          "[scenarios][mimo][observer]") {
   // L(z) = Y (zI - F)^-1 G with every command broken, G the plant's Bd: its least singular
   // value over (0, pi/T] against a scan of 20000 frequencies, by an eigen-solve of
   // (I + L)^H (I + L).
@@ -173,10 +175,10 @@ TEST_CASE("both heaters broken at once: the observer's return difference", "[sce
   const auto sigma = [&](double w) {
     using Complex = std::complex<double>;
     const Complex s = std::polar(1.0, w * T);
-    const Eigen::Matrix2cd L = z.Y().cast<Complex>() *
-                               (s * Eigen::Matrix4cd::Identity() - F.cast<Complex>())
-                                   .partialPivLu()
-                                   .solve(G.cast<Complex>());
+    const Eigen::Matrix2cd L =
+        z.Y().cast<Complex>() * (s * Eigen::Matrix4cd::Identity() - F.cast<Complex>())
+                                    .partialPivLu()
+                                    .solve(G.cast<Complex>());
     const Eigen::MatrixXcd I_L = Eigen::Matrix2cd::Identity() + L;
     return std::sqrt(
         Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(I_L.adjoint() * I_L).eigenvalues()(0));
@@ -218,14 +220,14 @@ TEST_CASE("an observer with several commands takes K by rows and its own poles",
                     Catch::Contains("two_zone_observer.yaml") &&
                         Catch::Contains("controller.poles") &&
                         Catch::Contains("the poles do not fix a gain over several inputs"));
-  CHECK_THROWS_WITH(build("controller.K=[[3.5, 0.5]]"),
-                    Catch::Contains("controller.K") &&
-                        Catch::Contains("2 commands x 2 states expected"));
+  CHECK_THROWS_WITH(
+      build("controller.K=[[3.5, 0.5]]"),
+      Catch::Contains("controller.K") && Catch::Contains("2 commands x 2 states expected"));
   const ScenarioRun designed(load_scenario(kFile));
   const Eigen::Vector2d L = designed_L(designed);
-  const test::FinishedRun given = test::run_to_end(
-      kFile, {"controller.observer={form: current, L: [" + exact_number_text(L(0)) + ", " +
-                  exact_number_text(L(1)) + "]}"});
+  const test::FinishedRun given =
+      test::run_to_end(kFile, {"controller.observer={form: current, L: [" +
+                               exact_number_text(L(0)) + ", " + exact_number_text(L(1)) + "]}"});
   const test::FinishedRun placed = test::run_to_end(kFile);
   REQUIRE(given.trace.y.size() == placed.trace.y.size());
   for (std::size_t k = 0; k < given.trace.y.size(); ++k)
