@@ -59,6 +59,15 @@ TEST_CASE("a plugin with two commands drives both heaters as the built-in state 
   CHECK(run.controller_description()["parameters"] ==
         nlohmann::json{{"K", {{3.5, 0.5}, {0.5, 8.5}}}, {"kr", {5.0, 10.0}}});
   CHECK(run.controller_description()["commands"] == nlohmann::json{"q1", "q2"});
+  // In a controllers: list the host's keys (name, reference, feedback, hold, command) stay
+  // the host's: the plugin, which refuses keys it does not know, gets Kp and Ki alone.
+  const ScenarioRun listed(load_scenario(
+      COSIM_SOURCE_DIR "/scenarios/generic/two_zone_temperature.yaml",
+      {"controllers.1={name: heater1, type: plugin, period: 0.5, library: " + test_plugin() +
+       ", symbol: pi_controller, reference: setpoint, feedback: rooms.T1, hold: zoh, command: q1, "
+       "Kp: 3.0, Ki: 0.45}"}));
+  CHECK(listed.controller_description()["loops"][1]["parameters"] ==
+        nlohmann::json{{"Kp", 3.0}, {"Ki", 0.45}});
   // A plugin of one command given two plant inputs is refused at its commands.
   CHECK_THROWS_WITH(
       ScenarioRun(
