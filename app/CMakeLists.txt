@@ -7,6 +7,7 @@ add_library(cosim_app
   commands.cpp
   compare_command.cpp
   compare_script.cpp
+  controller_text.cpp
   csv_fields.cpp
   lti_json.cpp
   lti_text.cpp

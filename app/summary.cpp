@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "app/controller_text.hpp"
 #include "cosim/core/text.hpp"
 #include "cosim/version.hpp"
 
@@ -211,7 +212,7 @@ void print_summary(std::ostream& out, const Scenario& scenario, const RunEvaluat
   out << "scenario    " << scenario.name;
   if (!scenario.description.empty()) out << ": " << scenario.description;
   out << "\n";
-  if (!controller.is_null()) out << "controller  " << controller.dump() << "\n";
+  if (!controller.is_null()) print_controller_text(out, controller);
   for (const SensorSpec& sensor : scenario.sensors)
     out << "sensor      " << sensor_text(sensor) << "\n";
   if (scenario.discrete_plant) {

@@ -65,6 +65,23 @@ TEST_CASE("run_command returns 0 when every spec passes and writes both files", 
   CHECK(read_json(dir.path() / "summary.json").at("specs").at(0).at("pass") == true);
 }
 
+TEST_CASE("the run prints the design it computed, in the seed's digits", "[run]") {
+  // Seed case 1's pole placement: K, kr and the placed poles, as the seed gives them to 6
+  // significant digits (tests/data/seed-references.json).
+  const TempDir dir;
+  std::ostringstream terminal;
+  CHECK(run_command({COSIM_SOURCE_DIR "/scenarios/antenna/pole_placement.yaml", dir.path(), {}},
+                    terminal) == 0);
+  CHECK_THAT(terminal.str(),
+             Catch::Contains("\ncontroller  state_feedback, period 0.1 s: K = [171.602, 15.1769, "
+                             "0.163037], kr = 171.602\n") &&
+                 Catch::Contains("\n            design: method = pole placement on the ZOH model, "
+                                 "requested_poles = [0.35, 0.45, 0.65], states = [rotor.theta, "
+                                 "rotor.w, converter.u]\n") &&
+                 Catch::Contains("\n            closed-loop poles [0.65, 0.45, 0.35] (z-plane, "
+                                 "over 0.1 s)\n"));
+}
+
 TEST_CASE("run_command returns 1 when a spec fails, and still reports the run", "[run]") {
   // The loop settles (5%) in 0.99 s, so a 0.5 s bound fails.
   const TempDir dir;
