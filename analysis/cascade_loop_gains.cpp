@@ -216,28 +216,28 @@ std::vector<ReturnDifference> return_differences(const LinearLoop& loop) {
     const LoopSides sides = sides_of(controllers, k, reaches);
     ReturnDifference d{c.name, simtime_to_seconds(c.period), std::nullopt, 0.0,
                        refusal(controllers, k, sides)};
-    if (d.refusal.empty() && c.delay != 0) {
-      d.refusal = controller_called(c) +
-                  " has a computation delay: its commands are not broken together yet";
-    }
     if (d.refusal.empty()) {
       if (!lifted) lifted.emplace(loop);
-      // k ticks with every command broken: its law's state (an observer's) moves, its holds
-      // keep the commands written at the break over the period.
+      // k ticks with every command broken: its law's state (an observer's) moves, and the
+      // commands as written at the break are the inputs: its holds, kept over the period,
+      // or with a computation delay its pending commands, written to the holds delay later
+      // (the holds' old values are then states).
       std::vector<bool> ticking = sides.ticking;
       ticking[k] = true;
       const Eigen::MatrixXd after =
           lifted->across(c.offset, c.period, ticking, BrokenCommand{k, std::nullopt});
       const auto commands = static_cast<Eigen::Index>(c.command_count());
-      std::vector<Eigen::Index> holds;
-      for (Eigen::Index i = 0; i < commands; ++i) holds.push_back(lifted->hold(k, i));
+      const std::optional<Eigen::Index> pending = lifted->pending(k);
+      std::vector<Eigen::Index> written;
+      for (Eigen::Index i = 0; i < commands; ++i)
+        written.push_back(pending ? *pending + i : lifted->hold(k, i));
       std::vector<Eigen::Index> moved = lifted->moved_states(ticking);
       std::erase_if(moved, [&](Eigen::Index m) {
-        return std::find(holds.begin(), holds.end(), m) != holds.end();
+        return std::find(written.begin(), written.end(), m) != written.end();
       });
       Eigen::MatrixXd Y(commands, std::ssize(moved));
       for (Eigen::Index i = 0; i < commands; ++i) Y.row(i) = lifted->fed_back(k, i)(moved);
-      const ReturnDifferenceMap map(after(moved, moved), after(moved, holds), std::move(Y),
+      const ReturnDifferenceMap map(after(moved, moved), after(moved, written), std::move(Y),
                                     d.period_s);
       std::tie(d.least_singular_value, d.at_rad_s) = least_over_frequency(map, d.period_s);
     }

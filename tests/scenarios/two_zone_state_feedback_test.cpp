@@ -180,13 +180,53 @@ TEST_CASE("both heaters broken at once: the return difference's least singular v
   const LoopAnalysis b = analyze_loop(*one.run);
   REQUIRE(b.specs.size() == 1);
   CHECK_THAT(b.specs[0].value.note, Catch::Contains("no controller with several commands"));
+}
 
-  // With a computation delay the commands would be broken at their pending values: refused.
+TEST_CASE("with a computation delay both heaters are broken at their pending commands",
+          "[scenarios][mimo]") {
+  // The tick at t computes q into its pending commands, written to the holds at t + D: over
+  // a period the zones move under the old commands q_old for D, then under the new q for
+  // T - D. On s = [T; q_old] with q the input, s' = F s + G q with F = [[Ad(T-D) Ad(D),
+  // Ad(T-D) Bd(D)], [0, 0]], G = [Bd(T-D); I], and K T fed back at the next tick:
+  // L(z) = [K, 0] (zI - F)^-1 G. Each from the test's expm over D and T - D.
+  constexpr double D = 0.1;  // s
+  const auto [Ad_D, Bd_D] = test::zones_over(D);
+  const auto [Ad_rest, Bd_rest] = test::zones_over(T - D);
+  Eigen::Matrix2d K;
+  K << 3.5, 0.5, 0.5, 8.5;
+  Eigen::Matrix4d F = Eigen::Matrix4d::Zero();
+  F.topLeftCorner<2, 2>() = Ad_rest * Ad_D;
+  F.topRightCorner<2, 2>() = Ad_rest * Bd_D;
+  Eigen::Matrix<double, 4, 2> G;
+  G << Bd_rest, Eigen::Matrix2d::Identity();
+  Eigen::Matrix<double, 2, 4> Y = Eigen::Matrix<double, 2, 4>::Zero();
+  Y.leftCols<2>() = K;
+  const auto sigma = [&](double w) {
+    using Complex = std::complex<double>;
+    const Complex z = std::polar(1.0, w * T);
+    const Eigen::Matrix2cd L =
+        Y.cast<Complex>() * (z * Eigen::Matrix4cd::Identity() - F.cast<Complex>())
+                                .partialPivLu()
+                                .solve(G.cast<Complex>());
+    const Eigen::MatrixXcd I_L = Eigen::Matrix2cd::Identity() + L;
+    return std::sqrt(
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(I_L.adjoint() * I_L).eigenvalues()(0));
+  };
   const ScenarioRun delayed(load_scenario(kFile, {"controller.delay=0.1"}));
-  const std::vector<ReturnDifference> refused = return_differences(delayed.linear_loop());
-  REQUIRE(refused.size() == 1);
-  CHECK_FALSE(refused[0].least_singular_value);
-  CHECK_THAT(refused[0].refusal, Catch::Contains("computation delay"));
+  const std::vector<ReturnDifference> d = return_differences(delayed.linear_loop());
+  REQUIRE(d.size() == 1);
+  REQUIRE(d[0].refusal.empty());
+  REQUIRE(d[0].least_singular_value);
+  const double s = *d[0].least_singular_value;
+  CHECK(s == Approx(sigma(d[0].at_rad_s)).epsilon(1e-12));
+  const double nyquist = std::numbers::pi / T;
+  double scanned = std::numeric_limits<double>::infinity();
+  for (int i = 1; i <= 20000; ++i) scanned = std::min(scanned, sigma(nyquist * i / 20000.0));
+  CHECK(s <= scanned + 1e-12);
+  CHECK(s == Approx(scanned).epsilon(1e-6));
+  // The delay costs margin: 0.88476, below the undelayed loop's.
+  const ScenarioRun undelayed(load_scenario(kFile));
+  CHECK(s < *return_differences(undelayed.linear_loop())[0].least_singular_value);
 }
 
 TEST_CASE("the equilibrium is the state feedback's law at rest on both heaters",

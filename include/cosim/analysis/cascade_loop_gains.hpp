@@ -75,9 +75,9 @@ struct ReturnDifference {
   double phase_margin_deg() const;
 };
 
-// One per controller of loop.controllers with several commands. None for a controller
-// with a computation delay (its commands would be broken at its pending commands), or
-// where its loop-at-a-time gains have none.
+// One per controller of loop.controllers with several commands; with a computation delay
+// broken at its pending commands (the holds' old values states of P, as for one command).
+// None where its loop-at-a-time gains have none.
 std::vector<ReturnDifference> return_differences(const LinearLoop& loop);
 
 }  // namespace cosim
