@@ -79,6 +79,10 @@ bool is_return_difference_spec(const SpecCheck& spec) {
   return spec.metric == "return_difference_min";
 }
 
+bool spec_reads_loop(const SpecCheck& spec, const std::string& loop, const std::string& command) {
+  return spec.loop == loop && spec.command == command;
+}
+
 FrequencySpecValue evaluate_frequency_spec(const SpecCheck& spec, const TransferFunction& L) {
   if (spec.metric != "phase_margin_min") return loop_gain_extreme(spec, L);
   const StabilityMargins m = stability_margins(L);

@@ -11,6 +11,11 @@ namespace cosim {
 
 namespace {
 
+// Why a spec on a controller with several commands that names none of them reads no gain.
+constexpr const char* kSeveralCommandsNote =
+    "the controller gives several commands: a gain per command, broken one at a time; name "
+    "the one the spec reads with command";
+
 PlantModel plant_model(const ScenarioRun& run) {
   const LinearLoop& loop = run.linear_loop();
   const StateSpace minimal = minimal_realization(loop.plant);
@@ -56,12 +61,16 @@ std::vector<FrequencySpecResult> frequency_specs(const std::vector<SpecCheck>& s
     const std::optional<LoopGainAnalysis>* read = &gain;
     std::string refusal = "the loop has no loop gain";
     static const std::optional<LoopGainAnalysis> kNone;
+    const bool names_loop = !spec.loop.empty() || !spec.command.empty();
     for (const CascadeLoopAnalysis& loop : loops) {
-      if (spec.loop.empty() || loop.name != spec.loop) continue;
-      read = loop.command.empty() ? &loop.loop_gain : &kNone;
-      refusal = loop.command.empty() ? loop.refusal
-                                     : "the controller gives several commands: a gain per "
-                                       "command, broken one at a time (cosim analyze)";
+      if (!names_loop || loop.name != spec.loop) continue;
+      if (spec_reads_loop(spec, loop.name, loop.command)) {
+        read = &loop.loop_gain;
+        refusal = loop.refusal;
+        break;
+      }
+      read = &kNone;
+      refusal = kSeveralCommandsNote;
     }
     const FrequencySpecValue v = *read ? evaluate_frequency_spec(spec, (*read)->gain.L)
                                        : FrequencySpecValue{std::nan(""), std::nullopt, refusal};

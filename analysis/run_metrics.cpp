@@ -71,8 +71,10 @@ double frequency_value(const SpecCheck& spec, const std::optional<TransferFuncti
         loops.least_singular_value ? loops.least_singular_value(spec.loop) : std::nullopt;
     return s.value_or(kNaN);
   }
+  const bool names_loop = !spec.loop.empty() || !spec.command.empty();
   const std::optional<TransferFunction> L =
-      spec.loop.empty() ? loop_gain : loops.loop_gain(spec.loop);
+      !names_loop ? loop_gain
+                  : (loops.loop_gain ? loops.loop_gain(spec.loop, spec.command) : std::nullopt);
   return L ? evaluate_frequency_spec(spec, *L).value : kNaN;
 }
 
@@ -116,6 +118,7 @@ RunMetrics undefined_metrics(RunMetrics m) {
 std::string metric_label(const SpecCheck& spec) {
   std::vector<std::string> parameters;
   if (!spec.loop.empty()) parameters.push_back("loop=" + spec.loop);
+  if (!spec.command.empty()) parameters.push_back("command=" + spec.command);
   if (spec.band) parameters.push_back("band=" + exact_number_text(*spec.band));
   if (spec.after_s) parameters.push_back("after=" + exact_number_text(*spec.after_s));
   if (spec.above_rad_s) parameters.push_back("above=" + exact_number_text(*spec.above_rad_s));
@@ -233,20 +236,22 @@ NamedLoops named_loops(const ScenarioRun& run) {
     return std::any_of(s.specs.begin(), s.specs.end(), reads);
   };
   const bool reads_differences = any_spec(is_return_difference_spec);
-  if (s.outer_controllers.empty() && !reads_differences) return {};
   // Every loop's gain at once (each is a lifting of the loops inside it), and every return
   // difference, kept by the lookups; only when a spec reads one.
   const bool reads_gains = any_spec([](const SpecCheck& spec) {
-    return !spec.loop.empty() && is_frequency_spec(spec) && !is_return_difference_spec(spec);
+    return (!spec.loop.empty() || !spec.command.empty()) && is_frequency_spec(spec) &&
+           !is_return_difference_spec(spec);
   });
+  if (s.outer_controllers.empty() && !reads_differences && !reads_gains) return {};
   auto gains = std::make_shared<const std::vector<CascadeLoopGain>>(
       reads_gains ? cascade_loop_gains(run.linear_loop()) : std::vector<CascadeLoopGain>());
   auto differences = std::make_shared<const std::vector<ReturnDifference>>(
       reads_differences ? return_differences(run.linear_loop()) : std::vector<ReturnDifference>());
   return {[&run](const std::string& loop) -> const OutputPoints& { return run.loop_points(loop); },
-          [gains](const std::string& loop) -> std::optional<TransferFunction> {
+          [gains](const std::string& loop,
+                  const std::string& command) -> std::optional<TransferFunction> {
             for (const CascadeLoopGain& g : *gains) {
-              if (g.name == loop && g.command.empty() && g.gain) return g.gain->L;
+              if (g.name == loop && g.command == command && g.gain) return g.gain->L;
             }
             return std::nullopt;
           },

@@ -14,6 +14,7 @@
 #include "app/results_folder.hpp"
 #include "app/run_output.hpp"
 #include "cosim/analysis/discrete_analysis.hpp"
+#include "cosim/analysis/frequency_specs.hpp"
 #include "cosim/analysis/loop_analysis.hpp"
 #include "cosim/analysis/loop_bode.hpp"
 #include "cosim/assembly/scenario_run.hpp"
@@ -80,7 +81,7 @@ std::vector<BodeTable> bode_tables(const AnalyzeRequest& request, const LoopAnal
     if (!loop.loop_gain) continue;
     std::vector<SpecCheck> on_loop;
     for (const SpecCheck& spec : specs) {
-      if (loop.command.empty() && spec.loop == loop.name) on_loop.push_back(spec);
+      if (spec_reads_loop(spec, loop.name, loop.command)) on_loop.push_back(spec);
     }
     const std::string name =
         loop.command.empty() ? loop.name

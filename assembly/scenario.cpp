@@ -257,6 +257,33 @@ std::string parse_spec_loop(ParameterMap& m, const Scenario& s) {
   return loop;
 }
 
+// command: the plant input of the spec's controller (its loop's, or the single one) at
+// which a frequency-domain spec reads that controller's loop, broken there alone.
+std::string parse_spec_command(ParameterMap& m, const Scenario& s, const SpecCheck& spec) {
+  const std::string command = m.string("command");
+  if (!is_one_of(frequency_metric_names(), spec.metric) || spec.metric == "return_difference_min") {
+    m.fail("command", spec.metric == "return_difference_min"
+                          ? "return_difference_min breaks every command at once: give none"
+                          : "names the command at which a frequency-domain spec breaks its "
+                            "loop; " +
+                                spec.metric + " is read from the trace");
+  }
+  const ControllerSpec* c = s.controller ? &*s.controller : nullptr;
+  for (const ControllerSpec& outer : s.outer_controllers) {
+    if (outer.name == spec.loop) c = &outer;
+  }
+  if (c == nullptr) m.fail("command", "the scenario has no controller");
+  const std::string called = spec.loop.empty() ? "the controller" : "'" + spec.loop + "'";
+  if (c->further_commands.empty()) {
+    m.fail("command", called + " gives one command: its loop gain is broken there already");
+  }
+  if (!is_one_of(c->commands(), command)) {
+    m.fail("command", "'" + command + "' is not a command of " + called +
+                          " (commands: " + joined(c->commands()) + ")");
+  }
+  return command;
+}
+
 std::vector<SpecCheck> parse_specs(ParameterMap& root, const Scenario& s) {
   const double duration_s = s.duration_s;
   std::vector<SpecCheck> specs;
@@ -284,6 +311,7 @@ std::vector<SpecCheck> parse_specs(ParameterMap& root, const Scenario& s) {
     }
     parse_metric_parameters(m, spec, duration_s);
     if (m.has("loop")) spec.loop = parse_spec_loop(m, s);
+    if (m.has("command")) spec.command = parse_spec_command(m, s, spec);
     const auto max = m.optional_number("max");
     const auto min = m.optional_number("min");
     if (max.has_value() == min.has_value()) m.fail_here("a spec needs exactly one of max and min");

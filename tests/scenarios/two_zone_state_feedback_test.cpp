@@ -20,6 +20,7 @@
 #include "cosim/analysis/operating_point.hpp"
 #include "cosim/analysis/stability.hpp"
 #include "cosim/core/error.hpp"
+#include "cosim/lti/stability_margins.hpp"
 #include "tests/scenarios/broken_loop.hpp"
 #include "tests/scenarios/finished_run.hpp"
 #include "tests/scenarios/trace_column.hpp"
@@ -118,8 +119,54 @@ TEST_CASE("each heater's loop broken at its command, the other closed, has the c
   const LoopAnalysis a = analyze_loop(*r.run);
   REQUIRE(a.specs.size() == 1);
   CHECK(a.specs[0].value.note ==
-        "the controller gives several commands: a gain per command, broken one at a time "
-        "(cosim analyze)");
+        "the controller gives several commands: a gain per command, broken one at a time; name "
+        "the one the spec reads with command");
+}
+
+TEST_CASE("a frequency-domain spec names the command whose loop it reads, the other closed",
+          "[scenarios][mimo]") {
+  // q1's loop (its L checked against the closed form above) has a phase margin of 110.8 deg,
+  // q2's 94.1: a bound of 100 passes at q1 and fails at q2, in the run and in analyze.
+  const ScenarioRun run(load_scenario(kFile));
+  const std::vector<CascadeLoopGain> loops = cascade_loop_gains(run.linear_loop());
+  REQUIRE(loops.size() == 2);
+  const double pm_q1 = *stability_margins(loops[0].gain->L).phase_margin_deg;
+  const double pm_q2 = *stability_margins(loops[1].gain->L).phase_margin_deg;
+  CHECK(pm_q1 == Approx(110.8).margin(0.05));
+  CHECK(pm_q2 == Approx(94.1).margin(0.05));
+  const test::FinishedRun r =
+      test::run_to_end(kFile, {"specs=[{metric: phase_margin_min, command: q1, min: 100}, "
+                               "{metric: phase_margin_min, command: q2, min: 100}]"});
+  REQUIRE(r.verdicts.size() == 2);
+  CHECK(metric_label(r.verdicts[1].spec) == "phase_margin_min(command=q2)");
+  CHECK(r.verdicts[0].value == pm_q1);
+  CHECK(r.verdicts[0].pass);
+  CHECK(r.verdicts[1].value == pm_q2);
+  CHECK_FALSE(r.verdicts[1].pass);
+  const LoopAnalysis a = analyze_loop(*r.run);
+  REQUIRE(a.specs.size() == 2);
+  CHECK(a.specs[0].value.value == pm_q1);
+  CHECK(a.specs[0].pass);
+  CHECK(a.specs[1].value.value == pm_q2);
+  CHECK_FALSE(a.specs[1].pass);
+
+  // A command that is none of the controller's, one on a controller of one command, or on a
+  // spec that is not read from a loop gain: each an input error at its key.
+  const auto build = [](const std::string& file, const std::string& spec) {
+    ScenarioRun(load_scenario(file, {"specs=[" + spec + "]"}));
+  };
+  CHECK_THROWS_WITH(build(kFile, "{metric: phase_margin_min, command: q3, min: 30}"),
+                    Catch::Contains("specs.0.command: 'q3' is not a command of the controller "
+                                    "(commands: q1, q2)"));
+  CHECK_THROWS_WITH(build(kFile, "{metric: overshoot_pct, command: q1, max: 5}"),
+                    Catch::Contains("specs.0.command: names the command at which a frequency-"
+                                    "domain spec breaks its loop; overshoot_pct is read from the "
+                                    "trace"));
+  CHECK_THROWS_WITH(build(kFile, "{metric: return_difference_min, command: q1, min: 0.5}"),
+                    Catch::Contains("breaks every command at once: give none"));
+  CHECK_THROWS_WITH(
+      build(kZones, "{metric: phase_margin_min, loop: heater2, command: q2, min: 30}"),
+      Catch::Contains("specs.0.command: 'heater2' gives one command"));
 }
 
 TEST_CASE("both heaters broken at once: the return difference's least singular value and its spec",

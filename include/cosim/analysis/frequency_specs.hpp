@@ -26,6 +26,10 @@ bool is_frequency_spec(const SpecCheck& spec);
 // difference (cascade_loop_gains.hpp), not a property of one L; evaluated where that is.
 bool is_return_difference_spec(const SpecCheck& spec);
 
+// Whether a frequency-domain spec that names a loop (spec.loop or spec.command set) reads
+// the gain of controller `loop` broken at `command` ("" for a controller of one command).
+bool spec_reads_loop(const SpecCheck& spec, const std::string& loop, const std::string& command);
+
 FrequencySpecValue evaluate_frequency_spec(const SpecCheck& spec, const TransferFunction& L);
 
 // The bound [dB] that loop_gain_min (lower = true) or loop_gain_max specs put on |L| at

@@ -42,7 +42,10 @@ std::vector<std::string> reported_metric_names(const Scenario& scenario);
 // (analysis/cascade_loop_gains.hpp; empty when it has none).
 struct NamedLoops {
   std::function<const OutputPoints&(const std::string& loop)> points;
-  std::function<std::optional<TransferFunction>(const std::string& loop)> loop_gain;
+  // The gain of controller `loop` broken at `command` ("" for a controller of one).
+  std::function<std::optional<TransferFunction>(const std::string& loop,
+                                                const std::string& command)>
+      loop_gain;
   // The least singular value of the return difference of the controller with several
   // commands the spec names ("" for the single controller:); none without one.
   std::function<std::optional<double>(const std::string& loop)> least_singular_value = nullptr;

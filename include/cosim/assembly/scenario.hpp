@@ -126,6 +126,9 @@ struct SpecCheck {
   // reference against its feedback, with its held output as u. "" for the scenario's
   // loop: the set-point against plant.output, with the plant's command as u.
   std::string loop;
+  // A frequency-domain spec on a controller with several commands: the plant input whose
+  // loop (broken there, the other commands closed) it reads. "" for a controller of one.
+  std::string command = {};
 
   // NaN (a metric that does not exist for the run) fails any bound.
   bool passes(double value) const { return is_upper_bound ? value <= bound : value >= bound; }
