@@ -33,6 +33,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # pkg-config file.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET GLOBAL muparser)
+include(cmake/cosimArchives.cmake)
 
 # Compile options shared by every cosim target (build tree only: not exported).
 add_library(cosim_options INTERFACE)

@@ -39,11 +39,14 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
-# The scenario file's SHA-256: nettle, a fraction of OpenSSL's start-up cost.
+# The scenario file's SHA-256: nettle, a fraction of OpenSSL's start-up cost, its headers
+# found by pkg-config, its code from the archive (cmake/cosimArchives.cmake).
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
+cosim_import_archive(cosim_archive::nettle libnettle.a)
 target_include_directories(cosim_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cosim_app PUBLIC cosim_analysis cosim_options Threads::Threads
-                      PRIVATE PkgConfig::NETTLE ${CMAKE_DL_LIBS})
+                      PRIVATE cosim_archive::nettle ${CMAKE_DL_LIBS})
+target_include_directories(cosim_app PRIVATE ${NETTLE_INCLUDE_DIRS})
 
 # cosim_add_module(NAME SOURCE DEFINE LIBS...): an optional dependency's module, libNAME.so
 # next to the command (optional_module.hpp), its path in cosim_app's DEFINE.

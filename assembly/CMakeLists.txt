@@ -25,6 +25,9 @@ cosim_add_library(assembly
 target_link_libraries(cosim_assembly PUBLIC cosim_models cosim_controllers)
 # yaml-cpp is read in one place (assembly/yaml_document.cpp), behind an internal header.
 target_include_directories(cosim_assembly PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(cosim_assembly PRIVATE yaml-cpp)
+# Its headers from yaml-cpp's package, its code from the archive (cmake/cosimArchives.cmake).
+target_include_directories(cosim_assembly PRIVATE
+                           $<BUILD_INTERFACE:$<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>>)
+target_link_libraries(cosim_assembly PRIVATE cosim_archive::yaml-cpp)
 # Plugins are opened with dlopen (assembly/plugin_entry.cpp).
 target_link_libraries(cosim_assembly PRIVATE ${CMAKE_DL_LIBS})

@@ -2,14 +2,14 @@
 # (see bench/README.md). SUNDIALS is linked directly for the CVODE baseline.
 add_executable(cosim_bench_antenna_loop antenna_loop_bench.cpp)
 target_link_libraries(cosim_bench_antenna_loop
-  PRIVATE cosim_engine cosim_models cosim_controllers cosim_options SUNDIALS::cvode_shared)
+  PRIVATE cosim_engine cosim_models cosim_controllers cosim_options SUNDIALS::cvode_static)
 target_include_directories(cosim_bench_antenna_loop PRIVATE ${PROJECT_SOURCE_DIR})
 
 # The DC motor speed loop through CVODE called directly and the engine, logging per tick and
 # at 10 and 100 points per tick (bench/README.md).
 add_executable(cosim_bench_dc_motor_loop dc_motor_loop_bench.cpp)
 target_link_libraries(cosim_bench_dc_motor_loop
-  PRIVATE cosim_engine cosim_models cosim_controllers cosim_options SUNDIALS::cvode_shared)
+  PRIVATE cosim_engine cosim_models cosim_controllers cosim_options SUNDIALS::cvode_static)
 target_include_directories(cosim_bench_dc_motor_loop PRIVATE ${PROJECT_SOURCE_DIR})
 
 # What a sweep costs per run over the run itself, on 1 and 2 workers (bench/README.md).

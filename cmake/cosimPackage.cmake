@@ -33,4 +33,5 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/cosimConfigVersion.cmake
                                  COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/cosimConfig.cmake
               ${PROJECT_BINARY_DIR}/cosimConfigVersion.cmake
+              ${CMAKE_CURRENT_LIST_DIR}/cosimArchives.cmake
         DESTINATION ${cosim_cmake_dir})

@@ -24,4 +24,4 @@ cosim_add_library(engine
   tracking_metrics.cpp
 )
 target_link_libraries(cosim_engine PUBLIC cosim_core cosim_lti Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE SUNDIALS::cvode_shared)
+  PRIVATE SUNDIALS::cvode_static)  # the archive: cmake/cosimArchives.cmake says why

@@ -32,7 +32,7 @@ cmake --build "$build_dir" --target "${layers[@]/#/cosim_}" >"$work/build.log" |
 cmake --install "$build_dir" --prefix "$prefix" >"$work/install.log"
 expected=(include/cosim/cosim.hpp include/cosim/version.hpp include/cosim/engine/simulator.hpp
           "$libdir/cmake/cosim/cosimConfig.cmake" "$libdir/cmake/cosim/cosimConfigVersion.cmake"
-          "$libdir/cmake/cosim/cosimTargets.cmake")
+          "$libdir/cmake/cosim/cosimTargets.cmake" "$libdir/cmake/cosim/cosimArchives.cmake")
 for layer in "${layers[@]}"; do
   expected+=("$libdir/libcosim_$layer.a")
 done
