@@ -6,6 +6,7 @@
 #include <sstream>
 #include <type_traits>
 
+#include "app/controller_text.hpp"
 #include "app/lti_text.hpp"
 #include "cosim/analysis/run_metrics.hpp"
 #include "cosim/core/eigen_conversions.hpp"
@@ -140,6 +141,16 @@ void print_loops(std::ostream& out, const json& loops) {
   }
 }
 
+// "171.602 (theta), 15.1769 (omega)": gains on the states they multiply.
+std::string gains_text(const Eigen::VectorXd& gains, const std::vector<std::string>& states) {
+  std::string text;
+  for (Eigen::Index i = 0; i < gains.size(); ++i) {
+    text += (i == 0 ? "" : ", ") + number_text(gains[i]) + " (" +
+            states.at(static_cast<std::size_t>(i)) + ")";
+  }
+  return text;
+}
+
 void print_controller(std::ostream& out, const ControllerModel& c,
                       const std::vector<std::string>& states) {
   const json& d = c.description;
@@ -162,19 +173,26 @@ void print_controller(std::ostream& out, const ControllerModel& c,
     print_transfer_function(out, c.error_feedback->is_discrete() ? "C(z)" : "C(s)",
                             *c.error_feedback);
   }
+  // K on the states its description names (an observer's estimates), else the plant's.
+  const auto gain_states = d.value("states", states);
+  const auto gains_on_states = [&](const json& row) {
+    return gains_text(to_eigen(row.get<std::vector<double>>()), gain_states);
+  };
   if (c.feedback_gain) {
-    std::string gains;
-    for (Eigen::Index i = 0; i < c.feedback_gain->size(); ++i) {
-      gains += (i == 0 ? "" : ", ") + number_text((*c.feedback_gain)[i]) + " (" +
-               states[static_cast<std::size_t>(i)] + ")";
+    line(out, "K", gains_text(*c.feedback_gain, states));
+  } else if (d.contains("K") && d.contains("commands")) {
+    const auto commands = d["commands"].get<std::vector<std::string>>();
+    for (std::size_t i = 0; i < commands.size(); ++i) {
+      line(out, "K " + commands[i], gains_on_states(d["K"].at(i)));  // a row per command
     }
-    line(out, "K", gains);
+  } else if (d.contains("K") && d["K"].size() == gain_states.size()) {
+    line(out, "K", gains_on_states(d["K"]));
   } else if (d.contains("K")) {
-    line(out, "K", d["K"].dump());
+    line(out, "K", description_value_text(d["K"]));
   }
   // One kr, or one per command with several.
-  if (d.contains("kr"))
-    line(out, "kr", d["kr"].is_number() ? number_text(d["kr"]) : d["kr"].dump());
+  if (d.contains("kr")) line(out, "kr", description_value_text(d["kr"]));
+  if (d.contains("observer")) line(out, "observer", description_entries_text(d["observer"]));
 }
 
 // lifted: several controllers' loop, over their common period (multirate_poles.hpp).

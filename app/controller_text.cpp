@@ -28,33 +28,6 @@ std::string roots_text(const json& v) {
   return "[" + text + "]";
 }
 
-// The entries of a mapping: "key = value, ...".
-std::string entries_text(const json& v);
-
-// A value in a line: numbers in 6 digits, lists in brackets, roots as complex numbers,
-// mappings as {key = value, ...}.
-std::string value_text(const json& v) {
-  if (v.is_number()) return number_text(v.get<double>());
-  if (v.is_string()) return v.get<std::string>();
-  if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
-  if (v.is_null()) return "none";
-  if (is_roots(v)) return roots_text(v);
-  std::string text;
-  if (v.is_array()) {
-    for (std::size_t i = 0; i < v.size(); ++i) text += (i == 0 ? "" : ", ") + value_text(v[i]);
-    return "[" + text + "]";
-  }
-  return "{" + entries_text(v) + "}";
-}
-
-std::string entries_text(const json& v) {
-  std::string text;
-  for (auto it = v.begin(); it != v.end(); ++it) {
-    text += (it == v.begin() ? "" : ", ") + it.key() + " = " + value_text(it.value());
-  }
-  return text;
-}
-
 // "TYPE, period T s: key = value, ..." over the scalar and list entries; the mappings
 // (design, observer, ...) follow on lines of their own under `indent`.
 void print_one(std::ostream& out, const json& c, const std::string& indent) {
@@ -65,17 +38,40 @@ void print_one(std::ostream& out, const json& c, const std::string& indent) {
     const std::string& key = it.key();
     if (key == "type" || key == "period" || key == "name" || key == "closed_loop_poles") continue;
     if (it.value().is_object() && !is_roots(it.value())) continue;
-    entries += (entries.empty() ? ": " : ", ") + key + " = " + value_text(it.value());
+    entries += (entries.empty() ? ": " : ", ") + key + " = " + description_value_text(it.value());
   }
   out << entries << "\n";
   for (auto it = c.begin(); it != c.end(); ++it) {
     if (it.key() == "closed_loop_poles" || !it.value().is_object() || is_roots(it.value()))
       continue;
-    out << indent << it.key() << ": " << entries_text(it.value()) << "\n";
+    out << indent << it.key() << ": " << description_entries_text(it.value()) << "\n";
   }
 }
 
 }  // namespace
+
+std::string description_value_text(const json& v) {
+  if (v.is_number()) return number_text(v.get<double>());
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
+  if (v.is_null()) return "none";
+  if (is_roots(v)) return roots_text(v);
+  std::string text;
+  if (v.is_array()) {
+    for (std::size_t i = 0; i < v.size(); ++i)
+      text += (i == 0 ? "" : ", ") + description_value_text(v[i]);
+    return "[" + text + "]";
+  }
+  return "{" + description_entries_text(v) + "}";
+}
+
+std::string description_entries_text(const json& v) {
+  std::string text;
+  for (auto it = v.begin(); it != v.end(); ++it) {
+    text += (it == v.begin() ? "" : ", ") + it.key() + " = " + description_value_text(it.value());
+  }
+  return text;
+}
 
 void print_controller_text(std::ostream& out, const json& controller) {
   out << "controller  ";

@@ -6,8 +6,15 @@
 
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <string>
 
 namespace cosim {
+
+// A value of a description in a line: numbers in 6 digits, lists in brackets, roots
+// ({re, im}) as complex numbers, mappings as {key = value, ...}.
+std::string description_value_text(const nlohmann::json& value);
+// A mapping's entries in a line: "key = value, ...".
+std::string description_entries_text(const nlohmann::json& mapping);
 
 // "controller  pid, period 0.01 s: Kd = 0.5, Ki = 2, Kp = 10" and, for the design, the
 // closed-loop poles and each loop of several controllers, lines indented under it.

@@ -396,10 +396,15 @@ TEST_CASE("analyze on a cascade reports each loop's gain and margins, broken at 
 TEST_CASE("analyze prints an observer's loop over two commands, its K given", "[app][analyze]") {
   // The design holds only the observer's (K is given): the controller line has no method.
   // The numbers are those tests/scenarios/two_zone_observer_test.cpp checks against the
-  // recursion of plant and observer.
+  // recursion of plant and observer; K's rows and kr those of the scenario file.
   const std::string text = analyze_text("../generic/two_zone_observer.yaml", {}, false);
   CHECK_THAT(text,
-             Catch::Contains("controller   state_feedback, period 0.5 s\n") &&
+             Catch::Contains("controller   state_feedback, period 0.5 s\n"
+                             "  K q1         3.5 (rooms.T1), 0.5 (rooms.T2)\n"
+                             "  K q2         0.5 (rooms.T1), 8.5 (rooms.T2)\n"
+                             "  kr           [5, 10]\n"
+                             "  observer     L = [0.545019, 4.59758], form = current, poles = "
+                             "[0.606531, 0.67032]\n") &&
                  Catch::Contains("loop gain    q1: L(z) = C_obs(z) P_inner(z) at T = 0.5 s") &&
                  Catch::Contains("loop gain    q2: L(z) = C_obs(z) P_inner(z) at T = 0.5 s") &&
                  Catch::Contains("least sigma  0.117311 at 0.533678 rad/s"));
