@@ -21,6 +21,7 @@
 #include "cosim/core/text.hpp"
 #include "tests/scenarios/broken_loop.hpp"
 #include "tests/scenarios/finished_run.hpp"
+#include "tests/scenarios/return_difference_check.hpp"
 #include "tests/scenarios/trace_column.hpp"
 #include "tests/scenarios/two_zones.hpp"
 
@@ -172,28 +173,9 @@ TEST_CASE("both heaters broken at once: the observer's return difference",
   const Eigen::Matrix4d F = z.F({true, true});
   Eigen::Matrix<double, 4, 2> G = Eigen::Matrix<double, 4, 2>::Zero();
   G.topRows<2>() = z.Bd;
-  const auto sigma = [&](double w) {
-    using Complex = std::complex<double>;
-    const Complex s = std::polar(1.0, w * T);
-    const Eigen::Matrix2cd L =
-        z.Y().cast<Complex>() * (s * Eigen::Matrix4cd::Identity() - F.cast<Complex>())
-                                    .partialPivLu()
-                                    .solve(G.cast<Complex>());
-    const Eigen::MatrixXcd I_L = Eigen::Matrix2cd::Identity() + L;
-    return std::sqrt(
-        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(I_L.adjoint() * I_L).eigenvalues()(0));
-  };
   const std::vector<ReturnDifference> d = return_differences(run.linear_loop());
   REQUIRE(d.size() == 1);
-  REQUIRE(d[0].refusal.empty());
-  REQUIRE(d[0].least_singular_value);
-  const double s = *d[0].least_singular_value;
-  CHECK(s == Approx(sigma(d[0].at_rad_s)).epsilon(1e-12));
-  const double nyquist = std::numbers::pi / T;
-  double scanned = std::numeric_limits<double>::infinity();
-  for (int i = 1; i <= 20000; ++i) scanned = std::min(scanned, sigma(nyquist * i / 20000.0));
-  CHECK(s <= scanned + 1e-12);
-  CHECK(s == Approx(scanned).epsilon(1e-6));
+  test::check_least_singular_value(d[0], {F, G, z.Y(), T});
 }
 
 TEST_CASE("the observer's loop over both heaters rests where the state feedback's does",

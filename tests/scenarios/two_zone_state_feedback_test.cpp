@@ -23,6 +23,7 @@
 #include "cosim/lti/stability_margins.hpp"
 #include "tests/scenarios/broken_loop.hpp"
 #include "tests/scenarios/finished_run.hpp"
+#include "tests/scenarios/return_difference_check.hpp"
 #include "tests/scenarios/trace_column.hpp"
 #include "tests/scenarios/tustin_pi.hpp"
 #include "tests/scenarios/two_zones.hpp"
@@ -177,29 +178,11 @@ TEST_CASE("both heaters broken at once: the return difference's least singular v
   const auto [Ad, Bd] = test::zones_over(T);
   Eigen::Matrix2d K;
   K << 3.5, 0.5, 0.5, 8.5;
-  const auto sigma = [&](double w) {
-    const std::complex<double> z = std::polar(1.0, w * T);
-    const Eigen::Matrix2cd L =
-        K.cast<std::complex<double>>() *
-        (z * Eigen::Matrix2cd::Identity() - Ad.cast<std::complex<double>>()).inverse() *
-        Bd.cast<std::complex<double>>();
-    // sigma_min as the root of the least eigenvalue of (I + L)^H (I + L).
-    const Eigen::MatrixXcd I_L = Eigen::Matrix2cd::Identity() + L;
-    return std::sqrt(
-        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(I_L.adjoint() * I_L).eigenvalues()(0));
-  };
   const ScenarioRun run(load_scenario(kFile));
   const std::vector<ReturnDifference> d = return_differences(run.linear_loop());
   REQUIRE(d.size() == 1);
-  REQUIRE(d[0].least_singular_value);
+  test::check_least_singular_value(d[0], {Ad, Bd, K, T});
   const double s = *d[0].least_singular_value;
-  CHECK(d[0].period_s == T);
-  CHECK(s == Approx(sigma(d[0].at_rad_s)).epsilon(1e-12));
-  const double nyquist = std::numbers::pi / T;
-  double scanned = std::numeric_limits<double>::infinity();
-  for (int i = 1; i <= 20000; ++i) scanned = std::min(scanned, sigma(nyquist * i / 20000.0));
-  CHECK(s <= scanned + 1e-12);
-  CHECK(s == Approx(scanned).epsilon(1e-6));
   CHECK(d[0].gain_margin_low_db() == Approx(-20.0 * std::log10(1.0 + s)).epsilon(1e-12));
   CHECK(d[0].phase_margin_deg() ==
         Approx(2.0 * std::asin(s / 2.0) * 180.0 / std::numbers::pi).epsilon(1e-12));
@@ -248,29 +231,11 @@ TEST_CASE("with a computation delay both heaters are broken at their pending com
   G << Bd_rest, Eigen::Matrix2d::Identity();
   Eigen::Matrix<double, 2, 4> Y = Eigen::Matrix<double, 2, 4>::Zero();
   Y.leftCols<2>() = K;
-  const auto sigma = [&](double w) {
-    using Complex = std::complex<double>;
-    const Complex z = std::polar(1.0, w * T);
-    const Eigen::Matrix2cd L =
-        Y.cast<Complex>() * (z * Eigen::Matrix4cd::Identity() - F.cast<Complex>())
-                                .partialPivLu()
-                                .solve(G.cast<Complex>());
-    const Eigen::MatrixXcd I_L = Eigen::Matrix2cd::Identity() + L;
-    return std::sqrt(
-        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(I_L.adjoint() * I_L).eigenvalues()(0));
-  };
   const ScenarioRun delayed(load_scenario(kFile, {"controller.delay=0.1"}));
   const std::vector<ReturnDifference> d = return_differences(delayed.linear_loop());
   REQUIRE(d.size() == 1);
-  REQUIRE(d[0].refusal.empty());
-  REQUIRE(d[0].least_singular_value);
+  test::check_least_singular_value(d[0], {F, G, Y, T});
   const double s = *d[0].least_singular_value;
-  CHECK(s == Approx(sigma(d[0].at_rad_s)).epsilon(1e-12));
-  const double nyquist = std::numbers::pi / T;
-  double scanned = std::numeric_limits<double>::infinity();
-  for (int i = 1; i <= 20000; ++i) scanned = std::min(scanned, sigma(nyquist * i / 20000.0));
-  CHECK(s <= scanned + 1e-12);
-  CHECK(s == Approx(scanned).epsilon(1e-6));
   // The delay costs margin: 0.88476, below the undelayed loop's.
   const ScenarioRun undelayed(load_scenario(kFile));
   CHECK(s < *return_differences(undelayed.linear_loop())[0].least_singular_value);
