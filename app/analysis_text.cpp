@@ -131,7 +131,8 @@ void print_operating_point(std::ostream& out, const OperatingPoint& op) {
 
 // Several controllers: one line each, outer loops first, with what each reads and follows.
 void print_loops(std::ostream& out, const json& loops) {
-  title(out, "controllers", std::to_string(loops.size()) + ", outer loops first");
+  title(out, "controllers",
+        std::to_string(loops.size()) + (loops_nest(loops) ? ", outer loops first" : ""));
   for (const json& l : loops) {
     std::string text = l.at("type").get<std::string>() + ", period " + number_text(l.at("period")) +
                        " s, reference " + l.at("reference").get<std::string>() + ", feedback " +

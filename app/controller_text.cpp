@@ -1,5 +1,6 @@
 #include "app/controller_text.hpp"
 
+#include <algorithm>
 #include <complex>
 #include <string>
 
@@ -73,10 +74,20 @@ std::string description_entries_text(const json& v) {
   return text;
 }
 
+bool loops_nest(const json& loops) {
+  return std::any_of(loops.begin(), loops.end(), [&](const json& loop) {
+    const std::string reference = loop.value("reference", std::string());
+    return std::any_of(loops.begin(), loops.end(), [&](const json& other) {
+      return other.value("name", std::string()) == reference;
+    });
+  });
+}
+
 void print_controller_text(std::ostream& out, const json& controller) {
   out << "controller  ";
   if (controller.contains("loops")) {
-    out << controller["loops"].size() << " loops, outer first\n";
+    const json& loops = controller["loops"];
+    out << loops.size() << " loops" << (loops_nest(loops) ? ", outer first" : "") << "\n";
     for (const json& loop : controller["loops"]) {
       out << kIndent << loop.value("name", std::string()) << ": ";
       print_one(out, loop, std::string(kIndent) + "  ");

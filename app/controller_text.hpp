@@ -16,6 +16,10 @@ std::string description_value_text(const nlohmann::json& value);
 // A mapping's entries in a line: "key = value, ...".
 std::string description_entries_text(const nlohmann::json& mapping);
 
+// Whether a list of loops' descriptions (a `loops` list) nests: one loop's reference is
+// another's output, so that "outer loops first" says something.
+bool loops_nest(const nlohmann::json& loops);
+
 // "controller  pid, period 0.01 s: Kd = 0.5, Ki = 2, Kp = 10" and, for the design, the
 // closed-loop poles and each loop of several controllers, lines indented under it.
 void print_controller_text(std::ostream& out, const nlohmann::json& controller);

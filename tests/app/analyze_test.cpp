@@ -357,6 +357,9 @@ TEST_CASE(
                        Catch::Contains("0.005 s, the controllers' common period") &&
                        Catch::Contains("closed loop stable (largest |z| = 0.84217") &&
                        Catch::Contains("loop gain    none: several controllers"));
+  // Two loops side by side, each on its own set-point: neither is outer.
+  CHECK_THAT(analyze_text("../generic/two_zone_temperature.yaml", {}, false),
+             Catch::Contains("controllers  2\n  heater2      pid, period 1 s, reference zone2"));
   const json a = analyze_json("../dc_motor/cascade.yaml");
   CHECK(a.at("closed_loop").at("period") == 0.005);
   CHECK(a.at("closed_loop").at("re").size() == 5);

@@ -82,6 +82,20 @@ TEST_CASE("the run prints the design it computed, in the seed's digits", "[run]"
                                  "over 0.1 s)\n"));
 }
 
+TEST_CASE("the run says outer loops come first only when one loop follows another's output",
+          "[run]") {
+  const auto controller_line = [](const std::string& scenario) {
+    const TempDir dir;
+    std::ostringstream terminal;
+    run_command({COSIM_SOURCE_DIR "/scenarios/" + scenario, dir.path(), {}}, terminal);
+    const std::string text = terminal.str();
+    const std::size_t from = text.find("\ncontroller  ");
+    return text.substr(from + 1, text.find('\n', from + 1) - from - 1);
+  };
+  CHECK(controller_line("dc_motor/cascade.yaml") == "controller  3 loops, outer first");
+  CHECK(controller_line("generic/two_zone_temperature.yaml") == "controller  2 loops");
+}
+
 TEST_CASE("run_command returns 1 when a spec fails, and still reports the run", "[run]") {
   // The loop settles (5%) in 0.99 s, so a 0.5 s bound fails.
   const TempDir dir;
