@@ -4,6 +4,7 @@ add_library(cosim_app
   analyze_command.cpp
   analyze_figures.cpp
   analyze_scripts.cpp
+  analyze_views.cpp
   commands.cpp
   compare_command.cpp
   compare_script.cpp

@@ -9,6 +9,7 @@
 #include "app/analysis_json.hpp"
 #include "app/analysis_text.hpp"
 #include "app/analyze_figures.hpp"
+#include "app/analyze_views.hpp"
 #include "app/commands.hpp"
 #include "app/plot_command.hpp"
 #include "app/results_folder.hpp"
@@ -58,8 +59,8 @@ struct BodeTable {
 // The scenario's loop's bode.csv; with the loop lifted (several controllers, or one with
 // several commands), bode_NAME.csv for each loop that has a gain, NAME its controller's
 // name (NAME.INPUT, or INPUT for the single controller:, when broken at one of several
-// commands; its specs' bounds are none, as no spec names such a loop). Throws InputError
-// when there is none, or for --plot on a lifted loop, whose figures are of one loop.
+// commands: analyze_views.hpp), with the bounds of the specs that read it. Throws
+// InputError when there is none.
 std::vector<BodeTable> bode_tables(const AnalyzeRequest& request, const LoopAnalysis& a,
                                    const std::vector<SpecCheck>& specs) {
   const std::string option = request.plot ? ": --plot" : ": --bode";
@@ -71,11 +72,6 @@ std::vector<BodeTable> bode_tables(const AnalyzeRequest& request, const LoopAnal
     }
     return {{"bode.csv", &a.loop_gain->gain.L, specs}};
   }
-  if (request.plot) {
-    throw InputError(request.scenario_file.string() + option +
-                     ": the figures are of one loop, and this scenario's loops are analysed "
-                     "lifted, each with its own gain: --bode writes bode_NAME.csv for each");
-  }
   std::vector<BodeTable> tables;
   for (const CascadeLoopAnalysis& loop : a.cascade_loops) {
     if (!loop.loop_gain) continue;
@@ -83,9 +79,7 @@ std::vector<BodeTable> bode_tables(const AnalyzeRequest& request, const LoopAnal
     for (const SpecCheck& spec : specs) {
       if (spec_reads_loop(spec, loop.name, loop.command)) on_loop.push_back(spec);
     }
-    const std::string name =
-        loop.command.empty() ? loop.name
-                             : (loop.name.empty() ? loop.command : loop.name + "." + loop.command);
+    const std::string name = loop_file_name(loop.name, loop.command);
     tables.push_back({name.empty() ? "bode.csv" : "bode_" + name + ".csv", &loop.loop_gain->gain.L,
                       std::move(on_loop)});
   }

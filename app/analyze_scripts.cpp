@@ -7,8 +7,10 @@
 #include <sstream>
 #include <vector>
 
+#include "app/analyze_views.hpp"
 #include "app/gnuplot_script.hpp"
 #include "app/plot_data.hpp"
+#include "cosim/core/error.hpp"
 #include "cosim/engine/atomic_file.hpp"
 
 namespace cosim {
@@ -196,7 +198,8 @@ std::vector<std::string> open_loop_elements(const std::string& first, const Plan
 
 // Two panels side by side: the whole plane and the slow modes near z = 1 (s = 0), each
 // with its grid; one legend below both.
-void write_pole_zero(std::ostream& gp, const json& analysis, const Plane& plane) {
+void write_pole_zero(std::ostream& gp, const json& analysis, const Plane& plane,
+                     const std::string& suffix) {
   gp << "\n# pole_zero: the loop gain's poles and zeros and the closed loop's poles\n"
      << "reset\nset datafile separator comma\nset datafile columnheaders\n";
   write_grid_functions(gp, plane.discrete);
@@ -218,7 +221,8 @@ void write_pole_zero(std::ostream& gp, const json& analysis, const Plane& plane)
                        "maxcols 3 width 2\n"
                      : "  unset key\n");
     std::vector<std::string> elements = grid_elements(plane, view, left);
-    const std::vector<std::string> open = open_loop_elements("'pole_zero.csv'", plane);
+    const std::vector<std::string> open =
+        open_loop_elements("'pole_zero" + suffix + ".csv'", plane);
     elements.insert(elements.end(), open.begin(), open.end());
     elements.push_back(kind_points("''", "closed_loop_pole",
                                    "pt 7 ps 1.6 lc rgb '" + std::string(kClosedColour) + "'",
@@ -232,10 +236,11 @@ void write_pole_zero(std::ostream& gp, const json& analysis, const Plane& plane)
     drawing << plot_line(elements);
   }
   drawing << "  unset multiplot\n";
-  render_as_png_and_svg(gp, "pole_zero", kPoleZeroFigure, drawing.str());
+  render_as_png_and_svg(gp, "pole_zero" + suffix, kPoleZeroFigure, drawing.str());
 }
 
-void write_root_locus(std::ostream& gp, const json& analysis, const Plane& plane) {
+void write_root_locus(std::ostream& gp, const json& analysis, const Plane& plane,
+                      const std::string& suffix) {
   gp << "\n# root_locus: the closed-loop poles of 1 + k L = 0 over the gain factor k\n"
      << "reset\nset datafile separator comma\nset datafile columnheaders\n"
      << "set key below Left reverse maxcols 2 width 2\n";
@@ -245,15 +250,16 @@ void write_root_locus(std::ostream& gp, const json& analysis, const Plane& plane
   gp << "set cblabel 'log10 k (k = 1: the design)'\nset cbrange [-3:3]\n"
      << "set palette defined (0 '#9ecae1', 1 '#08519c', 2 '#000000')\n";
   std::vector<std::string> elements{
-      "'root_locus.csv' using \"re\":\"im\":(log10(column(\"k\"))) with points pt 7 ps 0.35 lc "
-      "palette title 'closed-loop poles, k = 1e-3 .. 1e3'",
+      "'root_locus" + suffix +
+          ".csv' using \"re\":\"im\":(log10(column(\"k\"))) with points pt 7 ps 0.35 lc "
+          "palette title 'closed-loop poles, k = 1e-3 .. 1e3'",
       "'' using \"re\":(column(\"k\") == 1 ? column(\"im\") : NaN) with points pt 7 ps 1.8 lc "
       "rgb '" +
           std::string(kRequestedColour) + "' title 'design point k = 1'"};
-  const std::vector<std::string> open = open_loop_elements("'pole_zero.csv'", plane);
+  const std::vector<std::string> open = open_loop_elements("'pole_zero" + suffix + ".csv'", plane);
   elements.insert(elements.end(), open.begin(), open.end());
   elements.push_back(boundary);
-  render_as_png_and_svg(gp, "root_locus", kRootLocusFigure, plot_line(elements));
+  render_as_png_and_svg(gp, "root_locus" + suffix, kRootLocusFigure, plot_line(elements));
 }
 
 // The phase at w, interpolated in log w between the rows of bode.csv around it.
@@ -285,8 +291,10 @@ std::pair<double, double> magnitude_range(const NumberTable& bode,
   return {low - margin, high + margin};
 }
 
-void write_bode(std::ostream& gp, const std::filesystem::path& dir, const json& analysis) {
-  const NumberTable bode = read_number_table(dir / "bode.csv");
+void write_bode(std::ostream& gp, const std::filesystem::path& dir, const json& analysis,
+                const std::string& suffix) {
+  const std::string file = "bode" + suffix + ".csv";
+  const NumberTable bode = read_number_table(dir / file);
   const json& gain = analysis.at("loop_gain");
   const bool discrete = gain.at("transfer_function").at("period").get<double>() > 0.0;
   const bool has_min = bode.has("min_bound_db"), has_max = bode.has("max_bound_db");
@@ -296,7 +304,7 @@ void write_bode(std::ostream& gp, const std::filesystem::path& dir, const json& 
   const auto [low, high] = magnitude_range(bode, range_columns);
   const std::string w = "\"frequency_rad_s\"";
   const std::string variable = discrete ? "z" : "s";
-  gp << "\n# bode: the loop gain's magnitude and phase from bode.csv";
+  gp << "\n# bode" << suffix << ": the loop gain's magnitude and phase from " << file;
   gp << (has_min || has_max ? ", the spec bounds' forbidden side shaded\n" : "\n");
   gp << "reset\nset datafile separator comma\nset datafile columnheaders\n"
      << "set logscale x\nset grid xtics mxtics ytics\nset xlabel 'frequency [rad/s]'\n"
@@ -341,7 +349,7 @@ void write_bode(std::ostream& gp, const std::filesystem::path& dir, const json& 
           << "  set ylabel 'magnitude |L| [dB]'\n  set yrange [low:high]\n  unset arrow\n";
   std::vector<std::string> magnitude;
   if (has_min) {
-    magnitude.push_back("'bode.csv' using " + w +
+    magnitude.push_back("'" + file + "' using " + w +
                         ":\"min_bound_db\":(low) with filledcurves fc rgb '" + kFailColour +
                         "' fillstyle transparent solid 0.2 noborder title 'forbidden: below "
                         "loop_gain_min'");
@@ -349,7 +357,7 @@ void write_bode(std::ostream& gp, const std::filesystem::path& dir, const json& 
                         kFailColour + "' notitle");
   }
   if (has_max) {
-    magnitude.push_back("'bode.csv' using " + w +
+    magnitude.push_back("'" + file + "' using " + w +
                         ":\"max_bound_db\":(high) with filledcurves fc rgb '#9467bd' "
                         "fillstyle transparent solid 0.2 noborder title 'forbidden: above "
                         "loop_gain_max'");
@@ -357,7 +365,7 @@ void write_bode(std::ostream& gp, const std::filesystem::path& dir, const json& 
                         ":\"max_bound_db\" with lines lw 1.5 lc rgb '#9467bd' "
                         "notitle");
   }
-  magnitude.push_back("'bode.csv' using " + w + ":\"magnitude_db\" with lines lw 2 lc rgb '" +
+  magnitude.push_back("'" + file + "' using " + w + ":\"magnitude_db\" with lines lw 2 lc rgb '" +
                       std::string(kPoleColour) + "' title '|L| [dB]'");
   magnitude.push_back("0 with lines dt 2 lc rgb '" + std::string(kGuideColour) + "' title '0 dB'");
   if (crossover) {
@@ -391,7 +399,7 @@ void write_bode(std::ostream& gp, const std::filesystem::path& dir, const json& 
   drawing << "  set tmargin at screen 0.47\n  set bmargin at screen 0.08\n"
           << "  set key at screen 0.64, screen 0.47 left top Left reverse samplen 2\n"
           << "  set ylabel 'phase [deg]'\n  set yrange [*:*]\n  set ytics autofreq\n";
-  std::vector<std::string> phase{"'bode.csv' using " + w +
+  std::vector<std::string> phase{"'" + file + "' using " + w +
                                  ":\"phase_deg\" with lines lw 2 lc rgb '" +
                                  std::string(kPoleColour) + "' title 'phase of L [deg]'"};
   if (margin) {
@@ -407,22 +415,30 @@ void write_bode(std::ostream& gp, const std::filesystem::path& dir, const json& 
                     "' title '-180 deg'");
   }
   drawing << plot_line(phase) << "  unset multiplot\n";
-  render_as_png_and_svg(gp, "bode", kBodeFigure, drawing.str());
+  render_as_png_and_svg(gp, "bode" + suffix, kBodeFigure, drawing.str());
 }
 
 }  // namespace
 
-std::string write_analyze_script(const std::filesystem::path& dir) {
+std::vector<std::string> write_analyze_script(const std::filesystem::path& dir) {
   const json analysis = read_json_file(dir / "analysis.json");
-  const Plane plane = plane_of(analysis);
   std::ostringstream gp;
   gp << "# analyze.gp: written by cosim from analysis.json, pole_zero.csv, root_locus.csv and\n"
-     << "# bode.csv. Restyle it and re-render with `gnuplot analyze.gp` in this folder.\n";
-  write_pole_zero(gp, analysis, plane);
-  write_bode(gp, dir, analysis);
-  write_root_locus(gp, analysis, plane);
+     << "# bode.csv (each lifted loop's with its name). Restyle it and re-render with\n"
+     << "# `gnuplot analyze.gp` in this folder.\n";
+  std::vector<std::string> figures;
+  for (const FigureLoop& loop : figure_loops(analysis)) {
+    const Plane plane = plane_of(loop.analysis);
+    write_pole_zero(gp, loop.analysis, plane, loop.suffix);
+    write_bode(gp, dir, loop.analysis, loop.suffix);
+    write_root_locus(gp, loop.analysis, plane, loop.suffix);
+    for (const char* figure : {"pole_zero", "bode", "root_locus"})
+      figures.push_back(figure + loop.suffix);
+  }
+  if (figures.empty())
+    throw InputError((dir / "analysis.json").string() + ": no loop gain to draw");
   write_file_atomically(dir / "analyze.gp", gp.str());
-  return "analyze.gp";
+  return figures;
 }
 
 }  // namespace cosim

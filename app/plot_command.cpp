@@ -189,9 +189,9 @@ void plot_sweep(const std::filesystem::path& dir, std::ostream& out) {
 }
 
 void plot_analyze(const std::filesystem::path& dir, std::ostream& out) {
-  const std::string script = write_analyze_script(dir);
-  run_gnuplot(dir, script);
-  print_figures(out, dir, script, {"pole_zero", "bode", "root_locus"});
+  const std::vector<std::string> figures = write_analyze_script(dir);
+  run_gnuplot(dir, "analyze.gp");
+  print_figures(out, dir, "analyze.gp", figures);
 }
 
 namespace {

@@ -3,6 +3,7 @@
 // rows, and mark the seed's poles. gnuplot must be installed (setup.sh installs it).
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <complex>
 #include <fstream>
 #include <sstream>
 
@@ -118,6 +119,50 @@ TEST_CASE("analyze --plot draws the pole-placement loop's z-plane figures", "[pl
   CHECK(bode.find("gain margin " + brief_number(gm_db) + " dB") != std::string::npos);
   // The locus, the design point, open-loop poles and zeros, the unit circle.
   CHECK(svg_plot_elements(dir.path() / "root_locus.svg") == 5);
+}
+
+TEST_CASE("analyze --plot on a cascade draws each loop's figures, the outermost closed the whole",
+          "[plot][analyze][cascade]") {
+  // Each loop of cascade.yaml broken at its command has its own pole_zero_NAME, bode_NAME
+  // and root_locus_NAME. The position loop (the outermost) closed alone is the whole
+  // cascade: the roots of 1 + L = 0 of its minimal L(z) are the lifted loop's poles over
+  // the common period (the monodromy matrix's eigenvalues, multirate_poles.hpp).
+  const TempDir dir;
+  const std::string terminal =
+      analyze_with_plot(COSIM_SOURCE_DIR "/scenarios/dc_motor/cascade.yaml", dir.path());
+  const nlohmann::json analysis = read_json_file(dir.path() / "analysis.json");
+  REQUIRE(analysis.at("loop_gains").size() == 3);
+  for (const std::string name : {"position", "speed", "current"}) {
+    INFO(name);
+    CHECK(terminal.find((dir.path() / ("bode_" + name)).string() + ".png/.svg") !=
+          std::string::npos);
+    check_png(dir.path() / ("pole_zero_" + name + ".png"), kPoleZeroFigure);
+    check_png(dir.path() / ("bode_" + name + ".png"), kBodeFigure);
+    check_png(dir.path() / ("root_locus_" + name + ".png"), kRootLocusFigure);
+    CHECK(read_text(dir.path() / ("bode_" + name + ".svg"))
+              .find("dc_motor_cascade, loop " + name + ": loop gain") != std::string::npos);
+  }
+  CHECK(!std::filesystem::exists(dir.path() / "bode.png"));
+  const nlohmann::json& lifted = analysis.at("closed_loop");
+  std::vector<std::complex<double>> whole;
+  for (std::size_t i = 0; i < lifted.at("re").size(); ++i)
+    whole.emplace_back(lifted["re"][i].get<double>(), lifted["im"][i].get<double>());
+  const NumberTable rows = read_number_table(dir.path() / "root_locus_position.csv");
+  std::vector<std::complex<double>> alone;
+  for (std::size_t i = 0; i < rows.column("k").size(); ++i) {
+    if (rows.column("k")[i] == 1.0) alone.emplace_back(rows.column("re")[i], rows.column("im")[i]);
+  }
+  REQUIRE(alone.size() == whole.size());
+  for (const std::complex<double>& p : whole) {
+    INFO(p);
+    CHECK(std::any_of(alone.begin(), alone.end(),
+                      [&](std::complex<double> q) { return std::abs(p - q) < 1e-9; }));
+  }
+  // `cosim plot DIR` redraws them from the files alone.
+  std::filesystem::remove(dir.path() / "bode_speed.png");
+  std::ostringstream again;
+  CHECK(plot_command(dir.path(), again) == 0);
+  check_png(dir.path() / "bode_speed.png", kBodeFigure);
 }
 
 TEST_CASE("the Bode figure shades the forbidden side of bode.csv's spec bounds",

@@ -413,7 +413,7 @@ TEST_CASE("analyze prints an observer's loop over two commands, its K given", "[
                  Catch::Contains("least sigma  0.117311 at 0.533678 rad/s"));
 }
 
-TEST_CASE("analyze --bode on a cascade writes each loop's bode_NAME.csv; --plot is refused",
+TEST_CASE("analyze --bode on a cascade writes each loop's bode_NAME.csv",
           "[app][analyze][cascade]") {
   const cosim::test::TempDir dir;
   { std::ofstream(dir.path() / "bode_elevation.csv") << "an earlier scenario's loop\n"; }
@@ -437,12 +437,4 @@ TEST_CASE("analyze --bode on a cascade writes each loop's bode_NAME.csv; --plot 
     check_bode_row(rows[250], tf_at(loop.at("transfer_function"), on_unit_circle(rows[250][0], T)));
   }
   CHECK(a.at("loop_gains").size() == 3);
-
-  const cosim::test::TempDir plot_dir;
-  request.plot = true;
-  request.out_dir = plot_dir.path() / "figures";
-  CHECK_THROWS_WITH(analyze_command(request, out),
-                    Catch::Contains("--plot: the figures are of one loop") &&
-                        Catch::Contains("--bode writes bode_NAME.csv for each"));
-  CHECK(!std::filesystem::exists(plot_dir.path() / "figures"));
 }
