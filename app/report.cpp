@@ -1,11 +1,13 @@
 #include "app/report.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <vector>
 
 #include "app/analyze_command.hpp"
+#include "app/analyze_views.hpp"
 #include "app/commands.hpp"
 #include "app/gnuplot_script.hpp"
 #include "app/metric_units.hpp"
@@ -14,6 +16,7 @@
 #include "app/plot_data.hpp"
 #include "app/plot_scripts.hpp"
 #include "app/report_tables.hpp"
+#include "cosim/analysis/cascade_loop_gains.hpp"
 #include "cosim/analysis/loop_gain.hpp"
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
@@ -25,7 +28,6 @@ namespace {
 
 using nlohmann::json;
 
-// Inline, so that the page needs nothing else.
 // Inline, so that the page needs nothing else. 60em (about 1000 px at the default font)
 // fits a laptop's screen; the figures scale to that width (gnuplot's SVG has a viewBox).
 const char* const kStyle =
@@ -81,14 +83,15 @@ std::string inline_svg(const std::filesystem::path& svg) {
 }
 
 void figures(std::ostream& html, const std::filesystem::path& dir,
-             const std::vector<std::pair<const char*, const char*>>& names) {
+             const std::vector<std::pair<std::string, std::string>>& names) {
   html << "<h2>Figures</h2>\n";
   for (const auto& [name, caption] : names) {
-    const std::filesystem::path svg = dir / (std::string(name) + ".svg");
+    const std::filesystem::path svg = dir / (name + ".svg");
     if (!std::filesystem::exists(svg)) continue;
-    html << "<figure id=\"" << name << "\">\n"
-         << inline_svg(svg) << "\n<figcaption>" << caption << " (" << name
-         << ".svg, script next to it)</figcaption>\n</figure>\n";
+    // A lifted loop's figures carry its controller's name, from the scenario.
+    html << "<figure id=\"" << html_escaped(name) << "\">\n"
+         << inline_svg(svg) << "\n<figcaption>" << html_escaped(caption) << " ("
+         << html_escaped(name) << ".svg, script next to it)</figcaption>\n</figure>\n";
   }
 }
 
@@ -151,13 +154,23 @@ void write_run_report(const std::filesystem::path& dir, const std::string& descr
   html << "<h2>Design</h2>\n";
   design_table(html, summary.at("controller"));
   html << "<h2>Plant</h2>\n";
-  const std::filesystem::path analysis = dir / "analysis.json";
-  plant_tables(html, plant, std::filesystem::exists(analysis) ? read_json_file(analysis) : json());
-  figures(html, dir,
-          {{"response", "Response: set-point, output, sampled measurement, held command"},
-           {"pole_zero", "Poles and zeros of the loop gain, closed-loop poles"},
-           {"bode", "Bode diagram of the loop gain"},
-           {"root_locus", "Root locus of the loop over a gain factor"}});
+  const std::filesystem::path analysis_file = dir / "analysis.json";
+  const json analysis =
+      std::filesystem::exists(analysis_file) ? read_json_file(analysis_file) : json();
+  plant_tables(html, plant, analysis);
+  std::vector<std::pair<std::string, std::string>> shown{
+      {"response", "Response: set-point, output, sampled measurement, held command"}};
+  // The loop's figures, or each lifted loop's (analyze_views.hpp).
+  for (const FigureLoop& loop :
+       analysis.is_null() ? std::vector<FigureLoop>() : figure_loops(analysis)) {
+    const std::string of = loop.suffix.empty() ? "the loop" : "loop " + loop.suffix.substr(1);
+    const std::string gain = loop.suffix.empty() ? "the loop gain" : "the gain of " + of;
+    shown.emplace_back("pole_zero" + loop.suffix,
+                       "Poles and zeros of " + gain + ", closed-loop poles");
+    shown.emplace_back("bode" + loop.suffix, "Bode diagram of " + gain);
+    shown.emplace_back("root_locus" + loop.suffix, "Root locus of " + of + " over a gain factor");
+  }
+  figures(html, dir, shown);
   save(dir, html, out);
 }
 
@@ -240,11 +253,25 @@ void write_compare_report(const std::filesystem::path& dir, const std::string& d
   save(dir, html, out);
 }
 
+namespace {
+
+// Whether analyze --plot draws figures for the run's loop: one with a loop gain, or lifted
+// with a gain for one of its loops at least. A discrete plant's analysis (residues, closed
+// forms) has none.
+bool has_loop_figures(const ScenarioRun& run) {
+  if (run.discrete()) return false;
+  if (!run.linear_loop().lifted()) return loop_gain(run).has_value();
+  const std::vector<CascadeLoopGain> loops = cascade_loop_gains(run.linear_loop());
+  return std::any_of(loops.begin(), loops.end(),
+                     [](const CascadeLoopGain& loop) { return loop.gain.has_value(); });
+}
+
+}  // namespace
+
 void report_run(const RunRequest& request, const ScenarioRun& run, const std::filesystem::path& dir,
                 std::ostream& out) {
   plot_response(dir, out);
-  // A discrete plant's analysis (residues, closed forms) has no figures of its own.
-  if (!run.discrete() && loop_gain(run)) {
+  if (has_loop_figures(run)) {
     AnalyzeRequest figures{request.scenario_file, request.overrides, false, false, dir, true,
                            request.limits};
     // Of analyze's report only the line naming the figures belongs on a run's terminal.

@@ -177,6 +177,24 @@ TEST_CASE("run --report of a discrete plant: the response figure alone", "[repor
   CHECK(html.find("P(z)") != std::string::npos);
 }
 
+TEST_CASE("run --report of a cascade: each loop's figures, named and captioned by its loop",
+          "[report][cascade]") {
+  const TempDir dir;
+  RunRequest request{COSIM_SOURCE_DIR "/scenarios/dc_motor/cascade.yaml", dir.path(), {}};
+  request.report = true;
+  std::ostringstream terminal;
+  run_command(request, terminal);
+  const std::string html = read_text(dir.path() / "report.html");
+  // The response and three figures for each of the three loops.
+  CHECK(occurrences(html, "<svg") == 1 + 3 * 3);
+  for (const std::string loop : {"position", "speed", "current"}) {
+    INFO(loop);
+    CHECK(html.find("<figure id=\"bode_" + loop + "\">") != std::string::npos);
+    CHECK(html.find("<figcaption>Bode diagram of the gain of loop " + loop) != std::string::npos);
+  }
+  check_self_contained(html);
+}
+
 TEST_CASE("report.html escapes the scenario's strings", "[report]") {
   const TempDir dir;
   std::string scenario = read_text(kPolePlacement);
