@@ -57,9 +57,10 @@ LoopSides sides_of(const std::vector<SampledController>& controllers, std::size_
   return sides;
 }
 
-// Why loop k has no loop gain, "" when it has one.
-std::string refusal(const std::vector<SampledController>& controllers, std::size_t k,
-                    const LoopSides& sides) {
+// Why loop k cannot be lifted at all, "" when it can: it or a loop closed around it has no
+// linear law (lifting_refusal), or its output reaches no plant input.
+std::string loop_refusal(const std::vector<SampledController>& controllers, std::size_t k,
+                         const LoopSides& sides) {
   for (std::size_t j = 0; j < controllers.size(); ++j) {
     if (j != k && !sides.ticking[j]) continue;
     if (std::string why = lifting_refusal(controllers[j]); !why.empty()) return why;
@@ -68,6 +69,12 @@ std::string refusal(const std::vector<SampledController>& controllers, std::size
     return "no chain of controllers inside " + controller_called(controllers[k]) +
            " takes its output as reference: it drives nothing";
   }
+  return "";
+}
+
+// Why loop k, liftable, does not repeat over each of its own periods, "" when it does.
+std::string own_period_refusal(const std::vector<SampledController>& controllers, std::size_t k,
+                               const LoopSides& sides) {
   const SampledController& broken = controllers[k];
   for (std::size_t j = 0; j < controllers.size(); ++j) {
     const std::optional<SampledController::SensorTicks>& sensor = controllers[j].sensor_ticks;
@@ -94,6 +101,20 @@ std::string refusal(const std::vector<SampledController>& controllers, std::size
     }
   }
   return "";
+}
+
+// The span over which loop k repeats, its closed loops and the sensors they and it read
+// ticking: the least common multiple of their periods, T_k when each divides it; none
+// beyond kMaxLiftedTicks ticks of the shortest.
+std::optional<SimTime> repeat_span(const std::vector<SampledController>& controllers, std::size_t k,
+                                   const LoopSides& sides) {
+  std::vector<SimTime> periods;
+  for (std::size_t j = 0; j < controllers.size(); ++j) {
+    if (j != k && !sides.ticking[j]) continue;
+    periods.push_back(controllers[j].period);
+    if (controllers[j].sensor_ticks) periods.push_back(controllers[j].sensor_ticks->period);
+  }
+  return common_period(periods);
 }
 
 // P_k over one T_k, broken at k's command i: k's tick writes u to that command's hold, or
@@ -137,26 +158,75 @@ TransferFunction inner_closed_plant(LiftedLoop& lifted, const SampledController&
   return minimal_transfer_function(P);
 }
 
-// L(z) = Y (zI - F)^-1 G over a period: its return difference's least singular value.
+// L(z) = Y (zI - F)^-1 G + D over a period: its return difference's least singular value.
 class ReturnDifferenceMap {
  public:
-  ReturnDifferenceMap(Eigen::MatrixXd F, Eigen::MatrixXd G, Eigen::MatrixXd Y, double period_s)
-      : F_(std::move(F)), G_(std::move(G)), Y_(std::move(Y)), period_s_(period_s) {}
+  ReturnDifferenceMap(Eigen::MatrixXd F, Eigen::MatrixXd G, Eigen::MatrixXd Y, Eigen::MatrixXd D,
+                      double period_s)
+      : F_(std::move(F)),
+        G_(std::move(G)),
+        Y_(std::move(Y)),
+        D_(std::move(D)),
+        period_s_(period_s) {}
 
   double least_singular_value(double w_rad_s) const {
     using Complex = std::complex<double>;
     const Complex z = std::polar(1.0, w_rad_s * period_s_);
     const Eigen::Index n = F_.rows(), m = G_.cols();
     const Eigen::MatrixXcd zI_F = z * Eigen::MatrixXcd::Identity(n, n) - F_.cast<Complex>();
-    const Eigen::MatrixXcd L = Y_.cast<Complex>() * zI_F.partialPivLu().solve(G_.cast<Complex>());
+    const Eigen::MatrixXcd L =
+        Y_.cast<Complex>() * zI_F.partialPivLu().solve(G_.cast<Complex>()) + D_.cast<Complex>();
     const Eigen::MatrixXcd I_L = Eigen::MatrixXcd::Identity(m, m) + L;
     return Eigen::JacobiSVD<Eigen::MatrixXcd>(I_L).singularValues().minCoeff();
   }
 
  private:
-  Eigen::MatrixXd F_, G_, Y_;
+  Eigen::MatrixXd F_, G_, Y_, D_;
   double period_s_;
 };
+
+// Loop k broken at all its commands at each of its ticks over `span` (a multiple of T_k),
+// the loops `ticking` closed: L(z) = Y (zI - F)^-1 G + D over span, its channels tick by
+// tick and command by command, from the commands as written at each tick (its holds, kept
+// to its next tick, or with a computation delay its pending commands, written to the holds
+// delay later: the holds' old values are then states) to what k feeds back at each tick.
+// k ticks, so its law's state (an observer's) moves. A command acts within the span on the
+// ticks after its own: D is strictly lower block-triangular (zero over one T_k).
+ReturnDifferenceMap broken_at_each_tick(LiftedLoop& lifted, const SampledController& c,
+                                        std::size_t k, std::vector<bool> ticking, SimTime span) {
+  ticking[k] = true;
+  const auto commands = static_cast<Eigen::Index>(c.command_count());
+  const std::optional<Eigen::Index> pending = lifted.pending(k);
+  std::vector<Eigen::Index> written;
+  for (Eigen::Index i = 0; i < commands; ++i)
+    written.push_back(pending ? *pending + i : lifted.hold(k, i));
+  std::vector<Eigen::Index> moved = lifted.moved_states(ticking);
+  std::erase_if(moved, [&](Eigen::Index m) {
+    return std::find(written.begin(), written.end(), m) != written.end();
+  });
+  const Eigen::Index n = std::ssize(moved);
+  Eigen::MatrixXd fed_back(commands, n);
+  for (Eigen::Index i = 0; i < commands; ++i) fed_back.row(i) = lifted.fed_back(k, i)(moved);
+  const auto ticks = static_cast<Eigen::Index>(span / c.period);
+  const Eigen::Index channels = ticks * commands;
+  // The state just before tick i: Phi s + Gamma u, s the state at the span's start and u the
+  // channels.
+  Eigen::MatrixXd Phi = Eigen::MatrixXd::Identity(n, n);
+  Eigen::MatrixXd Gamma = Eigen::MatrixXd::Zero(n, channels);
+  Eigen::MatrixXd Y(channels, n), D(channels, channels);
+  for (Eigen::Index i = 0; i < ticks; ++i) {
+    Y.middleRows(i * commands, commands) = fed_back * Phi;
+    D.middleRows(i * commands, commands) = fed_back * Gamma;
+    const Eigen::MatrixXd after =
+        lifted.across(c.offset + i * c.period, c.period, ticking, BrokenCommand{k, std::nullopt});
+    const Eigen::MatrixXd A = after(moved, moved);
+    Phi = A * Phi;
+    Gamma = A * Gamma;
+    Gamma.middleCols(i * commands, commands) += after(moved, written);
+  }
+  return ReturnDifferenceMap(std::move(Phi), std::move(Gamma), std::move(Y), std::move(D),
+                             simtime_to_seconds(span));
+}
 
 // The least s over (0, pi/T]: 100 frequencies a decade over the five decades below pi/T,
 // then a golden-section search in log w between the best one's neighbours.
@@ -212,34 +282,25 @@ std::vector<ReturnDifference> return_differences(const LinearLoop& loop) {
   const std::vector<bool> reaches = reaching_inputs(controllers);
   for (std::size_t k = 0; k < controllers.size(); ++k) {
     const SampledController& c = controllers[k];
-    if (c.command_count() == 1) continue;
     const LoopSides sides = sides_of(controllers, k, reaches);
-    ReturnDifference d{c.name, simtime_to_seconds(c.period), std::nullopt, 0.0,
-                       refusal(controllers, k, sides)};
-    if (d.refusal.empty()) {
+    const std::string cannot = loop_refusal(controllers, k, sides);
+    // A loop of one command has one only where it has no loop gain for repeating over
+    // several of its periods alone.
+    if (c.command_count() == 1 &&
+        (!cannot.empty() || own_period_refusal(controllers, k, sides).empty()))
+      continue;
+    std::optional<SimTime> span;
+    if (cannot.empty()) span = repeat_span(controllers, k, sides);
+    ReturnDifference d{c.name, simtime_to_seconds(span.value_or(c.period)), std::nullopt, 0.0,
+                       cannot};
+    if (span) {
       if (!lifted) lifted.emplace(loop);
-      // k ticks with every command broken: its law's state (an observer's) moves, and the
-      // commands as written at the break are the inputs: its holds, kept over the period,
-      // or with a computation delay its pending commands, written to the holds delay later
-      // (the holds' old values are then states).
-      std::vector<bool> ticking = sides.ticking;
-      ticking[k] = true;
-      const Eigen::MatrixXd after =
-          lifted->across(c.offset, c.period, ticking, BrokenCommand{k, std::nullopt});
-      const auto commands = static_cast<Eigen::Index>(c.command_count());
-      const std::optional<Eigen::Index> pending = lifted->pending(k);
-      std::vector<Eigen::Index> written;
-      for (Eigen::Index i = 0; i < commands; ++i)
-        written.push_back(pending ? *pending + i : lifted->hold(k, i));
-      std::vector<Eigen::Index> moved = lifted->moved_states(ticking);
-      std::erase_if(moved, [&](Eigen::Index m) {
-        return std::find(written.begin(), written.end(), m) != written.end();
-      });
-      Eigen::MatrixXd Y(commands, std::ssize(moved));
-      for (Eigen::Index i = 0; i < commands; ++i) Y.row(i) = lifted->fed_back(k, i)(moved);
-      const ReturnDifferenceMap map(after(moved, moved), after(moved, written), std::move(Y),
-                                    d.period_s);
+      d.ticks = static_cast<int>(*span / c.period);
+      const ReturnDifferenceMap map = broken_at_each_tick(*lifted, c, k, sides.ticking, *span);
       std::tie(d.least_singular_value, d.at_rad_s) = least_over_frequency(map, d.period_s);
+    } else if (cannot.empty()) {
+      d.refusal = "the loops closed around " + controller_called(c) + " repeat over no span of " +
+                  number_text(kMaxLiftedTicks) + " ticks of the shortest period or fewer";
     }
     differences.push_back(std::move(d));
   }
@@ -254,7 +315,15 @@ std::vector<CascadeLoopGain> cascade_loop_gains(const LinearLoop& loop) {
   for (std::size_t k = 0; k < controllers.size(); ++k) {
     const SampledController& c = controllers[k];
     const LoopSides sides = sides_of(controllers, k, reaches);
-    const std::string why = refusal(controllers, k, sides);
+    std::string why = loop_refusal(controllers, k, sides);
+    if (why.empty()) {
+      why = own_period_refusal(controllers, k, sides);
+      if (const std::optional<SimTime> span = repeat_span(controllers, k, sides);
+          !why.empty() && span) {
+        why += "; its return difference over " + number_text(simtime_to_seconds(*span)) +
+               " s, broken at each of its ticks, follows";
+      }
+    }
     // One loop per command, broken there with the others closed (one, for an outer loop).
     for (std::size_t i = 0; i < c.command_count(); ++i) {
       CascadeLoopGain gain{c.name, simtime_to_seconds(c.period), std::nullopt, why,

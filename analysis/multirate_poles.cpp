@@ -12,26 +12,14 @@ namespace cosim {
 
 namespace {
 
-// The least common multiple of the controllers' and their sensors' periods, none when it
-// spans more than kMaxLiftedTicks ticks of the shortest (periods a nanosecond apart have an
-// enormous one).
-std::optional<SimTime> common_period(const std::vector<SampledController>& controllers) {
+// The controllers' and their sensors' periods.
+std::vector<SimTime> tick_periods(const std::vector<SampledController>& controllers) {
   std::vector<SimTime> periods;
   for (const SampledController& c : controllers) {
     periods.push_back(c.period);
     if (c.sensor_ticks) periods.push_back(c.sensor_ticks->period);
   }
-  const SimTime shortest = *std::min_element(periods.begin(), periods.end());
-  SimTime T = 1;
-  for (const SimTime period : periods) {
-    const SimTime factor = period / std::gcd(T, period);
-    if (static_cast<double>(T) * static_cast<double>(factor) >
-        kMaxLiftedTicks * static_cast<double>(shortest)) {
-      return std::nullopt;
-    }
-    T *= factor;
-  }
-  return T;
+  return periods;
 }
 
 // The eigenvalues of M without its zero columns: with the zero columns' states last, M is
@@ -54,13 +42,27 @@ Roots eigenvalues_of_live_states(const Eigen::MatrixXd& M) {
 
 }  // namespace
 
+std::optional<SimTime> common_period(std::span<const SimTime> periods) {
+  const SimTime shortest = *std::min_element(periods.begin(), periods.end());
+  SimTime T = 1;
+  for (const SimTime period : periods) {
+    const SimTime factor = period / std::gcd(T, period);
+    if (static_cast<double>(T) * static_cast<double>(factor) >
+        kMaxLiftedTicks * static_cast<double>(shortest)) {
+      return std::nullopt;
+    }
+    T *= factor;
+  }
+  return T;
+}
+
 MultirateLoopPoles multirate_loop_poles(const LinearLoop& loop) {
   const std::vector<SampledController>& controllers = loop.controllers;
   if (controllers.empty()) return {std::nullopt, "no digital controller"};
   for (const SampledController& c : controllers) {
     if (const std::string why = lifting_refusal(c); !why.empty()) return {std::nullopt, why};
   }
-  const std::optional<SimTime> T = common_period(controllers);
+  const std::optional<SimTime> T = common_period(tick_periods(controllers));
   if (!T) {
     return {std::nullopt, "the periods' common period spans more than " +
                               number_text(kMaxLiftedTicks) + " ticks of the shortest"};

@@ -115,7 +115,7 @@ json cascade_loop_json(const CascadeLoopAnalysis& l) {
 }
 
 json return_difference_json(const ReturnDifference& d) {
-  json j{{"name", d.name}, {"period", d.period_s}};
+  json j{{"name", d.name}, {"period", d.period_s}, {"ticks", d.ticks}};
   if (!d.least_singular_value) {
     j["refusal"] = d.refusal;
     return j;

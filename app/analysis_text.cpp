@@ -251,18 +251,22 @@ void print_cascade_loop(std::ostream& out, const CascadeLoopAnalysis& l) {
   print_loop_gain_lines(out, *l.loop_gain);
 }
 
-// A controller with several commands broken at all of them (cascade_loop_gains.hpp).
+// A controller broken at all its commands, at each of its ticks in T (cascade_loop_gains.hpp).
 void print_return_difference(std::ostream& out, const ReturnDifference& d) {
   const std::string head = d.name.empty() ? "" : d.name + ": ";
   if (!d.least_singular_value) return title(out, "return diff", head + "none: " + d.refusal);
+  const bool ticks = d.ticks > 1;
   title(out, "return diff",
-        head + "I + L(z) at T = " + number_text(d.period_s) +
-            " s, broken at all its commands at once, the loops inside and beside closed");
+        head + "I + L(z) at T = " + number_text(d.period_s) + " s, broken at " +
+            (ticks ? "each of its " + std::to_string(d.ticks) + " ticks in T"
+                   : std::string("all its commands at once")) +
+            ", the loops inside and beside closed");
   line(out, "least sigma",
        number_text(*d.least_singular_value) + " at " + number_text(d.at_rad_s) + " rad/s");
   const double high = d.gain_margin_high_db();
   line(out, "margins",
-       "every command's gain within [" + number_text(d.gain_margin_low_db()) + ", " +
+       std::string(ticks ? "its gain at every tick" : "every command's gain") + " within [" +
+           number_text(d.gain_margin_low_db()) + ", " +
            (std::isinf(high) ? std::string("inf") : number_text(high)) +
            "] dB, or its phase within +-" + number_text(d.phase_margin_deg()) +
            " deg, all at once");

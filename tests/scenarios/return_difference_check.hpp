@@ -1,6 +1,8 @@
 // The check of a return difference (analysis/cascade_loop_gains.hpp) against a test's own
-// L(z) = Y (zI - F)^-1 G: its least singular value sigma(w) of I + L(exp(j w T)), here the
-// root of the least eigenvalue of (I + L)^H (I + L) rather than the SVD the code takes.
+// L(z) = Y (zI - F)^-1 G + D: its least singular value sigma(w) of I + L(exp(j w T)), here
+// 1 / ||(I + L)^-1||, from the largest eigenvalue of M^H M with M = (I + L)^-1, rather than
+// the SVD the code takes (the least eigenvalue of (I + L)^H (I + L) would lose the digits
+// that an integrator's large singular value squares away near z = 1).
 #pragma once
 
 #include <Eigen/Dense>
@@ -17,16 +19,20 @@ namespace cosim::test {
 struct ReturnDifferenceModel {
   Eigen::MatrixXd F, G, Y;
   double period_s;
+  Eigen::MatrixXd D = {};  // none: zero
 
   double least_singular_value(double w_rad_s) const {
     using Complex = std::complex<double>;
     const Complex z = std::polar(1.0, w_rad_s * period_s);
     const Eigen::MatrixXcd zI_F =
         z * Eigen::MatrixXcd::Identity(F.rows(), F.cols()) - F.cast<Complex>();
-    const Eigen::MatrixXcd I_L = Eigen::MatrixXcd::Identity(Y.rows(), G.cols()) +
-                                 Y.cast<Complex>() * zI_F.partialPivLu().solve(G.cast<Complex>());
-    return std::sqrt(
-        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(I_L.adjoint() * I_L).eigenvalues()(0));
+    Eigen::MatrixXcd I_L = Eigen::MatrixXcd::Identity(Y.rows(), G.cols()) +
+                           Y.cast<Complex>() * zI_F.partialPivLu().solve(G.cast<Complex>());
+    if (D.size() != 0) I_L += D.cast<Complex>();
+    const Eigen::MatrixXcd M = I_L.inverse();
+    const Eigen::VectorXd gram =
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(M.adjoint() * M).eigenvalues();
+    return 1.0 / std::sqrt(gram(gram.size() - 1));
   }
 };
 

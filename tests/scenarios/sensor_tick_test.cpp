@@ -108,14 +108,21 @@ TEST_CASE("the loop lifted over 3 s with the sensor's ticks has the recursion's 
   REQUIRE(lifted.refusal.empty());
   CHECK(lifted.poles->period_s == 3.0);
   test::check_poles_of_monodromy(lifted.poles->poles, monodromy);
-  // Heater 2's loop gain would change from tick to tick with the reading's age.
+  // Heater 2's loop gain would change from tick to tick with the reading's age; over the 3 s
+  // the reading repeats over, it is broken at each of its 3 ticks instead.
   const std::vector<CascadeLoopGain> loops = cascade_loop_gains(run.linear_loop());
   REQUIRE(loops.size() == 2);
   CHECK_FALSE(loops[0].gain.has_value());
   CHECK(loops[0].refusal ==
         "the sensor 'zone2' (every 0.75 s) that the controller 'heater2' reads does not tick in "
         "step with the controller 'heater2' (1 s): the loop would not repeat over each of its "
-        "periods");
+        "periods; its return difference over 3 s, broken at each of its ticks, follows");
+  const std::vector<ReturnDifference> d = return_differences(run.linear_loop());
+  REQUIRE(d.size() == 2);  // heater1 too: heater2 ticks beside it every other period
+  CHECK(d[0].name == "heater2");
+  CHECK(d[0].ticks == 3);
+  CHECK(d[0].period_s == 3.0);
+  CHECK(d[0].least_singular_value.has_value());
 }
 
 TEST_CASE("one controller reading its sensor between the sensor's ticks is analysed lifted",

@@ -22,6 +22,7 @@
 #include "cosim/core/error.hpp"
 #include "tests/scenarios/broken_loop.hpp"
 #include "tests/scenarios/finished_run.hpp"
+#include "tests/scenarios/return_difference_check.hpp"
 #include "tests/scenarios/trace_column.hpp"
 #include "tests/scenarios/tustin_pi.hpp"
 #include "tests/scenarios/two_zones.hpp"
@@ -145,7 +146,60 @@ TEST_CASE("heater2's loop broken at its command, heater1's closed, has the test 
   CHECK(loops[1].refusal ==
         "the period of the controller 'heater2' (1 s) does not divide that of the controller "
         "'heater1' (0.5 s): the loops closed beside it would not repeat over each of its "
-        "periods");
+        "periods; its return difference over 1 s, broken at each of its ticks, follows");
+}
+
+TEST_CASE("heater1's loop, repeating over heater2's period only, broken at both its ticks",
+          "[scenarios][mimo]") {
+  // Over 1 s from just before a common tick: heater2 ticks at 0, heater1 at 0 and 0.5 s,
+  // its PI updating from T1 while q1 is the channel of that tick (u0, then u1) and what it
+  // feeds back is -its output. On s = [T1, T2, heater1's u and e, heater2's u and e]:
+  // s' = F s + G u, y = Y s + D u, D carrying u0 to the feedback at 0.5 s.
+  const Eigen::Matrix2d Ad = test::zones_over(h).Ad, Bd = test::zones_over(h).Bd;
+  const auto span = [&](const Eigen::VectorXd& s, const Eigen::Vector2d& u) {
+    Eigen::Vector2d x = s.head<2>(), y;
+    TustinPi heater1(3.0, 0.45, h), heater2(6.0, 0.45, 2.0 * h);
+    heater1.u = s(2), heater1.e = s(3), heater2.u = s(4), heater2.e = s(5);
+    for (int n = 0; n < 2; ++n) {
+      if (n == 0) heater2.update(-x(1));
+      y(n) = -heater1.update(-x(0));
+      x = Ad * x + Bd * Eigen::Vector2d(u(n), heater2.u);
+    }
+    Eigen::VectorXd next(8);
+    next << x, heater1.u, heater1.e, heater2.u, heater2.e, y;
+    return next;
+  };
+  Eigen::MatrixXd F(6, 6), G(6, 2), Y(2, 6), D(2, 2);
+  for (Eigen::Index i = 0; i < 6; ++i) {
+    const Eigen::VectorXd next = span(Eigen::VectorXd::Unit(6, i), Eigen::Vector2d::Zero());
+    F.col(i) = next.head<6>();
+    Y.col(i) = next.tail<2>();
+  }
+  for (Eigen::Index i = 0; i < 2; ++i) {
+    const Eigen::VectorXd next = span(Eigen::VectorXd::Zero(6), Eigen::Vector2d::Unit(i));
+    G.col(i) = next.head<6>();
+    D.col(i) = next.tail<2>();
+  }
+  CHECK(D(0, 0) == 0.0);
+  CHECK(D(0, 1) == 0.0);
+  CHECK(D(1, 0) != 0.0);
+
+  const ScenarioRun run(load_scenario(kZones));
+  const std::vector<ReturnDifference> d = return_differences(run.linear_loop());
+  REQUIRE(d.size() == 1);
+  CHECK(d[0].name == "heater1");
+  CHECK(d[0].ticks == 2);
+  test::check_least_singular_value(d[0], {F, G, Y, 2.0 * h, D});
+
+  // A spec on it, in the run and in the analysis alike.
+  const test::FinishedRun r = test::run_to_end(
+      kZones, {"specs=[{metric: return_difference_min, loop: heater1, min: 0.1}]"});
+  REQUIRE(r.verdicts.size() == 1);
+  CHECK(r.verdicts[0].value == *d[0].least_singular_value);
+  const std::vector<FrequencySpecResult> specs = analyze_loop(*r.run).specs;
+  REQUIRE(specs.size() == 1);
+  CHECK(specs[0].value.value == *d[0].least_singular_value);
+  CHECK(specs[0].pass == r.verdicts[0].pass);
 }
 
 TEST_CASE("the equilibrium holds each zone at its own set-point's final value, by its heater",

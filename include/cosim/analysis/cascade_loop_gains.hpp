@@ -61,12 +61,20 @@ std::vector<CascadeLoopGain> cascade_loop_gains(const LinearLoop& loop);
 // every channel together, which loop-at-a-time margins cannot (Lehtomaki, Sandell and
 // Athans, IEEE TAC 1981): independent gains within [1/(1 + s), 1/(1 - s)], or phases
 // within +-2 asin(s/2), in all the commands at once keep the loop stable.
+//
+// A loop that repeats only over several of its periods (a slower loop closed beside it
+// ticks in some of its periods and not in others) has no loop gain; lifted over the span
+// it repeats over (the least common multiple of the periods), it is broken at every tick
+// of that span: L(z) = Y (zI - F)^-1 G + D, (ticks x commands) square, a channel per
+// command and tick, D carrying a tick's command to the later ticks' feedback within the
+// span. s bounds the gains and phases that may differ from tick to tick as well.
 struct ReturnDifference {
   std::string name;                            // the controller's
   double period_s = 0.0;                       // T [s], z's period
   std::optional<double> least_singular_value;  // s; none: refusal says why
   double at_rad_s = 0.0;                       // where s is reached
   std::string refusal;
+  int ticks = 1;  // the controller's ticks in T, each broken: T / T_k
 
   // The margins s guarantees for every command at once: gains in dB (low <= 0 <= high;
   // high infinite for s >= 1) and phase in degrees (180 for s >= 2).
@@ -75,9 +83,10 @@ struct ReturnDifference {
   double phase_margin_deg() const;
 };
 
-// One per controller of loop.controllers with several commands; with a computation delay
-// broken at its pending commands (the holds' old values states of P, as for one command).
-// None where its loop-at-a-time gains have none.
+// One per controller of loop.controllers with several commands, and one per controller
+// whose loop repeats only over several of its periods; with a computation delay broken at
+// its pending commands (the holds' old values states of P, as for one command). None where
+// its loop cannot be lifted (as cascade_loop_gains refuses it, but for its period).
 std::vector<ReturnDifference> return_differences(const LinearLoop& loop);
 
 }  // namespace cosim

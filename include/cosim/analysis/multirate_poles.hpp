@@ -10,9 +10,11 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 
 #include "cosim/analysis/loop_poles.hpp"
+#include "cosim/engine/sim_time.hpp"
 
 namespace cosim {
 
@@ -33,5 +35,9 @@ struct MultirateLoopPoles {
 MultirateLoopPoles multirate_loop_poles(const LinearLoop& loop);
 
 inline constexpr double kMaxLiftedTicks = 1.0e5;
+
+// The least common multiple of periods [ns] (not empty), none when it spans more than
+// kMaxLiftedTicks of the shortest (periods a nanosecond apart have an enormous one).
+std::optional<SimTime> common_period(std::span<const SimTime> periods);
 
 }  // namespace cosim
