@@ -79,6 +79,8 @@ bool is_return_difference_spec(const SpecCheck& spec) {
   return spec.metric == "return_difference_min";
 }
 
+bool names_loop(const SpecCheck& spec) { return !spec.loop.empty() || !spec.command.empty(); }
+
 bool spec_reads_loop(const SpecCheck& spec, const std::string& loop, const std::string& command) {
   return spec.loop == loop && spec.command == command;
 }

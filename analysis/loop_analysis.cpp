@@ -6,6 +6,7 @@
 #include "cosim/assembly/scenario_run.hpp"
 #include "cosim/core/error.hpp"
 #include "cosim/lti/minimal_realization.hpp"
+#include "cosim/lti/root_locus.hpp"
 
 namespace cosim {
 
@@ -61,9 +62,8 @@ std::vector<FrequencySpecResult> frequency_specs(const std::vector<SpecCheck>& s
     const std::optional<LoopGainAnalysis>* read = &gain;
     std::string refusal = "the loop has no loop gain";
     static const std::optional<LoopGainAnalysis> kNone;
-    const bool names_loop = !spec.loop.empty() || !spec.command.empty();
     for (const CascadeLoopAnalysis& loop : loops) {
-      if (!names_loop || loop.name != spec.loop) continue;
+      if (!names_loop(spec) || loop.name != spec.loop) continue;
       if (spec_reads_loop(spec, loop.name, loop.command)) {
         read = &loop.loop_gain;
         refusal = loop.refusal;
@@ -105,9 +105,14 @@ LoopAnalysis analyze_loop(const ScenarioRun& run) {
     a.closed_loop_refusal = std::move(lifted.refusal);
     for (CascadeLoopGain& l : cascade_loop_gains(loop)) {
       std::optional<LoopGainAnalysis> analysed;
-      if (l.gain) analysed = LoopGainAnalysis{*l.gain, stability_margins(l.gain->L)};
+      Roots closed;
+      if (l.gain) {
+        analysed = LoopGainAnalysis{*l.gain, stability_margins(l.gain->L)};
+        const double unit_gain[] = {1.0};
+        closed = root_locus(l.gain->L, unit_gain).front();
+      }
       a.cascade_loops.push_back({std::move(l.name), l.period_s, std::move(analysed),
-                                 std::move(l.refusal), std::move(l.command)});
+                                 std::move(l.refusal), std::move(l.command), std::move(closed)});
     }
     a.return_differences = return_differences(loop);
   } else {

@@ -71,10 +71,10 @@ double frequency_value(const SpecCheck& spec, const std::optional<TransferFuncti
         loops.least_singular_value ? loops.least_singular_value(spec.loop) : std::nullopt;
     return s.value_or(kNaN);
   }
-  const bool names_loop = !spec.loop.empty() || !spec.command.empty();
   const std::optional<TransferFunction> L =
-      !names_loop ? loop_gain
-                  : (loops.loop_gain ? loops.loop_gain(spec.loop, spec.command) : std::nullopt);
+      !names_loop(spec)
+          ? loop_gain
+          : (loops.loop_gain ? loops.loop_gain(spec.loop, spec.command) : std::nullopt);
   return L ? evaluate_frequency_spec(spec, *L).value : kNaN;
 }
 
@@ -239,8 +239,7 @@ NamedLoops named_loops(const ScenarioRun& run) {
   // Every loop's gain at once (each is a lifting of the loops inside it), and every return
   // difference, kept by the lookups; only when a spec reads one.
   const bool reads_gains = any_spec([](const SpecCheck& spec) {
-    return (!spec.loop.empty() || !spec.command.empty()) && is_frequency_spec(spec) &&
-           !is_return_difference_spec(spec);
+    return names_loop(spec) && is_frequency_spec(spec) && !is_return_difference_spec(spec);
   });
   if (s.outer_controllers.empty() && !reads_differences && !reads_gains) return {};
   auto gains = std::make_shared<const std::vector<CascadeLoopGain>>(

@@ -4,7 +4,6 @@
 
 #include "app/lti_json.hpp"
 #include "cosim/analysis/run_metrics.hpp"
-#include "cosim/lti/root_locus.hpp"
 
 namespace cosim {
 
@@ -103,11 +102,7 @@ json loop_gain_json(const LoopGainAnalysis& g) {
 // A cascade's loop: its name and period, and its loop_gain_json or why it has none.
 json cascade_loop_json(const CascadeLoopAnalysis& l) {
   json j = l.loop_gain ? loop_gain_json(*l.loop_gain) : json{{"refusal", l.refusal}};
-  if (l.loop_gain) {
-    // The loop closed alone (1 + L = 0 over its period), as its figures mark it.
-    const double unit_gain[] = {1.0};
-    j["closed_loop_poles"] = roots_json(root_locus(l.loop_gain->gain.L, unit_gain).front());
-  }
+  if (l.loop_gain) j["closed_loop_poles"] = roots_json(l.closed_loop_poles);
   j["name"] = l.name;
   if (!l.command.empty()) j["command"] = l.command;
   j["period"] = l.period_s;

@@ -26,6 +26,10 @@ bool is_frequency_spec(const SpecCheck& spec);
 // difference (cascade_loop_gains.hpp), not a property of one L; evaluated where that is.
 bool is_return_difference_spec(const SpecCheck& spec);
 
+// Whether a spec names the loop whose gain it reads (spec.loop or spec.command set): one of
+// a lifted loop's gains, not the scenario's one L.
+bool names_loop(const SpecCheck& spec);
+
 // Whether a frequency-domain spec that names a loop (spec.loop or spec.command set) reads
 // the gain of controller `loop` broken at `command` ("" for a controller of one command).
 bool spec_reads_loop(const SpecCheck& spec, const std::string& loop, const std::string& command);

@@ -65,6 +65,9 @@ struct CascadeLoopAnalysis {
   std::optional<LoopGainAnalysis> loop_gain;  // none: refusal says why
   std::string refusal;
   std::string command = {};  // CascadeLoopGain::command
+  // The loop closed alone, its insides closed and its outside open: the roots of 1 + L = 0
+  // over T_k (none without a gain).
+  Roots closed_loop_poles = {};
 };
 
 struct LoopAnalysis {
