@@ -1,7 +1,7 @@
 # cosim as an installable CMake package (README.md, "Using cosim as a library"):
 #   cmake --install build --prefix P
-# puts the public headers under P/include/cosim/, the layer libraries under P/lib/ and
-# P/lib/cmake/cosim/, from which find_package(cosim) imports cosim::<layer> and the
+# puts the public headers under P/include/cosim/, the layer libraries under P/lib/, the
+# expression module under P/lib/cosim/ and the CMake files under P/lib/cmake/cosim/, from which find_package(cosim) imports cosim::<layer> and the
 # umbrella cosim::cosim. Included by the top CMakeLists.txt after the layer folders.
 include(CMakePackageConfigHelpers)
 include(GNUInstallDirs)
@@ -21,6 +21,8 @@ target_link_libraries(cosim_all INTERFACE ${cosim_libraries})
 set(cosim_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/cosim)
 install(TARGETS ${cosim_libraries} cosim_all EXPORT cosimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# The expression module that cosim::models loads (models/CMakeLists.txt), in P/lib/cosim/.
+install(TARGETS cosim_expr LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/cosim)
 # include/, as the libraries' INSTALL_INTERFACE include directory says.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/cosim ${PROJECT_BINARY_DIR}/include/cosim
         DESTINATION include FILES_MATCHING PATTERN "*.hpp")

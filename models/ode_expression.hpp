@@ -1,6 +1,8 @@
 // One expression of an `ode` component (models/ode_component.hpp), parsed once by muparser
 // into its bytecode. Its variables are bound to doubles the component owns, so evaluating
-// it is muparser's bytecode loop over them: no parse, no allocation.
+// it is muparser's bytecode loop over them: no parse, no allocation. muparser is in the
+// module libcosim_expr.so (models/modules/expression_module_api.h), loaded by the first
+// expression.
 #pragma once
 
 #include <memory>
@@ -12,9 +14,8 @@
 
 #include "cosim/core/parameter_map.hpp"
 
-namespace mu {
-class Parser;
-}
+struct CosimExpression;
+struct CosimExpressionApi;
 
 namespace cosim {
 
@@ -28,11 +29,11 @@ struct ExpressionNames {
 class OdeExpression {
  public:
   // Parses map[key]'s text. Throws InputError through map.fail(key, ...) for a syntax
-  // error or an unknown name, with the column of the expression muparser reports.
+  // error or an unknown name, with the column of the expression muparser reports, and when
+  // the expression module cannot be loaded.
   OdeExpression(ParameterMap& map, std::string_view key, const ExpressionNames& names);
-  ~OdeExpression();
-  OdeExpression(OdeExpression&&) noexcept;
-  OdeExpression& operator=(OdeExpression&&) noexcept;
+  OdeExpression(OdeExpression&&) noexcept = default;
+  OdeExpression& operator=(OdeExpression&&) noexcept = default;
 
   // Hot path: the value at the bound variables' current values.
   double value() const;
@@ -41,8 +42,12 @@ class OdeExpression {
   const std::string& text() const { return text_; }
 
  private:
+  struct Release {
+    void operator()(CosimExpression* expression) const;
+  };
   std::string text_;
-  std::unique_ptr<mu::Parser> parser_;
+  const CosimExpressionApi* api_;
+  std::unique_ptr<CosimExpression, Release> parsed_;
   std::vector<std::string> read_;  // the variables it reads
 };
 

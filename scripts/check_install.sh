@@ -36,6 +36,7 @@ expected=(include/cosim/cosim.hpp include/cosim/version.hpp include/cosim/engine
 for layer in "${layers[@]}"; do
   expected+=("$libdir/libcosim_$layer.a")
 done
+expected+=("$libdir/cosim/libcosim_expr.so")
 for f in "${expected[@]}"; do
   [ -f "$prefix/$f" ] || { echo "check_install: $f is not installed" >&2; exit 1; }
 done
@@ -50,28 +51,36 @@ echo "check_install: installed $files files into $prefix"
 
 # Configures, builds and runs one consumer project against nothing but the prefix: no
 # package registry, its own build folder. $1: its source folder; $2: its build folder name
-# under $work; $3: the program to run.
+# under $work; $3: the program to run, with the arguments that follow.
 consume() {
-  local source=$1 build="$work/$2" program=$3
+  local source=$1 name=$2 build="$work/$2" program=$3
+  shift 3
   if ! cmake -S "$source" -B "$build" -G Ninja \
       -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_PREFIX_PATH="$prefix" \
-      -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF >"$work/$2-configure.log" 2>&1; then
-    cat "$work/$2-configure.log" >&2
-    echo "check_install: $2 does not configure against the package" >&2
+      -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF >"$work/$name-configure.log" 2>&1; then
+    cat "$work/$name-configure.log" >&2
+    echo "check_install: $name does not configure against the package" >&2
     exit 1
   fi
   local found
   found=$(sed -n 's/^cosim_DIR:PATH=//p' "$build/CMakeCache.txt")
   if [ "$found" != "$prefix/$libdir/cmake/cosim" ]; then
-    echo "check_install: $2 found cosim in '$found', not in the prefix" >&2
+    echo "check_install: $name found cosim in '$found', not in the prefix" >&2
     exit 1
   fi
-  grep -- '-- cosim ' "$work/$2-configure.log" || true
+  grep -- '-- cosim ' "$work/$name-configure.log" || true
   cmake --build "$build"
-  "$build/$program"
+  "$build/$program" "$@" | tee "$work/$name-run.log"
 }
 
-consume "$root/tests/install_consumer" consumer install_consumer
+# With a scenario of an `ode` component: the expression module must come from the prefix.
+consume "$root/tests/install_consumer" consumer install_consumer \
+  "$root/scenarios/pendulum/swing_up_and_balance.yaml"
+module=$(sed -n 's/^expression module: //p' "$work/consumer-run.log")
+if [ "$module" != "$prefix/$libdir/cosim/libcosim_expr.so" ]; then
+  echo "check_install: the consumer loaded the expression module '$module', not the prefix's" >&2
+  exit 1
+fi
 echo "check_install: the consumer built against the package and ran"
 # A program with its own controller and component types, checked against built-in ones.
 consume "$root/examples/custom_controller" custom_controller custom_controller

@@ -1,15 +1,38 @@
 // Smoke test of the installed package (scripts/check_install.sh): the seed antenna plant
-// driven by the engine directly, 1 V on the converter for 1 s without a controller. Exits
-// non-zero when the run fails or a state is not finite.
+// driven by the engine directly, 1 V on the converter for 1 s without a controller; then,
+// given a scenario file with an `ode` component, that scenario built, which loads the
+// expression module, and the module's path printed ("expression module: PATH"). Exits
+// non-zero when the run fails, a state is not finite or the scenario cannot be built.
+#include <link.h>
+
 #include <cmath>
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include "cosim/cosim.hpp"
 
-int main() {
+namespace {
+
+// The path of the loaded libcosim_expr.so, "" when it is not loaded.
+std::string expression_module_path() {
+  std::string path;
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void* found) {
+        const std::string name = info->dlpi_name;
+        if (name.find("libcosim_expr.so") == std::string::npos) return 0;
+        *static_cast<std::string*>(found) = name;
+        return 1;
+      },
+      &path);
+  return path;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
   if (std::strcmp(cosim::kVersion, COSIM_PACKAGE_VERSION) != 0) {
     std::cerr << "install_consumer: cosim/version.hpp says " << cosim::kVersion << ", the package "
               << COSIM_PACKAGE_VERSION << "\n";
@@ -39,6 +62,11 @@ int main() {
     ok = ok && std::isfinite(log.y.back()) && log.y.back() > 0.0;
     std::cout << "cosim " << cosim::kVersion << ": " << stats.integrator.steps
               << " integrator steps, " << (ok ? "ok" : "FAILED") << "\n";
+    if (argc > 1) {
+      const cosim::ScenarioRun built(cosim::load_scenario(argv[1]));
+      std::cout << "built " << argv[1] << "\nexpression module: " << expression_module_path()
+                << "\n";
+    }
     return ok ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "install_consumer: " << e.what() << "\n";
