@@ -72,3 +72,10 @@ endif()
 
 add_executable(cosim main.cpp)
 target_link_libraries(cosim PRIVATE cosim_app CLI11::CLI11)
+# The C++ runtime linked into the command: loading and binding libstdc++.so costs every
+# start-up about 0.6 ms, a third of `cosim --help` (bench/README.md). Safe because nothing
+# C++ crosses into what the command loads: its modules, muparser's and plugins have C
+# interfaces. Not under the sanitizers, whose runtimes intercept the shared one.
+if(NOT COSIM_SANITIZE AND NOT COSIM_FUZZ)
+  target_link_options(cosim PRIVATE -static-libstdc++ -static-libgcc)
+endif()

@@ -1,7 +1,8 @@
 // `mpirun -np N cosim sweep FILE` (docs/sweeps.md): the sweep's runs dealt by rank 0 to
 // ranks 1..N-1 over MPI (OpenMPI, Debian's libopenmpi-dev), each rank running one run at
 // a time and sending back its sweep.csv line. The ranks live in the module libcosim_mpi.so
-// (app/modules/mpi_module.cpp), loaded only under an MPI launcher (app/optional_module.hpp).
+// (app/modules/mpi_module.cpp, a C interface), loaded only under an MPI launcher
+// (app/optional_module.hpp).
 // Built with COSIM_WITH_MPI only.
 #pragma once
 

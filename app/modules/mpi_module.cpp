@@ -1,19 +1,21 @@
-// libcosim_mpi.so: the ranks of `mpirun -np N cosim sweep` over OpenMPI (app/mpi_ranks.hpp,
-// loaded as app/optional_module.hpp says).
+// libcosim_mpi.so: the ranks of `mpirun -np N cosim sweep` over OpenMPI behind the C
+// interface of mpi_module_api.h (app/mpi_ranks.hpp, loaded as app/optional_module.hpp says).
 #include <mpi.h>
 
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <exception>
-#include <iostream>
 #include <thread>
 #include <vector>
 
-#include "app/sweep_ranks.hpp"
+#include "app/modules/mpi_module_api.h"
 
-namespace cosim {
+struct CosimMpiJob {
+  int rank = 0;
+  int size = 1;
+};
 
 namespace {
 
@@ -23,59 +25,31 @@ constexpr int kTagResult = 1;
 constexpr int kTagWork = 2;
 constexpr int kTagStop = 3;
 
-// MPI_Init on construction, MPI_Finalize on destruction.
-class MpiRanks : public SweepRanks {
- public:
-  MpiRanks();
-  ~MpiRanks() override;
-  MpiRanks(const MpiRanks&) = delete;
-  MpiRanks& operator=(const MpiRanks&) = delete;
-
-  int size() const override { return size_; }
-  bool writes_results() const override { return rank_ == 0; }
-  void run(const std::vector<std::size_t>& items,
-           const std::function<std::string(std::size_t)>& run_item,
-           const std::function<void(std::size_t, const std::string&)>& item_done) override;
-  [[noreturn]] void abort(int exit_status) override;
-
- private:
-  void deal(const std::vector<std::size_t>& items,
-            const std::function<void(std::size_t, const std::string&)>& done);
-  void work(const std::function<std::string(std::size_t)>& run_item);
-
-  int rank_ = 0;
-  int size_ = 1;
-};
-
-}  // namespace
-
-MpiRanks::MpiRanks() {
+CosimMpiJob* open() {
   MPI_Init(nullptr, nullptr);
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  auto* job = new CosimMpiJob;
+  MPI_Comm_rank(MPI_COMM_WORLD, &job->rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &job->size);
+  return job;
 }
 
-MpiRanks::~MpiRanks() { MPI_Finalize(); }
+int rank(const CosimMpiJob* job) { return job->rank; }
+int size(const CosimMpiJob* job) { return job->size; }
 
-void MpiRanks::abort(int exit_status) {
+void abort_job(CosimMpiJob*, int exit_status) {
   MPI_Abort(MPI_COMM_WORLD, exit_status);
   std::abort();
 }
 
-void MpiRanks::run(const std::vector<std::size_t>& items,
-                   const std::function<std::string(std::size_t)>& run_item,
-                   const std::function<void(std::size_t, const std::string&)>& item_done) {
-  if (rank_ == 0) {
-    deal(items, item_done);
-  } else {
-    work(run_item);
-  }
+void close(CosimMpiJob* job) {
+  MPI_Finalize();
+  delete job;
 }
 
-void MpiRanks::deal(const std::vector<std::size_t>& items,
-                    const std::function<void(std::size_t, const std::string&)>& done) {
-  std::size_t next = 0;
-  int working = size_ - 1;
+int deal(const CosimMpiJob& job, const size_t* items, size_t count,
+         const CosimMpiCallbacks& callbacks) {
+  size_t next = 0;
+  int working = job.size - 1;
   std::vector<char> message;
   while (working > 0) {
     MPI_Status status;
@@ -87,18 +61,21 @@ void MpiRanks::deal(const std::vector<std::size_t>& items,
       if (arrived) break;
       std::this_thread::sleep_for(std::chrono::microseconds(200));
     }
-    int size = 0;
-    MPI_Get_count(&status, MPI_CHAR, &size);
-    message.resize(static_cast<std::size_t>(size));
-    MPI_Recv(message.data(), size, MPI_CHAR, status.MPI_SOURCE, kTagResult, MPI_COMM_WORLD,
+    int bytes = 0;
+    MPI_Get_count(&status, MPI_CHAR, &bytes);
+    message.resize(static_cast<size_t>(bytes));
+    MPI_Recv(message.data(), bytes, MPI_CHAR, status.MPI_SOURCE, kTagResult, MPI_COMM_WORLD,
              MPI_STATUS_IGNORE);
     if (message.size() >= sizeof(std::uint64_t)) {
       std::uint64_t item = 0;
       std::memcpy(&item, message.data(), sizeof item);
-      done(static_cast<std::size_t>(item),
-           std::string(message.begin() + sizeof item, message.end()));
+      if (const int stopped =
+              callbacks.item_done(callbacks.context, static_cast<size_t>(item),
+                                  message.data() + sizeof item, message.size() - sizeof item)) {
+        return stopped;
+      }
     }
-    if (next < items.size()) {
+    if (next < count) {
       const std::uint64_t item = items[next++];
       MPI_Send(&item, 1, MPI_UINT64_T, status.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
     } else {
@@ -106,9 +83,10 @@ void MpiRanks::deal(const std::vector<std::size_t>& items,
       --working;
     }
   }
+  return 0;
 }
 
-void MpiRanks::work(const std::function<std::string(std::size_t)>& run_item) {
+void work(CosimMpiJob& job, const CosimMpiCallbacks& callbacks) {
   std::vector<char> message;  // empty: ready for the first item
   while (true) {
     MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, kTagResult,
@@ -117,22 +95,30 @@ void MpiRanks::work(const std::function<std::string(std::size_t)>& run_item) {
     MPI_Status status;
     MPI_Recv(&item, 1, MPI_UINT64_T, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
     if (status.MPI_TAG == kTagStop) return;
-    std::string text;
-    try {
-      text = run_item(static_cast<std::size_t>(item));
-    } catch (const std::exception& e) {
+    const char* text = nullptr;
+    size_t bytes = 0;
+    if (callbacks.run_item(callbacks.context, static_cast<size_t>(item), &text, &bytes) != 0) {
       // A run's own failures are rows; anything else leaves rank 0 waiting: end the job.
-      std::cerr << "cosim: error: rank " << rank_ << ": " << e.what() << "\n";
-      abort(3);
+      std::fprintf(stderr, "cosim: error: rank %d: %.*s\n", job.rank, static_cast<int>(bytes),
+                   text);
+      abort_job(&job, 3);
     }
-    message.resize(sizeof item + text.size());
+    message.resize(sizeof item + bytes);
     std::memcpy(message.data(), &item, sizeof item);
-    std::memcpy(message.data() + sizeof item, text.data(), text.size());
+    std::memcpy(message.data() + sizeof item, text, bytes);
   }
 }
 
-}  // namespace cosim
+int run(CosimMpiJob* job, const size_t* items, size_t count, const CosimMpiCallbacks* callbacks) {
+  if (job->rank == 0) return deal(*job, items, count, *callbacks);
+  work(*job, *callbacks);
+  return 0;
+}
 
-extern "C" __attribute__((visibility("default"))) cosim::SweepRanks* cosim_mpi_ranks() {
-  return new cosim::MpiRanks();
+constexpr CosimMpiApi kApi{open, rank, size, run, abort_job, close};
+
+}  // namespace
+
+extern "C" __attribute__((visibility("default"))) const CosimMpiApi* cosim_mpi_api(void) {
+  return &kApi;
 }
