@@ -1,6 +1,7 @@
 #include "analysis/lifted_loop.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "cosim/lti/discretize.hpp"
 #include "cosim/lti/minimal_realization.hpp"
@@ -73,7 +74,9 @@ LiftedLoop::LiftedLoop(const LinearLoop& loop) : controllers_(loop.controllers) 
     D.row(row) = loop.model.D(y, driven);
     if (c.state_gain) C.middleRows(gain_rows_[j], c.state_gain->rows()) = *c.state_gain;
   }
-  plant_ = minimal_realization(StateSpace{loop.model.A, loop.model.B(Eigen::all, driven), C, D});
+  MinimalSplit split = minimal_split({loop.model.A, loop.model.B(Eigen::all, driven), C, D});
+  plant_ = std::move(split.minimal);
+  growing_hidden_ = std::move(split.growing);
   Eigen::Index at = plant_.states();
   for (const SampledController& c : controllers_) {
     law_states_.push_back(at);

@@ -91,6 +91,10 @@ class LiftedLoop {
                          std::optional<BrokenCommand> broken = std::nullopt);
   // Where controller j's pending commands are, with a computation delay.
   std::optional<Eigen::Index> pending(std::size_t j) const { return pending_[j]; }
+  // The plant's modes (in s) that grow and that the loops can neither move through their
+  // commands nor see through what they read (lti/minimal_realization.hpp): left out of
+  // the lifted state, so no loop pole shows them.
+  const Roots& growing_hidden_modes() const { return growing_hidden_; }
 
  private:
   // The state just after instant t from the state just before it.
@@ -106,6 +110,7 @@ class LiftedLoop {
   // The plant's outputs: each controller's measurement (row j), then each state feedback's
   // K rows from gain_rows_[j] on; its inputs the driven plant inputs, behind these holds.
   StateSpace plant_;
+  Roots growing_hidden_;
   std::vector<Eigen::Index> gain_rows_;
   std::vector<Eigen::Index> driving_holds_;            // B's columns' holds
   std::vector<std::optional<StateSpace>> laws_;        // none without a law C(z)

@@ -1,6 +1,7 @@
 #include "cosim/analysis/loop_poles.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "cosim/analysis/loop_gain.hpp"
 #include "cosim/analysis/multirate_poles.hpp"
@@ -17,6 +18,7 @@ double LoopPoles::largest_magnitude() const {
 }
 
 bool LoopPoles::stable() const {
+  if (!growing_hidden.empty()) return false;
   if (discrete) return largest_magnitude() < 1.0;
   return std::all_of(poles.begin(), poles.end(), [](const auto& p) { return p.real() < 0.0; });
 }
@@ -25,12 +27,23 @@ std::string LoopPoles::verdict() const {
   const auto rank = [&](const std::complex<double>& p) {
     return discrete ? std::abs(p) : p.real();
   };
-  const std::complex<double> p = *std::max_element(
-      poles.begin(), poles.end(), [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
-  const std::string measure =
-      discrete ? "|z| = " + number_text(std::abs(p)) : "Re s = " + number_text(p.real());
-  if (stable()) return "closed loop stable (largest " + measure + ")";
-  return "closed loop UNSTABLE (pole " + number_text(p) + ", " + measure + ")";
+  const auto largest = [&](const Roots& roots) {
+    return *std::max_element(roots.begin(), roots.end(),
+                             [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
+  };
+  const auto measure = [&](const std::complex<double>& p) {
+    return discrete ? "|z| = " + number_text(std::abs(p)) : "Re s = " + number_text(p.real());
+  };
+  if (!growing_hidden.empty()) {
+    const std::complex<double> m = largest(growing_hidden);
+    return "closed loop UNSTABLE (the plant's mode at " + std::string(discrete ? "z" : "s") +
+           " = " + number_text(m) + ", " + measure(m) +
+           ", is one the loop cannot move or cannot see: no controller of this loop "
+           "stabilizes it)";
+  }
+  const std::complex<double> p = largest(poles);
+  if (stable()) return "closed loop stable (largest " + measure(p) + ")";
+  return "closed loop UNSTABLE (pole " + number_text(p) + ", " + measure(p) + ")";
 }
 
 nlohmann::json LoopPoles::to_json() const {
@@ -39,11 +52,17 @@ nlohmann::json LoopPoles::to_json() const {
     re.push_back(p.real());
     im.push_back(p.imag());
   }
+  nlohmann::json hidden_re = nlohmann::json::array(), hidden_im = nlohmann::json::array();
+  for (const auto& m : growing_hidden) {
+    hidden_re.push_back(m.real());
+    hidden_im.push_back(m.imag());
+  }
   return {{"re", re},
           {"im", im},
           {"plane", discrete ? "z" : "s"},
           {"period", period_s},
           {"largest_magnitude", largest_magnitude()},
+          {"growing_hidden_modes", {{"re", hidden_re}, {"im", hidden_im}}},
           {"stable", stable()}};
 }
 
@@ -74,12 +93,16 @@ std::optional<LoopPoles> loop_poles(const ScenarioRun& run) {
   if (loop.feedback_gain && loop.zoh)
     return state_feedback_loop_poles(*loop.zoh,
                                      sampled_feedback_gain(*loop.feedback_gain, *loop.zoh));
-  if (loop.controller && loop.zoh) {
-    return unity_feedback_loop_poles(*loop.controller, minimal_transfer_function(*loop.zoh));
-  }
-  if (loop.controller) {
-    return unity_feedback_loop_poles(*loop.controller, minimal_transfer_function(loop.plant));
-  }
+  // C P over P's minimal realization: its growing hidden modes are kept apart.
+  const auto around = [&](const StateSpace& plant) {
+    MinimalSplit split = minimal_split(plant);
+    LoopPoles poles =
+        unity_feedback_loop_poles(*loop.controller, to_transfer_function(split.minimal));
+    poles.growing_hidden = std::move(split.growing);
+    return poles;
+  };
+  if (loop.controller && loop.zoh) return around(*loop.zoh);
+  if (loop.controller) return around(loop.plant);
   return std::nullopt;
 }
 

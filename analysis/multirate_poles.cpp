@@ -70,7 +70,12 @@ MultirateLoopPoles multirate_loop_poles(const LinearLoop& loop) {
   LiftedLoop lifted(loop);
   const Eigen::MatrixXd monodromy =
       lifted.across(0, *T, std::vector<bool>(controllers.size(), true));
-  return {LoopPoles{eigenvalues_of_live_states(monodromy), true, simtime_to_seconds(*T)}, ""};
+  const double period_s = simtime_to_seconds(*T);
+  Roots hidden;  // over the common period, z = e^(s T)
+  for (const std::complex<double>& s : lifted.growing_hidden_modes()) {
+    hidden.push_back(std::exp(s * period_s));
+  }
+  return {LoopPoles{eigenvalues_of_live_states(monodromy), true, period_s, hidden}, ""};
 }
 
 }  // namespace cosim

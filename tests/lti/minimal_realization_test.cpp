@@ -1,10 +1,15 @@
 // The minimal realization against systems whose controllable and observable part is known
 // by construction: decoupled modes, the DC motor with its rotor angle, the same hidden by an
 // orthogonal change of coordinates, and a pole-zero pair 1e-7 apart that is a real part of
-// the system (a root-matching cancellation would remove it, the staircase must not).
+// the system (a root-matching cancellation would remove it, the staircase must not); and
+// the modes it leaves out (minimal_split), known the same way.
 #include "cosim/lti/minimal_realization.hpp"
 
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
 #include <complex>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -117,4 +122,75 @@ TEST_CASE("minimal realization keeps a close but real pole-zero pair, and a mini
   const TransferFunction g = cosim::minimal_transfer_function(ss);
   CHECK(coefficient_error(g.num, h.num) < kRounding);
   CHECK(coefficient_error(g.den, h.den) < kRounding);
+}
+
+TEST_CASE("hidden modes are the eigenvalues the minimal realization leaves out", "[lti][minimal]") {
+  const auto sorted_real = [](cosim::Roots r) {
+    std::vector<double> re;
+    for (const auto& m : r) {
+      CHECK(std::abs(m.imag()) < kRounding);
+      re.push_back(m.real());
+    }
+    std::sort(re.begin(), re.end());
+    return re;
+  };
+  // Modes -1 (driven, seen), -2 (not driven), +0.5 (driven, not seen), +0.7 (neither):
+  // diagonal, so each mode's coupling is its entry of B and C.
+  const StateSpace ss{Eigen::Vector4d(-1.0, -2.0, 0.5, 0.7).asDiagonal(),
+                      Eigen::Vector4d(2.0, 0.0, 1.0, 0.0), Eigen::RowVector4d(1.0, 1.0, 0.0, 0.0),
+                      Eigen::MatrixXd::Zero(1, 1)};
+  const std::vector<double> hidden = sorted_real(cosim::minimal_split(ss).hidden);
+  REQUIRE(hidden.size() == 3);
+  CHECK(hidden[0] == Approx(-2.0).epsilon(kRounding));
+  CHECK(hidden[1] == Approx(0.5).epsilon(kRounding));
+  CHECK(hidden[2] == Approx(0.7).epsilon(kRounding));
+  const std::vector<double> growing = sorted_real(cosim::minimal_split(ss).growing);
+  REQUIRE(growing.size() == 2);
+  CHECK(growing[0] == Approx(0.5).epsilon(kRounding));
+  CHECK(growing[1] == Approx(0.7).epsilon(kRounding));
+
+  // The same hidden by an orthogonal change of coordinates x = Q x': A' = Q' A Q.
+  const Eigen::Matrix4d Q =
+      Eigen::HouseholderQR<Eigen::Matrix4d>(
+          (Eigen::Matrix4d() << 1, 2, 0, 1, 0, 1, 3, 1, 2, 0, 1, 1, 1, 1, 1, 4).finished())
+          .householderQ();
+  const StateSpace rotated{Q.transpose() * ss.A * Q, Q.transpose() * ss.B, ss.C * Q, ss.D};
+  const std::vector<double> growing_rotated = sorted_real(cosim::minimal_split(rotated).growing);
+  REQUIRE(growing_rotated.size() == 2);
+  CHECK(growing_rotated[0] == Approx(0.5).epsilon(1e-9));
+  CHECK(growing_rotated[1] == Approx(0.7).epsilon(1e-9));
+
+  // Discrete: the same modes through exp(s T), growing where |z| > 1.
+  const double T = 0.1;
+  const StateSpace discrete{
+      Eigen::Vector4d(std::exp(-T), std::exp(-2 * T), std::exp(0.5 * T), std::exp(0.7 * T))
+          .asDiagonal(),
+      ss.B, ss.C, ss.D, T};
+  const std::vector<double> growing_z = sorted_real(cosim::minimal_split(discrete).growing);
+  REQUIRE(growing_z.size() == 2);
+  CHECK(growing_z[0] == Approx(std::exp(0.5 * T)).epsilon(kRounding));
+  CHECK(growing_z[1] == Approx(std::exp(0.7 * T)).epsilon(kRounding));
+}
+
+TEST_CASE("a rotor angle hidden under a speed output is a hidden mode at 0 that does not grow",
+          "[lti][minimal]") {
+  // The DC motor of the case above, rotated so that the angle's exact 0 becomes rounding.
+  const double R = 10.0, L = 8.0e-3, k = 0.05, J = 3.5e-7, b = 1.0e-4;
+  Eigen::Matrix3d A;
+  A << -R / L, -k / L, 0.0, k / J, -b / J, 0.0, 0.0, 1.0, 0.0;
+  const Eigen::Matrix3d Q = Eigen::HouseholderQR<Eigen::Matrix3d>(
+                                (Eigen::Matrix3d() << 2, 1, 0, 1, 3, 1, 0, 1, 2).finished())
+                                .householderQ();
+  const StateSpace motor{Q.transpose() * A * Q, Q.transpose() * Eigen::Vector3d(1.0 / L, 0, 0),
+                         Eigen::RowVector3d(0.0, 1.0, 0.0) * Q, Eigen::MatrixXd::Zero(1, 1)};
+  const cosim::MinimalSplit split = cosim::minimal_split(motor);
+  CHECK(split.minimal.states() == 2);
+  const cosim::Roots& hidden = split.hidden;
+  REQUIRE(hidden.size() == 1);
+  CHECK(std::abs(hidden[0]) < 1e-6 * A.norm());
+  CHECK(split.growing.empty());
+  // A model that is minimal hides nothing.
+  StateSpace angle = motor;
+  angle.C = Eigen::RowVector3d(0.0, 0.0, 1.0) * Q;
+  CHECK(cosim::minimal_split(angle).hidden.empty());
 }

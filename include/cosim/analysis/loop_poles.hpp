@@ -5,7 +5,9 @@
 //  - the analog baseline: the same in s with P(s);
 //  - state feedback over every state: eig(Ad - Bd K).
 // P is the plant's minimal realization (lti/minimal_realization.hpp): a mode the loop can
-// neither move nor see (a rotor angle) is not a loop pole. With a computation delay the
+// neither move nor see (a rotor angle) is not a loop pole. One that grows, though, makes
+// the loop unstable whatever its poles: it is kept apart (growing_hidden) and decides the
+// verdict. With a computation delay the
 // ZOH model carries the held command u(k-1) as a state (lti/delayed_zoh.hpp): one more pole.
 #pragma once
 
@@ -25,11 +27,15 @@ struct LoopPoles {
   bool discrete;  // z-plane (stable inside the unit circle) or s-plane (left half-plane)
   // z's period: the controller's, or a cascade's common period (multirate_poles.hpp); 0 in s.
   double period_s;
+  // The plant's growing modes that the loop cannot move or cannot see, in the same plane:
+  // no loop pole, but the loop is unstable with them (lti/minimal_realization.hpp).
+  Roots growing_hidden = {};
 
   double largest_magnitude() const;
   bool stable() const;
   // "closed loop stable (largest |z| = 0.9321)" or "closed loop UNSTABLE (pole 1.02+0.3j,
-  // |z| = 1.063)": the deciding pole is the largest |z| in z, the largest Re s in s.
+  // |z| = 1.063)": the deciding pole is the largest |z| in z, the largest Re s in s; a
+  // growing hidden mode decides before any pole.
   std::string verdict() const;
   nlohmann::json to_json() const;
 };
