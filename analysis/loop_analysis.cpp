@@ -19,11 +19,18 @@ constexpr const char* kSeveralCommandsNote =
 
 PlantModel plant_model(const ScenarioRun& run) {
   const LinearLoop& loop = run.linear_loop();
-  const StateSpace minimal = minimal_realization(loop.plant);
-  PlantModel p{loop.plant,       loop.state_names,
-               loop.command,     run.scenario().plant.output.value,
-               minimal.states(), to_transfer_function(minimal),
-               std::nullopt,     run.plant().linearization_notes()};
+  MinimalSplit split = minimal_split(loop.plant);
+  const StateSpace& minimal = split.minimal;
+  PlantModel p{loop.plant,
+               loop.state_names,
+               loop.command,
+               run.scenario().plant.output.value,
+               minimal.states(),
+               to_transfer_function(minimal),
+               std::nullopt,
+               run.plant().linearization_notes(),
+               std::move(split.hidden),
+               std::move(split.growing)};
   try {
     p.dc_gain = dc_gain(minimal)(0, 0);
   } catch (const InputError&) {

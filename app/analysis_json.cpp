@@ -20,10 +20,18 @@ json nan_as_null(double v) { return std::isnan(v) ? json(nullptr) : json(v); }
 
 json complex_json(std::complex<double> c) { return {{"re", c.real()}, {"im", c.imag()}}; }
 
+json complex_list_json(const Roots& values) {
+  json list = json::array();
+  for (const std::complex<double>& c : values) list.push_back(complex_json(c));
+  return list;
+}
+
 json plant_json(const PlantModel& p) {
   json j = state_space_json(p.model);
   j["states"] = p.states;
   j["minimal_states"] = p.minimal_states;
+  j["hidden_modes"] = complex_list_json(p.hidden_modes);
+  j["growing_hidden_modes"] = complex_list_json(p.growing_hidden_modes);
   j["input"] = p.input;
   j["output"] = p.output;
   j["dc_gain"] = p.dc_gain ? json(*p.dc_gain) : json("infinite");

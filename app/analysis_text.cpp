@@ -86,6 +86,17 @@ void print_plant(std::ostream& out, const PlantModel& p) {
   line(out, "minimal",
        std::to_string(p.minimal_states) + " of " + std::to_string(p.model.states()) +
            " states controllable and observable; P(s) and the DC gain are theirs");
+  if (!p.hidden_modes.empty()) {
+    std::vector<std::string> modes;
+    for (const std::complex<double>& m : p.hidden_modes) {
+      const bool grows = std::find(p.growing_hidden_modes.begin(), p.growing_hidden_modes.end(),
+                                   m) != p.growing_hidden_modes.end();
+      modes.push_back(number_text(m) + (grows ? " (grows: no loop on this input and output "
+                                                "stabilizes it)"
+                                              : ""));
+    }
+    line(out, "left out", "s = " + joined(modes));
+  }
   print_transfer_function(out, "P(s)", p.transfer_function);
   line(out, "DC gain", p.dc_gain ? number_text(*p.dc_gain) : "infinite");
   for (const auto& note : p.notes) line(out, "note", note);
@@ -125,7 +136,7 @@ void print_operating_point(std::ostream& out, const OperatingPoint& op) {
          std::isinf(g)
              ? gain_text(g)
              : number_text(g) + " (" +
-                   (g == 0.0 ? "none" : gain_text(20.0 * std::log10(std::abs(g)))) + " dB)");
+                   (g == 0.0 ? "-inf" : gain_text(20.0 * std::log10(std::abs(g)))) + " dB)");
   }
 }
 

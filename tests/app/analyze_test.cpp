@@ -250,6 +250,26 @@ TEST_CASE("analyze: the lead controller by forward Euler makes the loop unstable
              Catch::Contains("closed loop UNSTABLE (pole -7.2"));
 }
 
+TEST_CASE("analyze: a growing mode the loop cannot move or see is listed and decides the verdict",
+          "[analyze]") {
+  // tests/data/hidden_growing_mode.yaml: beside the loop, x' = 0.5 x with nothing driving it.
+  AnalyzeRequest request;
+  request.scenario_file = COSIM_TEST_DATA_DIR "/hidden_growing_mode.yaml";
+  std::ostringstream text;
+  CHECK(analyze_command(request, text) == kExitSpecFailed);
+  CHECK_THAT(text.str(), Catch::Contains("left out     s = 0.5 (grows") &&
+                             Catch::Contains("cannot move or cannot see"));
+  request.json = true;
+  std::ostringstream as_json;
+  CHECK(analyze_command(request, as_json) == kExitSpecFailed);
+  const json a = json::parse(as_json.str());
+  const json& growing = a.at("plant").at("growing_hidden_modes");
+  REQUIRE(growing.size() == 1);
+  CHECK(growing[0].at("re").get<double>() == Approx(0.5).epsilon(1e-12));
+  CHECK(a.at("plant").at("hidden_modes").size() == 1);
+  CHECK(a.at("closed_loop").at("stable") == false);
+}
+
 TEST_CASE("analyze: a pid's C(z) is its backward-Euler formula, and its loop gain is reported",
           "[analyze]") {
   // pid_limited.yaml: Kp 200, Ki 100, Kd 20, Tf 0.01 s, T 0.05 s, backward Euler s = (z-1)/(T z):

@@ -38,6 +38,10 @@ struct PlantModel {
   // at, s = 0. Empty for an integrating plant (infinite gain).
   std::optional<double> dc_gain;
   std::vector<std::string> notes;  // what the linearization leaves out (a converter's limits)
+  // The modes the minimal realization leaves out, and those of them that grow
+  // (lti/minimal_realization.hpp: MinimalSplit).
+  Roots hidden_modes = {};
+  Roots growing_hidden_modes = {};
 };
 
 // The controller as summary.json describes it, with its linear law.
