@@ -43,13 +43,28 @@ std::string unknown_command(const std::string& name, const CLI::App& app) {
          "; see cosim --help)\n";
 }
 
-// The command a command line names: its first argument that is not an option (cosim's own
-// options, --help and --version, take no value).
-std::optional<std::string> command_named(int argc, char** argv) {
+// The arguments of a command line that are not options, in order.
+std::vector<std::string> words(int argc, char** argv) {
+  std::vector<std::string> w;
   for (int i = 1; i < argc; ++i) {
-    if (argv[i][0] != '-') return std::string(argv[i]);
+    if (argv[i][0] != '-') w.emplace_back(argv[i]);
   }
-  return std::nullopt;
+  return w;
+}
+
+// The command a command line names: its first word (cosim's own options, --help and
+// --version, take no value).
+std::optional<std::string> command_named(int argc, char** argv) {
+  const std::vector<std::string> w = words(argc, argv);
+  if (w.empty()) return std::nullopt;
+  return w.front();
+}
+
+// The command of `cosim help COMMAND`: the word after `help`.
+std::optional<std::string> help_topic_named(int argc, char** argv) {
+  const std::vector<std::string> w = words(argc, argv);
+  if (w.size() < 2) return std::nullopt;
+  return w[1];
 }
 
 // SIGINT, SIGTERM and SIGHUP ask the runs to stop (core/stop_request.hpp): the simulator
@@ -80,6 +95,15 @@ int main(int argc, char** argv) {
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
     return "cosim: usage: " + std::string(e.what()) + " (see cosim --help)\n";
   });
+  // Every command is listed, but only the options of those this command line needs are
+  // built: building them all was most of `cosim --help`'s start-up (bench/README.md).
+  const std::optional<std::string> named = command_named(argc, argv);
+  const std::optional<std::string> help_of =
+      named == "help" ? help_topic_named(argc, argv) : std::nullopt;
+  const auto needs_options = [&](const char* command) {
+    return named == command || help_of == command;
+  };
+
   cosim::RunRequest request;
   std::string out_dir;
   std::vector<std::string> limits;  // NAME=N, applied to the defaults in order
@@ -89,92 +113,111 @@ int main(int argc, char** argv) {
                             "; docs/scenario-format.md, Limits)");
   };
 
-  CLI::App* run = app.add_subcommand("run", "run a scenario and write trace.csv and summary.json");
-  run->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
-  run->add_option("--out", out_dir, "output folder (default: results/<scenario name>)");
-  run->add_option("--set", request.overrides, "override a value of the file: key.path=value");
-  run->add_flag("--plot", request.plot, "also draw response.png/.svg with gnuplot");
-  run->add_flag("--report", request.report,
-                "also write report.html with the figures (response and analyze figures)");
   std::string format = "csv";
   const auto add_format = [&format](CLI::App* command) {
     command->add_option("--format", format, "csv (default), or mat: also results.mat")
         ->check(CLI::IsMember({"csv", "mat"}));
   };
-  add_format(run);
-  add_limit(run);
+  unsigned threads = 0;  // compare's
+
+  CLI::App* run = app.add_subcommand("run", "run a scenario and write trace.csv and summary.json");
+  if (needs_options("run")) {
+    run->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
+    run->add_option("--out", out_dir, "output folder (default: results/<scenario name>)");
+    run->add_option("--set", request.overrides, "override a value of the file: key.path=value");
+    run->add_flag("--plot", request.plot, "also draw response.png/.svg with gnuplot");
+    run->add_flag("--report", request.report,
+                  "also write report.html with the figures (response and analyze figures)");
+    add_format(run);
+    add_limit(run);
+  }
 
   CLI::App* compare =
       app.add_subcommand("compare", "run every variant of the scenario's compare: section");
-  compare->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
-  compare->add_option("--out", out_dir, "output folder (default: results/<scenario name>)");
-  compare->add_option("--set", request.overrides, "override a value of the file: key.path=value");
-  compare->add_flag("--plot", request.plot,
-                    "also draw compare.png/.svg and compare_metrics.png/.svg");
-  compare->add_flag("--report", request.report, "also write report.html with the figures");
-  add_format(compare);
-  unsigned threads = 0;
-  compare
-      ->add_option("--threads", threads,
-                   "run the variants on N threads (default: one per core); the files do "
-                   "not depend on it")
-      ->check(CLI::Range(1u, 1024u));
-  add_limit(compare);
+  if (needs_options("compare")) {
+    compare->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
+    compare->add_option("--out", out_dir, "output folder (default: results/<scenario name>)");
+    compare->add_option("--set", request.overrides, "override a value of the file: key.path=value");
+    compare->add_flag("--plot", request.plot,
+                      "also draw compare.png/.svg and compare_metrics.png/.svg");
+    compare->add_flag("--report", request.report, "also write report.html with the figures");
+    add_format(compare);
+    compare
+        ->add_option("--threads", threads,
+                     "run the variants on N threads (default: one per core); the files do "
+                     "not depend on it")
+        ->check(CLI::Range(1u, 1024u));
+    add_limit(compare);
+  }
 
   cosim::SweepRequest sweep_request;
   std::string shard;
   CLI::App* sweep = app.add_subcommand(
       "sweep", "run every run of the scenario's sweep: section, with statistics");
-  sweep->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
-  sweep->add_option("--out", out_dir, "output folder (default: results/<scenario name>)");
-  sweep->add_option("--set", request.overrides, "override a value of the file: key.path=value");
-  sweep->add_option("--threads", sweep_request.threads, "worker threads (default: one per core)");
-  sweep->add_option("--shard", shard, "run only shard I of N: the runs with index % N == I-1");
-  sweep->add_flag("--plot", request.plot,
-                  "also draw sweep_histograms and sweep_scatter .png/.svg with gnuplot");
-  sweep->add_flag("--resume", sweep_request.resume,
-                  "keep the runs the folder already holds (an interrupted sweep), run the rest");
-  add_limit(sweep);
+  if (needs_options("sweep")) {
+    sweep->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
+    sweep->add_option("--out", out_dir, "output folder (default: results/<scenario name>)");
+    sweep->add_option("--set", request.overrides, "override a value of the file: key.path=value");
+    sweep->add_option("--threads", sweep_request.threads, "worker threads (default: one per core)");
+    sweep->add_option("--shard", shard, "run only shard I of N: the runs with index % N == I-1");
+    sweep->add_flag("--plot", request.plot,
+                    "also draw sweep_histograms and sweep_scatter .png/.svg with gnuplot");
+    sweep->add_flag("--resume", sweep_request.resume,
+                    "keep the runs the folder already holds (an interrupted sweep), run the rest");
+    add_limit(sweep);
+  }
 
   std::vector<std::filesystem::path> merge_dirs;
   CLI::App* merge =
       app.add_subcommand("sweep-merge", "merge the folders of a sweep's shards into one");
-  merge->add_option("DIR", merge_dirs, "the shards' folders")->required();
-  merge->add_option("--out", out_dir, "output folder (required)")->required();
+  if (needs_options("sweep-merge")) {
+    merge->add_option("DIR", merge_dirs, "the shards' folders")->required();
+    merge->add_option("--out", out_dir, "output folder (required)")->required();
+  }
 
   std::filesystem::path plot_dir;
   CLI::App* plot =
       app.add_subcommand("plot", "draw the figures of a results folder already written");
-  plot->add_option("DIR", plot_dir,
-                   "folder with trace.csv, compare.csv, sweep.json or analysis.json")
-      ->required();
+  if (needs_options("plot")) {
+    plot->add_option("DIR", plot_dir,
+                     "folder with trace.csv, compare.csv, sweep.json or analysis.json")
+        ->required();
+  }
 
   CLI::App* validate = app.add_subcommand("validate", "check a scenario without running it");
-  validate->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
-  validate->add_option("--set", request.overrides, "override a value of the file: key.path=value");
-  add_limit(validate);
+  if (needs_options("validate")) {
+    validate->add_option("FILE", request.scenario_file, "scenario file (YAML)")->required();
+    validate->add_option("--set", request.overrides,
+                         "override a value of the file: key.path=value");
+    add_limit(validate);
+  }
 
   cosim::AnalyzeRequest analysis;
   std::string analysis_out_dir;
   CLI::App* analyze =
       app.add_subcommand("analyze", "print the loop's linear models, poles and margins");
-  analyze->add_option("FILE", analysis.scenario_file, "scenario file (YAML)")->required();
-  analyze->add_flag("--json", analysis.json, "print one JSON object instead of text");
-  analyze->add_flag("--bode", analysis.bode, "write the loop gain's bode.csv");
-  analyze->add_flag("--plot", analysis.plot,
-                    "also draw pole_zero, bode and root_locus .png/.svg (writes bode.csv)");
-  analyze->add_option("--out", analysis_out_dir, "bode.csv folder (default: results/<name>)");
-  analyze->add_option("--set", analysis.overrides, "override a value of the file: key.path=value");
-  add_limit(analyze);
+  if (needs_options("analyze")) {
+    analyze->add_option("FILE", analysis.scenario_file, "scenario file (YAML)")->required();
+    analyze->add_flag("--json", analysis.json, "print one JSON object instead of text");
+    analyze->add_flag("--bode", analysis.bode, "write the loop gain's bode.csv");
+    analyze->add_flag("--plot", analysis.plot,
+                      "also draw pole_zero, bode and root_locus .png/.svg (writes bode.csv)");
+    analyze->add_option("--out", analysis_out_dir, "bode.csv folder (default: results/<name>)");
+    analyze->add_option("--set", analysis.overrides,
+                        "override a value of the file: key.path=value");
+    add_limit(analyze);
+  }
 
   std::string help_topic;
   CLI::App* help = app.add_subcommand("help", "print the help of cosim or of one command");
-  help->add_option("COMMAND", help_topic,
-                   "the command: run, compare, sweep, sweep-merge, analyze, validate, plot");
+  if (needs_options("help")) {
+    help->add_option("COMMAND", help_topic,
+                     "the command: run, compare, sweep, sweep-merge, analyze, validate, plot");
+  }
 
   // CLI11 would call an unknown command a missing one ("A subcommand is required").
-  if (const auto name = command_named(argc, argv); name && !find_command(app, *name)) {
-    std::cerr << unknown_command(*name, app);
+  if (named && !find_command(app, *named)) {
+    std::cerr << unknown_command(*named, app);
     return cosim::kExitBadInput;
   }
   try {
