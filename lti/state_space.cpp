@@ -133,6 +133,8 @@ bool is_observable(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C) {
 Eigen::MatrixXd dc_gain(const StateSpace& ss) {
   validate(ss);
   const Eigen::Index n = ss.states();
+  // A pure gain (an input that reaches the output through no state, or not at all).
+  if (n == 0) return ss.D;
   // Continuous: 0 = A x + B u gives x = -A^-1 B u. Discrete: x = A x + B u gives (I - A)^-1 B u.
   const Eigen::MatrixXd M =
       ss.is_discrete() ? Eigen::MatrixXd(Eigen::MatrixXd::Identity(n, n) - ss.A) : -ss.A;

@@ -47,6 +47,19 @@ TEST_CASE("controllable canonical form of a second-order system", "[lti][ss]") {
                     Catch::Contains("improper"));
 }
 
+TEST_CASE("dc_gain of a model without states is its feedthrough D", "[lti][ss]") {
+  // A pure gain y = 2 u, and an input that reaches the output not at all (D = 0): the
+  // minimal realization of such a channel has no state left.
+  const StateSpace gain{Eigen::MatrixXd(0, 0), Eigen::MatrixXd(0, 1), Eigen::MatrixXd(1, 0),
+                        Eigen::MatrixXd::Constant(1, 1, 2.0)};
+  CHECK(cosim::dc_gain(gain)(0, 0) == 2.0);
+  StateSpace none = gain;
+  none.D(0, 0) = 0.0;
+  CHECK(cosim::dc_gain(none)(0, 0) == 0.0);
+  none.period_s = 0.1;  // discrete: the same
+  CHECK(cosim::dc_gain(none)(0, 0) == 0.0);
+}
+
 TEST_CASE("controllability and observability ranks", "[lti][ss]") {
   // Decoupled modes: B drives only the first, C sees only the second.
   const Eigen::Matrix2d A = (Eigen::Matrix2d() << -1.0, 0.0, 0.0, -2.0).finished();
