@@ -47,23 +47,22 @@ std::string LoopPoles::verdict() const {
 }
 
 nlohmann::json LoopPoles::to_json() const {
-  nlohmann::json re = nlohmann::json::array(), im = nlohmann::json::array();
-  for (const auto& p : poles) {
-    re.push_back(p.real());
-    im.push_back(p.imag());
-  }
-  nlohmann::json hidden_re = nlohmann::json::array(), hidden_im = nlohmann::json::array();
-  for (const auto& m : growing_hidden) {
-    hidden_re.push_back(m.real());
-    hidden_im.push_back(m.imag());
-  }
-  return {{"re", re},
-          {"im", im},
-          {"plane", discrete ? "z" : "s"},
-          {"period", period_s},
-          {"largest_magnitude", largest_magnitude()},
-          {"growing_hidden_modes", {{"re", hidden_re}, {"im", hidden_im}}},
-          {"stable", stable()}};
+  // Roots as {"re": [...], "im": [...]}.
+  const auto parts = [](const Roots& roots) {
+    nlohmann::json re = nlohmann::json::array(), im = nlohmann::json::array();
+    for (const auto& r : roots) {
+      re.push_back(r.real());
+      im.push_back(r.imag());
+    }
+    return nlohmann::json{{"re", re}, {"im", im}};
+  };
+  nlohmann::json j = parts(poles);
+  j["plane"] = discrete ? "z" : "s";
+  j["period"] = period_s;
+  j["largest_magnitude"] = largest_magnitude();
+  j["growing_hidden_modes"] = parts(growing_hidden);
+  j["stable"] = stable();
+  return j;
 }
 
 LoopPoles state_feedback_loop_poles(const StateSpace& discrete_plant, const Eigen::RowVectorXd& K) {
